@@ -1,0 +1,63 @@
+# closures-c: builds libktc (static + shared) and its pkg-config file into $(BUILD).
+#   make                      -> ../build
+#   make BUILD=../build-san SAN=1   -> AddressSanitizer + UBSan build
+TOP    := $(abspath ..)
+BUILD  ?= $(TOP)/build
+BUILD  := $(abspath $(BUILD))
+CC     ?= cc
+OPT    ?= -O2
+SAN    ?= 0
+CFLAGS_BASE := -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion \
+               -Werror=implicit-function-declaration -fPIC -ffp-contract=off $(OPT) -g
+ifeq ($(SAN),1)
+CFLAGS_BASE += -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+endif
+GSL_CFLAGS := $(shell pkg-config --cflags gsl 2>/dev/null)
+GSL_LIBS   := $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas)
+
+SRCS := $(wildcard src/*.c)
+OBJS := $(patsubst src/%.c,$(BUILD)/obj/ktc/%.o,$(SRCS))
+HDRS := $(wildcard include/ktc/*.h)
+
+LIBA := $(BUILD)/lib/libktc.a
+LIBSO := $(BUILD)/lib/libktc.so
+PC   := $(BUILD)/lib/pkgconfig/ktc.pc
+
+all: $(LIBA) $(LIBSO) $(PC) headers
+
+$(BUILD)/obj/ktc/%.o: src/%.c $(HDRS) src/internal.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) $(GSL_CFLAGS) -Iinclude -c $< -o $@
+
+$(LIBA): $(OBJS)
+	@mkdir -p $(dir $@)
+	rm -f $@ && ar rcs $@ $(OBJS)
+
+$(LIBSO): $(OBJS)
+	@mkdir -p $(dir $@)
+	$(CC) -shared -Wl,-soname,libktc.so $(if $(filter 1,$(SAN)),-fsanitize=address$(,)undefined) -o $@ $(OBJS) $(GSL_LIBS) -lm
+
+headers: $(HDRS)
+	@mkdir -p $(BUILD)/include/ktc
+	cp -f $(HDRS) $(BUILD)/include/ktc/
+
+$(PC): Makefile
+	@mkdir -p $(dir $@)
+	printf '%s\n' \
+	  'prefix=$(BUILD)' \
+	  'libdir=$${prefix}/lib' \
+	  'includedir=$${prefix}/include' \
+	  '' \
+	  'Name: ktc' \
+	  'Description: kinetic-theory closures for gas-solid flow (closures-c)' \
+	  'Version: 0.1.0' \
+	  'Requires.private: gsl' \
+	  'Cflags: -I$${includedir}' \
+	  'Libs: -L$${libdir} -lktc' \
+	  'Libs.private: -lm' > $@
+
+clean:
+	rm -rf $(BUILD)/obj/ktc $(LIBA) $(LIBSO) $(PC) $(BUILD)/include/ktc
+
+.PHONY: all clean headers
+, := ,

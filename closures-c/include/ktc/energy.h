@@ -1,0 +1,106 @@
+/**
+ * @file energy.h
+ * @brief Sources and sinks of the granular energy equation (5) of the seed paper,
+ *        and OpenFOAM v1912's twins (gammaCoeff, J1, J2).
+ *
+ * Conventions: a source is > 0, a sink < 0; all rates per unit volume of
+ * mixture (W/m3) unless stated. T is the granular temperature (m2/s2).
+ *
+ * Collisional dissipation, eq. (7) (Jenkins & Savage 1983; Lun et al. 1984):
+ *   I = 12 eps^2 (e^2 - 1) g0 rho_s T^(3/2) / (d sqrt(pi)) = -gamma T,
+ *   gamma = 12 (1 - e^2) eps^2 g0 rho_s sqrt(T) / (d sqrt(pi))     [kg/(m3 s)]
+ * Drag dissipation, eq. (5): -3 beta T (J1 = 3 beta, kg/(m3 s)).
+ * Gas-turbulence source, eqs. (10)-(11), per unit volume. Eq. (10) as printed
+ * is per particle; it is multiplied by the number density n = 6 eps/(pi d^3)
+ * (model-notes OPEN point 1), with m = rho_s pi d^3/6:
+ *   S = c_source * 162 eps (mu + mu_t)^2 ( (U-V)^2 + f 8T/pi ) / (rho_s d^3 sqrt(T))
+ * where f = 1 keeps the fluctuation part (11) and c_source = 1 is the paper's
+ * constant (with mu_t = 0, f = 0 this is 2 sqrt(pi) times Koch's (1990) eq. (9)).
+ * S is singular as T -> 0 (like 1/sqrt(T)) when the slip is non-zero:
+ * T = 0 returns KTC_ETEMP; callers that need T -> 0 use the coefficient form
+ * S = a (slip2/sqrt(T) + f (8/pi) sqrt(T)) and linearise.
+ */
+#ifndef KTC_ENERGY_H
+#define KTC_ENERGY_H
+
+#include <stddef.h>
+#include "ktc/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/**
+ * Collisional dissipation coefficient gamma (>= 0, kg/(m3 s)) of eq. (7), and
+ * the rate I = -gamma T (W/m3, <= 0). gamma or I may be NULL.
+ * Domain: 0 <= eps < 1, T >= 0, g0 >= 1, rho_s > 0, d > 0, 0 < e <= 1.
+ * e = 1 gives exactly 0.
+ */
+int ktc_collisional_dissipation(double eps, double T, double g0, double rho_s, double d, double e,
+                                double *gamma, double *I);
+int ktc_collisional_dissipation_array(size_t n, const double *eps, const double *T,
+                                      const double *g0, double rho_s, double d, double e,
+                                      double *gamma, double *I, size_t *ibad);
+
+/**
+ * OpenFOAM v1912 kineticTheoryModel gammaCoeff (Eq. 3.24 of van Wachem's thesis):
+ *   12 (1 - e^2) max(eps^2, residual_alpha) rho g0 (1/d) sqrt(T)/sqrt(pi)
+ * Domain as ktc_collisional_dissipation plus residual_alpha >= 0.
+ */
+int ktc_foam_gamma_coeff(double eps, double T, double g0, double rho, double d, double e,
+                         double residual_alpha, double *gamma);
+int ktc_foam_gamma_coeff_array(size_t n, const double *eps, const double *T, const double *g0,
+                               double rho, double d, double e, double residual_alpha,
+                               double *gamma, size_t *ibad);
+
+/**
+ * Drag dissipation of eq. (5): J1 = 3 beta (kg/(m3 s)) and the rate -3 beta T
+ * (W/m3). Domain beta >= 0, T >= 0. J1 or rate may be NULL.
+ */
+int ktc_drag_dissipation(double beta, double T, double *J1, double *rate);
+
+/**
+ * OpenFOAM v1912 J2 (Gidaspow's drag production, W/m3 when multiplied by
+ * Theta/(Theta + theta_small)):
+ *   J2 = 0.25 beta^2 d |U - Uc|^2 / (max(eps, residual_alpha) rho sqrt(pi) (sqrt(T) + sqrt(theta_small)))
+ * Domain: beta >= 0, d > 0, slip2 >= 0, 0 <= eps < 1, rho > 0, T >= 0,
+ * residual_alpha > 0 or eps > 0, theta_small >= 0 (OpenFOAM: 1e-6) with
+ * T + theta_small > 0.
+ */
+int ktc_foam_J2(double beta, double d, double slip2, double eps, double rho, double T,
+                double residual_alpha, double theta_small, double *J2);
+int ktc_foam_J2_array(size_t n, const double *beta, double d, const double *slip2,
+                      const double *eps, double rho, const double *T, double residual_alpha,
+                      double theta_small, double *J2, size_t *ibad);
+
+/** Options of the gas-turbulence energy source (10)-(11). */
+typedef struct ktc_gas_source_params {
+    double c_source;   /**< multiplies the paper's constant; 1 = paper, >= 0 */
+    int fluctuations;  /**< 1: <(u-v)^2> = (U-V)^2 + 8T/pi (eq. 11); 0: (U-V)^2 only */
+} ktc_gas_source_params;
+
+/** Paper defaults: c_source = 1, fluctuations = 1. */
+void ktc_gas_source_params_default(ktc_gas_source_params *p);
+
+/**
+ * Coefficient a (kg/(m2 s2)) such that
+ * S = a (slip2/sqrt(T) + f (8/pi) sqrt(T)):  a = c_source 162 eps mu_eff^2 / (rho_s d^3).
+ * mu_eff = mu + mu_t (Pa s, > 0). Domain: 0 <= eps < 1, mu_eff > 0, rho_s > 0, d > 0.
+ */
+int ktc_gas_source_coeff(const ktc_gas_source_params *p, double eps, double mu_eff,
+                         double rho_s, double d, double *a);
+
+/**
+ * Gas-turbulence source S (W/m3, >= 0) of eqs. (10)-(11) and dS/dT.
+ * slip2 = (U - V)^2 (m2/s2, >= 0); T > 0 (KTC_ETEMP otherwise). S or dS_dT may be NULL.
+ */
+int ktc_gas_source(const ktc_gas_source_params *p, double eps, double mu_eff, double rho_s,
+                   double d, double slip2, double T, double *S, double *dS_dT);
+int ktc_gas_source_array(const ktc_gas_source_params *p, size_t n, const double *eps,
+                         const double *mu_eff, double rho_s, double d, const double *slip2,
+                         const double *T, double *S, double *dS_dT, size_t *ibad);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* KTC_ENERGY_H */

@@ -1,0 +1,138 @@
+/**
+ * @file transport.h
+ * @brief Particle-phase transport coefficients: the seed paper's
+ *        Peirano-Leckner viscosities and conductivities (A1)-(A7), the bulk
+ *        viscosity, and OpenFOAM v1912's kinetic-theory viscosity and
+ *        conductivity sub-models (exact twins, same formulas and operation order).
+ *
+ * Peirano & Leckner (1998), as printed in the seed paper's appendix:
+ *   1/t2_c   = 24 eps g0 sqrt(T/pi) / d                                 (A5, inverted)
+ *   nu_t     = [ (2/3) t12_t/t12_x k12 + (1 + eps g0 A) T ] / ( 2/t12_x + B/t2_c )  (A3)
+ *   nu_c     = (4/5) eps g0 (1+e) ( nu_t + d sqrt(T/pi) )                (A2)
+ *   zeta     = (4/3) d eps^2 rho_s g0 (1+e) sqrt(T/pi)                   (A1)
+ *   kappa_t  = [ (3/5) t12_t/t12_x k12 + (1 + eps g0 C) T ] / ( 9/(5 t12_x) + D/t2_c ) (A7)
+ *   kappa_c  = eps g0 (1+e) ( (6/5) kappa_t + (4/3) d sqrt(T/pi) )       (A6)
+ *   A = (2/5)(1+e)(3e-1), B = (1/5)(1+e)(3-e), C = (3/5)(1+e)^2(2e-1), D = (1+e)(49-33e)/100.
+ * Stress (3): tau = (P_s - zeta div U) I - 2 eps rho_s (nu_c + nu_t) dev(S);
+ * energy flux (6): q = -(3/2) eps rho_s (kappa_t + kappa_c) grad T.
+ * The gas enters through 1/t12_x (pass 0 for no gas: the Jenkins-Richman /
+ * Lun et al. (1984) limit), k12 (gas-particle covariance, 0 allowed) and t12_t.
+ *
+ * Units: d m, rho_s kg/m3, T and k12 m2/s2, 1/t12_x 1/s, t12_t s;
+ * nu_t, nu_c, kappa_t, kappa_c m2/s (kinematic); zeta Pa s.
+ * Domain: 0 <= eps < 1, T >= 0, g0 >= 1, 0 < e <= 1, d > 0, 1/t12_x >= 0,
+ * k12 >= 0, t12_t >= 0.
+ * Limits: as T -> 0 with eps > 0 every coefficient -> 0 (nu_t ~ sqrt(T));
+ * T = 0 returns exactly 0. The dilute limit with no gas (eps = 0 and
+ * 1/t12_x = 0) has infinite kinetic viscosity: KTC_ESINGULAR.
+ * With gas (1/t12_x > 0) the dilute limit is finite: nu_t -> T t12_x / 2.
+ */
+#ifndef KTC_TRANSPORT_H
+#define KTC_TRANSPORT_H
+
+#include <stddef.h>
+#include "ktc/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Particle properties used by the Peirano-Leckner closures. */
+typedef struct ktc_pl_params {
+    double d;     /**< particle diameter, m (> 0); paper 129e-6 */
+    double rho_s; /**< particle density, kg/m3 (> 0); paper 2540 */
+    double e;     /**< restitution coefficient, (0, 1]; paper 0.98 */
+} ktc_pl_params;
+
+/** Peirano-Leckner coefficients at one point. */
+typedef struct ktc_pl_result {
+    double nu_t;    /**< kinetic ("turbulent") viscosity (A3), m2/s */
+    double nu_c;    /**< collisional viscosity (A2), m2/s */
+    double zeta;    /**< bulk viscosity (A1), Pa s */
+    double kappa_t; /**< kinetic diffusion coefficient (A7), m2/s */
+    double kappa_c; /**< collisional diffusion coefficient (A6), m2/s */
+    double inv_t2c; /**< collision frequency 1/t2_c (A5), 1/s */
+} ktc_pl_result;
+
+/** Paper Table 1 values: d = 129 um, rho_s = 2540 kg/m3, e = 0.98. */
+void ktc_pl_params_default(ktc_pl_params *p);
+
+/** Peirano-Leckner coefficients (A1)-(A7) at one point. */
+int ktc_pl_transport(const ktc_pl_params *p, double eps, double T, double g0, double inv_t12x,
+                     double k12, double t12t, ktc_pl_result *out);
+
+/**
+ * Array form, struct of arrays over n cells. inv_t12x, k12, t12t may be NULL
+ * (taken as 0). Any output array may be NULL (skipped). Bit-identical to the
+ * scalar form.
+ */
+int ktc_pl_transport_array(const ktc_pl_params *p, size_t n, const double *eps, const double *T,
+                           const double *g0, const double *inv_t12x, const double *k12,
+                           const double *t12t, double *nu_t, double *nu_c, double *zeta,
+                           double *kappa_t, double *kappa_c, double *inv_t2c, size_t *ibad);
+
+/**
+ * Kinematic bulk viscosity (Lun et al. 1984; paper (A1) divided by rho_s;
+ * OpenFOAM v1912 kineticTheoryModel lambda):
+ *   lambda = (4/3) eps^2 d g0 (1+e) sqrt(T) / sqrt(pi)     [m2/s]
+ * Domain: 0 <= eps < 1, T >= 0, g0 >= 1, d > 0, 0 < e <= 1.
+ */
+int ktc_bulk_viscosity(double eps, double T, double g0, double d, double e, double *lambda);
+int ktc_bulk_viscosity_array(size_t n, const double *eps, const double *T, const double *g0,
+                             double d, double e, double *lambda, size_t *ibad);
+
+/** OpenFOAM v1912 kinetic-theory viscosity and conductivity sub-models. */
+typedef enum ktc_foam_transport_model {
+    KTC_FOAM_TRANSPORT_NONE = 0,           /**< "none": zero */
+    KTC_FOAM_TRANSPORT_GIDASPOW = 1,       /**< "Gidaspow" */
+    KTC_FOAM_TRANSPORT_SYAMLAL = 2,        /**< "Syamlal" */
+    KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR = 3 /**< "HrenyaSinclair" (uses length L) */
+} ktc_foam_transport_model;
+
+/**
+ * OpenFOAM v1912 viscosityModel::nu (kinematic, m2/s; OpenFOAM multiplies by
+ * alpha rho in the stress). Formulas (sqrtPi = sqrt(pi)):
+ *  Gidaspow: d sqrt(T) [ (4/5) eps^2 g0 (1+e)/sqrtPi + (1/15) sqrtPi g0 (1+e) eps^2
+ *            + (1/6) sqrtPi eps + (10/96) sqrtPi / ((1+e) g0) ]
+ *  Syamlal:  d sqrt(T) [ (4/5) eps^2 g0 (1+e)/sqrtPi
+ *            + (1/15) sqrtPi g0 (1+e)(3e-1) eps^2/(3-e) + (1/6) eps sqrtPi/(3-e) ]
+ *  HrenyaSinclair: lamda = 1 + d/(6 sqrt2 (eps + 1e-5))/L;
+ *            d sqrt(T) [ (4/5) eps^2 g0 (1+e)/sqrtPi + (1/15) sqrtPi g0 (1+e)(3e-1) eps^2/(3-e)
+ *            + (1/6) sqrtPi eps (lamda/2 + (3e-1)/4)/((3-e) lamda/2)
+ *            + (10/96) sqrtPi/((1+e)(3-e)/2 g0 lamda) ]
+ * Domain: 0 <= eps < 1, T >= 0, g0 >= 1, d > 0, 0 < e <= 1, L > 0 (HrenyaSinclair
+ * only; ignored otherwise). Gidaspow's dilute term is finite at eps = 0.
+ */
+int ktc_foam_viscosity(ktc_foam_transport_model m, double L, double eps, double T, double g0,
+                       double d, double e, double *nu);
+int ktc_foam_viscosity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
+                             const double *T, const double *g0, double d, double e, double *nu,
+                             size_t *ibad);
+
+/**
+ * OpenFOAM v1912 conductivityModel::kappa (dynamic, kg/(m s); enters the
+ * Theta equation as laplacian(kappa, Theta)):
+ *  Gidaspow: rho d sqrt(T) [ 2 eps^2 g0 (1+e)/sqrtPi + (9/8) sqrtPi g0 (1+e)/2 eps^2
+ *            + (15/16) sqrtPi eps + (25/64) sqrtPi/((1+e) g0) ]
+ *  Syamlal:  rho d sqrt(T) [ 2 eps^2 g0 (1+e)/sqrtPi
+ *            + (9/8) sqrtPi g0 (1+e)^2 (2e-1) eps^2 / (4 (49/16 - 33e/16))
+ *            + (15/32) sqrtPi eps/(49/16 - 33e/16) ]
+ *  HrenyaSinclair: as Syamlal with the third term
+ *            (15/16) sqrtPi eps (e^2/2 + e/4 - 3/4 + lamda)/((49/16 - 33e/16) lamda)
+ *            and a fourth (25/64) sqrtPi/((1+e)(49/16 - 33e/16) lamda g0).
+ * Domain as ktc_foam_viscosity plus rho > 0.
+ */
+int ktc_foam_conductivity(ktc_foam_transport_model m, double L, double eps, double T, double g0,
+                          double rho, double d, double e, double *kappa);
+int ktc_foam_conductivity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
+                                const double *T, const double *g0, double rho, double d, double e,
+                                double *kappa, size_t *ibad);
+
+/** "none", "Gidaspow", "Syamlal", "HrenyaSinclair". */
+const char *ktc_foam_transport_model_name(ktc_foam_transport_model m);
+int ktc_foam_transport_model_from_name(const char *name, ktc_foam_transport_model *m);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* KTC_TRANSPORT_H */

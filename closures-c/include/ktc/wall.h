@@ -1,0 +1,42 @@
+/**
+ * @file wall.h
+ * @brief Johnson & Jackson (1987) particle wall conditions, as written in the
+ *        model notes (OPEN point 5) and coded in MFiX and OpenFOAM.
+ *
+ * With v_slip the solids velocity at the wall (m/s):
+ *   shear stress on the solids:  tau_w = c_s v_slip,
+ *        c_s = (pi sqrt(3) / (6 eps_max)) phi rho_s eps g0 sqrt(T)        [kg/(m2 s)]
+ *   energy flux from the wall into the granular medium:
+ *        q_w = q_gen - q_diss,
+ *        q_gen  = c_s v_slip^2                                              [W/m2]
+ *        q_diss = (pi sqrt(3) / (4 eps_max)) (1 - e_w^2) rho_s eps g0 T^(3/2) [W/m2]
+ * In a pipe (outward normal +r): -(eps rho_s nu_s dU/dr)_w = c_s U_w and
+ * -(q_r)_w = q_gen - q_diss, i.e. (3/2) eps rho_s kappa dT/dr|_w = q_gen - q_diss.
+ * Domain: 0 <= phi <= 1, 0 < e_w <= 1, 0 < eps_max < 1, 0 <= eps < eps_max,
+ * g0 >= 1, rho_s > 0, T >= 0.
+ */
+#ifndef KTC_WALL_H
+#define KTC_WALL_H
+
+#include "ktc/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct ktc_jj_params {
+    double phi;     /**< specularity coefficient, [0, 1]; paper 0.3 */
+    double e_w;     /**< particle-wall restitution, (0, 1]; paper 0.9 */
+    double eps_max; /**< maximum packing, (0, 1); paper 0.645 */
+} ktc_jj_params;
+
+void ktc_jj_params_default(ktc_jj_params *p);
+
+/** Wall coefficients; any output may be NULL. */
+int ktc_jj_wall(const ktc_jj_params *p, double eps, double g0, double rho_s, double T,
+                double v_slip, double *c_s, double *q_gen, double *q_diss);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* KTC_WALL_H */

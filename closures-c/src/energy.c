@@ -1,0 +1,190 @@
+/* Granular energy sources and sinks: see ktc/energy.h. */
+#include "ktc/energy.h"
+#include "internal.h"
+
+static int gamma_eval(double eps, double T, double g0, double rho, double d, double e,
+                      double residual_alpha, double *gamma)
+{
+    int st;
+    if ((st = ktc_check_eps01(eps)) || (st = ktc_check_T(T)) || (st = ktc_check_pos(rho)) ||
+        (st = ktc_check_d(d)) || (st = ktc_check_e(e)))
+        return st;
+    KTC_FINITE(g0);
+    KTC_REQUIRE(g0 >= 1.0, KTC_EPARAM);
+    KTC_FINITE(residual_alpha);
+    KTC_REQUIRE(residual_alpha >= 0.0, KTC_EPARAM);
+    const double sqrtPi = sqrt(KTC_PI);
+    const double g = 12.0 * (1.0 - e * e) * fmax(eps * eps, residual_alpha) * rho * g0 *
+                     (1.0 / d) * sqrt(T) / sqrtPi;
+    KTC_RESULT(g);
+    ktc_put(gamma, g);
+    return KTC_OK;
+}
+
+int ktc_collisional_dissipation(double eps, double T, double g0, double rho_s, double d, double e,
+                                double *gamma, double *I)
+{
+    double g;
+    int st = gamma_eval(eps, T, g0, rho_s, d, e, 0.0, &g);
+    if (st)
+        return st;
+    ktc_put(gamma, g);
+    ktc_put(I, -g * T);
+    return KTC_OK;
+}
+
+int ktc_collisional_dissipation_array(size_t n, const double *eps, const double *T,
+                                      const double *g0, double rho_s, double d, double e,
+                                      double *gamma, double *I, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        int st = ktc_collisional_dissipation(eps[i], T[i], g0[i], rho_s, d, e,
+                                             gamma ? gamma + i : NULL, I ? I + i : NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+    }
+    return KTC_OK;
+}
+
+int ktc_foam_gamma_coeff(double eps, double T, double g0, double rho, double d, double e,
+                         double residual_alpha, double *gamma)
+{
+    return gamma_eval(eps, T, g0, rho, d, e, residual_alpha, gamma);
+}
+
+int ktc_foam_gamma_coeff_array(size_t n, const double *eps, const double *T, const double *g0,
+                               double rho, double d, double e, double residual_alpha,
+                               double *gamma, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        int st = gamma_eval(eps[i], T[i], g0[i], rho, d, e, residual_alpha,
+                            gamma ? gamma + i : NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+    }
+    return KTC_OK;
+}
+
+int ktc_drag_dissipation(double beta, double T, double *J1, double *rate)
+{
+    int st;
+    KTC_FINITE(beta);
+    KTC_REQUIRE(beta >= 0.0, KTC_EPARAM);
+    if ((st = ktc_check_T(T)))
+        return st;
+    const double j1 = 3.0 * beta;
+    KTC_RESULT(j1 * T);
+    ktc_put(J1, j1);
+    ktc_put(rate, -j1 * T);
+    return KTC_OK;
+}
+
+static int J2_eval(double beta, double d, double slip2, double eps, double rho, double T,
+                   double residual_alpha, double theta_small, double *J2)
+{
+    int st;
+    KTC_FINITE(beta);
+    KTC_FINITE(slip2);
+    KTC_FINITE(residual_alpha);
+    KTC_FINITE(theta_small);
+    KTC_REQUIRE(beta >= 0.0 && slip2 >= 0.0 && residual_alpha >= 0.0 && theta_small >= 0.0,
+                KTC_EPARAM);
+    if ((st = ktc_check_d(d)) || (st = ktc_check_eps01(eps)) || (st = ktc_check_pos(rho)) ||
+        (st = ktc_check_T(T)))
+        return st;
+    const double sqrtPi = sqrt(KTC_PI);
+    const double den = fmax(eps, residual_alpha) * rho * sqrtPi * (sqrt(T) + sqrt(theta_small));
+    KTC_REQUIRE(den > 0.0, KTC_ESINGULAR);
+    const double j = 0.25 * (beta * beta) * d * slip2 / den;
+    KTC_RESULT(j);
+    ktc_put(J2, j);
+    return KTC_OK;
+}
+
+int ktc_foam_J2(double beta, double d, double slip2, double eps, double rho, double T,
+                double residual_alpha, double theta_small, double *J2)
+{
+    return J2_eval(beta, d, slip2, eps, rho, T, residual_alpha, theta_small, J2);
+}
+
+int ktc_foam_J2_array(size_t n, const double *beta, double d, const double *slip2,
+                      const double *eps, double rho, const double *T, double residual_alpha,
+                      double theta_small, double *J2, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (beta && slip2 && eps && T), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        int st = J2_eval(beta[i], d, slip2[i], eps[i], rho, T[i], residual_alpha, theta_small,
+                         J2 ? J2 + i : NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+    }
+    return KTC_OK;
+}
+
+void ktc_gas_source_params_default(ktc_gas_source_params *p)
+{
+    if (!p)
+        return;
+    p->c_source = 1.0;
+    p->fluctuations = 1;
+}
+
+int ktc_gas_source_coeff(const ktc_gas_source_params *p, double eps, double mu_eff,
+                         double rho_s, double d, double *a)
+{
+    int st;
+    KTC_REQUIRE(p != NULL, KTC_EARG);
+    KTC_FINITE(p->c_source);
+    KTC_REQUIRE(p->c_source >= 0.0, KTC_EPARAM);
+    if ((st = ktc_check_eps01(eps)) || (st = ktc_check_pos(mu_eff)) ||
+        (st = ktc_check_pos(rho_s)) || (st = ktc_check_d(d)))
+        return st;
+    const double v = p->c_source * 162.0 * eps * mu_eff * mu_eff / (rho_s * d * d * d);
+    KTC_RESULT(v);
+    ktc_put(a, v);
+    return KTC_OK;
+}
+
+static int source_eval(const ktc_gas_source_params *p, double eps, double mu_eff, double rho_s,
+                       double d, double slip2, double T, double *S, double *dS)
+{
+    double a;
+    int st = ktc_gas_source_coeff(p, eps, mu_eff, rho_s, d, &a);
+    if (st)
+        return st;
+    KTC_FINITE(slip2);
+    KTC_REQUIRE(slip2 >= 0.0, KTC_EPARAM);
+    KTC_FINITE(T);
+    KTC_REQUIRE(T > 0.0, KTC_ETEMP);
+    const double f = p->fluctuations ? 8.0 / KTC_PI : 0.0;
+    const double sT = sqrt(T);
+    const double s = a * (slip2 / sT + f * sT);
+    const double ds = a * (-0.5 * slip2 / (T * sT) + 0.5 * f / sT);
+    KTC_RESULT(s);
+    KTC_RESULT(ds);
+    ktc_put(S, s);
+    ktc_put(dS, ds);
+    return KTC_OK;
+}
+
+int ktc_gas_source(const ktc_gas_source_params *p, double eps, double mu_eff, double rho_s,
+                   double d, double slip2, double T, double *S, double *dS_dT)
+{
+    return source_eval(p, eps, mu_eff, rho_s, d, slip2, T, S, dS_dT);
+}
+
+int ktc_gas_source_array(const ktc_gas_source_params *p, size_t n, const double *eps,
+                         const double *mu_eff, double rho_s, double d, const double *slip2,
+                         const double *T, double *S, double *dS_dT, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (eps && mu_eff && slip2 && T), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        int st = source_eval(p, eps[i], mu_eff[i], rho_s, d, slip2[i], T[i], S ? S + i : NULL,
+                             dS_dT ? dS_dT + i : NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+    }
+    return KTC_OK;
+}

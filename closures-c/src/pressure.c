@@ -1,0 +1,119 @@
+/* Granular pressure: see ktc/pressure.h. Operation order follows OpenFOAM v1912. */
+#include <string.h>
+#include "ktc/pressure.h"
+#include "internal.h"
+
+static int pressure_eval(ktc_pressure_model m, double eps, double g0, double g0p, double rho,
+                         double e, double *coeff, double *dcoeff)
+{
+    int st;
+    if ((st = ktc_check_eps01(eps)) || (st = ktc_check_pos(rho)) || (st = ktc_check_e(e)))
+        return st;
+    KTC_FINITE(g0);
+    KTC_REQUIRE(g0 >= 1.0, KTC_EPARAM);
+    if (dcoeff) {
+        KTC_FINITE(g0p);
+        KTC_REQUIRE(g0p >= 0.0, KTC_EPARAM);
+    }
+    double c, dc = 0.0;
+    switch (m) {
+    case KTC_PRESSURE_LUN:
+        c = rho * eps * (1.0 + 2.0 * (1.0 + e) * eps * g0);
+        if (dcoeff)
+            dc = rho * (1.0 + eps * (1.0 + e) * (4.0 * g0 + 2.0 * g0p * eps));
+        break;
+    case KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN:
+        c = 2.0 * rho * (1.0 + e) * (eps * eps) * g0;
+        if (dcoeff)
+            dc = rho * eps * (1.0 + e) * (4.0 * g0 + 2.0 * g0p * eps);
+        break;
+    default:
+        return KTC_EMODEL;
+    }
+    KTC_RESULT(c);
+    KTC_RESULT(dc);
+    ktc_put(coeff, c);
+    ktc_put(dcoeff, dc);
+    return KTC_OK;
+}
+
+int ktc_pressure_coeff(ktc_pressure_model m, double eps, double g0, double g0p, double rho_s,
+                       double e, double *coeff, double *dcoeff)
+{
+    return pressure_eval(m, eps, g0, g0p, rho_s, e, coeff, dcoeff);
+}
+
+int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
+                             const double *g0p, double rho_s, double e, double *coeff,
+                             double *dcoeff, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (eps && g0 && (g0p || !dcoeff)), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        int st = pressure_eval(m, eps[i], g0[i], g0p ? g0p[i] : 0.0, rho_s, e,
+                               coeff ? coeff + i : NULL, dcoeff ? dcoeff + i : NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+    }
+    return KTC_OK;
+}
+
+static int particle_pressure_eval(const ktc_radial_params *rp, double eps, double T, double rho,
+                                  double e, double *Ps, double *dPs_deps, double *dPs_dT)
+{
+    int st;
+    double g0, g0p, c, dc;
+    if ((st = ktc_check_T(T)))
+        return st;
+    if ((st = ktc_radial_g0(rp, eps, &g0, &g0p)))
+        return st;
+    if ((st = pressure_eval(KTC_PRESSURE_LUN, eps, g0, g0p, rho, e, &c, &dc)))
+        return st;
+    ktc_put(Ps, c * T);
+    ktc_put(dPs_deps, dc * T);
+    ktc_put(dPs_dT, c);
+    return KTC_OK;
+}
+
+int ktc_particle_pressure(const ktc_radial_params *rp, double eps, double T, double rho_s, double e,
+                          double *Ps, double *dPs_deps, double *dPs_dT)
+{
+    return particle_pressure_eval(rp, eps, T, rho_s, e, Ps, dPs_deps, dPs_dT);
+}
+
+int ktc_particle_pressure_array(const ktc_radial_params *rp, size_t n, const double *eps,
+                                const double *T, double rho_s, double e, double *Ps,
+                                double *dPs_deps, double *dPs_dT, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (eps && T), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        int st = particle_pressure_eval(rp, eps[i], T[i], rho_s, e, Ps ? Ps + i : NULL,
+                                        dPs_deps ? dPs_deps + i : NULL,
+                                        dPs_dT ? dPs_dT + i : NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+    }
+    return KTC_OK;
+}
+
+const char *ktc_pressure_model_name(ktc_pressure_model m)
+{
+    switch (m) {
+    case KTC_PRESSURE_LUN:
+        return "Lun";
+    case KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN:
+        return "SyamlalRogersOBrien";
+    }
+    return "unknown";
+}
+
+int ktc_pressure_model_from_name(const char *name, ktc_pressure_model *m)
+{
+    KTC_REQUIRE(name && m, KTC_EARG);
+    if (strcmp(name, "Lun") == 0)
+        *m = KTC_PRESSURE_LUN;
+    else if (strcmp(name, "SyamlalRogersOBrien") == 0)
+        *m = KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN;
+    else
+        return KTC_EMODEL;
+    return KTC_OK;
+}

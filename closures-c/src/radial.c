@@ -1,0 +1,116 @@
+/* Radial distribution functions: see ktc/radial.h for formulas and sources. */
+#include <string.h>
+#include "ktc/radial.h"
+#include "internal.h"
+
+void ktc_radial_params_default(ktc_radial_params *p)
+{
+    if (!p)
+        return;
+    p->model = KTC_RADIAL_LUN_SAVAGE;
+    p->eps_max = 0.645;
+    p->eps_min_friction = 0.5;
+}
+
+int ktc_radial_params_check(const ktc_radial_params *p)
+{
+    KTC_REQUIRE(p != NULL, KTC_EARG);
+    KTC_FINITE(p->eps_max);
+    KTC_REQUIRE(p->eps_max > 0.0 && p->eps_max < 1.0, KTC_EPARAM);
+    switch (p->model) {
+    case KTC_RADIAL_FOAM_SINCLAIR_JACKSON:
+        KTC_FINITE(p->eps_min_friction);
+        KTC_REQUIRE(p->eps_min_friction > 0.0 && p->eps_min_friction < p->eps_max,
+                    KTC_EPARAM);
+        return KTC_OK;
+    case KTC_RADIAL_LUN_SAVAGE:
+    case KTC_RADIAL_FOAM_CARNAHAN_STARLING:
+    case KTC_RADIAL_FOAM_LUN_SAVAGE:
+        return KTC_OK;
+    }
+    return KTC_EMODEL;
+}
+
+static int radial_eval(const ktc_radial_params *p, double eps, double *g0, double *dg0)
+{
+    KTC_FINITE(eps);
+    KTC_REQUIRE(eps >= 0.0, KTC_EEPS);
+    const double am = p->eps_max;
+    double g = 0.0, gp = 0.0;
+    switch (p->model) {
+    case KTC_RADIAL_LUN_SAVAGE:
+    case KTC_RADIAL_FOAM_LUN_SAVAGE: {
+        KTC_REQUIRE(eps < am, KTC_EEPS);
+        const double base = 1.0 - eps / am;
+        g = pow(base, -2.5 * am);
+        gp = 2.5 * pow(base, -2.5 * am - 1);
+        break;
+    }
+    case KTC_RADIAL_FOAM_CARNAHAN_STARLING: {
+        KTC_REQUIRE(eps < 1.0, KTC_EEPS);
+        const double s = 1.0 - eps;
+        g = 1.0 / s + 3.0 * eps / (2.0 * (s * s)) + (eps * eps) / (2.0 * (s * s * s));
+        gp = 2.5 / (s * s) + 4.0 * eps / (s * s * s) + 1.5 * (eps * eps) / ((s * s) * (s * s));
+        break;
+    }
+    case KTC_RADIAL_FOAM_SINCLAIR_JACKSON: {
+        const double amf = p->eps_min_friction;
+        g = 1.0 / (1.0 - cbrt(fmin(eps, amf) / am));
+        const double x = cbrt(fmin(fmax(eps, 1e-3), amf) / am);
+        const double t = x - x * x;
+        gp = (1.0 / (3 * am)) / (t * t);
+        break;
+    }
+    default:
+        return KTC_EMODEL;
+    }
+    KTC_RESULT(g);
+    KTC_RESULT(gp);
+    ktc_put(g0, g);
+    ktc_put(dg0, gp);
+    return KTC_OK;
+}
+
+int ktc_radial_g0(const ktc_radial_params *p, double eps, double *g0, double *dg0)
+{
+    int st = ktc_radial_params_check(p);
+    if (st)
+        return st;
+    return radial_eval(p, eps, g0, dg0);
+}
+
+int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
+                        double *g0, double *dg0, size_t *ibad)
+{
+    int st = ktc_radial_params_check(p);
+    if (st)
+        return ktc_array_fail(st, 0, ibad);
+    KTC_REQUIRE(n == 0 || eps != NULL, KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        st = radial_eval(p, eps[i], g0 ? g0 + i : NULL, dg0 ? dg0 + i : NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+    }
+    return KTC_OK;
+}
+
+static const char *const radial_names[] = {"LunSavage", "CarnahanStarling", "foamLunSavage",
+                                           "SinclairJackson"};
+
+const char *ktc_radial_model_name(ktc_radial_model m)
+{
+    if ((int)m < 0 || (int)m > 3)
+        return "unknown";
+    return radial_names[m];
+}
+
+int ktc_radial_model_from_name(const char *name, ktc_radial_model *m)
+{
+    KTC_REQUIRE(name && m, KTC_EARG);
+    for (int i = 0; i < 4; ++i)
+        if (strcmp(name, radial_names[i]) == 0) {
+            *m = (ktc_radial_model)i;
+            return KTC_OK;
+        }
+    return KTC_EMODEL;
+}

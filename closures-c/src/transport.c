@@ -1,0 +1,302 @@
+/* Particle transport coefficients: see ktc/transport.h for formulas and sources.
+ * The OpenFOAM twins keep OpenFOAM v1912's operation order so that results
+ * agree bit for bit with the built-in sub-models. */
+#include <string.h>
+#include "ktc/transport.h"
+#include "internal.h"
+
+void ktc_pl_params_default(ktc_pl_params *p)
+{
+    if (!p)
+        return;
+    p->d = 129e-6;
+    p->rho_s = 2540.0;
+    p->e = 0.98;
+}
+
+static int check_common(double eps, double T, double g0, double d, double e)
+{
+    int st;
+    if ((st = ktc_check_eps01(eps)) || (st = ktc_check_T(T)) || (st = ktc_check_d(d)) ||
+        (st = ktc_check_e(e)))
+        return st;
+    KTC_FINITE(g0);
+    KTC_REQUIRE(g0 >= 1.0, KTC_EPARAM);
+    return KTC_OK;
+}
+
+static int bulk_eval(double eps, double T, double g0, double d, double e, double *lambda)
+{
+    int st = check_common(eps, T, g0, d, e);
+    if (st)
+        return st;
+    const double sqrtPi = sqrt(KTC_PI);
+    const double l = (4.0 / 3.0) * (eps * eps) * d * g0 * (1.0 + e) * sqrt(T) / sqrtPi;
+    KTC_RESULT(l);
+    ktc_put(lambda, l);
+    return KTC_OK;
+}
+
+int ktc_bulk_viscosity(double eps, double T, double g0, double d, double e, double *lambda)
+{
+    return bulk_eval(eps, T, g0, d, e, lambda);
+}
+
+int ktc_bulk_viscosity_array(size_t n, const double *eps, const double *T, const double *g0,
+                             double d, double e, double *lambda, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        int st = bulk_eval(eps[i], T[i], g0[i], d, e, lambda ? lambda + i : NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+    }
+    return KTC_OK;
+}
+
+static int pl_eval(const ktc_pl_params *p, double eps, double T, double g0, double inv_t12x,
+                   double k12, double t12t, ktc_pl_result *r)
+{
+    int st;
+    KTC_REQUIRE(p != NULL, KTC_EARG);
+    if ((st = check_common(eps, T, g0, p->d, p->e)) || (st = ktc_check_pos(p->rho_s)))
+        return st;
+    KTC_FINITE(inv_t12x);
+    KTC_FINITE(k12);
+    KTC_FINITE(t12t);
+    KTC_REQUIRE(inv_t12x >= 0.0 && k12 >= 0.0 && t12t >= 0.0, KTC_EPARAM);
+
+    const double e = p->e, d = p->d;
+    const double A = 0.4 * (1.0 + e) * (3.0 * e - 1.0);
+    const double B = 0.2 * (1.0 + e) * (3.0 - e);
+    const double C = 0.6 * (1.0 + e) * (1.0 + e) * (2.0 * e - 1.0);
+    const double D = (1.0 + e) * (49.0 - 33.0 * e) / 100.0;
+    const double sTpi = sqrt(T / KTC_PI);
+    const double eg = eps * g0;
+    const double inv_t2c = 24.0 * eg * sTpi / d;
+    const double gas_nu = (2.0 / 3.0) * t12t * inv_t12x * k12;
+    const double gas_ka = 0.6 * t12t * inv_t12x * k12;
+    const double den_nu = 2.0 * inv_t12x + B * inv_t2c;
+    const double den_ka = 1.8 * inv_t12x + D * inv_t2c;
+    double nu_t, kappa_t;
+    if (den_nu > 0.0) {
+        nu_t = (gas_nu + (1.0 + eg * A) * T) / den_nu;
+        kappa_t = (gas_ka + (1.0 + eg * C) * T) / den_ka;
+    } else if (eps > 0.0) {
+        /* no gas and T = 0 at finite eps: the T -> 0 limit is 0 */
+        nu_t = 0.0;
+        kappa_t = 0.0;
+    } else {
+        return KTC_ESINGULAR;
+    }
+    double lambda;
+    if ((st = bulk_eval(eps, T, g0, d, e, &lambda)))
+        return st;
+    r->nu_t = nu_t;
+    r->nu_c = 0.8 * eg * (1.0 + e) * (nu_t + d * sTpi);
+    r->zeta = p->rho_s * lambda;
+    r->kappa_t = kappa_t;
+    r->kappa_c = eg * (1.0 + e) * (1.2 * kappa_t + (4.0 / 3.0) * d * sTpi);
+    r->inv_t2c = inv_t2c;
+    KTC_RESULT(r->nu_t);
+    KTC_RESULT(r->nu_c);
+    KTC_RESULT(r->zeta);
+    KTC_RESULT(r->kappa_t);
+    KTC_RESULT(r->kappa_c);
+    KTC_RESULT(r->inv_t2c);
+    return KTC_OK;
+}
+
+int ktc_pl_transport(const ktc_pl_params *p, double eps, double T, double g0, double inv_t12x,
+                     double k12, double t12t, ktc_pl_result *out)
+{
+    KTC_REQUIRE(out != NULL, KTC_EARG);
+    return pl_eval(p, eps, T, g0, inv_t12x, k12, t12t, out);
+}
+
+int ktc_pl_transport_array(const ktc_pl_params *p, size_t n, const double *eps, const double *T,
+                           const double *g0, const double *inv_t12x, const double *k12,
+                           const double *t12t, double *nu_t, double *nu_c, double *zeta,
+                           double *kappa_t, double *kappa_c, double *inv_t2c, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        ktc_pl_result r;
+        int st = pl_eval(p, eps[i], T[i], g0[i], inv_t12x ? inv_t12x[i] : 0.0, k12 ? k12[i] : 0.0,
+                         t12t ? t12t[i] : 0.0, &r);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+        ktc_put(nu_t ? nu_t + i : NULL, r.nu_t);
+        ktc_put(nu_c ? nu_c + i : NULL, r.nu_c);
+        ktc_put(zeta ? zeta + i : NULL, r.zeta);
+        ktc_put(kappa_t ? kappa_t + i : NULL, r.kappa_t);
+        ktc_put(kappa_c ? kappa_c + i : NULL, r.kappa_c);
+        ktc_put(inv_t2c ? inv_t2c + i : NULL, r.inv_t2c);
+    }
+    return KTC_OK;
+}
+
+/* ---- OpenFOAM v1912 twins ------------------------------------------------ */
+
+static int foam_check(ktc_foam_transport_model m, double L, double eps, double T, double g0,
+                      double d, double e)
+{
+    int st = check_common(eps, T, g0, d, e);
+    if (st)
+        return st;
+    if (m == KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR) {
+        KTC_FINITE(L);
+        KTC_REQUIRE(L > 0.0, KTC_EPARAM);
+    }
+    return KTC_OK;
+}
+
+static double hs_lamda(double d, double a, double L)
+{
+    return 1.0 + d / (6.0 * sqrt(2.0) * (a + 1.0e-5)) / L;
+}
+
+static int foam_nu_eval(ktc_foam_transport_model m, double L, double a, double T, double g0,
+                        double d, double e, double *nu)
+{
+    int st = foam_check(m, L, a, T, g0, d, e);
+    if (st)
+        return st;
+    const double sqrtPi = sqrt(KTC_PI);
+    double v;
+    switch (m) {
+    case KTC_FOAM_TRANSPORT_NONE:
+        v = 0.0;
+        break;
+    case KTC_FOAM_TRANSPORT_GIDASPOW:
+        v = d * sqrt(T) *
+            ((4.0 / 5.0) * (a * a) * g0 * (1.0 + e) / sqrtPi +
+             (1.0 / 15.0) * sqrtPi * g0 * (1.0 + e) * (a * a) + (1.0 / 6.0) * sqrtPi * a +
+             (10.0 / 96.0) * sqrtPi / ((1.0 + e) * g0));
+        break;
+    case KTC_FOAM_TRANSPORT_SYAMLAL:
+        v = d * sqrt(T) *
+            ((4.0 / 5.0) * (a * a) * g0 * (1.0 + e) / sqrtPi +
+             (1.0 / 15.0) * sqrtPi * g0 * (1.0 + e) * (3.0 * e - 1.0) * (a * a) / (3.0 - e) +
+             (1.0 / 6.0) * a * sqrtPi / (3.0 - e));
+        break;
+    case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR: {
+        const double lamda = hs_lamda(d, a, L);
+        v = d * sqrt(T) *
+            ((4.0 / 5.0) * (a * a) * g0 * (1.0 + e) / sqrtPi +
+             (1.0 / 15.0) * sqrtPi * g0 * (1.0 + e) * (3.0 * e - 1) * (a * a) / (3.0 - e) +
+             (1.0 / 6.0) * sqrtPi * a * (0.5 * lamda + 0.25 * (3.0 * e - 1.0)) /
+                 (0.5 * (3.0 - e) * lamda) +
+             (10 / 96.0) * sqrtPi / ((1.0 + e) * 0.5 * (3.0 - e) * g0 * lamda));
+        break;
+    }
+    default:
+        return KTC_EMODEL;
+    }
+    KTC_RESULT(v);
+    ktc_put(nu, v);
+    return KTC_OK;
+}
+
+static int foam_kappa_eval(ktc_foam_transport_model m, double L, double a, double T, double g0,
+                           double rho, double d, double e, double *kappa)
+{
+    int st = foam_check(m, L, a, T, g0, d, e);
+    if (st || (st = ktc_check_pos(rho)))
+        return st;
+    const double sqrtPi = sqrt(KTC_PI);
+    const double E = (49.0 / 16.0 - 33.0 * e / 16.0);
+    double v;
+    switch (m) {
+    case KTC_FOAM_TRANSPORT_NONE:
+        v = 0.0;
+        break;
+    case KTC_FOAM_TRANSPORT_GIDASPOW:
+        v = rho * d * sqrt(T) *
+            (2.0 * (a * a) * g0 * (1.0 + e) / sqrtPi +
+             (9.0 / 8.0) * sqrtPi * g0 * 0.5 * (1.0 + e) * (a * a) + (15.0 / 16.0) * sqrtPi * a +
+             (25.0 / 64.0) * sqrtPi / ((1.0 + e) * g0));
+        break;
+    case KTC_FOAM_TRANSPORT_SYAMLAL:
+        v = rho * d * sqrt(T) *
+            (2.0 * (a * a) * g0 * (1.0 + e) / sqrtPi +
+             (9.0 / 8.0) * sqrtPi * g0 * 0.25 * ((1.0 + e) * (1.0 + e)) * (2.0 * e - 1.0) *
+                 (a * a) / E +
+             (15.0 / 32.0) * sqrtPi * a / E);
+        break;
+    case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR: {
+        const double lamda = hs_lamda(d, a, L);
+        v = rho * d * sqrt(T) *
+            (2.0 * (a * a) * g0 * (1.0 + e) / sqrtPi +
+             (9.0 / 8.0) * sqrtPi * g0 * 0.25 * ((1.0 + e) * (1.0 + e)) * (2.0 * e - 1.0) *
+                 (a * a) / E +
+             (15.0 / 16.0) * sqrtPi * a * (0.5 * (e * e) + 0.25 * e - 0.75 + lamda) /
+                 (E * lamda) +
+             (25.0 / 64.0) * sqrtPi / ((1.0 + e) * E * lamda * g0));
+        break;
+    }
+    default:
+        return KTC_EMODEL;
+    }
+    KTC_RESULT(v);
+    ktc_put(kappa, v);
+    return KTC_OK;
+}
+
+int ktc_foam_viscosity(ktc_foam_transport_model m, double L, double eps, double T, double g0,
+                       double d, double e, double *nu)
+{
+    return foam_nu_eval(m, L, eps, T, g0, d, e, nu);
+}
+
+int ktc_foam_viscosity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
+                             const double *T, const double *g0, double d, double e, double *nu,
+                             size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        int st = foam_nu_eval(m, L, eps[i], T[i], g0[i], d, e, nu ? nu + i : NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+    }
+    return KTC_OK;
+}
+
+int ktc_foam_conductivity(ktc_foam_transport_model m, double L, double eps, double T, double g0,
+                          double rho, double d, double e, double *kappa)
+{
+    return foam_kappa_eval(m, L, eps, T, g0, rho, d, e, kappa);
+}
+
+int ktc_foam_conductivity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
+                                const double *T, const double *g0, double rho, double d, double e,
+                                double *kappa, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        int st = foam_kappa_eval(m, L, eps[i], T[i], g0[i], rho, d, e, kappa ? kappa + i : NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+    }
+    return KTC_OK;
+}
+
+static const char *const foam_tr_names[] = {"none", "Gidaspow", "Syamlal", "HrenyaSinclair"};
+
+const char *ktc_foam_transport_model_name(ktc_foam_transport_model m)
+{
+    if ((int)m < 0 || (int)m > 3)
+        return "unknown";
+    return foam_tr_names[m];
+}
+
+int ktc_foam_transport_model_from_name(const char *name, ktc_foam_transport_model *m)
+{
+    KTC_REQUIRE(name && m, KTC_EARG);
+    for (int i = 0; i < 4; ++i)
+        if (strcmp(name, foam_tr_names[i]) == 0) {
+            *m = (ktc_foam_transport_model)i;
+            return KTC_OK;
+        }
+    return KTC_EMODEL;
+}

@@ -1,0 +1,167 @@
+/* Gas turbulence closures: see ktc/turbulence.h. */
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include "ktc/turbulence.h"
+#include "internal.h"
+
+int ktc_psi(double eps, double *psi, double *dpsi)
+{
+    KTC_FINITE(eps);
+    KTC_REQUIRE(eps >= 0.0 && eps <= 1.0, KTC_EEPS);
+    const double c = cbrt(eps);
+    ktc_put(psi, (1.0 - c) * (1.0 - c));
+    if (dpsi) {
+        KTC_REQUIRE(eps > 0.0, KTC_ESINGULAR);
+        *dpsi = -2.0 * (1.0 - c) / (3.0 * c * c);
+    }
+    return KTC_OK;
+}
+
+int ktc_psi_array(size_t n, const double *eps, double *psi, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || eps, KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        int st = ktc_psi(eps[i], psi ? psi + i : NULL, NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+    }
+    return KTC_OK;
+}
+
+int ktc_mixing_length_nikuradse(double y, double R, double *l)
+{
+    KTC_FINITE(y);
+    KTC_FINITE(R);
+    KTC_REQUIRE(R > 0.0, KTC_EPARAM);
+    KTC_REQUIRE(y >= 0.0 && y <= R, KTC_EPARAM);
+    const double s = 1.0 - y / R, s2 = s * s;
+    ktc_put(l, R * (0.14 - 0.08 * s2 - 0.06 * s2 * s2));
+    return KTC_OK;
+}
+
+int ktc_van_driest(double yplus, double A_plus, double *f)
+{
+    KTC_FINITE(yplus);
+    KTC_FINITE(A_plus);
+    KTC_REQUIRE(yplus >= 0.0 && A_plus > 0.0, KTC_EPARAM);
+    ktc_put(f, -expm1(-yplus / A_plus));
+    return KTC_OK;
+}
+
+int ktc_mixing_length_viscosity(double rho, double l, double dVdy, double *mu_t)
+{
+    int st;
+    if ((st = ktc_check_pos(rho)))
+        return st;
+    KTC_FINITE(l);
+    KTC_FINITE(dVdy);
+    KTC_REQUIRE(l >= 0.0, KTC_EPARAM);
+    const double v = rho * l * l * fabs(dVdy);
+    KTC_RESULT(v);
+    ktc_put(mu_t, v);
+    return KTC_OK;
+}
+
+void ktc_loglaw_params_default(ktc_loglaw_params *p)
+{
+    if (!p)
+        return;
+    p->kappa = 0.41;
+    p->B = 5.2;
+}
+
+static int loglaw_check(const ktc_loglaw_params *p)
+{
+    KTC_REQUIRE(p != NULL, KTC_EARG);
+    KTC_FINITE(p->kappa);
+    KTC_FINITE(p->B);
+    KTC_REQUIRE(p->kappa > 0.0 && p->kappa < 1.0, KTC_EPARAM);
+    return KTC_OK;
+}
+
+/* y+ = (1/kappa) ln y+ + B: fixed-point iteration converges (contraction for y+ > 1/kappa). */
+int ktc_loglaw_yplus_lam(const ktc_loglaw_params *p, double *yplus_lam)
+{
+    int st = loglaw_check(p);
+    if (st)
+        return st;
+    double y = 11.0;
+    for (int k = 0; k < 200; ++k) {
+        const double yn = log(y) / p->kappa + p->B;
+        if (fabs(yn - y) < 1e-14 * y) {
+            y = yn;
+            break;
+        }
+        y = yn;
+    }
+    KTC_REQUIRE(isfinite(y) && y > 1.0, KTC_ENOCONV);
+    ktc_put(yplus_lam, y);
+    return KTC_OK;
+}
+
+struct loglaw_ctx {
+    const ktc_loglaw_params *p;
+    double V, y, nu;
+};
+
+static double loglaw_residual(double ut, void *vctx)
+{
+    const struct loglaw_ctx *c = vctx;
+    return c->V / ut - (log(c->y * ut / c->nu) / c->p->kappa + c->p->B);
+}
+
+int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, double *utau,
+                    double *yplus, double *dutau_dV)
+{
+    int st = loglaw_check(p);
+    double ylam;
+    if (st || (st = ktc_loglaw_yplus_lam(p, &ylam)))
+        return st;
+    KTC_FINITE(V);
+    KTC_REQUIRE(V >= 0.0, KTC_EPARAM);
+    if ((st = ktc_check_pos(y)) || (st = ktc_check_pos(nu)))
+        return st;
+    double ut, dut;
+    /* linear law: V = ut^2 y / nu */
+    const double ut_lin = sqrt(V * nu / y);
+    if (V == 0.0) {
+        ut = 0.0;
+        dut = 0.0; /* derivative of sqrt at 0 is unbounded; report 0 (documented) */
+    } else if (ut_lin * y / nu <= ylam) {
+        ut = ut_lin;
+        dut = 0.5 * ut / V;
+    } else {
+        struct loglaw_ctx ctx = {p, V, y, nu};
+        gsl_function F = {loglaw_residual, &ctx};
+        /* bracket: at ut = ylam nu / y the residual is > 0 (still laminar side); at ut = V the log term dominates */
+        double lo = ylam * nu / y, hi = ut_lin;
+        if (!(loglaw_residual(lo, &ctx) > 0.0 && loglaw_residual(hi, &ctx) < 0.0))
+            return KTC_ENOCONV;
+        gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+        if (!s)
+            return KTC_ENOCONV;
+        gsl_error_handler_t *old = gsl_set_error_handler_off();
+        int gst = gsl_root_fsolver_set(s, &F, lo, hi);
+        int it = 0;
+        do {
+            if (gst)
+                break;
+            gst = gsl_root_fsolver_iterate(s);
+            lo = gsl_root_fsolver_x_lower(s);
+            hi = gsl_root_fsolver_x_upper(s);
+            if (gsl_root_test_interval(lo, hi, 0.0, 1e-14) == GSL_SUCCESS)
+                break;
+        } while (++it < 200);
+        ut = gsl_root_fsolver_root(s);
+        gsl_root_fsolver_free(s);
+        gsl_set_error_handler(old);
+        if (gst || it >= 200)
+            return KTC_ENOCONV;
+        /* implicit derivative of V/ut - ln(y ut/nu)/kappa - B = 0 */
+        dut = (1.0 / ut) / (V / (ut * ut) + 1.0 / (p->kappa * ut));
+    }
+    ktc_put(utau, ut);
+    ktc_put(yplus, ut * y / nu);
+    ktc_put(dutau_dV, dut);
+    return KTC_OK;
+}

@@ -1,0 +1,3 @@
+#include "ktc/ktc.h"
+
+const char *ktc_version(void) { return "0.1.0"; }

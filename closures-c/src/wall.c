@@ -1,0 +1,41 @@
+/* Johnson-Jackson wall coefficients: see ktc/wall.h. */
+#include "ktc/wall.h"
+#include "internal.h"
+
+void ktc_jj_params_default(ktc_jj_params *p)
+{
+    if (!p)
+        return;
+    p->phi = 0.3;
+    p->e_w = 0.9;
+    p->eps_max = 0.645;
+}
+
+int ktc_jj_wall(const ktc_jj_params *p, double eps, double g0, double rho_s, double T,
+                double v_slip, double *c_s, double *q_gen, double *q_diss)
+{
+    int st;
+    KTC_REQUIRE(p != NULL, KTC_EARG);
+    KTC_FINITE(p->phi);
+    KTC_FINITE(p->e_w);
+    KTC_FINITE(p->eps_max);
+    KTC_REQUIRE(p->phi >= 0.0 && p->phi <= 1.0, KTC_EPARAM);
+    KTC_REQUIRE(p->eps_max > 0.0 && p->eps_max < 1.0, KTC_EPARAM);
+    if ((st = ktc_check_e(p->e_w)) || (st = ktc_check_pos(rho_s)) || (st = ktc_check_T(T)))
+        return st;
+    KTC_FINITE(eps);
+    KTC_REQUIRE(eps >= 0.0 && eps < p->eps_max, KTC_EEPS);
+    KTC_FINITE(g0);
+    KTC_REQUIRE(g0 >= 1.0, KTC_EPARAM);
+    KTC_FINITE(v_slip);
+    const double sqrt3 = sqrt(3.0);
+    const double base = rho_s * eps * g0 * sqrt(T);
+    const double cs = KTC_PI * sqrt3 / (6.0 * p->eps_max) * p->phi * base;
+    const double qd = KTC_PI * sqrt3 / (4.0 * p->eps_max) * (1.0 - p->e_w * p->e_w) * base * T;
+    KTC_RESULT(cs * v_slip * v_slip);
+    KTC_RESULT(qd);
+    ktc_put(c_s, cs);
+    ktc_put(q_gen, cs * v_slip * v_slip);
+    ktc_put(q_diss, qd);
+    return KTC_OK;
+}

@@ -1,0 +1,109 @@
+/*---------------------------------------------------------------------------*\
+    foam-wrapper: OpenFOAM shim over closures-c (libktc)
+
+Namespace
+    Foam::ktcFoam
+
+Description
+    Helpers that gather volScalarFields, hand their own memory to a libktc
+    array call (internal field and then every patch), and turn a non-OK
+    ktc status into a FatalError naming the model, the cell (or patch face)
+    index and every input value there.
+
+    No closure formula lives here.
+
+    Values that libktc takes as scalar parameters (rho_s, d) are passed as
+    fields in the "uniform" list: the part is split into runs over which
+    those fields are constant (one run per part for a uniform field), so a
+    non-uniform density or diameter stays exact.
+
+SourceFiles
+    ktcFoamFields.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ktcFoamFields_H
+#define ktcFoamFields_H
+
+#include "volFields.H"
+#include <functional>
+#include <initializer_list>
+#include <vector>
+#include <cstddef>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace ktcFoam
+{
+
+//- Kernel: one libktc array call over n entries.
+//  in:  pointers to the inputs (same order as the input list)
+//  uni: values of the "uniform" fields over this run
+//  out: pointers to the outputs
+//  Returns the ktc status; sets *ibad to the first failing index.
+typedef std::function
+<
+    int
+    (
+        std::size_t n,
+        const double* const* in,
+        const double* uni,
+        double* const* out,
+        std::size_t* ibad
+    )
+> kernel;
+
+
+//- Evaluate a kernel over the internal field and all patches
+void evaluate
+(
+    const word& what,
+    std::initializer_list<const volScalarField*> in,
+    std::initializer_list<const volScalarField*> uniform,
+    std::initializer_list<volScalarField*> out,
+    const kernel& k
+);
+
+
+//- Internal field only (outputs are scalarFields of the mesh size)
+void evaluateInternal
+(
+    const word& what,
+    std::initializer_list<const scalarField*> in,
+    std::initializer_list<const scalarField*> uniform,
+    std::initializer_list<scalarField*> out,
+    const kernel& k
+);
+
+
+//- A new calculated volScalarField named name, like ref's mesh
+tmp<volScalarField> newField
+(
+    const word& name,
+    const volScalarField& ref,
+    const dimensionSet& dims
+);
+
+
+//- FatalError for a non-OK status
+void fatalStatus
+(
+    int status,
+    const word& what,
+    const word& part,
+    label index,
+    const wordList& names,
+    const scalarList& values
+);
+
+
+//- Text of a ktc status ("KTC_EEPS: ...")
+std::string statusText(int status);
+
+
+} // End namespace ktcFoam
+} // End namespace Foam
+
+#endif
