@@ -133,8 +133,12 @@ int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, d
     } else {
         struct loglaw_ctx ctx = {p, V, y, nu};
         gsl_function F = {loglaw_residual, &ctx};
-        /* bracket: at ut = ylam nu / y the residual is > 0 (still laminar side); at ut = V the log term dominates */
-        double lo = ylam * nu / y, hi = ut_lin;
+        /* The residual decreases with ut. At the laminar estimate ut_lin it is
+         * > 0 (u+ of the log law is below y+ there); grow hi until it is < 0. */
+        double lo = ut_lin, hi = 2.0 * ut_lin;
+        int grow = 0;
+        while (loglaw_residual(hi, &ctx) >= 0.0 && grow++ < 200)
+            hi *= 2.0;
         if (!(loglaw_residual(lo, &ctx) > 0.0 && loglaw_residual(hi, &ctx) < 0.0))
             return KTC_ENOCONV;
         gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);

@@ -1,0 +1,134 @@
+/* Tests of ktc/energy.h: eq. (7), drag dissipation, eqs. (10)-(11), OpenFOAM twins. */
+#include "ktc_test.h"
+
+static double S_of(double T, void *v)
+{
+    const double *a = v;
+    ktc_gas_source_params p;
+    ktc_gas_source_params_default(&p);
+    double S;
+    ktc_gas_source(&p, a[0], a[1], 2540, 129e-6, a[2], T, &S, NULL);
+    return S;
+}
+
+int main(void)
+{
+    ktc_test_suite = "energy";
+    ktc_radial_params rp;
+    ktc_radial_params_default(&rp);
+    double g, gam, I;
+    ktc_radial_g0(&rp, 0.05, &g, NULL);
+    check_status("diss_status", ktc_collisional_dissipation(0.05, 0.01, g, 2540, 129e-6, 0.98, &gam, &I), KTC_OK);
+    check_rel("diss_eq7_a", I, -15.03114080966108374, 1e-13);
+    check_rel("diss_gamma_times_T", -gam * 0.01, I, 1e-15);
+    ktc_radial_g0(&rp, 0.3, &g, NULL);
+    ktc_collisional_dissipation(0.3, 0.5, g, 2540, 129e-6, 0.98, NULL, &I);
+    check_rel("diss_eq7_b", I, -460706.95326447522383, 1e-13);
+    ktc_collisional_dissipation(0.3, 0.5, g, 2540, 129e-6, 1.0, &gam, &I);
+    check_true("diss_elastic_zero", gam == 0.0 && I == 0.0);
+    /* OpenFOAM gammaCoeff: residual limiter acts only below sqrt(residual) */
+    double gf;
+    ktc_foam_gamma_coeff(1e-3, 0.1, 1.0, 2500, 1e-4, 0.8, 1e-4, &gf);
+    check_rel("foam_gamma_residual", gf, 12 * (1 - 0.64) * 1e-4 * 2500 * 1.0 / 1e-4 * sqrt(0.1) / sqrt(M_PI), 1e-14);
+    ktc_collisional_dissipation(0.3, 0.5, g, 2540, 129e-6, 0.9, &gam, NULL);
+    ktc_foam_gamma_coeff(0.3, 0.5, g, 2540, 129e-6, 0.9, 1e-4, &gf);
+    check_rel("foam_gamma_equals_eq7", gf, gam, 1e-15);
+
+    double J1, rate;
+    ktc_drag_dissipation(300.0, 0.2, &J1, &rate);
+    check_rel("drag_dissipation", rate, -180.0, 1e-15);
+    check_rel("drag_J1", J1, 900.0, 1e-15);
+    double J2;
+    ktc_foam_J2(300.0, 2e-4, 0.64, 0.1, 2500, 0.04, 1e-4, 1e-6, &J2);
+    check_rel("foam_J2", J2, 0.25 * 9e4 * 2e-4 * 0.64 / (0.1 * 2500 * sqrt(M_PI) * (0.2 + 1e-3)), 1e-14);
+
+    /* gas source (10)-(11) per unit volume: mpmath reference computed from the
+     * per-particle form times n = 6 eps/(pi d^3) */
+    ktc_gas_source_params sp;
+    ktc_gas_source_params_default(&sp);
+    double S, dS;
+    check_status("source_status", ktc_gas_source(&sp, 0.01, 1.8e-5 + 1e-3, 2540, 129e-6, 0.64, 0.64, &S, &dS), KTC_OK);
+    check_rel("source_eq10_a", S, 873.56477503233649122, 1e-13);
+    ktc_gas_source(&sp, 0.01, 1.8e-5, 2540, 129e-6, 0.64, 1.6e-3, &S, NULL);
+    check_rel("source_eq10_b", S, 1.5500053634656054402, 1e-13);
+    /* the local balance of model-notes table (eps 0.01, mu_t 0): T ~ 1.6e-3 */
+    {
+        double beta;
+        ktc_drag_wenyu(0.01, 1.2, 1.8e-5, 129e-6, 0.8, &beta, NULL);
+        double lo = 1e-6, hi = 1.0;
+        ktc_radial_g0(&rp, 0.01, &g, NULL);
+        for (int it = 0; it < 200; ++it) {
+            double T = sqrt(lo * hi), Sx, Ix;
+            ktc_gas_source(&sp, 0.01, 1.8e-5, 2540, 129e-6, 0.64, T, &Sx, NULL);
+            ktc_collisional_dissipation(0.01, T, g, 2540, 129e-6, 0.98, NULL, &Ix);
+            if (Sx + Ix - 3 * beta * T > 0)
+                lo = T;
+            else
+                hi = T;
+        }
+        check_rel("source_local_balance_notes_table", lo, 1.6e-3, 0.05);
+    }
+    double args[3] = {0.05, 2e-3, 0.7};
+    const double Ts[] = {1e-4, 0.01, 1.0, 30.0};
+    for (int k = 0; k < 4; ++k) {
+        char name[64];
+        ktc_gas_source(&sp, args[0], args[1], 2540, 129e-6, args[2], Ts[k], &S, &dS);
+        snprintf(name, sizeof name, "source_dS_dT_fd_%g", Ts[k]);
+        check_fd(name, S_of, args, Ts[k], dS, 1e-6);
+    }
+    /* without fluctuations and mu_t = 0: 2 sqrt(pi) times Koch (1990) eq. (9) */
+    {
+        ktc_gas_source_params nf = sp;
+        nf.fluctuations = 0;
+        const double mu = 1.8e-5, d = 129e-6, rho = 2540, eps = 0.02, w2 = 0.5, T = 0.01;
+        const double ts = rho * d * d / (18 * mu);
+        const double koch = rho * d * eps * w2 / (4 * sqrt(M_PI) * ts * ts * sqrt(T));
+        ktc_gas_source(&nf, eps, mu, rho, d, w2, T, &S, NULL);
+        check_rel("source_koch_ratio_2sqrtpi", S / koch, 2 * sqrt(M_PI), 1e-13);
+    }
+    /* arrays */
+    enum { N = 30 };
+    double eps[N], T[N], g0[N], mu[N], sl[N], A[N], B[N], beta[N];
+    for (int i = 0; i < N; ++i) {
+        eps[i] = 0.6 * i / N;
+        T[i] = 1e-4 + 0.1 * i;
+        mu[i] = 1.8e-5 + 1e-4 * i;
+        sl[i] = 0.01 * i;
+        beta[i] = 10.0 * i;
+        ktc_radial_g0(&rp, eps[i], g0 + i, NULL);
+    }
+    ktc_collisional_dissipation_array(N, eps, T, g0, 2540, 129e-6, 0.9, NULL, A, NULL);
+    for (int i = 0; i < N; ++i)
+        ktc_collisional_dissipation(eps[i], T[i], g0[i], 2540, 129e-6, 0.9, NULL, B + i);
+    check_bits("array_equals_scalar_diss", A, B, N);
+    ktc_foam_gamma_coeff_array(N, eps, T, g0, 2540, 129e-6, 0.9, 1e-4, A, NULL);
+    for (int i = 0; i < N; ++i)
+        ktc_foam_gamma_coeff(eps[i], T[i], g0[i], 2540, 129e-6, 0.9, 1e-4, B + i);
+    check_bits("array_equals_scalar_gamma", A, B, N);
+    ktc_foam_J2_array(N, beta, 129e-6, sl, eps, 2540, T, 1e-4, 1e-6, A, NULL);
+    for (int i = 0; i < N; ++i)
+        ktc_foam_J2(beta[i], 129e-6, sl[i], eps[i], 2540, T[i], 1e-4, 1e-6, B + i);
+    check_bits("array_equals_scalar_J2", A, B, N);
+    ktc_gas_source_array(&sp, N, eps, mu, 2540, 129e-6, sl, T, A, NULL, NULL);
+    for (int i = 0; i < N; ++i)
+        ktc_gas_source(&sp, eps[i], mu[i], 2540, 129e-6, sl[i], T[i], B + i, NULL);
+    check_bits("array_equals_scalar_source", A, B, N);
+    /* errors */
+    check_status("err_source_T0", ktc_gas_source(&sp, 0.1, 1e-3, 2540, 1e-4, 1.0, 0.0, &S, NULL), KTC_ETEMP);
+    check_status("err_source_mu", ktc_gas_source(&sp, 0.1, 0.0, 2540, 1e-4, 1.0, 0.1, &S, NULL), KTC_EDENS);
+    check_status("err_source_slip", ktc_gas_source(&sp, 0.1, 1e-3, 2540, 1e-4, -1.0, 0.1, &S, NULL), KTC_EPARAM);
+    ktc_gas_source_params bad = sp;
+    bad.c_source = -1;
+    check_status("err_source_c", ktc_gas_source(&bad, 0.1, 1e-3, 2540, 1e-4, 1.0, 0.1, &S, NULL), KTC_EPARAM);
+    check_status("err_source_null", ktc_gas_source(NULL, 0.1, 1e-3, 2540, 1e-4, 1.0, 0.1, &S, NULL), KTC_EARG);
+    check_status("err_diss_d", ktc_collisional_dissipation(0.1, 0.1, 1.2, 2540, 0, 0.9, &gam, NULL), KTC_EDIAM);
+    check_status("err_diss_e", ktc_collisional_dissipation(0.1, 0.1, 1.2, 2540, 1e-4, 0, &gam, NULL), KTC_EREST);
+    check_status("err_drag_beta", ktc_drag_dissipation(-1, 0.1, &J1, NULL), KTC_EPARAM);
+    check_status("err_J2_singular", ktc_foam_J2(1, 1e-4, 1, 0.0, 2500, 0.0, 0.0, 0.0, &J2), KTC_ESINGULAR);
+    check_status("err_J2_inf", ktc_foam_J2(INFINITY, 1e-4, 1, 0.1, 2500, 0.1, 1e-4, 1e-6, &J2), KTC_ENAN);
+    size_t ib = 0;
+    T[7] = -1;
+    check_status("err_array", ktc_gas_source_array(&sp, N, eps, mu, 2540, 129e-6, sl, T, A, NULL, &ib), KTC_ETEMP);
+    check_true("err_array_index", ib == 7);
+    return ktc_test_done();
+}

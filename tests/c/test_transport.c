@@ -1,0 +1,177 @@
+/* Tests of ktc/transport.h: Peirano-Leckner (A1)-(A7), limits, OpenFOAM twins. */
+#include "ktc_test.h"
+
+int main(void)
+{
+    ktc_test_suite = "transport";
+    ktc_pl_params p;
+    ktc_pl_params_default(&p);
+    ktc_radial_params rp;
+    ktc_radial_params_default(&rp);
+    ktc_pl_result r;
+    double g;
+
+    /* values: mpmath references (reference_values.py) */
+    const double ref[3][6] = {
+        {0.000022743604768821667435, 2.7081092305792424644e-6, 0.00013896289678531671918,
+         0.000057236820021771617512, 8.8387849551287295948e-6, 597.7547446775265943},
+        {0.000023174561378782191131, 0.000097278943862068948006, 0.085184715658601468887,
+         0.000070935566969748231988, 0.00025047085410820284351, 61070.939482021689842},
+        {0.00020330993732178127232, 7.543562266264918808e-6, 0.000064948768479857985084,
+         0.00048101383655596390014, 0.000025327269364622293344, 698.44964767421842254}};
+    const double in[3][5] = {{0.05, 0.01, 0, 0, 0}, {0.3, 0.5, 0, 0, 0}, {0.02, 0.1, 6.5, 0.3, 0.01}};
+    const char *names[6] = {"nu_t", "nu_c", "zeta", "kappa_t", "kappa_c", "inv_t2c"};
+    for (int k = 0; k < 3; ++k) {
+        ktc_radial_g0(&rp, in[k][0], &g, NULL);
+        check_status("pl_status", ktc_pl_transport(&p, in[k][0], in[k][1], g, in[k][2], in[k][3], in[k][4], &r), KTC_OK);
+        const double got[6] = {r.nu_t, r.nu_c, r.zeta, r.kappa_t, r.kappa_c, r.inv_t2c};
+        for (int j = 0; j < 6; ++j) {
+            char name[64];
+            snprintf(name, sizeof name, "pl_%s_case%d", names[j], k);
+            check_rel(name, got[j], ref[k][j], 1e-13);
+        }
+    }
+
+    /* Jenkins-Richman / Lun et al. (1984) limit: k12 = 0, t12_x -> infinity.
+     * Lun's kinetic parts with eta = (1+e)/2, nu = eps:
+     *   nu_k = 5 d sqrt(pi T) / (96 eta (2-eta) g0 eps) (1 + 8/5 eta (3 eta - 2) eps g0)
+     *   kappa_k (as PL's kappa_t) = 25 d sqrt(pi T)/(24 eta (41 - 33 eta) g0 eps)
+     *                               (1 + 12/5 eta^2 (4 eta - 3) eps g0)
+     * (at e = 1, eps -> 0 these are the Chapman-Enskog dilute values
+     *  mu_dil = 5/96 sqrt(pi) rho d sqrt(T) and kappa_dil = 75/384 sqrt(pi) rho d sqrt(T),
+     *  with nu_t = mu_dil/(eps rho g0) and kappa_t = (2/3) kappa_dil/(eps rho g0)) */
+    const double es[] = {1.0, 0.98, 0.9, 0.7};
+    for (int k = 0; k < 4; ++k) {
+        ktc_pl_params q = p;
+        q.e = es[k];
+        const double eps = 0.15, T = 0.2, eta = 0.5 * (1 + q.e);
+        ktc_radial_g0(&rp, eps, &g, NULL);
+        ktc_pl_transport(&q, eps, T, g, 0.0, 0.0, 0.0, &r);
+        double nuk = 5 * q.d * sqrt(M_PI * T) / (96 * eta * (2 - eta) * g * eps) *
+                     (1 + 1.6 * eta * (3 * eta - 2) * eps * g);
+        double kk = 25 * q.d * sqrt(M_PI * T) / (24 * eta * (41 - 33 * eta) * g * eps) *
+                    (1 + 2.4 * eta * eta * (4 * eta - 3) * eps * g);
+        char name[64];
+        snprintf(name, sizeof name, "jr_limit_nu_t_e%.2f", q.e);
+        check_rel(name, r.nu_t, nuk, 1e-13);
+        snprintf(name, sizeof name, "jr_limit_kappa_t_e%.2f", q.e);
+        check_rel(name, r.kappa_t, kk, 1e-13);
+        /* and the approach to it: 1/t12x -> 0 converges to the limit */
+        ktc_pl_result r2;
+        ktc_pl_transport(&q, eps, T, g, 1e-9, 0.0, 0.0, &r2);
+        snprintf(name, sizeof name, "jr_approach_e%.2f", q.e);
+        check_rel(name, r2.nu_t, r.nu_t, 1e-9);
+    }
+    /* Chapman-Enskog dilute elastic values */
+    {
+        ktc_pl_params q = p;
+        q.e = 1.0;
+        ktc_pl_transport(&q, 1e-9, 0.3, 1.0, 0.0, 0.0, 0.0, &r);
+        check_rel("chapman_enskog_dilute_viscosity", r.nu_t * 1e-9,
+                  5.0 / 96.0 * sqrt(M_PI) * q.d * sqrt(0.3), 1e-7);
+        check_rel("chapman_enskog_dilute_conductivity", 1.5 * r.kappa_t * 1e-9,
+                  75.0 / 384.0 * sqrt(M_PI) * q.d * sqrt(0.3), 1e-7);
+    }
+    /* dilute limit with gas: nu_t -> T t12_x / 2, kappa_t -> 5 T t12x / 9 */
+    ktc_pl_transport(&p, 0.0, 0.3, 1.0, 4.0, 0.0, 0.0, &r);
+    check_rel("dilute_gas_nu_t", r.nu_t, 0.3 / 4.0 / 2.0, 1e-15);
+    check_rel("dilute_gas_kappa_t", r.kappa_t, 0.3 / (1.8 * 4.0), 1e-15);
+    check_true("dilute_collisional_zero", r.nu_c == 0.0 && r.kappa_c == 0.0 && r.zeta == 0.0);
+    /* T = 0: all zero (documented limit) */
+    ktc_radial_g0(&rp, 0.2, &g, NULL);
+    check_status("T0_status", ktc_pl_transport(&p, 0.2, 0.0, g, 0.0, 0.0, 0.0, &r), KTC_OK);
+    check_true("T0_zero", r.nu_t == 0 && r.nu_c == 0 && r.kappa_t == 0 && r.kappa_c == 0);
+    check_status("dilute_no_gas_singular", ktc_pl_transport(&p, 0.0, 0.3, 1.0, 0.0, 0.0, 0.0, &r), KTC_ESINGULAR);
+
+    /* array form bit-identical */
+    enum { N = 40 };
+    double eps[N], T[N], g0[N], it[N], k12[N], tt[N], a[6][N], b[6][N];
+    for (int i = 0; i < N; ++i) {
+        eps[i] = 0.001 + 0.6 * i / N;
+        T[i] = 1e-5 + 0.05 * i;
+        it[i] = 0.5 * i;
+        k12[i] = 0.01 * i;
+        tt[i] = 1e-3;
+        ktc_radial_g0(&rp, eps[i], g0 + i, NULL);
+    }
+    check_status("array_status", ktc_pl_transport_array(&p, N, eps, T, g0, it, k12, tt, a[0], a[1], a[2], a[3], a[4], a[5], NULL), KTC_OK);
+    for (int i = 0; i < N; ++i) {
+        ktc_pl_transport(&p, eps[i], T[i], g0[i], it[i], k12[i], tt[i], &r);
+        b[0][i] = r.nu_t; b[1][i] = r.nu_c; b[2][i] = r.zeta;
+        b[3][i] = r.kappa_t; b[4][i] = r.kappa_c; b[5][i] = r.inv_t2c;
+    }
+    check_bits("array_equals_scalar_pl", &a[0][0], &b[0][0], 6 * N);
+
+    /* OpenFOAM twins: independent re-statement of v1912 formulas at one point */
+    {
+        const double al = 0.25, Th = 0.04, d = 3e-4, e = 0.8, rho = 2500, sp = sqrt(M_PI);
+        double g0s, nu, ka;
+        ktc_radial_params sj = rp;
+        sj.model = KTC_RADIAL_FOAM_SINCLAIR_JACKSON;
+        ktc_radial_g0(&sj, al, &g0s, NULL);
+        ktc_foam_viscosity(KTC_FOAM_TRANSPORT_GIDASPOW, 0, al, Th, g0s, d, e, &nu);
+        double want = d * sqrt(Th) * (0.8 * al * al * g0s * (1 + e) / sp + sp / 15 * g0s * (1 + e) * al * al + sp / 6 * al + 10 * sp / (96 * (1 + e) * g0s));
+        check_rel("foam_gidaspow_nu", nu, want, 1e-14);
+        ktc_foam_conductivity(KTC_FOAM_TRANSPORT_GIDASPOW, 0, al, Th, g0s, rho, d, e, &ka);
+        want = rho * d * sqrt(Th) * (2 * al * al * g0s * (1 + e) / sp + 9.0 / 16 * sp * g0s * (1 + e) * al * al + 15.0 / 16 * sp * al + 25.0 / 64 * sp / ((1 + e) * g0s));
+        check_rel("foam_gidaspow_kappa", ka, want, 1e-14);
+        ktc_foam_viscosity(KTC_FOAM_TRANSPORT_SYAMLAL, 0, al, Th, g0s, d, e, &nu);
+        want = d * sqrt(Th) * (0.8 * al * al * g0s * (1 + e) / sp + sp / 15 * g0s * (1 + e) * (3 * e - 1) * al * al / (3 - e) + al * sp / (6 * (3 - e)));
+        check_rel("foam_syamlal_nu", nu, want, 1e-14);
+        ktc_foam_conductivity(KTC_FOAM_TRANSPORT_SYAMLAL, 0, al, Th, g0s, rho, d, e, &ka);
+        double E = (49 - 33 * e) / 16;
+        want = rho * d * sqrt(Th) * (2 * al * al * g0s * (1 + e) / sp + 9.0 / 32 * sp * g0s * (1 + e) * (1 + e) * (2 * e - 1) * al * al / E + 15.0 / 32 * sp * al / E);
+        check_rel("foam_syamlal_kappa", ka, want, 1e-14);
+        const double L = 0.0005, lam = 1 + d / (6 * sqrt(2.0) * (al + 1e-5)) / L;
+        ktc_foam_viscosity(KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR, L, al, Th, g0s, d, e, &nu);
+        want = d * sqrt(Th) * (0.8 * al * al * g0s * (1 + e) / sp + sp / 15 * g0s * (1 + e) * (3 * e - 1) * al * al / (3 - e) + sp / 6 * al * (lam / 2 + (3 * e - 1) / 4) / ((3 - e) * lam / 2) + 10 * sp / 96 / ((1 + e) * (3 - e) / 2 * g0s * lam));
+        check_rel("foam_hrenyasinclair_nu", nu, want, 1e-14);
+        ktc_foam_conductivity(KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR, L, al, Th, g0s, rho, d, e, &ka);
+        want = rho * d * sqrt(Th) * (2 * al * al * g0s * (1 + e) / sp + 9.0 / 32 * sp * g0s * (1 + e) * (1 + e) * (2 * e - 1) * al * al / E + 15.0 / 16 * sp * al * (e * e / 2 + e / 4 - 0.75 + lam) / (E * lam) + 25.0 / 64 * sp / ((1 + e) * E * lam * g0s));
+        check_rel("foam_hrenyasinclair_kappa", ka, want, 1e-14);
+        ktc_foam_viscosity(KTC_FOAM_TRANSPORT_NONE, 0, al, Th, g0s, d, e, &nu);
+        check_true("foam_none_zero", nu == 0.0);
+        double lb;
+        ktc_bulk_viscosity(al, Th, g0s, d, e, &lb);
+        check_rel("bulk_viscosity", lb, 4.0 / 3 * al * al * d * g0s * (1 + e) * sqrt(Th / M_PI), 1e-14);
+        /* paper's zeta (A1) is rho_s times the bulk viscosity */
+        ktc_pl_params q = {d, rho, e};
+        ktc_pl_transport(&q, al, Th, g0s, 0, 0, 0, &r);
+        check_rel("pl_zeta_is_rho_lambda", r.zeta, rho * lb, 1e-15);
+    }
+    for (int m = 0; m < 4; ++m) {
+        double A[N], B[N];
+        ktc_foam_viscosity_array((ktc_foam_transport_model)m, 1e-3, N, eps, T, g0, 2e-4, 0.9, A, NULL);
+        for (int i = 0; i < N; ++i)
+            ktc_foam_viscosity((ktc_foam_transport_model)m, 1e-3, eps[i], T[i], g0[i], 2e-4, 0.9, B + i);
+        check_bits("foam_nu_array_equals_scalar", A, B, N);
+        ktc_foam_conductivity_array((ktc_foam_transport_model)m, 1e-3, N, eps, T, g0, 2500, 2e-4, 0.9, A, NULL);
+        for (int i = 0; i < N; ++i)
+            ktc_foam_conductivity((ktc_foam_transport_model)m, 1e-3, eps[i], T[i], g0[i], 2500, 2e-4, 0.9, B + i);
+        check_bits("foam_kappa_array_equals_scalar", A, B, N);
+    }
+    /* errors */
+    check_status("err_T", ktc_pl_transport(&p, 0.1, -1, 1.2, 0, 0, 0, &r), KTC_ETEMP);
+    check_status("err_eps", ktc_pl_transport(&p, -0.1, 1, 1.2, 0, 0, 0, &r), KTC_EEPS);
+    check_status("err_g0", ktc_pl_transport(&p, 0.1, 1, 0.9, 0, 0, 0, &r), KTC_EPARAM);
+    check_status("err_inv_t12x", ktc_pl_transport(&p, 0.1, 1, 1.2, -1, 0, 0, &r), KTC_EPARAM);
+    check_status("err_nan_k12", ktc_pl_transport(&p, 0.1, 1, 1.2, 0, NAN, 0, &r), KTC_ENAN);
+    check_status("err_null_out", ktc_pl_transport(&p, 0.1, 1, 1.2, 0, 0, 0, NULL), KTC_EARG);
+    ktc_pl_params bad = p;
+    bad.d = 0;
+    check_status("err_d", ktc_pl_transport(&bad, 0.1, 1, 1.2, 0, 0, 0, &r), KTC_EDIAM);
+    bad = p;
+    bad.e = 1.5;
+    check_status("err_e", ktc_pl_transport(&bad, 0.1, 1, 1.2, 0, 0, 0, &r), KTC_EREST);
+    double x;
+    check_status("err_hs_L", ktc_foam_viscosity(KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR, 0, 0.1, 1, 1.2, 1e-4, 0.9, &x), KTC_EPARAM);
+    check_status("err_foam_model", ktc_foam_conductivity((ktc_foam_transport_model)9, 0, 0.1, 1, 1.2, 1, 1e-4, 0.9, &x), KTC_EMODEL);
+    size_t ib = 0;
+    T[5] = NAN;
+    check_status("err_array", ktc_pl_transport_array(&p, N, eps, T, g0, NULL, NULL, NULL, a[0], NULL, NULL, NULL, NULL, NULL, &ib), KTC_ENAN);
+    check_true("err_array_index", ib == 5);
+    ktc_foam_transport_model fm;
+    check_status("name_lookup", ktc_foam_transport_model_from_name("HrenyaSinclair", &fm), KTC_OK);
+    check_status("name_unknown", ktc_foam_transport_model_from_name("Gidaspov", &fm), KTC_EMODEL);
+    return ktc_test_done();
+}
