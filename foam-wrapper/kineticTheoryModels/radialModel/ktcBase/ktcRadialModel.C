@@ -67,7 +67,7 @@ Foam::kineticTheoryModels::radialModels::ktcRadialModel::eval
 
     ktcFoam::evaluate
     (
-        word(ktc_radial_model_name(model_)) + (derivative ? "::g0prime" : "::g0"),
+        type() + (derivative ? "::g0prime" : "::g0"),
         {&alpha},
         {},
         {&tres.ref()},
