@@ -300,3 +300,41 @@ int ktc_foam_transport_model_from_name(const char *name, ktc_foam_transport_mode
         }
     return KTC_EMODEL;
 }
+
+/* ---- Added by foam-wrapper ------------------------------------------------ */
+
+int ktc_pl_foam_array(const ktc_pl_params *p, size_t n, const double *eps, const double *T,
+                      const double *g0, const double *beta, double eps_floor, double *nu,
+                      double *kappa, double *inv_t12x_out, size_t *ibad)
+{
+    KTC_REQUIRE(p != NULL, KTC_EARG);
+    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    KTC_FINITE(eps_floor);
+    KTC_REQUIRE(eps_floor >= 0.0, KTC_EPARAM);
+    for (size_t i = 0; i < n; ++i) {
+        double inv_t12x = 0.0;
+        if (beta) {
+            if (!isfinite(beta[i]))
+                return ktc_array_fail(KTC_ENAN, i, ibad);
+            if (beta[i] < 0.0)
+                return ktc_array_fail(KTC_EPARAM, i, ibad);
+            const double ef = eps[i] > eps_floor ? eps[i] : eps_floor;
+            if (beta[i] > 0.0) {
+                if (!(ef > 0.0))
+                    return ktc_array_fail(KTC_ESINGULAR, i, ibad);
+                inv_t12x = beta[i] / (ef * p->rho_s);
+            }
+        }
+        ktc_pl_result r;
+        int st = pl_eval(p, eps[i], T[i], g0[i], inv_t12x, 0.0, 0.0, &r);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+        const double k = 1.5 * eps[i] * p->rho_s * (r.kappa_t + r.kappa_c);
+        if (!isfinite(k))
+            return ktc_array_fail(KTC_ERANGE, i, ibad);
+        ktc_put(nu ? nu + i : NULL, r.nu_t + r.nu_c);
+        ktc_put(kappa ? kappa + i : NULL, k);
+        ktc_put(inv_t12x_out ? inv_t12x_out + i : NULL, inv_t12x);
+    }
+    return KTC_OK;
+}

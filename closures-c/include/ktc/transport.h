@@ -132,6 +132,29 @@ int ktc_foam_conductivity_array(ktc_foam_transport_model m, double L, size_t n, 
 const char *ktc_foam_transport_model_name(ktc_foam_transport_model m);
 int ktc_foam_transport_model_from_name(const char *name, ktc_foam_transport_model *m);
 
+/* ---- Added by foam-wrapper ------------------------------------------------ */
+
+/**
+ * Peirano-Leckner coefficients (A2)-(A7) in OpenFOAM v1912's kinetic-theory
+ * conventions (used by foam-wrapper's ktcPeiranoLeckner viscosity and
+ * conductivity models and its ktcPeiranoLecknerKineticTheory RAS model):
+ *   inv_t12x = beta / (max(eps, eps_floor) rho_s)  [1/s]  (A4) with beta from the
+ *              drag law, t12_x = eps rho_s / beta; beta == NULL gives 0, the
+ *              Jenkins-Richman / Lun et al. (1984) limit (singular at eps = 0);
+ *   k12 = 0 (the paper's case: t2_c << t12_x);
+ *   nu       = nu_t + nu_c                          [m2/s]      viscosityModel::nu
+ *   kappa    = (3/2) eps rho_s (kappa_t + kappa_c)  [kg/(m s)]  conductivityModel::kappa
+ *              (OpenFOAM's Theta equation is (3/2) alpha rho DTheta/Dt =
+ *              div(kappa grad Theta) + ..., i.e. the paper's flux (6)).
+ * Any of nu, kappa, inv_t12x_out may be NULL.
+ * Domain as ktc_pl_transport, plus beta >= 0 and eps_floor >= 0 (eps_floor > 0
+ * keeps inv_t12x finite where eps = 0 with beta > 0).
+ * Errors as ktc_pl_transport; KTC_EPARAM for beta < 0 or eps_floor < 0.
+ */
+int ktc_pl_foam_array(const ktc_pl_params *p, size_t n, const double *eps, const double *T,
+                      const double *g0, const double *beta, double eps_floor, double *nu,
+                      double *kappa, double *inv_t12x_out, size_t *ibad);
+
 #ifdef __cplusplus
 }
 #endif
