@@ -188,3 +188,36 @@ int ktc_gas_source_array(const ktc_gas_source_params *p, size_t n, const double 
     }
     return KTC_OK;
 }
+
+/* ---- Added by foam-wrapper ------------------------------------------------ */
+
+int ktc_drag_dissipation_array(size_t n, const double *beta, const double *T, double *J1,
+                               double *rate, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || beta, KTC_EARG);
+    KTC_REQUIRE(n == 0 || T || !rate, KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        double j1, r;
+        int st = ktc_drag_dissipation(beta[i], T ? T[i] : 0.0, &j1, &r);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+        ktc_put(J1 ? J1 + i : NULL, j1);
+        ktc_put(rate ? rate + i : NULL, r);
+    }
+    return KTC_OK;
+}
+
+int ktc_gas_source_coeff_array(const ktc_gas_source_params *p, size_t n, const double *eps,
+                               const double *mu_eff, double rho_s, double d, double *a,
+                               size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (eps && mu_eff), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        double v;
+        int st = ktc_gas_source_coeff(p, eps[i], mu_eff[i], rho_s, d, &v);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+        ktc_put(a ? a + i : NULL, v);
+    }
+    return KTC_OK;
+}

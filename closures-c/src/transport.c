@@ -332,7 +332,7 @@ int ktc_pl_foam_array(const ktc_pl_params *p, size_t n, const double *eps, const
         const double k = 1.5 * eps[i] * p->rho_s * (r.kappa_t + r.kappa_c);
         if (!isfinite(k))
             return ktc_array_fail(KTC_ERANGE, i, ibad);
-        ktc_put(nu ? nu + i : NULL, r.nu_t + r.nu_c);
+        ktc_put(nu ? nu + i : NULL, eps[i] * (r.nu_t + r.nu_c));
         ktc_put(kappa ? kappa + i : NULL, k);
         ktc_put(inv_t12x_out ? inv_t12x_out + i : NULL, inv_t12x);
     }

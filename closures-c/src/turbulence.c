@@ -169,3 +169,31 @@ int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, d
     ktc_put(dutau_dV, dut);
     return KTC_OK;
 }
+
+/* ---- Added by foam-wrapper ------------------------------------------------ */
+
+int ktc_mixing_length_psi_array(size_t n, const double *y, double R, const double *rho,
+                                const double *strain, const double *eps_s, double *mu_t,
+                                double *l_out, double *psi_out, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (y && rho && strain), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        if (!isfinite(y[i]))
+            return ktc_array_fail(KTC_ENAN, i, ibad);
+        if (y[i] < 0.0)
+            return ktc_array_fail(KTC_EPARAM, i, ibad);
+        const double yc = y[i] < R ? y[i] : R;
+        double l, psi = 1.0, m;
+        int st = ktc_mixing_length_nikuradse(yc, R, &l);
+        if (!st && eps_s)
+            st = ktc_psi(eps_s[i], &psi, NULL);
+        if (!st)
+            st = ktc_mixing_length_viscosity(rho[i], l, strain[i], &m);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+        ktc_put(mu_t ? mu_t + i : NULL, psi * m);
+        ktc_put(l_out ? l_out + i : NULL, l);
+        ktc_put(psi_out ? psi_out + i : NULL, psi);
+    }
+    return KTC_OK;
+}

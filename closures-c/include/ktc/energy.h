@@ -100,6 +100,23 @@ int ktc_gas_source_array(const ktc_gas_source_params *p, size_t n, const double 
                          const double *mu_eff, double rho_s, double d, const double *slip2,
                          const double *T, double *S, double *dS_dT, size_t *ibad);
 
+/* ---- Added by foam-wrapper ------------------------------------------------ */
+
+/**
+ * Array form of ktc_drag_dissipation: J1 = 3 beta and rate = -3 beta T per cell.
+ * T may be NULL when rate is NULL. Any output may be NULL.
+ */
+int ktc_drag_dissipation_array(size_t n, const double *beta, const double *T, double *J1,
+                               double *rate, size_t *ibad);
+
+/**
+ * Array form of ktc_gas_source_coeff (coefficient a of the gas-turbulence
+ * source (10)-(11), kg/(m2 s2)): a = c_source 162 eps mu_eff^2 / (rho_s d^3).
+ */
+int ktc_gas_source_coeff_array(const ktc_gas_source_params *p, size_t n, const double *eps,
+                               const double *mu_eff, double rho_s, double d, double *a,
+                               size_t *ibad);
+
 #ifdef __cplusplus
 }
 #endif

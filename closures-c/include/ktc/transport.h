@@ -142,7 +142,10 @@ int ktc_foam_transport_model_from_name(const char *name, ktc_foam_transport_mode
  *              drag law, t12_x = eps rho_s / beta; beta == NULL gives 0, the
  *              Jenkins-Richman / Lun et al. (1984) limit (singular at eps = 0);
  *   k12 = 0 (the paper's case: t2_c << t12_x);
- *   nu       = nu_t + nu_c                          [m2/s]      viscosityModel::nu
+ *   nu       = eps (nu_t + nu_c)                    [m2/s]      viscosityModel::nu
+ *              (OpenFOAM's nut is the solids shear viscosity over rho_s, e.g.
+ *              Gidaspow's (4/5) eps^2 d g0 (1+e) sqrt(T/pi) + ...; the paper's
+ *              stress (3) is 2 eps rho_s (nu_c + nu_t) dev(S));
  *   kappa    = (3/2) eps rho_s (kappa_t + kappa_c)  [kg/(m s)]  conductivityModel::kappa
  *              (OpenFOAM's Theta equation is (3/2) alpha rho DTheta/Dt =
  *              div(kappa grad Theta) + ..., i.e. the paper's flux (6)).

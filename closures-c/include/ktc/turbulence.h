@@ -59,6 +59,20 @@ int ktc_loglaw_yplus_lam(const ktc_loglaw_params *p, double *yplus_lam);
 int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, double *utau,
                     double *yplus, double *dutau_dV);
 
+/* ---- Added by foam-wrapper ------------------------------------------------ */
+
+/**
+ * Mixing-length gas eddy viscosity reduced by psi (13), per cell:
+ *   l    = Nikuradse length at wall distance y (y clipped to [0, R]),
+ *   mu_t = psi(eps_s) rho l^2 |S|      (Pa s),
+ * |S| the strain-rate magnitude (1/s; |dV/dy| in a pipe). eps_s may be NULL
+ * (psi = 1, single-phase). l_out and psi_out may be NULL.
+ * Domain: R > 0, y >= 0, rho > 0, |S| finite, 0 <= eps_s <= 1.
+ */
+int ktc_mixing_length_psi_array(size_t n, const double *y, double R, const double *rho,
+                                const double *strain, const double *eps_s, double *mu_t,
+                                double *l_out, double *psi_out, size_t *ibad);
+
 #ifdef __cplusplus
 }
 #endif
