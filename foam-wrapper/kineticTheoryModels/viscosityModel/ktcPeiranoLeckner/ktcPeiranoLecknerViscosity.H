@@ -1,0 +1,86 @@
+/*---------------------------------------------------------------------------*\
+    foam-wrapper: OpenFOAM shim over closures-c (libktc)
+
+Class
+    Foam::kineticTheoryModels::viscosityModels::ktcPeiranoLeckner
+
+Description
+    The seed paper's Peirano-Leckner particle viscosity (appendix (A2)-(A7),
+    k12 = 0) as a viscosityModel of OpenFOAM's kineticTheory, from
+    ktc_pl_foam_array (closures-c transport.h). See
+    ktcPeiranoLecknerTransport.H for the coefficients:
+
+    \verbatim
+    viscosityModel  ktcPeiranoLeckner;
+    ktcPeiranoLecknerCoeffs
+    {
+        relaxationTime  drag;   // drag (t12_x from the case's drag) | none
+    }
+    \endverbatim
+
+SourceFiles
+    ktcPeiranoLecknerViscosity.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef viscosityModels_ktcPeiranoLeckner_H
+#define viscosityModels_ktcPeiranoLeckner_H
+
+#include "viscosityModel.H"
+#include "ktcPeiranoLecknerTransport.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace kineticTheoryModels
+{
+namespace viscosityModels
+{
+
+class ktcPeiranoLeckner
+:
+    public viscosityModel
+{
+    // Private data
+
+        dictionary coeffDict_;
+
+        ktcFoam::PeiranoLecknerTransport transport_;
+
+public:
+
+    //- Runtime type information
+    TypeName("ktcPeiranoLeckner");
+
+
+    // Constructors
+
+        ktcPeiranoLeckner(const dictionary& dict);
+
+
+    //- Destructor
+    virtual ~ktcPeiranoLeckner() = default;
+
+
+    // Member Functions
+
+        tmp<volScalarField> nu
+        (
+            const volScalarField& alpha1,
+            const volScalarField& Theta,
+            const volScalarField& g0,
+            const volScalarField& rho1,
+            const volScalarField& da,
+            const dimensionedScalar& e
+        ) const;
+
+        virtual bool read();
+};
+
+
+} // End namespace viscosityModels
+} // End namespace kineticTheoryModels
+} // End namespace Foam
+
+#endif
