@@ -23,7 +23,11 @@ LIBA := $(BUILD)/lib/libktc.a
 LIBSO := $(BUILD)/lib/libktc.so
 PC   := $(BUILD)/lib/pkgconfig/ktc.pc
 
-all: $(LIBA) $(LIBSO) $(PC) headers
+all: $(LIBA) $(LIBSO) $(PC) headers $(BUILD)/bin/ktc_demo
+
+$(BUILD)/bin/ktc_demo: examples/ktc_demo.c $(LIBA) headers
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_BASE) -I$(BUILD)/include $< -o $@ $(LIBA) $(GSL_LIBS) -lm
 
 $(BUILD)/obj/ktc/%.o: src/%.c $(HDRS) src/internal.h
 	@mkdir -p $(dir $@)

@@ -7,6 +7,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "ktc/ktc.h"
 
@@ -15,12 +16,15 @@ static int ktc_test_npass, ktc_test_nfail;
 
 static inline void ktc_test_result(int ok, const char *name, const char *detail)
 {
+    const char *pre = getenv("KTC_TEST_PREFIX"); /* e.g. "asan:" for the sanitizer build */
+    if (!pre)
+        pre = "";
     if (ok) {
         ktc_test_npass++;
-        printf("PASS %s/%s\n", ktc_test_suite, name);
+        printf("PASS %s%s/%s\n", pre, ktc_test_suite, name);
     } else {
         ktc_test_nfail++;
-        printf("FAIL %s/%s: %s\n", ktc_test_suite, name, detail);
+        printf("FAIL %s%s/%s: %s\n", pre, ktc_test_suite, name, detail);
     }
 }
 

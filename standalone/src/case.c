@@ -1,0 +1,258 @@
+/* Case schema: every key, its type, default, range and meaning. */
+#include "case.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ktc/radial.h"
+
+typedef enum { K_NUM, K_INT, K_BOOL, K_WORD } kind;
+
+typedef struct key_spec {
+    const char *key;
+    kind type;
+    const char *def;   /* NULL: required */
+    double lo, hi;     /* numeric range */
+    int lo_open, hi_open;
+    const char *words; /* for K_WORD: allowed words, '|' separated */
+    size_t offset;
+    const char *help;
+} key_spec;
+
+#define OFF(f) offsetof(riser_case, f)
+
+static const key_spec SPEC[] = {
+    {"geometry", K_WORD, "pipe", 0, 0, 0, 0, "pipe|channel", OFF(geometry), "pipe (axisymmetric) or planar channel"},
+    {"R", K_NUM, "0.027", 1e-4, 10, 0, 0, NULL, OFF(R), "pipe radius or channel half-width, m"},
+    {"g", K_NUM, "9.81", 0, 100, 0, 0, NULL, OFF(g), "gravity, m/s2"},
+    {"gas.rho", K_NUM, "1.2", 1e-3, 1e3, 0, 0, NULL, OFF(rho_g), "gas density, kg/m3"},
+    {"gas.mu", K_NUM, "1.8e-5", 1e-7, 1e-1, 0, 0, NULL, OFF(mu), "gas viscosity, Pa s"},
+    {"particles.d", K_NUM, "129e-6", 1e-6, 1e-2, 0, 0, NULL, OFF(d), "particle diameter, m"},
+    {"particles.rho", K_NUM, "2540", 1, 2e4, 0, 0, NULL, OFF(rho_s), "particle density, kg/m3"},
+    {"particles.e", K_NUM, "0.98", 0, 1, 1, 0, NULL, OFF(e), "restitution coefficient, (0, 1]"},
+    {"particles.eps_max", K_NUM, "0.645", 0, 1, 1, 1, NULL, OFF(eps_max), "maximum packing, (0, 1)"},
+    {"wall.specularity", K_NUM, "0.3", 0, 1, 0, 0, NULL, OFF(phi), "Johnson-Jackson specularity, [0, 1]"},
+    {"wall.e_w", K_NUM, "0.9", 0, 1, 1, 0, NULL, OFF(e_w), "particle-wall restitution, (0, 1]"},
+    {"wall.gas", K_WORD, "resolved", 0, 0, 0, 0, "resolved|wallFunction", OFF(gas_wall), "gas wall treatment"},
+    {"wall.A_plus", K_NUM, "26", 1, 100, 0, 0, NULL, OFF(A_plus), "van Driest constant (resolved wall)"},
+    {"operating.Vs", K_NUM, NULL, 0.01, 100, 0, 0, NULL, OFF(Vs), "superficial gas velocity, m/s"},
+    {"operating.Gs", K_NUM, NULL, 0, 5000, 1, 0, NULL, OFF(Gs), "solids mass flux, kg/m2/s"},
+    {"model.gasSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(gas_source), "gas-turbulence energy source (10)-(11)"},
+    {"model.psi", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(psi), "turbulence modulation psi (13)"},
+    {"model.collisionalStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(collisional_stresses), "collisional pressure, viscosity, conductivity"},
+    {"model.collisionalDissipation", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(collisional_dissipation), "inelastic dissipation (7)"},
+    {"model.dragDissipation", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(drag_dissipation), "drag dissipation 3 beta T"},
+    {"model.shearProduction", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(shear_production), "shear production of T"},
+    {"model.conduction", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(conduction), "conduction of T (6)"},
+    {"model.dragFluctuations", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(drag_fluctuations), "|u_r| = sqrt((U-V)^2 + 8T/pi) in the drag"},
+    {"model.sourceFluctuations", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(source_fluctuations), "8T/pi term of (11) in the source"},
+    {"model.cSource", K_NUM, "1", 0, 100, 0, 0, NULL, OFF(c_source), "multiplier of the paper's source constant"},
+    {"model.radial", K_WORD, "LunSavage", 0, 0, 0, 0, "LunSavage|CarnahanStarling", OFF(radial), "radial distribution"},
+    {"grid.cells", K_INT, "200", 4, 100000, 0, 0, NULL, OFF(cells), "radial cells"},
+    {"grid.clustering", K_NUM, "3", 0, 8, 0, 0, NULL, OFF(clustering), "tanh wall clustering (0 = uniform)"},
+    {"solver.tolerance", K_NUM, "1e-9", 1e-14, 1e-2, 0, 0, NULL, OFF(tol), "max scaled residual and flux error"},
+    {"solver.maxIterations", K_INT, "200", 1, 100000, 0, 0, NULL, OFF(max_iter), "Newton iterations per stage"},
+    {"solver.timeLimit", K_NUM, "30", 0.01, 86400, 0, 0, NULL, OFF(time_limit), "wall-time limit per solve, s"},
+    {"solver.verbose", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(verbose), "print Newton history"},
+    {"sweep.key", K_WORD, "none", 0, 0, 0, 0, NULL, OFF(sweep_key), "dotted key to sweep (sweep mode)"},
+    {"sweep.from", K_NUM, "0", -1e9, 1e9, 0, 0, NULL, OFF(sweep_from), "first value"},
+    {"sweep.to", K_NUM, "0", -1e9, 1e9, 0, 0, NULL, OFF(sweep_to), "last value"},
+    {"sweep.points", K_INT, "10", 1, 100000, 0, 0, NULL, OFF(sweep_points), "number of points"},
+};
+#define NSPEC (sizeof SPEC / sizeof SPEC[0])
+
+static size_t lev(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > 63 || lb > 63)
+        return 99;
+    size_t prev[64], cur[64];
+    for (size_t j = 0; j <= lb; ++j)
+        prev[j] = j;
+    for (size_t i = 1; i <= la; ++i) {
+        cur[0] = i;
+        for (size_t j = 1; j <= lb; ++j) {
+            size_t c = prev[j - 1] + (a[i - 1] != b[j - 1]);
+            if (prev[j] + 1 < c)
+                c = prev[j] + 1;
+            if (cur[j - 1] + 1 < c)
+                c = cur[j - 1] + 1;
+            cur[j] = c;
+        }
+        memcpy(prev, cur, (lb + 1) * sizeof(size_t));
+    }
+    return prev[lb];
+}
+
+static void where(char *buf, size_t n, const dict *d, const dict_entry *e)
+{
+    if (e && e->line > 0)
+        snprintf(buf, n, "%s:%d", d->file, e->line);
+    else if (e)
+        snprintf(buf, n, "command line");
+    else
+        snprintf(buf, n, "%s", d->file);
+}
+
+static void range_text(char *buf, size_t n, const key_spec *s)
+{
+    snprintf(buf, n, "%c%g, %g%c", s->lo_open ? '(' : '[', s->lo, s->hi, s->hi_open ? ')' : ']');
+}
+
+static int set_value(riser_case *c, const key_spec *s, const char *v, const char *loc, char *err,
+                     size_t errlen)
+{
+    char *p = (char *)c + s->offset;
+    char rng[96];
+    switch (s->type) {
+    case K_NUM:
+    case K_INT: {
+        char *end;
+        double x = strtod(v, &end);
+        if (end == v || *end) {
+            snprintf(err, errlen, "%s: key '%s' = '%s' is not a number (%s)", loc, s->key, v, s->help);
+            return -1;
+        }
+        range_text(rng, sizeof rng, s);
+        if (!isfinite(x) || x < s->lo || x > s->hi || (s->lo_open && x == s->lo) ||
+            (s->hi_open && x == s->hi)) {
+            snprintf(err, errlen, "%s: key '%s' = %s outside the allowed range %s (%s)", loc, s->key,
+                     v, rng, s->help);
+            return -1;
+        }
+        if (s->type == K_INT) {
+            if (x != floor(x)) {
+                snprintf(err, errlen, "%s: key '%s' = %s must be an integer in %s", loc, s->key, v, rng);
+                return -1;
+            }
+            *(int *)p = (int)x;
+        } else {
+            *(double *)p = x;
+        }
+        return 0;
+    }
+    case K_BOOL:
+        if (!strcmp(v, "on") || !strcmp(v, "true") || !strcmp(v, "yes") || !strcmp(v, "1"))
+            *(int *)p = 1;
+        else if (!strcmp(v, "off") || !strcmp(v, "false") || !strcmp(v, "no") || !strcmp(v, "0"))
+            *(int *)p = 0;
+        else {
+            snprintf(err, errlen, "%s: key '%s' = '%s' must be on or off (%s)", loc, s->key, v, s->help);
+            return -1;
+        }
+        return 0;
+    case K_WORD:
+        if (!strcmp(s->key, "sweep.key")) {
+            snprintf(c->sweep_key, sizeof c->sweep_key, "%s", v);
+            return 0;
+        }
+        {
+            int idx = 0;
+            const char *w = s->words;
+            size_t vl = strlen(v);
+            while (w && *w) {
+                const char *bar = strchr(w, '|');
+                size_t wl = bar ? (size_t)(bar - w) : strlen(w);
+                if (wl == vl && !strncmp(w, v, wl)) {
+                    if (!strcmp(s->key, "model.radial"))
+                        *(int *)p = idx == 0 ? KTC_RADIAL_LUN_SAVAGE : KTC_RADIAL_FOAM_CARNAHAN_STARLING;
+                    else
+                        *(int *)p = idx;
+                    return 0;
+                }
+                idx++;
+                w = bar ? bar + 1 : NULL;
+            }
+            snprintf(err, errlen, "%s: key '%s' = '%s' is not one of %s", loc, s->key, v, s->words);
+            return -1;
+        }
+    }
+    return -1;
+}
+
+int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
+{
+    memset(c, 0, sizeof *c);
+    char loc[600];
+    for (size_t i = 0; i < NSPEC; ++i) {
+        const key_spec *s = &SPEC[i];
+        dict_entry *e = dict_find(d, s->key);
+        if (!e) {
+            if (!s->def) {
+                snprintf(err, errlen, "%s: missing required key '%s' (%s)", d->file, s->key, s->help);
+                return -1;
+            }
+            if (set_value(c, s, s->def, "default", err, errlen))
+                return -1;
+            continue;
+        }
+        e->used = 1;
+        where(loc, sizeof loc, d, e);
+        if (set_value(c, s, e->value, loc, err, errlen))
+            return -1;
+    }
+    for (size_t i = 0; i < d->n; ++i) {
+        if (d->e[i].used)
+            continue;
+        size_t best = 99, bi = 0;
+        for (size_t j = 0; j < NSPEC; ++j) {
+            size_t l = lev(d->e[i].key, SPEC[j].key);
+            if (l < best) {
+                best = l;
+                bi = j;
+            }
+        }
+        where(loc, sizeof loc, d, &d->e[i]);
+        if (best <= 3)
+            snprintf(err, errlen, "%s: unknown key '%s' (did you mean '%s'?)", loc, d->e[i].key,
+                     SPEC[bi].key);
+        else
+            snprintf(err, errlen, "%s: unknown key '%s' (riser1d --keys lists the valid keys)", loc,
+                     d->e[i].key);
+        return -1;
+    }
+    if (strcmp(c->sweep_key, "none")) {
+        int ok = 0;
+        for (size_t j = 0; j < NSPEC; ++j)
+            if (!strcmp(SPEC[j].key, c->sweep_key) && SPEC[j].type == K_NUM)
+                ok = 1;
+        if (!ok) {
+            snprintf(err, errlen, "%s: sweep.key '%s' is not a numeric case key", d->file, c->sweep_key);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+int case_set_number(riser_case *c, const char *key, double v, char *err, size_t errlen)
+{
+    for (size_t j = 0; j < NSPEC; ++j)
+        if (!strcmp(SPEC[j].key, key) && SPEC[j].type == K_NUM) {
+            char buf[64];
+            snprintf(buf, sizeof buf, "%.17g", v);
+            return set_value(c, &SPEC[j], buf, "sweep", err, errlen);
+        }
+    snprintf(err, errlen, "sweep: '%s' is not a numeric key", key);
+    return -1;
+}
+
+void case_print_schema(void)
+{
+    printf("%-28s %-6s %-12s %-20s %s\n", "key", "type", "default", "range", "meaning");
+    for (size_t j = 0; j < NSPEC; ++j) {
+        const key_spec *s = &SPEC[j];
+        char rng[96] = "";
+        if (s->type == K_NUM || s->type == K_INT)
+            range_text(rng, sizeof rng, s);
+        else if (s->type == K_WORD && s->words)
+            snprintf(rng, sizeof rng, "%s", s->words);
+        else if (s->type == K_BOOL)
+            snprintf(rng, sizeof rng, "on|off");
+        printf("%-28s %-6s %-12s %-20s %s\n", s->key,
+               s->type == K_NUM ? "number" : s->type == K_INT ? "int" : s->type == K_BOOL ? "bool" : "word",
+               s->def ? s->def : "(required)", rng, s->help);
+    }
+}

@@ -1,0 +1,50 @@
+/* Case parameters of the fully developed riser solver, read from a
+ * dictionary with a schema (type, default, allowed range) per key. */
+#ifndef RISER_CASE_H
+#define RISER_CASE_H
+
+#include "dict.h"
+
+typedef enum { GEOM_PIPE = 0, GEOM_CHANNEL = 1 } geometry_kind;
+typedef enum { GASWALL_RESOLVED = 0, GASWALL_FUNCTION = 1 } gas_wall_kind;
+
+typedef struct riser_case {
+    geometry_kind geometry;
+    double R;          /* pipe radius or channel half-width, m */
+    double g;          /* gravity, m/s2 */
+    double rho_g, mu;  /* gas density kg/m3, viscosity Pa s */
+    double d, rho_s, e, eps_max; /* particles */
+    double phi, e_w;   /* Johnson-Jackson wall */
+    gas_wall_kind gas_wall;
+    double A_plus;     /* van Driest constant */
+    double Vs, Gs;     /* superficial gas velocity m/s, solids mass flux kg/m2/s */
+    /* model switches (1 = on) */
+    int gas_source, psi, collisional_stresses, collisional_dissipation, drag_dissipation,
+        shear_production, conduction, drag_fluctuations, source_fluctuations;
+    double c_source;
+    int radial;        /* ktc_radial_model */
+    /* grid and solver */
+    int cells;
+    double clustering;
+    double tol;
+    int max_iter;
+    double time_limit;
+    int verbose;
+    /* sweep (optional) */
+    char sweep_key[DICT_MAX_KEY];
+    double sweep_from, sweep_to;
+    int sweep_points;
+} riser_case;
+
+/* Fill c from d (and defaults). Returns 0 or -1 with a one-line message
+ * naming file:line, the key, the value and the allowed range. Unknown keys
+ * are rejected with a did-you-mean suggestion. */
+int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen);
+
+/* Set one numeric parameter by dotted key (used by sweeps). 0 or -1. */
+int case_set_number(riser_case *c, const char *key, double v, char *err, size_t errlen);
+
+/* Write the schema (every key, default and range) as a table to stdout. */
+void case_print_schema(void);
+
+#endif

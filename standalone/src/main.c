@@ -1,0 +1,275 @@
+/* riser1d: fully developed gas-solid flow in a vertical pipe or channel.
+ *   riser1d CASE_DIR [key=value ...]      solve the case in CASE_DIR/riserDict
+ *   riser1d --sweep CASE_DIR [key=value]  sweep sweep.key with continuation
+ *   riser1d --keys                        list every key, default and range */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "case.h"
+#include "riser.h"
+#include "ktc/ktc.h"
+
+static int write_atomic(const char *dir, const char *name, const char *tmpl_suffix,
+                        int (*writer)(FILE *, void *), void *ctx, char *err, size_t errlen)
+{
+    char path[1200], tmp[1300];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    snprintf(tmp, sizeof tmp, "%s/.%s.%s%ld", dir, name, tmpl_suffix, (long)getpid());
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        snprintf(err, errlen, "%s: cannot write (%s)", tmp, strerror(errno));
+        return -1;
+    }
+    int rc = writer(f, ctx);
+    if (fclose(f) != 0)
+        rc = -1;
+    if (rc || rename(tmp, path) != 0) {
+        remove(tmp);
+        snprintf(err, errlen, "%s: write failed", path);
+        return -1;
+    }
+    return 0;
+}
+
+typedef struct out_ctx {
+    const riser_case *c;
+    const riser_result *r;
+    const riser_profiles *p;
+    int n;
+} out_ctx;
+
+static int write_profiles(FILE *f, void *v)
+{
+    const out_ctx *o = v;
+    const riser_profiles *p = o->p;
+    fprintf(f, "r_m,r_over_R,eps,U_m_per_s,V_m_per_s,T_m2_per_s2,Ps_Pa,nu_s_m2_per_s,kappa_m2_per_s,"
+               "mu_t_Pa_s,beta_kg_per_m3_s,Gr_kg_per_m2_s,Gr_over_Gs,shear_production_W_per_m3,"
+               "gas_source_W_per_m3,collisional_dissipation_W_per_m3,drag_dissipation_W_per_m3,"
+               "t12x_s,t2c_s\n");
+    for (int i = 0; i < o->n; ++i)
+        fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
+                   "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+                p->r[i], p->r[i] / o->c->R, p->eps[i], p->U[i], p->V[i], p->T[i], p->Ps[i],
+                p->nu_s[i], p->kappa[i], p->mu_t[i], p->beta[i], p->Gr[i], p->Gr[i] / o->c->Gs,
+                p->prod[i], p->src[i], p->diss_coll[i], p->diss_drag[i], p->t12x[i],
+                isfinite(p->t2c[i]) ? p->t2c[i] : -1.0);
+    return ferror(f) ? -1 : 0;
+}
+
+static void json_str(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; ++s) {
+        if (*s == '"' || *s == '\\')
+            fputc('\\', f);
+        if ((unsigned char)*s >= 0x20)
+            fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
+static int write_summary(FILE *f, void *v)
+{
+    const out_ctx *o = v;
+    const riser_case *c = o->c;
+    const riser_result *r = o->r;
+    fprintf(f, "{\n  \"converged\": %s,\n  \"message\": ", r->converged ? "true" : "false");
+    json_str(f, r->message);
+    fprintf(f, ",\n  \"strategy\": ");
+    json_str(f, r->strategy);
+    fprintf(f,
+            ",\n  \"dpdz_Pa_per_m\": %.10g,\n  \"mean_solids_fraction\": %.10g,\n"
+            "  \"flux_error_solids_rel\": %.3e,\n  \"flux_error_gas_rel\": %.3e,\n"
+            "  \"max_scaled_residual\": %.3e,\n  \"newton_iterations\": %d,\n  \"jacobians\": %d,\n"
+            "  \"cells\": %d,\n  \"wall_time_s\": %.6f,\n  \"particle_pressure_Pa\": %.10g,\n"
+            "  \"u_tau_m_per_s\": %.10g,\n  \"wall_shear_gas_Pa\": %.10g,\n  \"wall_shear_solids_Pa\": %.10g,\n"
+            "  \"energy_balance_W_per_m\": {\"shear_production\": %.6g, \"gas_source\": %.6g, "
+            "\"collisional_dissipation\": %.6g, \"drag_dissipation\": %.6g, \"wall_flux_in\": %.6g, "
+            "\"relative_imbalance\": %.3e},\n",
+            r->dpdz, r->mean_eps, r->flux_error_solids, r->flux_error_gas, r->max_scaled_residual,
+            r->newton_iterations, r->jacobians, c->cells, r->wall_time_s, r->P0, r->u_tau,
+            r->wall_shear_gas, r->wall_shear_solids, r->energy_production, r->energy_source,
+            r->energy_diss_coll, r->energy_diss_drag, r->energy_wall_flux, r->energy_imbalance);
+    fprintf(f,
+            "  \"operating\": {\"Vs\": %.10g, \"Gs\": %.10g},\n"
+            "  \"model\": {\"geometry\": \"%s\", \"gas_wall\": \"%s\", \"gasSource\": %d, \"psi\": %d, "
+            "\"collisionalStresses\": %d, \"collisionalDissipation\": %d, \"dragDissipation\": %d, "
+            "\"shearProduction\": %d, \"conduction\": %d, \"dragFluctuations\": %d, "
+            "\"sourceFluctuations\": %d, \"cSource\": %.6g, \"radial\": \"%s\", \"drag\": \"WenYu\", "
+            "\"e\": %.6g, \"e_w\": %.6g, \"specularity\": %.6g, \"d\": %.6g, \"rho_s\": %.6g, "
+            "\"eps_max\": %.6g, \"R\": %.6g, \"clustering\": %.6g, \"tolerance\": %.3g},\n"
+            "  \"closures\": \"ktc %s\"\n}\n",
+            c->Vs, c->Gs, c->geometry == GEOM_PIPE ? "pipe" : "channel",
+            c->gas_wall == GASWALL_RESOLVED ? "resolved" : "wallFunction", c->gas_source, c->psi,
+            c->collisional_stresses, c->collisional_dissipation, c->drag_dissipation,
+            c->shear_production, c->conduction, c->drag_fluctuations, c->source_fluctuations,
+            c->c_source, ktc_radial_model_name((ktc_radial_model)c->radial), c->e, c->e_w, c->phi,
+            c->d, c->rho_s, c->eps_max, c->R, c->clustering, c->tol, ktc_version());
+    return ferror(f) ? -1 : 0;
+}
+
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: riser1d CASE_DIR [key=value ...]\n"
+               "       riser1d --sweep CASE_DIR [key=value ...]\n"
+               "       riser1d --keys\n"
+               "CASE_DIR holds riserDict (OpenFOAM syntax). Results: CASE_DIR/profiles.csv, summary.json\n");
+}
+
+static int load(const char *dir, int argc, char **argv, int first, riser_case *c, char *err,
+                size_t errlen)
+{
+    static dict d;
+    char path[1100];
+    snprintf(path, sizeof path, "%s/riserDict", dir);
+    if (dict_read_file(&d, path, err, errlen))
+        return -1;
+    for (int i = first; i < argc; ++i)
+        if (dict_override(&d, argv[i], err, errlen))
+            return -1;
+    return case_from_dict(c, &d, err, errlen);
+}
+
+static void remove_results(const char *dir)
+{
+    char p[1200];
+    snprintf(p, sizeof p, "%s/profiles.csv", dir);
+    remove(p);
+    snprintf(p, sizeof p, "%s/summary.json", dir);
+    remove(p);
+}
+
+static int run_single(const char *dir, riser_case *c)
+{
+    char err[1024];
+    riser_solver *s = riser_create(c);
+    if (!s) {
+        fprintf(stderr, "riser1d: cannot allocate the solver for %d cells\n", c->cells);
+        return 2;
+    }
+    riser_result r;
+    remove_results(dir); /* never leave a stale result that looks valid */
+    int st = riser_solve(s, c, &r);
+    int n;
+    const riser_profiles *p = riser_get_profiles(s, &n);
+    out_ctx o = {c, &r, p, n};
+    if (st || !r.converged) {
+        fprintf(stderr, "riser1d: no converged solution for Vs = %g m/s, Gs = %g kg/m2/s: %s (tried %s, %d Newton iterations, %.3g s)\n",
+                c->Vs, c->Gs, r.message, r.strategy, r.newton_iterations, r.wall_time_s);
+        /* a summary that says converged: false, no profiles */
+        if (write_atomic(dir, "summary.json", "tmp", write_summary, &o, err, sizeof err))
+            fprintf(stderr, "riser1d: %s\n", err);
+        riser_free(s);
+        return 3;
+    }
+    if (write_atomic(dir, "profiles.csv", "tmp", write_profiles, &o, err, sizeof err) ||
+        write_atomic(dir, "summary.json", "tmp", write_summary, &o, err, sizeof err)) {
+        fprintf(stderr, "riser1d: %s\n", err);
+        remove_results(dir);
+        riser_free(s);
+        return 4;
+    }
+    printf("riser1d: converged (%s) in %d Newton iterations, %.2f ms on %d cells\n", r.strategy,
+           r.newton_iterations, 1e3 * r.wall_time_s, c->cells);
+    printf("  Vs = %g m/s, Gs = %g kg/m2/s, e = %g\n", c->Vs, c->Gs, c->e);
+    printf("  pressure drop -dP/dz = %.1f Pa/m, mean solids fraction = %.5f\n", r.dpdz, r.mean_eps);
+    printf("  flux errors: solids %.1e, gas %.1e; max scaled residual %.1e\n", r.flux_error_solids,
+           r.flux_error_gas, r.max_scaled_residual);
+    printf("  results: %s/profiles.csv, %s/summary.json\n", dir, dir);
+    riser_free(s);
+    return 0;
+}
+
+static int run_sweep(const char *dir, riser_case *c)
+{
+    char err[1024];
+    if (!strcmp(c->sweep_key, "none")) {
+        fprintf(stderr, "riser1d: --sweep needs sweep.key (for example sweep.key=operating.Gs)\n");
+        return 1;
+    }
+    riser_solver *s = riser_create(c);
+    if (!s)
+        return 2;
+    char path[1200], tmp[1300];
+    snprintf(path, sizeof path, "%s/sweep.csv", dir);
+    snprintf(tmp, sizeof tmp, "%s/.sweep.csv.tmp%ld", dir, (long)getpid());
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        fprintf(stderr, "riser1d: %s: cannot write\n", tmp);
+        riser_free(s);
+        return 4;
+    }
+    fprintf(f, "%s,converged,dpdz_Pa_per_m,mean_eps,newton_iterations,wall_time_s,strategy,message\n", c->sweep_key);
+    int nfail = 0;
+    double total = 0;
+    const int tty = isatty(2);
+    for (int k = 0; k < c->sweep_points; ++k) {
+        double v = c->sweep_points > 1 ? c->sweep_from + (c->sweep_to - c->sweep_from) * k / (c->sweep_points - 1)
+                                       : c->sweep_from;
+        riser_case ck = *c;
+        if (case_set_number(&ck, c->sweep_key, v, err, sizeof err)) {
+            fprintf(stderr, "riser1d: %s\n", err);
+            fclose(f);
+            remove(tmp);
+            riser_free(s);
+            return 1;
+        }
+        riser_result r;
+        int st = riser_solve(s, &ck, &r);
+        if (st) {
+            nfail++;
+            riser_reset(s); /* next point starts fresh */
+        }
+        total += r.wall_time_s;
+        fprintf(f, "%.10g,%d,%.10g,%.10g,%d,%.6f,%s,\"%s\"\n", v, r.converged, r.converged ? r.dpdz : NAN,
+                r.converged ? r.mean_eps : NAN, r.newton_iterations, r.wall_time_s, r.strategy, r.message);
+        if (tty)
+            fprintf(stderr, "\r  sweep %3d/%d  %s = %-10.4g %s", k + 1, c->sweep_points, c->sweep_key, v,
+                    r.converged ? "ok    " : "FAILED");
+    }
+    if (tty)
+        fprintf(stderr, "\n");
+    fclose(f);
+    if (rename(tmp, path)) {
+        remove(tmp);
+        riser_free(s);
+        return 4;
+    }
+    printf("riser1d: sweep of %s, %d points, %d failed, total solve time %.3f s -> %s\n", c->sweep_key,
+           c->sweep_points, nfail, total, path);
+    riser_free(s);
+    return nfail ? 3 : 0;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return 1;
+    }
+    if (!strcmp(argv[1], "--keys")) {
+        case_print_schema();
+        return 0;
+    }
+    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
+        usage(stdout);
+        return 0;
+    }
+    int sweep = !strcmp(argv[1], "--sweep");
+    if (sweep && argc < 3) {
+        usage(stderr);
+        return 1;
+    }
+    const char *dir = argv[sweep ? 2 : 1];
+    riser_case c;
+    char err[1024];
+    if (load(dir, argc, argv, sweep ? 3 : 2, &c, err, sizeof err)) {
+        fprintf(stderr, "riser1d: %s\n", err);
+        return 1;
+    }
+    return sweep ? run_sweep(dir, &c) : run_single(dir, &c);
+}

@@ -1,0 +1,898 @@
+/* Fully developed riser flow: finite volumes on a radial grid, Newton's method
+ * with a coloured finite-difference Jacobian, banded LU (GSL) with the global
+ * unknowns bordered, damped Newton, pseudo-transient fallback, continuation in e.
+ * All closures come from closures-c (ktc_*). */
+#include "riser.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "ktc/ktc.h"
+
+#define NV 3  /* unknowns per cell: U, V, ln T */
+#define LB 5  /* band width: cells i-1..i+1 with NV = 3 */
+#define UB 5
+
+struct riser_solver {
+    riser_case c;
+    int N, n, nt; /* cells, band unknowns (NV N), total (n + NG) */
+    double *rf, *rc, *vol, *af, Vtot, delta_w;
+    double *x, *xt, *F, *Ft, *absF, *w, *contrib, *contribt, *dx, *h;
+    double *eps_guess;
+    /* cell and face work arrays of the last evaluation */
+    double *eps, *T, *g0, *beta, *mus, *Kt, *gam, *S, *mutc, *mutf, *prod, *nus, *kap, *t12x, *t2c;
+    double Uw, cs_w, qgen_w, qdiss_w, tauw_g, tauw_s;
+    gsl_matrix *AB, *Bm, *Cm, *Dm, *Sm;
+    gsl_vector_uint *piv;
+    gsl_permutation *perm;
+    int have_state;
+    int skip_factor; /* test aid: leave the band matrix unfactorised */
+    double u_ref;
+    riser_profiles prof;
+    char fail[256];
+};
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double *dalloc(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
+
+riser_solver *riser_create(const riser_case *c)
+{
+    if (c->cells < 4)
+        return NULL;
+    riser_solver *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    s->c = *c;
+    const int N = c->cells;
+    s->N = N;
+    s->n = NV * N;
+    s->nt = s->n + RISER_NG;
+    size_t nt = (size_t)s->nt, Nz = (size_t)N;
+    double **arrs[] = {&s->x, &s->xt, &s->F, &s->Ft, &s->absF, &s->w, &s->dx, &s->h};
+    for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; ++k)
+        *arrs[k] = dalloc(nt);
+    s->contrib = dalloc(Nz * RISER_NG);
+    s->contribt = dalloc(Nz * RISER_NG);
+    double **carr[] = {&s->rc, &s->vol, &s->eps_guess, &s->eps, &s->T, &s->g0, &s->beta, &s->mus,
+                       &s->Kt, &s->gam, &s->S, &s->mutc, &s->prod, &s->nus, &s->kap, &s->t12x,
+                       &s->t2c};
+    for (size_t k = 0; k < sizeof carr / sizeof carr[0]; ++k)
+        *carr[k] = dalloc(Nz);
+    s->rf = dalloc(Nz + 1);
+    s->af = dalloc(Nz + 1);
+    s->mutf = dalloc(Nz + 1);
+    s->AB = gsl_matrix_alloc((size_t)s->n, 2 * LB + UB + 1);
+    s->Bm = gsl_matrix_alloc((size_t)s->n, RISER_NG);
+    s->Cm = gsl_matrix_alloc(RISER_NG, (size_t)s->n);
+    s->Dm = gsl_matrix_alloc(RISER_NG, RISER_NG);
+    s->Sm = gsl_matrix_alloc(RISER_NG, RISER_NG);
+    s->piv = gsl_vector_uint_alloc((size_t)s->n);
+    s->perm = gsl_permutation_alloc(RISER_NG);
+    riser_profiles *p = &s->prof;
+    double **parr[] = {&p->r, &p->eps, &p->U, &p->V, &p->T, &p->Ps, &p->nu_s, &p->kappa, &p->mu_t,
+                       &p->beta, &p->Gr, &p->prod, &p->src, &p->diss_coll, &p->diss_drag,
+                       &p->t12x, &p->t2c};
+    for (size_t k = 0; k < sizeof parr / sizeof parr[0]; ++k)
+        *parr[k] = dalloc(Nz);
+    /* grid: faces r_f = R tanh(b xi)/tanh(b), clustered at the wall for b > 0 */
+    const double R = c->R, b = c->clustering;
+    for (int f = 0; f <= N; ++f) {
+        double xi = (double)f / N;
+        s->rf[f] = b > 1e-6 ? R * tanh(b * xi) / tanh(b) : R * xi;
+        s->af[f] = c->geometry == GEOM_PIPE ? s->rf[f] : 1.0;
+    }
+    s->rf[N] = R;
+    s->Vtot = 0;
+    for (int i = 0; i < N; ++i) {
+        s->rc[i] = 0.5 * (s->rf[i] + s->rf[i + 1]);
+        s->vol[i] = c->geometry == GEOM_PIPE
+                        ? 0.5 * (s->rf[i + 1] * s->rf[i + 1] - s->rf[i] * s->rf[i])
+                        : s->rf[i + 1] - s->rf[i];
+        s->Vtot += s->vol[i];
+    }
+    s->delta_w = R - s->rc[N - 1];
+    riser_reset(s);
+    return s;
+}
+
+void riser_free(riser_solver *s)
+{
+    if (!s)
+        return;
+    double *all[] = {s->x, s->xt, s->F, s->Ft, s->absF, s->w, s->dx, s->h, s->contrib,
+                     s->contribt, s->rc, s->vol, s->eps_guess, s->eps, s->T, s->g0, s->beta,
+                     s->mus, s->Kt, s->gam, s->S, s->mutc, s->prod, s->nus, s->kap, s->t12x,
+                     s->t2c, s->rf, s->af, s->mutf, s->prof.r, s->prof.eps, s->prof.U,
+                     s->prof.V, s->prof.T, s->prof.Ps, s->prof.nu_s, s->prof.kappa, s->prof.mu_t,
+                     s->prof.beta, s->prof.Gr, s->prof.prod, s->prof.src, s->prof.diss_coll,
+                     s->prof.diss_drag, s->prof.t12x, s->prof.t2c};
+    for (size_t k = 0; k < sizeof all / sizeof all[0]; ++k)
+        free(all[k]);
+    gsl_matrix_free(s->AB);
+    gsl_matrix_free(s->Bm);
+    gsl_matrix_free(s->Cm);
+    gsl_matrix_free(s->Dm);
+    gsl_matrix_free(s->Sm);
+    gsl_vector_uint_free(s->piv);
+    gsl_permutation_free(s->perm);
+    free(s);
+}
+
+static void radial_params(const riser_case *c, ktc_radial_params *rp)
+{
+    ktc_radial_params_default(rp);
+    rp->model = (ktc_radial_model)c->radial;
+    rp->eps_max = c->eps_max;
+}
+
+/* eps from P_s(eps, T) = P0 (radial solids momentum: constant particle
+ * pressure), by Newton's method safeguarded by bisection on [0, eps_max). */
+static int eps_from_pressure(const riser_case *c, const ktc_radial_params *rp, double P0, double T,
+                             double guess, double *eps_out)
+{
+    double lo = 0.0, hi = c->eps_max, x = guess;
+    if (!(x > lo && x < hi))
+        x = 0.5 * (lo + hi);
+    for (int it = 0; it < 200; ++it) {
+        double g0, g0p, co, dco;
+        int st = ktc_radial_g0(rp, x, &g0, &g0p);
+        if (!st)
+            st = ktc_pressure_coeff(KTC_PRESSURE_LUN, x, g0, g0p, c->rho_s, c->e, &co, &dco);
+        if (st)
+            return st;
+        double f = co * T - P0;
+        if (f > 0)
+            hi = x;
+        else
+            lo = x;
+        double xn = x - f / (dco * T);
+        if (!(xn > lo && xn < hi))
+            xn = 0.5 * (lo + hi);
+        if (fabs(xn - x) <= 1e-15 * x + 1e-300 || hi - lo <= 4e-16 * hi) {
+            *eps_out = xn;
+            return KTC_OK;
+        }
+        x = xn;
+    }
+    *eps_out = x;
+    return KTC_ENOCONV;
+}
+
+/* Residuals F (length nt), absolute term sums absF (row scales), and the
+ * per-cell contributions to the global constraints. Returns 0 or a ktc status. */
+static int evaluate(riser_solver *s, const double *x, double *F, double *absF, double *contrib)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    const double G = x[s->n], P0 = exp(x[s->n + 1]), ut = x[s->n + 2];
+    const double nu_g = c->mu / c->rho_g;
+    ktc_radial_params rp;
+    radial_params(c, &rp);
+    ktc_pl_params pl = {c->d, c->rho_s, c->e};
+    ktc_gas_source_params gsp;
+    ktc_gas_source_params_default(&gsp);
+    gsp.c_source = c->c_source;
+    gsp.fluctuations = c->source_fluctuations;
+    int st;
+    /* cell stage */
+    for (int i = 0; i < N; ++i) {
+        const double U = x[NV * i], V = x[NV * i + 1];
+        const double T = exp(x[NV * i + 2]);
+        if (!isfinite(T) || T <= 0)
+            return KTC_ETEMP;
+        double eps;
+        if ((st = eps_from_pressure(c, &rp, P0, T, s->eps_guess[i], &eps)))
+            return st;
+        s->eps[i] = eps;
+        s->T[i] = T;
+        double g0, ur, beta, bpe;
+        if ((st = ktc_radial_g0(&rp, eps, &g0, NULL)) ||
+            (st = ktc_slip_speed(U - V, T, c->drag_fluctuations, &ur)) ||
+            (st = ktc_drag_wenyu(eps, c->rho_g, c->mu, c->d, ur, &beta, &bpe)))
+            return st;
+        ktc_pl_result r;
+        if ((st = ktc_pl_transport(&pl, eps, T, g0, bpe / c->rho_s, 0.0, 0.0, &r)))
+            return st;
+        double gam = 0.0;
+        if (c->collisional_dissipation &&
+            (st = ktc_collisional_dissipation(eps, T, g0, c->rho_s, c->d, c->e, &gam, NULL)))
+            return st;
+        s->g0[i] = g0;
+        s->beta[i] = beta;
+        s->nus[i] = r.nu_t + (c->collisional_stresses ? r.nu_c : 0.0);
+        s->kap[i] = c->conduction ? r.kappa_t + (c->collisional_stresses ? r.kappa_c : 0.0) : 0.0;
+        s->mus[i] = eps * c->rho_s * s->nus[i];
+        s->Kt[i] = 1.5 * eps * c->rho_s * s->kap[i];
+        s->gam[i] = gam;
+        s->t12x[i] = c->rho_s / bpe;
+        s->t2c[i] = r.inv_t2c > 0 ? 1.0 / r.inv_t2c : INFINITY;
+    }
+    /* gas eddy viscosity at faces */
+    for (int f = 1; f < N; ++f) {
+        const double y = c->R - s->rf[f];
+        double l, fvd = 1.0, mut, psi = 1.0;
+        if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)))
+            return st;
+        if (c->gas_wall == GASWALL_RESOLVED &&
+            (st = ktc_van_driest(y * fabs(ut) / nu_g, c->A_plus, &fvd)))
+            return st;
+        l *= fvd;
+        const double dVdr = (x[NV * f + 1] - x[NV * (f - 1) + 1]) / (s->rc[f] - s->rc[f - 1]);
+        if ((st = ktc_mixing_length_viscosity(c->rho_g, l, dVdr, &mut)))
+            return st;
+        if (c->psi && (st = ktc_psi(0.5 * (s->eps[f - 1] + s->eps[f]), &psi, NULL)))
+            return st;
+        s->mutf[f] = psi * mut;
+    }
+    s->mutf[0] = N > 1 ? s->mutf[1] : 0.0;
+    s->mutf[N] = 0.0;
+    for (int i = 0; i < N; ++i) {
+        s->mutc[i] = 0.5 * (s->mutf[i] + s->mutf[i + 1]);
+        s->S[i] = 0.0;
+        if (c->gas_source) {
+            const double dU = x[NV * i] - x[NV * i + 1];
+            if ((st = ktc_gas_source(&gsp, s->eps[i], c->mu + s->mutc[i], c->rho_s, c->d, dU * dU,
+                                     s->T[i], &s->S[i], NULL)))
+                return st;
+        }
+    }
+    /* wall: Johnson-Jackson for the solids, resolved or log-law for the gas */
+    const int L = N - 1;
+    const double dw = s->delta_w;
+    {
+        double cs, qg, qd;
+        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phi, c->e_w, c->eps_max}, s->eps[L], s->g0[L],
+                              c->rho_s, s->T[L], 0.0, &cs, NULL, NULL)))
+            return st;
+        const double k = s->mus[L];
+        s->Uw = k * x[NV * L] / (k + cs * dw);
+        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phi, c->e_w, c->eps_max}, s->eps[L], s->g0[L],
+                              c->rho_s, s->T[L], s->Uw, &cs, &qg, &qd)))
+            return st;
+        s->cs_w = cs;
+        s->qgen_w = qg;
+        s->qdiss_w = qd;
+        s->tauw_s = cs * s->Uw;
+        const double VN = x[NV * L + 1];
+        if (c->gas_wall == GASWALL_RESOLVED) {
+            s->tauw_g = (1.0 - s->eps[L]) * c->mu * VN / dw;
+        } else {
+            double us;
+            ktc_loglaw_params lp;
+            ktc_loglaw_params_default(&lp);
+            if ((st = ktc_loglaw_utau(&lp, fabs(VN), dw, nu_g, &us, NULL, NULL)))
+                return st;
+            s->tauw_g = (1.0 - s->eps[L]) * c->rho_g * us * us * (VN >= 0 ? 1.0 : -1.0);
+        }
+    }
+    /* assemble cell residuals */
+    double FU_l = 0, FV_l = 0, FT_l = 0; /* fluxes through the left face (axis: 0) */
+    double gU_l = 0;                      /* dU/dr at left face */
+    for (int i = 0; i < N; ++i) {
+        double FU_r, FV_r, FT_r, gU_r;
+        if (i < N - 1) {
+            const double dr = s->rc[i + 1] - s->rc[i], a = s->af[i + 1];
+            gU_r = (x[NV * (i + 1)] - x[NV * i]) / dr;
+            FU_r = a * 0.5 * (s->mus[i] + s->mus[i + 1]) * gU_r;
+            const double epsf = 0.5 * (s->eps[i] + s->eps[i + 1]);
+            FV_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1]) *
+                   (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
+            FT_r = a * 0.5 * (s->Kt[i] + s->Kt[i + 1]) * (s->T[i + 1] - s->T[i]) / dr;
+        } else {
+            const double a = s->af[N];
+            gU_r = (s->Uw - x[NV * i]) / dw;
+            FU_r = -a * s->tauw_s;
+            FV_r = -a * s->tauw_g;
+            FT_r = a * (s->qgen_w - s->qdiss_w);
+        }
+        const double U = x[NV * i], V = x[NV * i + 1], eps = s->eps[i], T = s->T[i];
+        const double vol = s->vol[i];
+        const double drag = s->beta[i] * (V - U);
+        const double wU = -eps * G, wg = eps * c->rho_s * c->g, wV = -(1.0 - eps) * G;
+        F[NV * i] = FU_r - FU_l + vol * (wU + drag - wg);
+        absF[NV * i] = fabs(FU_r) + fabs(FU_l) + vol * (fabs(wU) + fabs(drag) + fabs(wg));
+        F[NV * i + 1] = FV_r - FV_l + vol * (wV - drag);
+        absF[NV * i + 1] = fabs(FV_r) + fabs(FV_l) + vol * (fabs(wV) + fabs(drag));
+        const double prod = c->shear_production ? s->mus[i] * 0.5 * (gU_l * gU_l + gU_r * gU_r) : 0;
+        const double dcol = s->gam[i] * T, ddrag = c->drag_dissipation ? 3.0 * s->beta[i] * T : 0;
+        s->prod[i] = prod;
+        F[NV * i + 2] = FT_r - FT_l + vol * (prod + s->S[i] - dcol - ddrag);
+        absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * (prod + s->S[i] + dcol + ddrag);
+        FU_l = FU_r;
+        FV_l = FV_r;
+        FT_l = FT_r;
+        gU_l = gU_r;
+        /* contributions to the global constraints */
+        contrib[RISER_NG * i + 0] = eps * c->rho_s * U * vol / (s->Vtot * c->Gs);
+        contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->Vtot * c->Vs);
+        contrib[RISER_NG * i + 2] = 0.0;
+    }
+    {
+        const double VN = x[NV * L + 1];
+        double target;
+        if (c->gas_wall == GASWALL_RESOLVED) {
+            target = sqrt(fabs(nu_g * VN / dw));
+        } else {
+            ktc_loglaw_params lp;
+            ktc_loglaw_params_default(&lp);
+            if ((st = ktc_loglaw_utau(&lp, fabs(VN), dw, nu_g, &target, NULL, NULL)))
+                return st;
+        }
+        contrib[RISER_NG * L + 2] = (ut - target) / s->u_ref;
+    }
+    for (int g = 0; g < RISER_NG; ++g) {
+        double sum = 0;
+        for (int i = 0; i < N; ++i)
+            sum += contrib[RISER_NG * i + g];
+        F[s->n + g] = g < 2 ? sum - 1.0 : sum;
+        absF[s->n + g] = 1.0;
+    }
+    /* row scales: the sum of term magnitudes, floored at 1% of the mean over
+     * the same equation's cells, so that rows whose terms all vanish (axis)
+     * do not dominate the norm */
+    for (int a = 0; a < NV; ++a) {
+        double mean = 0;
+        for (int i = 0; i < N; ++i)
+            mean += absF[NV * i + a];
+        mean /= N;
+        for (int i = 0; i < N; ++i)
+            if (absF[NV * i + a] < 1e-2 * mean)
+                absF[NV * i + a] = 1e-2 * mean;
+    }
+    for (int k = 0; k < s->nt; ++k)
+        if (!isfinite(F[k]) || !isfinite(absF[k]))
+            return KTC_ERANGE;
+    return KTC_OK;
+}
+
+void riser_reset(riser_solver *s)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    const double nu = c->mu / c->rho_g, Dh = c->geometry == GEOM_PIPE ? 2 * c->R : 4 * c->R;
+    const double Re = c->Vs * Dh / nu, f = 0.316 * pow(Re, -0.25);
+    const double tauw = f * c->rho_g * c->Vs * c->Vs / 8.0;
+    s->u_ref = sqrt(tauw / c->rho_g);
+    /* terminal velocity from the drag law (fixed point) */
+    double vt = 0.5;
+    for (int k = 0; k < 100; ++k) {
+        double bpe;
+        if (ktc_drag_wenyu(0.0, c->rho_g, c->mu, c->d, vt, NULL, &bpe))
+            break;
+        vt = 0.5 * vt + 0.5 * (c->rho_s - c->rho_g) * c->g / bpe;
+    }
+    double Um = c->Vs - vt;
+    if (Um < 0.3 * c->Vs)
+        Um = 0.3 * c->Vs;
+    double eps0 = c->Gs / (c->rho_s * Um);
+    if (eps0 > 0.3)
+        eps0 = 0.3;
+    if (eps0 < 1e-10)
+        eps0 = 1e-10;
+    double shape_mean = 0;
+    for (int i = 0; i < N; ++i)
+        shape_mean += pow(1.0 - s->rc[i] / c->R, 1.0 / 7.0) * s->vol[i];
+    shape_mean /= s->Vtot;
+    const double T0 = 0.05;
+    s->x[s->n] = -(eps0 * c->rho_s * c->g + (c->geometry == GEOM_PIPE ? 2.0 : 1.0) * tauw / c->R);
+    for (int i = 0; i < N; ++i) {
+        double sh = pow(1.0 - s->rc[i] / c->R, 1.0 / 7.0) / shape_mean;
+        double V = c->Vs / (1 - eps0) * sh;
+        s->x[NV * i] = Um * (0.2 + 0.8 * sh);
+        s->x[NV * i + 1] = V;
+        s->x[NV * i + 2] = log(T0);
+        s->eps_guess[i] = eps0;
+    }
+    ktc_radial_params rp;
+    radial_params(c, &rp);
+    double P0 = 1.0;
+    ktc_particle_pressure(&rp, eps0, T0, c->rho_s, c->e, &P0, NULL, NULL);
+    s->x[s->n + 1] = log(P0);
+    s->x[s->n + 2] = s->u_ref;
+    /* Better start: the local algebraic granular energy balance of each cell
+     * (gas source = collisional + drag dissipation, no transport) on the
+     * evaluated eddy viscosity, then P0 chosen so that the solids flux matches.
+     * Three sweeps of this fixed point are enough for a start. */
+    for (int sweep = 0; sweep < 3; ++sweep) {
+        if (evaluate(s, s->x, s->F, s->absF, s->contrib))
+            break;
+        ktc_gas_source_params gsp;
+        ktc_gas_source_params_default(&gsp);
+        gsp.c_source = c->c_source;
+        gsp.fluctuations = c->source_fluctuations;
+        for (int i = 0; i < N; ++i) {
+            const double dU = s->x[NV * i] - s->x[NV * i + 1];
+            double lo = 1e-8, hi = 1e3;
+            for (int k = 0; k < 60 && c->gas_source; ++k) {
+                double T = sqrt(lo * hi), S = 0, gam = 0, beta, bpe, ur, g0;
+                ktc_radial_g0(&rp, s->eps[i], &g0, NULL);
+                ktc_slip_speed(dU, T, c->drag_fluctuations, &ur);
+                ktc_drag_wenyu(s->eps[i], c->rho_g, c->mu, c->d, ur, &beta, &bpe);
+                ktc_gas_source(&gsp, s->eps[i], c->mu + s->mutc[i], c->rho_s, c->d, dU * dU, T, &S, NULL);
+                if (c->collisional_dissipation)
+                    ktc_collisional_dissipation(s->eps[i], T, g0, c->rho_s, c->d, c->e, &gam, NULL);
+                if (S > (gam + 3.0 * beta) * T)
+                    lo = T;
+                else
+                    hi = T;
+            }
+            double T = c->gas_source ? sqrt(lo * hi) : T0;
+            if (T < 1e-6)
+                T = 1e-6;
+            s->x[NV * i + 2] = log(T);
+        }
+        /* P0 from the solids flux, by bisection in ln P0 */
+        double lo = log(1e-12), hi = log(1e8);
+        for (int k = 0; k < 80; ++k) {
+            double mid = 0.5 * (lo + hi), flux = 0;
+            for (int i = 0; i < N; ++i) {
+                double e_i;
+                if (eps_from_pressure(c, &rp, exp(mid), exp(s->x[NV * i + 2]), s->eps_guess[i], &e_i))
+                    e_i = 0;
+                s->eps_guess[i] = e_i;
+                flux += e_i * c->rho_s * s->x[NV * i] * s->vol[i];
+            }
+            if (flux / s->Vtot > c->Gs)
+                hi = mid;
+            else
+                lo = mid;
+        }
+        s->x[s->n + 1] = 0.5 * (lo + hi);
+    }
+    s->have_state = 0;
+}
+
+/* Jacobian by coloured finite differences, factorised; returns 0 or status. */
+static int jacobian(riser_solver *s, const double *x, const double *F, const double *contrib,
+                    double ptc_shift, const double *w)
+{
+    const int n = s->n, nt = s->nt, N = s->N;
+    gsl_matrix_set_zero(s->AB);
+    memcpy(s->xt, x, (size_t)nt * sizeof(double));
+    for (int j = 0; j < nt; ++j)
+        s->h[j] = 1e-7 * (fabs(x[j]) + (j < n ? (j % NV == 2 ? 1.0 : s->c.Vs) : 1.0));
+    s->h[n] = 1e-7 * (fabs(x[n]) + 10.0);
+    s->h[n + 2] = 1e-7 * (fabs(x[n + 2]) + s->u_ref);
+    const int ncol = LB + UB + 1;
+    for (int color = 0; color < ncol; ++color) {
+        for (int j = color; j < n; j += ncol)
+            s->xt[j] = x[j] + s->h[j];
+        int st = evaluate(s, s->xt, s->Ft, s->w + 0 /* unused scratch */, s->contribt);
+        if (st) {
+            /* try the other side */
+            for (int j = color; j < n; j += ncol)
+                s->xt[j] = x[j] - s->h[j], s->h[j] = -s->h[j];
+            st = evaluate(s, s->xt, s->Ft, s->w, s->contribt);
+            if (st)
+                return st;
+        }
+        for (int j = color; j < n; j += ncol) {
+            const int cell = j / NV;
+            const int i0 = j - UB < 0 ? 0 : j - UB, i1 = j + LB >= n ? n - 1 : j + LB;
+            for (int i = i0; i <= i1; ++i)
+                gsl_matrix_set(s->AB, (size_t)j, (size_t)(UB + LB + i - j), (s->Ft[i] - F[i]) / s->h[j]);
+            for (int g = 0; g < RISER_NG; ++g)
+                gsl_matrix_set(s->Cm, (size_t)g, (size_t)j,
+                               (s->contribt[RISER_NG * cell + g] - contrib[RISER_NG * cell + g]) / s->h[j]);
+            s->xt[j] = x[j];
+            if (s->h[j] < 0)
+                s->h[j] = -s->h[j];
+        }
+    }
+    for (int g = 0; g < RISER_NG; ++g) {
+        const int j = n + g;
+        s->xt[j] = x[j] + s->h[j];
+        int st = evaluate(s, s->xt, s->Ft, s->w, s->contribt);
+        s->xt[j] = x[j];
+        if (st)
+            return st;
+        for (int i = 0; i < n; ++i)
+            gsl_matrix_set(s->Bm, (size_t)i, (size_t)g, (s->Ft[i] - F[i]) / s->h[j]);
+        for (int k = 0; k < RISER_NG; ++k)
+            gsl_matrix_set(s->Dm, (size_t)k, (size_t)g, (s->Ft[n + k] - F[n + k]) / s->h[j]);
+    }
+    (void)N;
+    if (ptc_shift > 0) {
+        /* pseudo-transient continuation: J + (1/dt) M with M = |diag(J)| */
+        (void)w;
+        for (int i = 0; i < n; ++i)
+            *gsl_matrix_ptr(s->AB, (size_t)i, UB + LB) *= 1.0 + ptc_shift;
+    }
+    if (s->skip_factor)
+        return KTC_OK;
+    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    int gst = gsl_linalg_LU_band_decomp((size_t)n, LB, UB, s->AB, s->piv);
+    gsl_set_error_handler(old);
+    return gst ? KTC_ESINGULAR : KTC_OK;
+}
+
+/* Solve J dx = -F with the factorised band block and the bordered globals. */
+static int bordered_solve(riser_solver *s, const double *F, double *dx)
+{
+    const int n = s->n;
+    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    int st = 0;
+    gsl_vector_view y = gsl_vector_view_array(dx, (size_t)n);
+    for (int i = 0; i < n; ++i)
+        dx[i] = -F[i];
+    st |= gsl_linalg_LU_band_svx(LB, UB, s->AB, s->piv, &y.vector);
+    /* Z = A^-1 B, column by column (stored back into B) */
+    double *col = s->Ft; /* scratch, length >= n */
+    for (int g = 0; g < RISER_NG; ++g) {
+        for (int i = 0; i < n; ++i)
+            col[i] = gsl_matrix_get(s->Bm, (size_t)i, (size_t)g);
+        gsl_vector_view cv = gsl_vector_view_array(col, (size_t)n);
+        st |= gsl_linalg_LU_band_svx(LB, UB, s->AB, s->piv, &cv.vector);
+        for (int i = 0; i < n; ++i)
+            gsl_matrix_set(s->Bm, (size_t)i, (size_t)g, col[i]);
+    }
+    /* Schur complement S = D - C Z, rhs = -F_g - C y */
+    double rhs[RISER_NG];
+    for (int k = 0; k < RISER_NG; ++k) {
+        double r = -F[n + k];
+        for (int i = 0; i < n; ++i)
+            r -= gsl_matrix_get(s->Cm, (size_t)k, (size_t)i) * dx[i];
+        rhs[k] = r;
+        for (int g = 0; g < RISER_NG; ++g) {
+            double v = gsl_matrix_get(s->Dm, (size_t)k, (size_t)g);
+            for (int i = 0; i < n; ++i)
+                v -= gsl_matrix_get(s->Cm, (size_t)k, (size_t)i) * gsl_matrix_get(s->Bm, (size_t)i, (size_t)g);
+            gsl_matrix_set(s->Sm, (size_t)k, (size_t)g, v);
+        }
+    }
+    int sign;
+    gsl_vector_view rv = gsl_vector_view_array(rhs, RISER_NG);
+    st |= gsl_linalg_LU_decomp(s->Sm, s->perm, &sign);
+    st |= gsl_linalg_LU_svx(s->Sm, s->perm, &rv.vector);
+    gsl_set_error_handler(old);
+    for (int g = 0; g < RISER_NG; ++g)
+        dx[n + g] = rhs[g];
+    for (int i = 0; i < n; ++i)
+        for (int g = 0; g < RISER_NG; ++g)
+            dx[i] -= gsl_matrix_get(s->Bm, (size_t)i, (size_t)g) * rhs[g];
+    for (int k = 0; k < s->nt; ++k)
+        if (!isfinite(dx[k]))
+            return KTC_ESINGULAR;
+    return st ? KTC_ESINGULAR : KTC_OK;
+}
+
+static double merit(const riser_solver *s, const double *F, const double *w)
+{
+    double m = 0;
+    for (int k = 0; k < s->nt; ++k) {
+        double v = F[k] / w[k];
+        m += v * v;
+    }
+    return m;
+}
+
+static double max_scaled(const riser_solver *s, const double *F, const double *absF)
+{
+    double m = 0;
+    for (int k = 0; k < s->nt; ++k) {
+        double v = fabs(F[k]) / (absF[k] + 1e-300);
+        if (v > m)
+            m = v;
+    }
+    return m;
+}
+
+/* One Newton solve at the current case parameters, from s->x. */
+static int newton(riser_solver *s, riser_result *res, double t_end, int *used_damping, int *used_ptc)
+{
+    const riser_case *c = &s->c;
+    int st = evaluate(s, s->x, s->F, s->absF, s->contrib);
+    if (st) {
+        snprintf(s->fail, sizeof s->fail, "closure error at the initial state: %s", ktc_strerror(st));
+        return st;
+    }
+    memcpy(s->eps_guess, s->eps, (size_t)s->N * sizeof(double));
+    double dt_ptc = 0.0; /* 0: plain Newton; > 0: pseudo-transient shift 1/dt */
+    int nfail = 0;
+    for (int it = 0; it < c->max_iter; ++it) {
+        double r = max_scaled(s, s->F, s->absF);
+        res->max_scaled_residual = r;
+        if (c->verbose) {
+            int kw = 0;
+            for (int k = 0; k < s->nt; ++k)
+                if (fabs(s->F[k]) / (s->absF[k] + 1e-300) > fabs(s->F[kw]) / (s->absF[kw] + 1e-300))
+                    kw = k;
+            fprintf(stderr, "  iter %3d  max scaled residual %.3e (row %d: %s %d)  dpdz %.6g  Tmax %.3g  %s\n", it, r,
+                    kw, kw >= s->n ? "global" : (kw % NV == 0 ? "U" : kw % NV == 1 ? "V" : "T"),
+                    kw >= s->n ? kw - s->n : kw / NV, -s->x[s->n], s->T[0],
+                    dt_ptc > 0 ? "(pseudo-transient)" : "");
+        }
+        if (r < c->tol && dt_ptc == 0.0)
+            return KTC_OK;
+        if (now_s() > t_end) {
+            snprintf(s->fail, sizeof s->fail, "time limit %.3g s reached after %d iterations (scaled residual %.2e)",
+                     c->time_limit, res->newton_iterations, r);
+            return KTC_ENOCONV;
+        }
+        memcpy(s->w, s->absF, (size_t)s->nt * sizeof(double));
+        for (int k = 0; k < s->nt; ++k)
+            s->w[k] += 1e-300;
+        /* keep a private copy of the weights: jacobian() uses s->w as scratch */
+        double *w = malloc((size_t)s->nt * sizeof(double));
+        memcpy(w, s->w, (size_t)s->nt * sizeof(double));
+        st = jacobian(s, s->x, s->F, s->contrib, dt_ptc, w);
+        res->jacobians++;
+        if (!st)
+            st = bordered_solve(s, s->F, s->dx);
+        if (st) {
+            free(w);
+            snprintf(s->fail, sizeof s->fail, "singular Jacobian at iteration %d", it);
+            return st;
+        }
+        /* step limits: ln T and ln P0 by at most 1.5, velocities by 0.5 Vs */
+        double lam = 1.0;
+        for (int k = 0; k < s->n; ++k) {
+            double lim = (k % NV == 2) ? 1.5 : 0.5 * c->Vs + 0.5 * fabs(s->x[k]);
+            if (fabs(s->dx[k]) * lam > lim)
+                lam = lim / fabs(s->dx[k]);
+        }
+        if (fabs(s->dx[s->n + 1]) * lam > 1.5)
+            lam = 1.5 / fabs(s->dx[s->n + 1]);
+        if (lam < 1.0)
+            *used_damping = 1;
+        const double m0 = merit(s, s->F, w);
+        int accepted = 0;
+        for (int ls = 0; ls < 12; ++ls) {
+            for (int k = 0; k < s->nt; ++k)
+                s->xt[k] = s->x[k] + lam * s->dx[k];
+            st = evaluate(s, s->xt, s->Ft, s->absF, s->contribt);
+            if (!st) {
+                double m1 = merit(s, s->Ft, w);
+                if (m1 <= (1.0 - 1e-4 * lam) * m0 || (dt_ptc > 0 && m1 < 4.0 * m0)) {
+                    accepted = 1;
+                    if (dt_ptc > 0) {
+                        double ratio = sqrt(m0 / (m1 + 1e-300));
+                        dt_ptc /= (ratio > 10 ? 10 : ratio < 0.3 ? 0.3 : ratio);
+                        if (dt_ptc < 1e-6)
+                            dt_ptc = 0.0; /* back to Newton */
+                    }
+                    break;
+                }
+            }
+            lam *= 0.5;
+            *used_damping = 1;
+        }
+        free(w);
+        res->newton_iterations++;
+        if (!accepted) {
+            if (dt_ptc == 0.0) {
+                dt_ptc = 1.0;
+                *used_ptc = 1;
+            } else {
+                dt_ptc *= 4.0;
+            }
+            if (++nfail > 30) {
+                snprintf(s->fail, sizeof s->fail,
+                         "no descent step after damping and pseudo-transient continuation (%d failures)", nfail);
+                return KTC_ENOCONV;
+            }
+            st = evaluate(s, s->x, s->F, s->absF, s->contrib);
+            if (st)
+                return st;
+            continue;
+        }
+        memcpy(s->x, s->xt, (size_t)s->nt * sizeof(double));
+        memcpy(s->F, s->Ft, (size_t)s->nt * sizeof(double));
+        memcpy(s->contrib, s->contribt, (size_t)s->N * RISER_NG * sizeof(double));
+        memcpy(s->eps_guess, s->eps, (size_t)s->N * sizeof(double));
+    }
+    snprintf(s->fail, sizeof s->fail, "no convergence in %d iterations (scaled residual %.2e)",
+             c->max_iter, res->max_scaled_residual);
+    return KTC_ENOCONV;
+}
+
+static void finish(riser_solver *s, riser_result *res)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    evaluate(s, s->x, s->F, s->absF, s->contrib);
+    riser_profiles *p = &s->prof;
+    double me = 0, ms = 0, mg = 0, pr = 0, sr = 0, dc = 0, dd = 0;
+    ktc_radial_params rp;
+    radial_params(c, &rp);
+    for (int i = 0; i < N; ++i) {
+        p->r[i] = s->rc[i];
+        p->eps[i] = s->eps[i];
+        p->U[i] = s->x[NV * i];
+        p->V[i] = s->x[NV * i + 1];
+        p->T[i] = s->T[i];
+        ktc_particle_pressure(&rp, s->eps[i], s->T[i], c->rho_s, c->e, &p->Ps[i], NULL, NULL);
+        p->nu_s[i] = s->nus[i];
+        p->kappa[i] = s->kap[i];
+        p->mu_t[i] = s->mutc[i];
+        p->beta[i] = s->beta[i];
+        p->Gr[i] = s->eps[i] * c->rho_s * p->U[i];
+        p->prod[i] = s->prod[i];
+        p->src[i] = s->S[i];
+        p->diss_coll[i] = s->gam[i] * s->T[i];
+        p->diss_drag[i] = c->drag_dissipation ? 3.0 * s->beta[i] * s->T[i] : 0.0;
+        p->t12x[i] = s->t12x[i];
+        p->t2c[i] = s->t2c[i];
+        me += s->eps[i] * s->vol[i];
+        ms += p->Gr[i] * s->vol[i];
+        mg += (1 - s->eps[i]) * p->V[i] * s->vol[i];
+        pr += p->prod[i] * s->vol[i];
+        sr += p->src[i] * s->vol[i];
+        dc += p->diss_coll[i] * s->vol[i];
+        dd += p->diss_drag[i] * s->vol[i];
+    }
+    const double Vt = s->Vtot;
+    res->mean_eps = me / Vt;
+    res->flux_error_solids = fabs(ms / Vt - c->Gs) / c->Gs;
+    res->flux_error_gas = fabs(mg / Vt - c->Vs) / c->Vs;
+    res->dpdz = -s->x[s->n];
+    res->P0 = exp(s->x[s->n + 1]);
+    res->u_tau = s->x[s->n + 2];
+    res->wall_shear_gas = s->tauw_g;
+    res->wall_shear_solids = s->tauw_s;
+    /* integrated energy balance per unit length (pipe: per radian, x 2 pi below) */
+    const double geo = c->geometry == GEOM_PIPE ? 2.0 * M_PI : 2.0;
+    const double wall = s->af[N] * (s->qgen_w - s->qdiss_w);
+    res->energy_production = geo * pr;
+    res->energy_source = geo * sr;
+    res->energy_diss_coll = geo * dc;
+    res->energy_diss_drag = geo * dd;
+    res->energy_wall_flux = geo * wall;
+    const double in = pr + sr + (wall > 0 ? wall : 0), out = dc + dd + (wall < 0 ? -wall : 0);
+    res->energy_imbalance = fabs(in - out) / (in + out + 1e-300);
+}
+
+int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
+{
+    const double t0 = now_s();
+    memset(res, 0, sizeof *res);
+    const riser_case target = *c;
+    s->c = target;
+    const double t_end = t0 + c->time_limit;
+    int damp = 0, ptc = 0;
+    double *x0 = malloc((size_t)s->nt * sizeof(double));
+    double *eg0 = malloc((size_t)s->N * sizeof(double));
+    memcpy(x0, s->x, (size_t)s->nt * sizeof(double));
+    memcpy(eg0, s->eps_guess, (size_t)s->N * sizeof(double));
+    int st = newton(s, res, t_end, &damp, &ptc);
+    int cont = 0;
+    char first_fail[256];
+    snprintf(first_fail, sizeof first_fail, "%s", s->fail);
+    if (st && now_s() < t_end) {
+        /* continuation in e: from e = 1 (elastic) toward the target, from the start state */
+        cont = 1;
+        memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
+        memcpy(s->eps_guess, eg0, (size_t)s->N * sizeof(double));
+        double e_done = -1, step = 1.0 - target.e;
+        double e_try = 1.0;
+        st = KTC_OK;
+        while (now_s() < t_end) {
+            s->c.e = e_try;
+            memcpy(x0, s->x, (size_t)s->nt * sizeof(double));
+            memcpy(eg0, s->eps_guess, (size_t)s->N * sizeof(double));
+            int st2 = newton(s, res, t_end, &damp, &ptc);
+            if (!st2) {
+                e_done = e_try;
+                if (e_done == target.e)
+                    break;
+                step *= 1.5;
+                e_try = e_done - step < target.e ? target.e : e_done - step;
+            } else {
+                memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
+                memcpy(s->eps_guess, eg0, (size_t)s->N * sizeof(double));
+                if (e_done < 0) {
+                    st = st2;
+                    break; /* even the elastic start failed */
+                }
+                step *= 0.25;
+                if (step < 1e-6) {
+                    st = st2;
+                    break;
+                }
+                e_try = e_done - step < target.e ? target.e : e_done - step;
+            }
+        }
+        if (e_done != target.e && !st)
+            st = KTC_ENOCONV;
+        if (st)
+            snprintf(s->fail + strlen(s->fail), sizeof s->fail - strlen(s->fail),
+                     "; continuation in e reached e = %.6g", e_done);
+        s->c = target;
+    }
+    free(x0);
+    free(eg0);
+    snprintf(res->strategy, sizeof res->strategy, "%s%s%s%s", "newton", damp ? "+damping" : "",
+             ptc ? "+pseudo-transient" : "", cont ? "+continuation-in-e" : "");
+    res->wall_time_s = now_s() - t0;
+    if (st) {
+        res->converged = 0;
+        snprintf(res->message, sizeof res->message, "%s%s%s", first_fail,
+                 cont ? "; then " : "", cont ? s->fail : "");
+        return st;
+    }
+    finish(s, res);
+    res->converged = res->max_scaled_residual < c->tol && res->flux_error_solids < 1e-8 &&
+                     res->flux_error_gas < 1e-8;
+    for (int i = 0; i < s->N; ++i)
+        if (!(s->eps[i] > 0 && s->eps[i] < c->eps_max && s->T[i] > 0))
+            res->converged = 0;
+    snprintf(res->message, sizeof res->message, "%s",
+             res->converged ? "converged" : "converged residual but an invariant failed");
+    s->have_state = 1;
+    res->wall_time_s = now_s() - t0;
+    return res->converged ? 0 : KTC_ENOCONV;
+}
+
+const riser_profiles *riser_get_profiles(const riser_solver *s, int *ncells)
+{
+    if (ncells)
+        *ncells = s->N;
+    return &s->prof;
+}
+
+/* Directional-derivative check of the coloured Jacobian at the current state:
+ * returns max_k |(J v)_k - (F(x + t v) - F(x))_k / t| / max_k |(J v)_k|.
+ * Used by the tests to prove the coloured Jacobian is the true one. */
+double riser_check_jacobian(riser_solver *s, unsigned seed)
+{
+    const int n = s->n, nt = s->nt;
+    if (evaluate(s, s->x, s->F, s->absF, s->contrib))
+        return INFINITY;
+    memcpy(s->eps_guess, s->eps, (size_t)s->N * sizeof(double));
+    s->skip_factor = 1;
+    int st = jacobian(s, s->x, s->F, s->contrib, 0.0, s->absF);
+    s->skip_factor = 0;
+    if (st)
+        return INFINITY;
+    double *v = malloc((size_t)nt * sizeof(double)), *Jv = calloc((size_t)nt, sizeof(double));
+    srand(seed);
+    for (int k = 0; k < nt; ++k)
+        v[k] = ((double)rand() / RAND_MAX - 0.5) * (k < n ? 0.1 : (k == n ? 10.0 : 0.01));
+    for (int i = 0; i < n; ++i) {
+        for (int j = i - LB; j <= i + UB; ++j)
+            if (j >= 0 && j < n)
+                Jv[i] += gsl_matrix_get(s->AB, (size_t)j, (size_t)(UB + LB + i - j)) * v[j];
+        for (int g = 0; g < RISER_NG; ++g)
+            Jv[i] += gsl_matrix_get(s->Bm, (size_t)i, (size_t)g) * v[n + g];
+    }
+    for (int k = 0; k < RISER_NG; ++k) {
+        for (int j = 0; j < n; ++j)
+            Jv[n + k] += gsl_matrix_get(s->Cm, (size_t)k, (size_t)j) * v[j];
+        for (int g = 0; g < RISER_NG; ++g)
+            Jv[n + k] += gsl_matrix_get(s->Dm, (size_t)k, (size_t)g) * v[n + g];
+    }
+    const double t = 1e-6;
+    for (int k = 0; k < nt; ++k)
+        s->xt[k] = s->x[k] + t * v[k];
+    double err = 0;
+    if (evaluate(s, s->xt, s->Ft, s->w, s->contribt))
+        err = INFINITY;
+    double jmax = 0;
+    int kmax = -1;
+    for (int k = 0; k < nt; ++k) {
+        double fd = (s->Ft[k] - s->F[k]) / t;
+        double e = fabs(fd - Jv[k]) / (s->absF[k] + 1e-300);
+        if (e > err) {
+            err = e;
+            kmax = k;
+        }
+        if (fabs(Jv[k]) / (s->absF[k] + 1e-300) > jmax)
+            jmax = fabs(Jv[k]) / (s->absF[k] + 1e-300);
+    }
+    if (getenv("RISER_DEBUG_JAC"))
+        fprintf(stderr, "jacobian check: worst row %d of %d (cell %d, eq %d)\n", kmax, nt, kmax / NV, kmax % NV);
+    free(v);
+    free(Jv);
+    return err / (jmax + 1e-300);
+}

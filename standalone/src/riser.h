@@ -1,0 +1,53 @@
+/* Fully developed gas-solid riser flow: discretisation and Newton solver. */
+#ifndef RISER_RISER_H
+#define RISER_RISER_H
+
+#include <stddef.h>
+#include "case.h"
+
+#define RISER_NG 3 /* global unknowns: dP/dz, ln P0, u_tau */
+
+typedef struct riser_profiles {
+    /* per cell */
+    double *r, *eps, *U, *V, *T, *Ps, *nu_s, *kappa, *mu_t, *beta, *Gr;
+    double *prod, *src, *diss_coll, *diss_drag, *t12x, *t2c;
+} riser_profiles;
+
+typedef struct riser_result {
+    int converged;
+    char message[512];     /* why it stopped */
+    char strategy[128];    /* newton | damped newton | pseudo-transient | continuation in e */
+    int newton_iterations;
+    int jacobians;
+    double wall_time_s;
+    double max_scaled_residual;
+    double flux_error_solids, flux_error_gas; /* relative */
+    double dpdz;            /* -dP/dz, Pa/m (pressure drop per length) */
+    double P0;              /* particle pressure level, Pa */
+    double u_tau;
+    double mean_eps;
+    double wall_shear_gas, wall_shear_solids; /* Pa */
+    double energy_production, energy_source, energy_diss_coll, energy_diss_drag,
+        energy_wall_flux, energy_imbalance; /* integrated, W per m of pipe (per radian for pipe: x 2 pi) */
+} riser_result;
+
+typedef struct riser_solver riser_solver;
+
+/* Allocate for a case; NULL on bad grid. */
+riser_solver *riser_create(const riser_case *c);
+void riser_free(riser_solver *s);
+
+/* Solve from the current state (initial guess on first call, else the last
+ * solution, for continuation). Returns 0 if converged. */
+int riser_solve(riser_solver *s, const riser_case *c, riser_result *res);
+
+/* Profiles of the current state (valid after riser_solve). */
+const riser_profiles *riser_get_profiles(const riser_solver *s, int *ncells);
+
+/* Reset to the built-in initial guess. */
+void riser_reset(riser_solver *s);
+
+/* Relative error of J^-1 applied to a finite-difference J v (test aid). */
+double riser_check_jacobian(riser_solver *s, unsigned seed);
+
+#endif
