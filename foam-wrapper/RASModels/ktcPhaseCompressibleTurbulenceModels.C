@@ -40,4 +40,12 @@ makeTurbulenceModel
     ktcPeiranoLecknerKineticTheory
 );
 
+#include "ktcMixingLengthPsi.H"
+makeTurbulenceModel
+(
+    phaseModelPhaseCompressibleTurbulenceModel,
+    RAS,
+    ktcMixingLengthPsi
+);
+
 // ************************************************************************* //
