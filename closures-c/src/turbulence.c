@@ -197,3 +197,20 @@ int ktc_mixing_length_psi_array(size_t n, const double *y, double R, const doubl
     }
     return KTC_OK;
 }
+
+int ktc_eddy_viscosity_reichardt(double rho, double kappa, double u_tau, double R, double y,
+                                 double *mu_t)
+{
+    int st;
+    if ((st = ktc_check_pos(rho)))
+        return st;
+    KTC_FINITE(kappa);
+    KTC_FINITE(u_tau);
+    KTC_FINITE(R);
+    KTC_FINITE(y);
+    KTC_REQUIRE(kappa > 0.0 && kappa < 1.0 && u_tau >= 0.0 && R > 0.0, KTC_EPARAM);
+    KTC_REQUIRE(y >= 0.0 && y <= R, KTC_EPARAM);
+    const double xi = 1.0 - y / R, x2 = xi * xi;
+    ktc_put(mu_t, rho * kappa * u_tau * R * (1.0 - x2) * (1.0 + 2.0 * x2) / 6.0);
+    return KTC_OK;
+}

@@ -50,6 +50,7 @@ static const key_spec SPEC[] = {
     {"model.dragFluctuations", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(drag_fluctuations), "|u_r| = sqrt((U-V)^2 + 8T/pi) in the drag"},
     {"model.sourceFluctuations", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(source_fluctuations), "8T/pi term of (11) in the source"},
     {"model.cSource", K_NUM, "1", 0, 100, 0, 0, NULL, OFF(c_source), "multiplier of the paper's source constant"},
+    {"model.eddyViscosity", K_WORD, "mixingLength", 0, 0, 0, 0, "mixingLength|reichardt", OFF(eddy_model), "gas eddy viscosity: Nikuradse mixing length or Reichardt"},
     {"model.radial", K_WORD, "LunSavage", 0, 0, 0, 0, "LunSavage|CarnahanStarling", OFF(radial), "radial distribution"},
     {"grid.cells", K_INT, "200", 4, 100000, 0, 0, NULL, OFF(cells), "radial cells"},
     {"grid.clustering", K_NUM, "3", 0, 8, 0, 0, NULL, OFF(clustering), "tanh wall clustering (0 = uniform)"},

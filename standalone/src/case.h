@@ -22,6 +22,7 @@ typedef struct riser_case {
     int gas_source, psi, collisional_stresses, collisional_dissipation, drag_dissipation,
         shear_production, conduction, drag_fluctuations, source_fluctuations;
     double c_source;
+    int eddy_model;    /* 0 mixing length (Nikuradse), 1 Reichardt */
     int radial;        /* ktc_radial_model */
     /* grid and solver */
     int cells;

@@ -14,7 +14,7 @@
 
 #include "ktc/ktc.h"
 
-#define NV 3  /* unknowns per cell: U, V, ln T */
+#define NV 3  /* unknowns per cell: U, V, q = logit(eps/eps_max) */
 #define LB 5  /* band width: cells i-1..i+1 with NV = 3 */
 #define UB 5
 
@@ -32,6 +32,8 @@ struct riser_solver {
     gsl_permutation *perm;
     int have_state;
     int skip_factor; /* test aid: leave the band matrix unfactorised */
+    /* homotopy: energy rows are theta F_energy + (1 - theta) wT (ln T - ln Tref) */
+    double theta, *wT, *lnTref;
     double u_ref;
     riser_profiles prof;
     char fail[256];
@@ -70,6 +72,9 @@ riser_solver *riser_create(const riser_case *c)
     for (size_t k = 0; k < sizeof carr / sizeof carr[0]; ++k)
         *carr[k] = dalloc(Nz);
     s->rf = dalloc(Nz + 1);
+    s->wT = dalloc(Nz);
+    s->lnTref = dalloc(Nz);
+    s->theta = 1.0;
     s->af = dalloc(Nz + 1);
     s->mutf = dalloc(Nz + 1);
     s->AB = gsl_matrix_alloc((size_t)s->n, 2 * LB + UB + 1);
@@ -113,7 +118,7 @@ void riser_free(riser_solver *s)
     double *all[] = {s->x, s->xt, s->F, s->Ft, s->absF, s->w, s->dx, s->h, s->contrib,
                      s->contribt, s->rc, s->vol, s->eps_guess, s->eps, s->T, s->g0, s->beta,
                      s->mus, s->Kt, s->gam, s->S, s->mutc, s->prod, s->nus, s->kap, s->t12x,
-                     s->t2c, s->rf, s->af, s->mutf, s->prof.r, s->prof.eps, s->prof.U,
+                     s->t2c, s->rf, s->af, s->mutf, s->wT, s->lnTref, s->prof.r, s->prof.eps, s->prof.U,
                      s->prof.V, s->prof.T, s->prof.Ps, s->prof.nu_s, s->prof.kappa, s->prof.mu_t,
                      s->prof.beta, s->prof.Gr, s->prof.prod, s->prof.src, s->prof.diss_coll,
                      s->prof.diss_drag, s->prof.t12x, s->prof.t2c};
@@ -188,16 +193,23 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
     /* cell stage */
     for (int i = 0; i < N; ++i) {
         const double U = x[NV * i], V = x[NV * i + 1];
-        const double T = exp(x[NV * i + 2]);
+        /* eps = eps_max / (1 + exp(-q)) stays in (0, eps_max); T from the
+         * constant particle pressure, T = P0 / coeff(eps) (eq. 4), is > 0 */
+        const double q = x[NV * i + 2];
+        const double eps = c->eps_max / (1.0 + exp(-q));
+        double g0, g0p, pc;
+        if (!(eps > 0.0))
+            return KTC_EEPS;
+        if ((st = ktc_radial_g0(&rp, eps, &g0, &g0p)) ||
+            (st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, g0p, c->rho_s, c->e, &pc, NULL)))
+            return st;
+        const double T = P0 / pc;
         if (!isfinite(T) || T <= 0)
             return KTC_ETEMP;
-        double eps;
-        if ((st = eps_from_pressure(c, &rp, P0, T, s->eps_guess[i], &eps)))
-            return st;
         s->eps[i] = eps;
         s->T[i] = T;
-        double g0, ur, beta, bpe;
-        if ((st = ktc_radial_g0(&rp, eps, &g0, NULL)) ||
+        double ur, beta, bpe;
+        if (
             (st = ktc_slip_speed(U - V, T, c->drag_fluctuations, &ur)) ||
             (st = ktc_drag_wenyu(eps, c->rho_g, c->mu, c->d, ur, &beta, &bpe)))
             return st;
@@ -229,13 +241,18 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
             return st;
         l *= fvd;
         const double dVdr = (x[NV * f + 1] - x[NV * (f - 1) + 1]) / (s->rc[f] - s->rc[f - 1]);
-        if ((st = ktc_mixing_length_viscosity(c->rho_g, l, dVdr, &mut)))
+        if (c->eddy_model == 1) {
+            if ((st = ktc_eddy_viscosity_reichardt(c->rho_g, 0.41, fabs(ut), c->R, y, &mut)))
+                return st;
+            mut *= fvd * fvd;
+        } else if ((st = ktc_mixing_length_viscosity(c->rho_g, l, dVdr, &mut))) {
             return st;
+        }
         if (c->psi && (st = ktc_psi(0.5 * (s->eps[f - 1] + s->eps[f]), &psi, NULL)))
             return st;
         s->mutf[f] = psi * mut;
     }
-    s->mutf[0] = N > 1 ? s->mutf[1] : 0.0;
+    s->mutf[0] = N > 1 ? s->mutf[1] : 0.0; /* axis: extrapolated (dV/dr = 0 there) */
     s->mutf[N] = 0.0;
     for (int i = 0; i < N; ++i) {
         s->mutc[i] = 0.5 * (s->mutf[i] + s->mutf[i + 1]);
@@ -309,6 +326,11 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
         s->prod[i] = prod;
         F[NV * i + 2] = FT_r - FT_l + vol * (prod + s->S[i] - dcol - ddrag);
         absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * (prod + s->S[i] + dcol + ddrag);
+        if (s->theta < 1.0) {
+            const double hom = s->wT[i] * (log(T) - s->lnTref[i]);
+            F[NV * i + 2] = s->theta * F[NV * i + 2] + (1.0 - s->theta) * hom;
+            absF[NV * i + 2] = s->theta * absF[NV * i + 2] + (1.0 - s->theta) * s->wT[i];
+        }
         FU_l = FU_r;
         FV_l = FV_r;
         FT_l = FT_r;
@@ -391,7 +413,7 @@ void riser_reset(riser_solver *s)
         double V = c->Vs / (1 - eps0) * sh;
         s->x[NV * i] = Um * (0.2 + 0.8 * sh);
         s->x[NV * i + 1] = V;
-        s->x[NV * i + 2] = log(T0);
+        s->x[NV * i + 2] = log(eps0 / (c->eps_max - eps0));
         s->eps_guess[i] = eps0;
     }
     ktc_radial_params rp;
@@ -430,7 +452,7 @@ void riser_reset(riser_solver *s)
             double T = c->gas_source ? sqrt(lo * hi) : T0;
             if (T < 1e-6)
                 T = 1e-6;
-            s->x[NV * i + 2] = log(T);
+            s->T[i] = T;
         }
         /* P0 from the solids flux, by bisection in ln P0 */
         double lo = log(1e-12), hi = log(1e8);
@@ -438,7 +460,7 @@ void riser_reset(riser_solver *s)
             double mid = 0.5 * (lo + hi), flux = 0;
             for (int i = 0; i < N; ++i) {
                 double e_i;
-                if (eps_from_pressure(c, &rp, exp(mid), exp(s->x[NV * i + 2]), s->eps_guess[i], &e_i))
+                if (eps_from_pressure(c, &rp, exp(mid), s->T[i], s->eps_guess[i], &e_i))
                     e_i = 0;
                 s->eps_guess[i] = e_i;
                 flux += e_i * c->rho_s * s->x[NV * i] * s->vol[i];
@@ -449,6 +471,14 @@ void riser_reset(riser_solver *s)
                 lo = mid;
         }
         s->x[s->n + 1] = 0.5 * (lo + hi);
+        for (int i = 0; i < N; ++i) {
+            double e_i = s->eps_guess[i];
+            if (e_i < 1e-12)
+                e_i = 1e-12;
+            if (e_i > 0.999 * c->eps_max)
+                e_i = 0.999 * c->eps_max;
+            s->x[NV * i + 2] = log(e_i / (c->eps_max - e_i));
+        }
     }
     s->have_state = 0;
 }
@@ -504,10 +534,9 @@ static int jacobian(riser_solver *s, const double *x, const double *F, const dou
     }
     (void)N;
     if (ptc_shift > 0) {
-        /* pseudo-transient continuation: J + (1/dt) M with M = |diag(J)| */
-        (void)w;
+        /* pseudo-transient continuation: J - M/dt, M the physical mass matrix */
         for (int i = 0; i < n; ++i)
-            *gsl_matrix_ptr(s->AB, (size_t)i, UB + LB) *= 1.0 + ptc_shift;
+            *gsl_matrix_ptr(s->AB, (size_t)i, UB + LB) -= ptc_shift * w[i];
     }
     if (s->skip_factor)
         return KTC_OK;
@@ -588,8 +617,31 @@ static double max_scaled(const riser_solver *s, const double *F, const double *a
     return m;
 }
 
-/* One Newton solve at the current case parameters, from s->x. */
-static int newton(riser_solver *s, riser_result *res, double t_end, int *used_damping, int *used_ptc)
+/* Mass matrix of the pseudo-time derivative at the state of the last evaluation:
+ * U rows eps rho_s vol, V rows eps_g rho_g vol, energy rows (3/2) eps rho_s vol dT/dq. */
+static void mass_matrix(const riser_solver *s, double *M)
+{
+    for (int i = 0; i < s->N; ++i) {
+        M[NV * i] = s->eps[i] * s->c.rho_s * s->vol[i];
+        M[NV * i + 1] = (1.0 - s->eps[i]) * s->c.rho_g * s->vol[i];
+        /* T = P0/coeff(eps(q)): dT/dq = -T coeff'(eps)/coeff(eps) deps/dq */
+        ktc_radial_params rp;
+        radial_params(&s->c, &rp);
+        double g0, g0p, co, dco;
+        const double e = s->eps[i];
+        ktc_radial_g0(&rp, e, &g0, &g0p);
+        ktc_pressure_coeff(KTC_PRESSURE_LUN, e, g0, g0p, s->c.rho_s, s->c.e, &co, &dco);
+        const double deps_dq = e * (1.0 - e / s->c.eps_max);
+        M[NV * i + 2] = 1.5 * e * s->c.rho_s * s->vol[i] * (-s->T[i] * dco / co * deps_dq);
+    }
+}
+
+/* Newton's method from s->x at the current case parameters: full steps within
+ * bounds, Armijo backtracking on the scaled residual, and a pseudo-transient
+ * phase (implicit Euler in pseudo-time with the physical mass matrix, step
+ * grown by switched evolution relaxation) when backtracking fails. */
+static int newton(riser_solver *s, riser_result *res, double t_end, int *used_damping, int *used_ptc,
+                  double dt_start)
 {
     const riser_case *c = &s->c;
     int st = evaluate(s, s->x, s->F, s->absF, s->contrib);
@@ -598,103 +650,157 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
         return st;
     }
     memcpy(s->eps_guess, s->eps, (size_t)s->N * sizeof(double));
-    double dt_ptc = 0.0; /* 0: plain Newton; > 0: pseudo-transient shift 1/dt */
-    int nfail = 0;
+    const double dt0 = 1e-4, dt_newton = 1e3;
+    double dt = dt_start; /* 0: Newton; > 0: pseudo-time step, s */
+    if (dt > 0)
+        *used_ptc = 1;
+    double *w = malloc((size_t)s->nt * sizeof(double));
+    double *M = malloc((size_t)s->nt * sizeof(double));
+    int nfail = 0, rc = KTC_ENOCONV;
     for (int it = 0; it < c->max_iter; ++it) {
         double r = max_scaled(s, s->F, s->absF);
         res->max_scaled_residual = r;
         if (c->verbose) {
             int kw = 0;
             for (int k = 0; k < s->nt; ++k)
-                if (fabs(s->F[k]) / (s->absF[k] + 1e-300) > fabs(s->F[kw]) / (s->absF[kw] + 1e-300))
+                if (fabs(s->F[k]) / s->absF[k] > fabs(s->F[kw]) / s->absF[kw])
                     kw = k;
-            fprintf(stderr, "  iter %3d  max scaled residual %.3e (row %d: %s %d)  dpdz %.6g  Tmax %.3g  %s\n", it, r,
-                    kw, kw >= s->n ? "global" : (kw % NV == 0 ? "U" : kw % NV == 1 ? "V" : "T"),
-                    kw >= s->n ? kw - s->n : kw / NV, -s->x[s->n], s->T[0],
-                    dt_ptc > 0 ? "(pseudo-transient)" : "");
+            fprintf(stderr, "  iter %3d  scaled residual %.3e (row %d: %s %d)  dpdz %.6g  T_axis %.3g  T_wall %.3g  dt %.3g\n",
+                    it, r, kw, kw >= s->n ? "global" : (kw % NV == 0 ? "U" : kw % NV == 1 ? "V" : "T"),
+                    kw >= s->n ? kw - s->n : kw / NV, -s->x[s->n], s->T[0], s->T[s->N - 1], dt);
+            if (kw < s->n) {
+                evaluate(s, s->x, s->Ft, s->w, s->contribt);
+                int i = kw / NV;
+                fprintf(stderr, "        cell %d r/R %.4f eps %.4g T %.4g U %.4g V %.4g | vol*: prod %.3g src %.3g dcoll %.3g ddrag %.3g | K %.3g mus %.3g | F %.3g abs %.3g\n",
+                        i, s->rc[i] / c->R, s->eps[i], s->T[i], s->x[NV * i], s->x[NV * i + 1], s->vol[i] * s->prod[i],
+                        s->vol[i] * s->S[i], s->vol[i] * s->gam[i] * s->T[i], s->vol[i] * 3 * s->beta[i] * s->T[i],
+                        s->Kt[i], s->mus[i], s->F[kw], s->absF[kw]);
+                if (i > 0 && i < s->N - 1)
+                    fprintf(stderr, "        neighbours: T %.4g | %.4g | %.4g ; eps %.4g | %.4g | %.4g\n", s->T[i - 1], s->T[i], s->T[i + 1],
+                            s->eps[i - 1], s->eps[i], s->eps[i + 1]);
+            }
         }
-        if (r < c->tol && dt_ptc == 0.0)
-            return KTC_OK;
+        if (r < c->tol) {
+            rc = KTC_OK;
+            break;
+        }
         if (now_s() > t_end) {
-            snprintf(s->fail, sizeof s->fail, "time limit %.3g s reached after %d iterations (scaled residual %.2e)",
+            snprintf(s->fail, sizeof s->fail,
+                     "time limit %.3g s reached after %d iterations (scaled residual %.2e)",
                      c->time_limit, res->newton_iterations, r);
-            return KTC_ENOCONV;
+            break;
         }
-        memcpy(s->w, s->absF, (size_t)s->nt * sizeof(double));
-        for (int k = 0; k < s->nt; ++k)
-            s->w[k] += 1e-300;
-        /* keep a private copy of the weights: jacobian() uses s->w as scratch */
-        double *w = malloc((size_t)s->nt * sizeof(double));
-        memcpy(w, s->w, (size_t)s->nt * sizeof(double));
-        st = jacobian(s, s->x, s->F, s->contrib, dt_ptc, w);
+        memcpy(w, s->absF, (size_t)s->nt * sizeof(double));
+        mass_matrix(s, M);
+        st = jacobian(s, s->x, s->F, s->contrib, dt > 0 ? 1.0 / dt : 0.0, M);
         res->jacobians++;
         if (!st)
             st = bordered_solve(s, s->F, s->dx);
         if (st) {
-            free(w);
+            if (dt == 0.0) {
+                dt = dt0;
+                *used_ptc = 1;
+                continue;
+            }
             snprintf(s->fail, sizeof s->fail, "singular Jacobian at iteration %d", it);
-            return st;
+            rc = st;
+            break;
         }
-        /* step limits: ln T and ln P0 by at most 1.5, velocities by 0.5 Vs */
+        /* bounds: q and ln P0 change by at most 2 per step, velocities by 0.5 Vs */
         double lam = 1.0;
         for (int k = 0; k < s->n; ++k) {
-            double lim = (k % NV == 2) ? 1.5 : 0.5 * c->Vs + 0.5 * fabs(s->x[k]);
+            if (k % NV == 2) {
+                /* logit of eps/eps_max: at most 2 per step */
+                if (fabs(s->dx[k]) * lam > 2.0)
+                    lam = 2.0 / fabs(s->dx[k]);
+                continue;
+            }
+            double lim = 0.5 * c->Vs + 0.5 * fabs(s->x[k]);
             if (fabs(s->dx[k]) * lam > lim)
                 lam = lim / fabs(s->dx[k]);
         }
-        if (fabs(s->dx[s->n + 1]) * lam > 1.5)
-            lam = 1.5 / fabs(s->dx[s->n + 1]);
+        if (fabs(s->dx[s->n + 1]) * lam > 2.0)
+            lam = 2.0 / fabs(s->dx[s->n + 1]);
         if (lam < 1.0)
             *used_damping = 1;
+        if (c->verbose) {
+            int km = 0;
+            for (int k = 0; k < s->nt; ++k)
+                if (fabs(s->dx[k]) > fabs(s->dx[km]))
+                    km = k;
+            fprintf(stderr, "        step bound %.3g; largest |dx| %.3g at %d; d(dpdz) %.3g d(lnP0) %.3g d(utau) %.3g\n", lam,
+                    s->dx[km], km, -s->dx[s->n], s->dx[s->n + 1], s->dx[s->n + 2]);
+        }
         const double m0 = merit(s, s->F, w);
         int accepted = 0;
-        for (int ls = 0; ls < 12; ++ls) {
+        for (int ls = 0; ls < (dt > 0 ? 4 : 12); ++ls) {
             for (int k = 0; k < s->nt; ++k)
                 s->xt[k] = s->x[k] + lam * s->dx[k];
             st = evaluate(s, s->xt, s->Ft, s->absF, s->contribt);
             if (!st) {
                 double m1 = merit(s, s->Ft, w);
-                if (m1 <= (1.0 - 1e-4 * lam) * m0 || (dt_ptc > 0 && m1 < 4.0 * m0)) {
+                if (dt > 0 || m1 <= (1.0 - 1e-4 * lam) * m0) {
                     accepted = 1;
-                    if (dt_ptc > 0) {
-                        double ratio = sqrt(m0 / (m1 + 1e-300));
-                        dt_ptc /= (ratio > 10 ? 10 : ratio < 0.3 ? 0.3 : ratio);
-                        if (dt_ptc < 1e-6)
-                            dt_ptc = 0.0; /* back to Newton */
+                    if (dt > 0) {
+                        /* pseudo-time step control by the size of the change:
+                         * aim at |dq| = 0.2 and relative velocity change 5% per step */
+                        double chg = 0.0;
+                        for (int k = 0; k < s->n; ++k) {
+                            double rel = k % NV == 2 ? fabs(lam * s->dx[k]) / 0.2
+                                                     : fabs(lam * s->dx[k]) / (0.05 * (fabs(s->x[k]) + 0.1 * c->Vs));
+                            if (rel > chg)
+                                chg = rel;
+                        }
+                        double f = chg > 0 ? 1.0 / chg : 2.0;
+                        dt *= f > 2.0 ? 2.0 : f < 0.5 ? 0.5 : f;
+                        if (dt > dt_newton)
+                            dt = 0.0; /* back to Newton */
                     }
                     break;
                 }
             }
             lam *= 0.5;
-            *used_damping = 1;
+            if (dt == 0)
+                *used_damping = 1;
         }
-        free(w);
         res->newton_iterations++;
         if (!accepted) {
-            if (dt_ptc == 0.0) {
-                dt_ptc = 1.0;
+            if (dt == 0.0) {
+                dt = dt0;
                 *used_ptc = 1;
             } else {
-                dt_ptc *= 4.0;
+                dt *= 0.25;
             }
-            if (++nfail > 30) {
+            if (++nfail > 40 || (dt > 0 && dt < 1e-12)) {
                 snprintf(s->fail, sizeof s->fail,
-                         "no descent step after damping and pseudo-transient continuation (%d failures)", nfail);
-                return KTC_ENOCONV;
+                         "no acceptable step after backtracking and pseudo-transient continuation (%d failures)", nfail);
+                break;
             }
             st = evaluate(s, s->x, s->F, s->absF, s->contrib);
-            if (st)
-                return st;
+            if (st) {
+                rc = st;
+                break;
+            }
             continue;
         }
         memcpy(s->x, s->xt, (size_t)s->nt * sizeof(double));
         memcpy(s->F, s->Ft, (size_t)s->nt * sizeof(double));
         memcpy(s->contrib, s->contribt, (size_t)s->N * RISER_NG * sizeof(double));
         memcpy(s->eps_guess, s->eps, (size_t)s->N * sizeof(double));
+        if (it == c->max_iter - 1)
+            snprintf(s->fail, sizeof s->fail, "no convergence in %d iterations (scaled residual %.2e)",
+                     c->max_iter, res->max_scaled_residual);
     }
-    snprintf(s->fail, sizeof s->fail, "no convergence in %d iterations (scaled residual %.2e)",
-             c->max_iter, res->max_scaled_residual);
-    return KTC_ENOCONV;
+    if (rc && c->verbose) {
+        evaluate(s, s->x, s->Ft, s->w, s->contribt);
+        fprintf(stderr, "  state at failure: i r/R eps T U V mu_t S prod\n");
+        for (int i = 0; i < s->N; i += (s->N > 60 ? s->N / 30 : 1))
+            fprintf(stderr, "  %4d %.4f %.4g %.4g %.4g %.4g %.3g %.3g %.3g\n", i, s->rc[i] / c->R, s->eps[i], s->T[i],
+                    s->x[NV * i], s->x[NV * i + 1], s->mutc[i], s->S[i], s->prod[i]);
+    }
+    free(w);
+    free(M);
+    return rc;
 }
 
 static void finish(riser_solver *s, riser_result *res)
@@ -753,72 +859,98 @@ static void finish(riser_solver *s, riser_result *res)
     res->energy_imbalance = fabs(in - out) / (in + out + 1e-300);
 }
 
+/* Homotopy from a problem with a prescribed uniform granular temperature
+ * (theta = 0: the energy rows are wT (ln T - ln T_h), so eps is uniform and the
+ * rest is an ordinary two-fluid pipe flow) to the full model (theta = 1), with
+ * adaptive steps in theta. Returns 0 when theta = 1 is reached. */
+static int homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int *ptc,
+                    double *theta_reached)
+{
+    const int N = s->N;
+    s->theta = 1.0;
+    if (evaluate(s, s->x, s->F, s->absF, s->contrib))
+        return KTC_ENOCONV;
+    double Tmean = 0;
+    for (int i = 0; i < N; ++i) {
+        s->wT[i] = s->absF[NV * i + 2];
+        Tmean += s->T[i] * s->vol[i];
+    }
+    Tmean /= s->Vtot;
+    const double Th = Tmean < 0.01 ? 0.01 : Tmean > 10 ? 10 : Tmean;
+    for (int i = 0; i < N; ++i)
+        s->lnTref[i] = log(Th);
+    double *xs = malloc((size_t)s->nt * sizeof(double));
+    /* first try the whole way at once (theta 0 -> 1, pseudo-transient from the
+     * uniform-T solution), then smaller steps in theta */
+    double theta = 0.0, dth = 1.0;
+    double done = -1.0;
+    int st = KTC_ENOCONV;
+    while (now_s() < t_end) {
+        s->theta = theta;
+        memcpy(xs, s->x, (size_t)s->nt * sizeof(double));
+        st = newton(s, res, t_end, damp, ptc, theta > 0 ? 1e-4 : 0.0);
+        if (!st) {
+            done = theta;
+            if (theta >= 1.0)
+                break;
+            dth *= 1.5;
+            theta = done + dth > 1.0 ? 1.0 : done + dth;
+        } else {
+            memcpy(s->x, xs, (size_t)s->nt * sizeof(double));
+            if (done < 0.0)
+                break; /* the prescribed-T problem itself failed */
+            dth *= 0.25;
+            if (dth < 1e-4)
+                break;
+            theta = done + dth > 1.0 ? 1.0 : done + dth;
+        }
+    }
+    free(xs);
+    s->theta = 1.0;
+    *theta_reached = done;
+    return done >= 1.0 ? KTC_OK : (st ? st : KTC_ENOCONV);
+}
+
 int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
 {
     const double t0 = now_s();
     memset(res, 0, sizeof *res);
-    const riser_case target = *c;
-    s->c = target;
+    s->c = *c;
+    s->theta = 1.0;
     const double t_end = t0 + c->time_limit;
-    int damp = 0, ptc = 0;
+    int damp = 0, ptc = 0, hom = 0;
     double *x0 = malloc((size_t)s->nt * sizeof(double));
-    double *eg0 = malloc((size_t)s->N * sizeof(double));
     memcpy(x0, s->x, (size_t)s->nt * sizeof(double));
-    memcpy(eg0, s->eps_guess, (size_t)s->N * sizeof(double));
-    int st = newton(s, res, t_end, &damp, &ptc);
-    int cont = 0;
-    char first_fail[256];
-    snprintf(first_fail, sizeof first_fail, "%s", s->fail);
+    /* From a previous solution (sweeps, continuation): Newton directly. From the
+     * built-in guess: the homotopy from a uniform-T solution, which is what
+     * converges there (a direct Newton solve from the guess was measured to fail
+     * on the paper's cases). */
+    int st = KTC_ENOCONV;
+    char first_fail[256] = "";
+    if (s->have_state) {
+        st = newton(s, res, t_end, &damp, &ptc, 0.0);
+        snprintf(first_fail, sizeof first_fail, "%s", s->fail);
+    }
     if (st && now_s() < t_end) {
-        /* continuation in e: from e = 1 (elastic) toward the target, from the start state */
-        cont = 1;
-        memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
-        memcpy(s->eps_guess, eg0, (size_t)s->N * sizeof(double));
-        double e_done = -1, step = 1.0 - target.e;
-        double e_try = 1.0;
-        st = KTC_OK;
-        while (now_s() < t_end) {
-            s->c.e = e_try;
-            memcpy(x0, s->x, (size_t)s->nt * sizeof(double));
-            memcpy(eg0, s->eps_guess, (size_t)s->N * sizeof(double));
-            int st2 = newton(s, res, t_end, &damp, &ptc);
-            if (!st2) {
-                e_done = e_try;
-                if (e_done == target.e)
-                    break;
-                step *= 1.5;
-                e_try = e_done - step < target.e ? target.e : e_done - step;
-            } else {
-                memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
-                memcpy(s->eps_guess, eg0, (size_t)s->N * sizeof(double));
-                if (e_done < 0) {
-                    st = st2;
-                    break; /* even the elastic start failed */
-                }
-                step *= 0.25;
-                if (step < 1e-6) {
-                    st = st2;
-                    break;
-                }
-                e_try = e_done - step < target.e ? target.e : e_done - step;
-            }
-        }
-        if (e_done != target.e && !st)
-            st = KTC_ENOCONV;
+        hom = 1;
+        if (s->have_state)
+            memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
+        else
+            riser_reset(s);
+        double reached = -1;
+        st = homotopy(s, res, t_end, &damp, &ptc, &reached);
         if (st)
             snprintf(s->fail + strlen(s->fail), sizeof s->fail - strlen(s->fail),
-                     "; continuation in e reached e = %.6g", e_done);
-        s->c = target;
+                     "; homotopy from uniform T reached theta = %.4g", reached);
     }
     free(x0);
-    free(eg0);
     snprintf(res->strategy, sizeof res->strategy, "%s%s%s%s", "newton", damp ? "+damping" : "",
-             ptc ? "+pseudo-transient" : "", cont ? "+continuation-in-e" : "");
+             ptc ? "+pseudo-transient" : "", hom ? "+homotopy" : "");
     res->wall_time_s = now_s() - t0;
     if (st) {
         res->converged = 0;
         snprintf(res->message, sizeof res->message, "%s%s%s", first_fail,
-                 cont ? "; then " : "", cont ? s->fail : "");
+                 hom && first_fail[0] ? "; then " : "", hom ? s->fail : "");
         return st;
     }
     finish(s, res);

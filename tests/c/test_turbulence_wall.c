@@ -49,6 +49,15 @@ int main(void)
     ktc_mixing_length_viscosity(1.2, 0.002, -300.0, &x);
     check_rel("mixing_length_mut", x, 1.2 * 4e-6 * 300, 1e-15);
 
+    /* Reichardt: axis value kappa u_tau R / 6, log-law slope at the wall */
+    ktc_eddy_viscosity_reichardt(1.2, 0.41, 0.5, 0.027, 0.027, &x);
+    check_rel("reichardt_axis", x, 1.2 * 0.41 * 0.5 * 0.027 / 6.0, 1e-14);
+    ktc_eddy_viscosity_reichardt(1.2, 0.41, 0.5, 0.027, 1e-7, &x);
+    check_rel("reichardt_near_wall_loglaw", x, 1.2 * 0.41 * 0.5 * 1e-7, 1e-5);
+    ktc_eddy_viscosity_reichardt(1.2, 0.41, 0.5, 0.027, 0.0, &x);
+    check_true("reichardt_wall_zero", x == 0.0);
+    check_status("reichardt_err_y", ktc_eddy_viscosity_reichardt(1.2, 0.41, 0.5, 0.027, 0.03, &x), KTC_EPARAM);
+    check_status("reichardt_err_rho", ktc_eddy_viscosity_reichardt(0, 0.41, 0.5, 0.027, 0.01, &x), KTC_EDENS);
     ktc_loglaw_params lp;
     ktc_loglaw_params_default(&lp);
     double ylam;

@@ -73,6 +73,18 @@ int ktc_mixing_length_psi_array(size_t n, const double *y, double R, const doubl
                                 const double *strain, const double *eps_s, double *mu_t,
                                 double *l_out, double *psi_out, size_t *ibad);
 
+/**
+ * Reichardt's (1951) eddy-viscosity distribution for fully developed pipe or
+ * channel flow, a zero-equation alternative to the mixing length that stays
+ * finite on the axis (the mixing length's mu_t = rho l^2 |dV/dy| vanishes
+ * there because dV/dy does):
+ *   mu_t = rho kappa u_tau R (1/6) (1 - xi^2)(1 + 2 xi^2),  xi = 1 - y/R
+ * (near the wall mu_t -> rho kappa u_tau y, the log-law value).
+ * Domain: rho > 0, 0 < kappa < 1, u_tau >= 0, R > 0, 0 <= y <= R.
+ */
+int ktc_eddy_viscosity_reichardt(double rho, double kappa, double u_tau, double R, double y,
+                                 double *mu_t);
+
 #ifdef __cplusplus
 }
 #endif
