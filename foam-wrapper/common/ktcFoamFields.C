@@ -184,10 +184,19 @@ void Foam::ktcFoam::evaluate
         evaluatePart(what, "cell", pin, inNames, puni, uniNames, pout, n, k);
     }
 
-    // Patches
+    // Non-coupled patches from the inputs' patch values; coupled patches
+    // (processor, cyclic) take the neighbour cells' values afterwards, as an
+    // internal face does in a serial run
     const label nPatches = (*out.begin())->boundaryField().size();
+    bool anyCoupled = false;
     for (label patchi = 0; patchi < nPatches; ++patchi)
     {
+        if ((*out.begin())->boundaryField()[patchi].coupled())
+        {
+            anyCoupled = true;
+            continue;
+        }
+
         std::vector<const scalar*> pin;
         for (const volScalarField* f : in)
         {
@@ -211,6 +220,14 @@ void Foam::ktcFoam::evaluate
             "patch " + (*out.begin())->mesh().boundary()[patchi].name() + " face"
         );
         evaluatePart(what, part, pin, inNames, puni, uniNames, pout, n, k);
+    }
+
+    if (anyCoupled)
+    {
+        for (volScalarField* f : out)
+        {
+            f->boundaryFieldRef().evaluate();
+        }
     }
 }
 
