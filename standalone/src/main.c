@@ -203,7 +203,7 @@ static int run_sweep(const char *dir, riser_case *c)
         riser_free(s);
         return 4;
     }
-    fprintf(f, "%s,converged,dpdz_Pa_per_m,mean_eps,newton_iterations,wall_time_s,strategy,message\n", c->sweep_key);
+    fprintf(f, "%s,converged,dpdz_Pa_per_m,mean_eps,wall_shear_gas_Pa,wall_shear_solids_Pa,newton_iterations,wall_time_s,strategy,message\n", c->sweep_key);
     int nfail = 0;
     double total = 0;
     const int tty = isatty(2);
@@ -225,8 +225,10 @@ static int run_sweep(const char *dir, riser_case *c)
             riser_reset(s); /* next point starts fresh */
         }
         total += r.wall_time_s;
-        fprintf(f, "%.10g,%d,%.10g,%.10g,%d,%.6f,%s,\"%s\"\n", v, r.converged, r.converged ? r.dpdz : NAN,
-                r.converged ? r.mean_eps : NAN, r.newton_iterations, r.wall_time_s, r.strategy, r.message);
+        fprintf(f, "%.10g,%d,%.10g,%.10g,%.10g,%.10g,%d,%.6f,%s,\"%s\"\n", v, r.converged,
+                r.converged ? r.dpdz : NAN, r.converged ? r.mean_eps : NAN,
+                r.converged ? r.wall_shear_gas : NAN, r.converged ? r.wall_shear_solids : NAN,
+                r.newton_iterations, r.wall_time_s, r.strategy, r.message);
         if (tty)
             fprintf(stderr, "\r  sweep %3d/%d  %s = %-10.4g %s", k + 1, c->sweep_points, c->sweep_key, v,
                     r.converged ? "ok    " : "FAILED");

@@ -879,6 +879,26 @@ static int homotopy(riser_solver *s, riser_result *res, double t_end, int *damp,
     const double Th = Tmean < 0.01 ? 0.01 : Tmean > 10 ? 10 : Tmean;
     for (int i = 0; i < N; ++i)
         s->lnTref[i] = log(Th);
+    /* start the theta = 0 problem from its own consistent state: uniform T = Th,
+     * eps uniform with the particle pressure that gives the solids flux */
+    {
+        const riser_case *c = &s->c;
+        double Uq = 0;
+        for (int i = 0; i < N; ++i)
+            Uq += s->x[NV * i] * s->vol[i];
+        Uq /= s->Vtot;
+        double eps0 = Uq > 0 ? c->Gs / (c->rho_s * Uq) : 1e-3;
+        if (eps0 > 0.5 * c->eps_max)
+            eps0 = 0.5 * c->eps_max;
+        ktc_radial_params rp;
+        radial_params(c, &rp);
+        double P0;
+        if (!ktc_particle_pressure(&rp, eps0, Th, c->rho_s, c->e, &P0, NULL, NULL)) {
+            s->x[s->n + 1] = log(P0);
+            for (int i = 0; i < N; ++i)
+                s->x[NV * i + 2] = log(eps0 / (c->eps_max - eps0));
+        }
+    }
     double *xs = malloc((size_t)s->nt * sizeof(double));
     /* first try the whole way at once (theta 0 -> 1, pseudo-transient from the
      * uniform-T solution), then smaller steps in theta */
