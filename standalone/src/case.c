@@ -61,6 +61,7 @@ static const key_spec SPEC[] = {
     {"sweep.key", K_WORD, "none", 0, 0, 0, 0, NULL, OFF(sweep_key), "dotted key to sweep (sweep mode)"},
     {"sweep.from", K_NUM, "0", -1e9, 1e9, 0, 0, NULL, OFF(sweep_from), "first value"},
     {"sweep.to", K_NUM, "0", -1e9, 1e9, 0, 0, NULL, OFF(sweep_to), "last value"},
+    {"sweep.spacing", K_WORD, "linear", 0, 0, 0, 0, "linear|log", OFF(sweep_log), "spacing of the sweep values"},
     {"sweep.points", K_INT, "10", 1, 100000, 0, 0, NULL, OFF(sweep_points), "number of points"},
 };
 #define NSPEC (sizeof SPEC / sizeof SPEC[0])

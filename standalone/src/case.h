@@ -35,6 +35,7 @@ typedef struct riser_case {
     char sweep_key[DICT_MAX_KEY];
     double sweep_from, sweep_to;
     int sweep_points;
+    int sweep_log;     /* 1: logarithmic spacing */
 } riser_case;
 
 /* Fill c from d (and defaults). Returns 0 or -1 with a one-line message

@@ -109,7 +109,7 @@ static int add_entry(dict *d, const char *key, const char *value, int line, char
 {
     dict_entry *e = dict_find(d, key);
     if (e && line > 0) {
-        snprintf(err, errlen, "%s:%d: duplicate key '%s' (first on line %d)", d->file, line, key,
+        snprintf(err, errlen, "%.300s:%d: duplicate key '%s' (first on line %d)", d->file, line, key,
                  e->line);
         return -1;
     }
@@ -183,9 +183,13 @@ int dict_read_text(dict *d, const char *name, const char *text, size_t len, char
             snprintf(err, errlen, "%s:%d: key path too long", name, kline);
             return -1;
         }
-        if (depth)
-            snprintf(full, sizeof full, "%s.%s", prefix[depth], key);
-        else
+        if (depth) {
+            /* length checked above */
+            size_t lp = strlen(prefix[depth]), lk = strlen(key);
+            memcpy(full, prefix[depth], lp);
+            full[lp] = '.';
+            memcpy(full + lp + 1, key, lk + 1);
+        } else
             snprintf(full, sizeof full, "%s", key);
         t = lex_next(&L, tok, sizeof tok, err, errlen, name);
         if (t == T_ERR)

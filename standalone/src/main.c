@@ -21,7 +21,7 @@ static int write_atomic(const char *dir, const char *name, const char *tmpl_suff
     snprintf(tmp, sizeof tmp, "%s/.%s.%s%ld", dir, name, tmpl_suffix, (long)getpid());
     FILE *f = fopen(tmp, "w");
     if (!f) {
-        snprintf(err, errlen, "%s: cannot write (%s)", tmp, strerror(errno));
+        snprintf(err, errlen, "%.900s: cannot write (%s)", tmp, strerror(errno));
         return -1;
     }
     int rc = writer(f, ctx);
@@ -29,7 +29,7 @@ static int write_atomic(const char *dir, const char *name, const char *tmpl_suff
         rc = -1;
     if (rc || rename(tmp, path) != 0) {
         remove(tmp);
-        snprintf(err, errlen, "%s: write failed", path);
+        snprintf(err, errlen, "%.900s: write failed", path);
         return -1;
     }
     return 0;
@@ -187,6 +187,11 @@ static int run_single(const char *dir, riser_case *c)
 static int run_sweep(const char *dir, riser_case *c)
 {
     char err[1024];
+    if (c->sweep_log && !(c->sweep_from > 0 && c->sweep_to > 0)) {
+        fprintf(stderr, "riser1d: sweep.spacing log needs sweep.from and sweep.to > 0 (got %g, %g)\n", c->sweep_from,
+                c->sweep_to);
+        return 1;
+    }
     if (!strcmp(c->sweep_key, "none")) {
         fprintf(stderr, "riser1d: --sweep needs sweep.key (for example sweep.key=operating.Gs)\n");
         return 1;
@@ -208,8 +213,9 @@ static int run_sweep(const char *dir, riser_case *c)
     double total = 0;
     const int tty = isatty(2);
     for (int k = 0; k < c->sweep_points; ++k) {
-        double v = c->sweep_points > 1 ? c->sweep_from + (c->sweep_to - c->sweep_from) * k / (c->sweep_points - 1)
-                                       : c->sweep_from;
+        const double frac = c->sweep_points > 1 ? (double)k / (c->sweep_points - 1) : 0.0;
+        double v = c->sweep_log ? c->sweep_from * pow(c->sweep_to / c->sweep_from, frac)
+                                : c->sweep_from + (c->sweep_to - c->sweep_from) * frac;
         riser_case ck = *c;
         if (case_set_number(&ck, c->sweep_key, v, err, sizeof err)) {
             fprintf(stderr, "riser1d: %s\n", err);
