@@ -24,6 +24,7 @@ Usage
 #include "viscosityModel.H"
 #include "conductivityModel.H"
 #include "granularPressureModel.H"
+#include <chrono>
 
 using namespace Foam;
 using namespace Foam::kineticTheoryModels;
@@ -264,6 +265,103 @@ void compareAll
     }
 }
 
+
+//- Seconds per call of f, best of a few batches of nRep calls
+template<class F>
+scalar timeIt(const label nRep, F f)
+{
+    scalar best = GREAT;
+    for (int batch = 0; batch < 3; ++batch)
+    {
+        const auto t0 = std::chrono::steady_clock::now();
+        for (label i = 0; i < nRep; ++i)
+        {
+            f();
+        }
+        const auto t1 = std::chrono::steady_clock::now();
+        best = min(best, std::chrono::duration<double>(t1 - t0).count()/nRep);
+    }
+    return best;
+}
+
+
+void benchmark
+(
+    const label nRep,
+    const volScalarField& alpha,
+    const volScalarField& Theta,
+    const volScalarField& rho,
+    const volScalarField& da,
+    const dimensionedScalar& e,
+    const dimensionedScalar& alphaMinFriction,
+    const dimensionedScalar& alphaMax
+)
+{
+    const label nCells = alpha.size();
+    const wordList radials({"CarnahanStarling", "LunSavage", "SinclairJackson"});
+    const wordList transports({"Gidaspow", "Syamlal", "HrenyaSinclair"});
+    const wordList pressures({"Lun", "SyamlalRogersOBrien"});
+
+    autoPtr<radialModel> refRadial
+    (
+        radialModel::New(modelDict("radialModel", "SinclairJackson"))
+    );
+    const volScalarField g0(refRadial->g0(alpha, alphaMinFriction, alphaMax));
+    const volScalarField g0prime(refRadial->g0prime(alpha, alphaMinFriction, alphaMax));
+
+    Info<< nl << "BENCH columns: closure, built-in [s/call], C twin [s/call],"
+        << " built-in [Mcells/s], C twin [Mcells/s], speed-up; " << nCells
+        << " cells, best of 3 x " << nRep << " calls" << endl;
+
+    auto line = [&](const word& name, scalar tb, scalar tk)
+    {
+        Info<< "BENCH " << name.c_str() << ' ' << tb << ' ' << tk << ' '
+            << nCells/tb/1e6 << ' ' << nCells/tk/1e6 << ' ' << tb/tk << endl;
+    };
+
+    scalar sumB = 0, sumK = 0;
+    for (const word& m : radials)
+    {
+        autoPtr<radialModel> a(radialModel::New(modelDict("radialModel", m)));
+        autoPtr<radialModel> b(radialModel::New(modelDict("radialModel", "ktc" + m)));
+        const scalar tb = timeIt(nRep, [&]{ a->g0(alpha, alphaMinFriction, alphaMax); });
+        const scalar tk = timeIt(nRep, [&]{ b->g0(alpha, alphaMinFriction, alphaMax); });
+        line("radial/" + m + "/g0", tb, tk);
+        const scalar tbp = timeIt(nRep, [&]{ a->g0prime(alpha, alphaMinFriction, alphaMax); });
+        const scalar tkp = timeIt(nRep, [&]{ b->g0prime(alpha, alphaMinFriction, alphaMax); });
+        line("radial/" + m + "/g0prime", tbp, tkp);
+        if (m == "SinclairJackson") { sumB += tb + tbp; sumK += tk + tkp; }
+    }
+    for (const word& m : transports)
+    {
+        autoPtr<viscosityModel> a(viscosityModel::New(modelDict("viscosityModel", m)));
+        autoPtr<viscosityModel> b(viscosityModel::New(modelDict("viscosityModel", "ktc" + m)));
+        const scalar tb = timeIt(nRep, [&]{ a->nu(alpha, Theta, g0, rho, da, e); });
+        const scalar tk = timeIt(nRep, [&]{ b->nu(alpha, Theta, g0, rho, da, e); });
+        line("viscosity/" + m, tb, tk);
+        autoPtr<conductivityModel> c(conductivityModel::New(modelDict("conductivityModel", m)));
+        autoPtr<conductivityModel> k(conductivityModel::New(modelDict("conductivityModel", "ktc" + m)));
+        const scalar tbc = timeIt(nRep, [&]{ c->kappa(alpha, Theta, g0, rho, da, e); });
+        const scalar tkc = timeIt(nRep, [&]{ k->kappa(alpha, Theta, g0, rho, da, e); });
+        line("conductivity/" + m, tbc, tkc);
+        // kineticTheory::correct calls nu twice and kappa once per step
+        if (m == "Gidaspow") { sumB += 2*tb + tbc; sumK += 2*tk + tkc; }
+    }
+    for (const word& m : pressures)
+    {
+        autoPtr<granularPressureModel> a(granularPressureModel::New(modelDict("granularPressureModel", m)));
+        autoPtr<granularPressureModel> b(granularPressureModel::New(modelDict("granularPressureModel", "ktc" + m)));
+        const scalar tb = timeIt(nRep, [&]{ a->granularPressureCoeff(alpha, g0, rho, e); });
+        const scalar tk = timeIt(nRep, [&]{ b->granularPressureCoeff(alpha, g0, rho, e); });
+        line("granularPressure/" + m + "/coeff", tb, tk);
+        const scalar tbp = timeIt(nRep, [&]{ a->granularPressureCoeffPrime(alpha, g0, g0prime, rho, e); });
+        const scalar tkp = timeIt(nRep, [&]{ b->granularPressureCoeffPrime(alpha, g0, g0prime, rho, e); });
+        line("granularPressure/" + m + "/coeffPrime", tbp, tkp);
+        if (m == "Lun") { sumB += tb + tbp; sumK += tk + tkp; }
+    }
+    line("fluidisedBed-set-per-step(SinclairJackson,Gidaspow,Gidaspow,Lun)", sumB, sumK);
+}
+
 } // End anonymous namespace
 
 
@@ -273,6 +371,7 @@ int main(int argc, char *argv[])
 {
     argList::addOption("phase", "name", "dispersed phase (default particles)");
     argList::addOption("tol", "value", "relative tolerance (default 1e-13)");
+    argList::addOption("benchmark", "N", "time N calls of each closure, both ways");
 
     #include "setRootCase.H"
     #include "createTime.H"
@@ -325,6 +424,16 @@ int main(int argc, char *argv[])
     const dimensionedScalar e("e", dimless, 0.8);
     const dimensionedScalar alphaMinFriction("alphaMinFriction", dimless, 0.5);
     const dimensionedScalar alphaMax("alphaMax", dimless, 0.62);
+
+    if (args.found("benchmark"))
+    {
+        benchmark
+        (
+            args.get<label>("benchmark"),
+            alpha, Theta, rho, da, e, alphaMinFriction, alphaMax
+        );
+        return 0;
+    }
 
     compareAll("case", alpha, Theta, rho, da, e, alphaMinFriction, alphaMax, tol);
 
