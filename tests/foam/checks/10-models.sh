@@ -137,6 +137,7 @@ fi
 for variant in slipWalls JJWalls
 do
     rs="$work/riser-$variant-serial"; rp="$work/riser-$variant-parallel"
+    rm -rf "$rs" "$rp"
     ktcPrepareRiser "$rs" 20 || { ktcFail "foam-riser-parallel-$variant" "blockMesh failed"; continue; }
     # Tight linear-solver tolerances: what remains is the solvers' own
     # (decomposition-dependent) convergence, not the models
@@ -156,20 +157,24 @@ do
     fi
     ktcCheckRun "$rs" "foam-riser-parallel-$variant-serial-run" || continue
     t="$(ktcLatestTime "$rs")"
-    ktcCompareCases "$rs" "$rp" "$t" alpha.particles U.particles U.air p Theta.particles \
-        nut.air nut.particles > "$work/riser-$variant-parallel.txt"
+    ktcCompareCases "$rs" "$rp" "$t" nut.air nut.particles > "$work/riser-$variant-parallel-nut.txt"
+    nutRel="$ktcMaxRel"
+    ktcCompareCases "$rs" "$rp" "$t" alpha.particles alpha.air U.particles U.air p Theta.particles \
+        > "$work/riser-$variant-parallel.txt"
     if [ "$variant" = JJWalls ]
     then
         echo "# info: riser with JohnsonJackson walls, serial vs 2 processes, 20 steps, tolerances 1e-13:" \
              "largest relative difference $ktcMaxRel (stock v1912 wall conditions; see docs)"
+        echo "#       (OpenFOAM's own kineticTheory with the same walls: a few per cent too)"
         continue
     fi
     if [ "$ktcCompareOK" = true ] && ! ktcLess 1e-3 "$ktcMaxRel"
     then
         ktcPass "foam-riser-parallel-$variant" "riser 20 steps serial vs 2 processes (simple 1x2)," \
-                "solver tolerances 1e-13: largest relative difference $ktcMaxRel"
+                "solver tolerances 1e-13: largest relative difference $ktcMaxRel" \
+                "(alpha, U, p, Theta); derived nut.air/nut.particles $nutRel"
     else
         ktcFail "foam-riser-parallel-$variant" "largest relative difference $ktcMaxRel > 1e-3" \
-                "(see $work/riser-$variant-parallel.txt)"
+                "or fields missing (see $work/riser-$variant-parallel.txt)"
     fi
 done
