@@ -28,6 +28,7 @@ int ktc_collisional_dissipation(double eps, double T, double g0, double rho_s, d
     int st = gamma_eval(eps, T, g0, rho_s, d, e, 0.0, &g);
     if (st)
         return st;
+    KTC_RESULT(g * T);
     ktc_put(gamma, g);
     ktc_put(I, -g * T);
     return KTC_OK;

@@ -68,6 +68,8 @@ static int particle_pressure_eval(const ktc_radial_params *rp, double eps, doubl
         return st;
     if ((st = pressure_eval(KTC_PRESSURE_LUN, eps, g0, g0p, rho, e, &c, &dc)))
         return st;
+    KTC_RESULT(c * T);
+    KTC_RESULT(dc * T);
     ktc_put(Ps, c * T);
     ktc_put(dPs_deps, dc * T);
     ktc_put(dPs_dT, c);

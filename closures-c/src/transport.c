@@ -309,8 +309,10 @@ int ktc_pl_foam_array(const ktc_pl_params *p, size_t n, const double *eps, const
 {
     KTC_REQUIRE(p != NULL, KTC_EARG);
     KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
-    KTC_FINITE(eps_floor);
-    KTC_REQUIRE(eps_floor >= 0.0, KTC_EPARAM);
+    if (!isfinite(eps_floor))
+        return ktc_array_fail(KTC_ENAN, 0, ibad);
+    if (!(eps_floor >= 0.0))
+        return ktc_array_fail(KTC_EPARAM, 0, ibad);
     for (size_t i = 0; i < n; ++i) {
         double inv_t12x = 0.0;
         if (beta) {

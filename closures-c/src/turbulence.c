@@ -164,6 +164,9 @@ int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, d
         /* implicit derivative of V/ut - ln(y ut/nu)/kappa - B = 0 */
         dut = (1.0 / ut) / (V / (ut * ut) + 1.0 / (p->kappa * ut));
     }
+    KTC_RESULT(ut);
+    KTC_RESULT(ut * y / nu);
+    KTC_RESULT(dut);
     ktc_put(utau, ut);
     ktc_put(yplus, ut * y / nu);
     ktc_put(dutau_dV, dut);
@@ -211,6 +214,8 @@ int ktc_eddy_viscosity_reichardt(double rho, double kappa, double u_tau, double 
     KTC_REQUIRE(kappa > 0.0 && kappa < 1.0 && u_tau >= 0.0 && R > 0.0, KTC_EPARAM);
     KTC_REQUIRE(y >= 0.0 && y <= R, KTC_EPARAM);
     const double xi = 1.0 - y / R, x2 = xi * xi;
-    ktc_put(mu_t, rho * kappa * u_tau * R * (1.0 - x2) * (1.0 + 2.0 * x2) / 6.0);
+    const double v = rho * kappa * u_tau * R * (1.0 - x2) * (1.0 + 2.0 * x2) / 6.0;
+    KTC_RESULT(v);
+    ktc_put(mu_t, v);
     return KTC_OK;
 }

@@ -14,7 +14,7 @@ BINS := $(addprefix $(BUILD)/tests/,$(TESTS))
 
 all: $(BINS)
 
-$(BUILD)/tests/%: %.c ktc_test.h $(BUILD)/lib/libktc.a
+$(BUILD)/tests/%: %.c $(wildcard *.h) $(BUILD)/lib/libktc.a
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $< -o $@ $(LIBS)
 
