@@ -325,6 +325,10 @@ int ktc_pl_foam_array(const ktc_pl_params *p, size_t n, const double *eps, const
                 if (!(ef > 0.0))
                     return ktc_array_fail(KTC_ESINGULAR, i, ibad);
                 inv_t12x = beta[i] / (ef * p->rho_s);
+                if (!isfinite(inv_t12x)) { /* bad rho_s, or an overflowing rate */
+                    const int sr = ktc_check_pos(p->rho_s);
+                    return ktc_array_fail(sr ? sr : KTC_ERANGE, i, ibad);
+                }
             }
         }
         ktc_pl_result r;

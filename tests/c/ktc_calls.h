@@ -384,10 +384,10 @@ static void kc_fmt_args(char *buf, size_t len, const kc_case *c, const double *a
         n += (size_t)snprintf(buf + n, len - n, ", %s=%.17g", c->argn[k], a[k]);
 }
 
-/* Check the contract at argument vector a with selector model. strict: a
- * non-finite argument must give exactly KTC_ENAN, and all-finite arguments
- * must never give KTC_ENAN (valid when at most one argument differs from the
- * nominal point). Returns 0, or 1 with a one-line description in msg. */
+/* Check the contract at argument vector a with selector model. Always:
+ * all-finite arguments never give KTC_ENAN. strict (for vectors where at most
+ * one argument differs from the nominal point): a non-finite argument gives
+ * exactly KTC_ENAN. Returns 0, or 1 with a one-line description in msg. */
 static int kc_check(const kc_case *c, const double *a, int model, int strict, char *msg,
                     size_t len)
 {
@@ -415,7 +415,7 @@ static int kc_check(const kc_case *c, const double *a, int model, int strict, ch
             bad = "KTC_OK with a NaN/inf argument";
         else if (strict && nonfinite_used && valid_model && st != KTC_ENAN)
             bad = "non-finite argument not reported as KTC_ENAN";
-        else if (strict && !nonfinite_any && st == KTC_ENAN)
+        else if (!nonfinite_any && st == KTC_ENAN)
             bad = "KTC_ENAN with every argument finite";
         else if (st == KTC_OK)
             for (int j = 0; j < c->nout; ++j)
@@ -453,6 +453,10 @@ static int kc_check(const kc_case *c, const double *a, int model, int strict, ch
         bad = "undocumented status";
     else if (sa == KTC_OK && nonfinite_used)
         bad = "KTC_OK with a NaN/inf argument";
+    else if (!nonfinite_any && sa == KTC_ENAN)
+        bad = "KTC_ENAN with every argument finite";
+    else if (strict && nonfinite_used && valid_model && sa != KTC_ENAN)
+        bad = "non-finite argument not reported as KTC_ENAN";
     else if (sa != KTC_OK && ibad >= KC_N && sa != KTC_EARG)
         bad = "failure without a valid *ibad";
     else if (sa == KTC_OK)
