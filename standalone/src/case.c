@@ -57,6 +57,7 @@ static const key_spec SPEC[] = {
     {"solver.tolerance", K_NUM, "1e-9", 1e-14, 1e-2, 0, 0, NULL, OFF(tol), "max scaled residual and flux error"},
     {"solver.maxIterations", K_INT, "200", 1, 100000, 0, 0, NULL, OFF(max_iter), "Newton iterations per stage"},
     {"solver.timeLimit", K_NUM, "30", 0.01, 86400, 0, 0, NULL, OFF(time_limit), "wall-time limit per solve, s"},
+    {"solver.globalisation", K_WORD, "auto", 0, 0, 0, 0, "auto|newton", OFF(newton_only), "auto: damped Newton, pseudo-transient, homotopy; newton: damped Newton only"},
     {"solver.verbose", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(verbose), "print Newton history"},
     {"sweep.key", K_WORD, "none", 0, 0, 0, 0, NULL, OFF(sweep_key), "dotted key to sweep (sweep mode)"},
     {"sweep.from", K_NUM, "0", -1e9, 1e9, 0, 0, NULL, OFF(sweep_from), "first value"},
@@ -216,6 +217,7 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
                      d->e[i].key);
         return -1;
     }
+    c->cond_scale = 1.0;
     if (strcmp(c->sweep_key, "none")) {
         int ok = 0;
         for (size_t j = 0; j < NSPEC; ++j)

@@ -22,6 +22,7 @@ typedef struct riser_case {
     int gas_source, psi, collisional_stresses, collisional_dissipation, drag_dissipation,
         shear_production, conduction, drag_fluctuations, source_fluctuations;
     double c_source;
+    double cond_scale; /* internal (continuation): multiplies the conductivity; 1 */
     int eddy_model;    /* 0 mixing length (Nikuradse), 1 Reichardt */
     int radial;        /* ktc_radial_model */
     /* grid and solver */
@@ -31,6 +32,7 @@ typedef struct riser_case {
     int max_iter;
     double time_limit;
     int verbose;
+    int newton_only;   /* solver.globalisation newton: no pseudo-transient, no homotopy */
     /* sweep (optional) */
     char sweep_key[DICT_MAX_KEY];
     double sweep_from, sweep_to;

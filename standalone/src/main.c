@@ -89,11 +89,12 @@ static int write_summary(FILE *f, void *v)
             "  \"u_tau_m_per_s\": %.10g,\n  \"wall_shear_gas_Pa\": %.10g,\n  \"wall_shear_solids_Pa\": %.10g,\n"
             "  \"energy_balance_W_per_m\": {\"shear_production\": %.6g, \"gas_source\": %.6g, "
             "\"collisional_dissipation\": %.6g, \"drag_dissipation\": %.6g, \"wall_flux_in\": %.6g, "
-            "\"relative_imbalance\": %.3e},\n",
+            "\"relative_imbalance\": %.3e, \"imbalance_bound_from_tolerance\": %.3e},\n",
             r->dpdz, r->mean_eps, r->flux_error_solids, r->flux_error_gas, r->max_scaled_residual,
             r->newton_iterations, r->jacobians, c->cells, r->wall_time_s, r->P0, r->u_tau,
             r->wall_shear_gas, r->wall_shear_solids, r->energy_production, r->energy_source,
-            r->energy_diss_coll, r->energy_diss_drag, r->energy_wall_flux, r->energy_imbalance);
+            r->energy_diss_coll, r->energy_diss_drag, r->energy_wall_flux, r->energy_imbalance,
+            r->energy_imbalance_bound);
     fprintf(f,
             "  \"operating\": {\"Vs\": %.10g, \"Gs\": %.10g},\n"
             "  \"model\": {\"geometry\": \"%s\", \"gas_wall\": \"%s\", \"gasSource\": %d, \"psi\": %d, "

@@ -36,7 +36,7 @@ struct riser_solver {
     double theta, *wT, *lnTref;
     double u_ref;
     riser_profiles prof;
-    char fail[256];
+    char fail[1024];
 };
 
 static double now_s(void)
@@ -223,7 +223,7 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
         s->g0[i] = g0;
         s->beta[i] = beta;
         s->nus[i] = r.nu_t + (c->collisional_stresses ? r.nu_c : 0.0);
-        s->kap[i] = c->conduction ? r.kappa_t + (c->collisional_stresses ? r.kappa_c : 0.0) : 0.0;
+        s->kap[i] = c->conduction ? c->cond_scale * (r.kappa_t + (c->collisional_stresses ? r.kappa_c : 0.0)) : 0.0;
         s->mus[i] = eps * c->rho_s * s->nus[i];
         s->Kt[i] = 1.5 * eps * c->rho_s * s->kap[i];
         s->gam[i] = gam;
@@ -459,7 +459,7 @@ void riser_reset(riser_solver *s)
         for (int k = 0; k < 80; ++k) {
             double mid = 0.5 * (lo + hi), flux = 0;
             for (int i = 0; i < N; ++i) {
-                double e_i;
+                double e_i = 0.0;
                 if (eps_from_pressure(c, &rp, exp(mid), s->T[i], s->eps_guess[i], &e_i))
                     e_i = 0;
                 s->eps_guess[i] = e_i;
@@ -686,7 +686,7 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
         }
         if (now_s() > t_end) {
             snprintf(s->fail, sizeof s->fail,
-                     "time limit %.3g s reached after %d iterations (scaled residual %.2e)",
+                     "time limit %.3g s reached after %d Newton iterations (scaled residual %.2e)",
                      c->time_limit, res->newton_iterations, r);
             break;
         }
@@ -697,7 +697,7 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
         if (!st)
             st = bordered_solve(s, s->F, s->dx);
         if (st) {
-            if (dt == 0.0) {
+            if (dt == 0.0 && !c->newton_only) {
                 dt = dt0;
                 *used_ptc = 1;
                 continue;
@@ -765,6 +765,10 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
         }
         res->newton_iterations++;
         if (!accepted) {
+            if (c->newton_only) {
+                snprintf(s->fail, sizeof s->fail, "damped Newton found no descent step at iteration %d", it);
+                break;
+            }
             if (dt == 0.0) {
                 dt = dt0;
                 *used_ptc = 1;
@@ -857,6 +861,12 @@ static void finish(riser_solver *s, riser_result *res)
     res->energy_wall_flux = geo * wall;
     const double in = pr + sr + (wall > 0 ? wall : 0), out = dc + dd + (wall < 0 ? -wall : 0);
     res->energy_imbalance = fabs(in - out) / (in + out + 1e-300);
+    /* |sum_i F_i| <= tol sum_i absF_i for a converged state: the imbalance the
+     * residual tolerance allows (before the geometric factor) */
+    double asum = 0;
+    for (int i = 0; i < N; ++i)
+        asum += s->absF[NV * i + 2];
+    res->energy_imbalance_bound = c->tol * asum / (in + out + 1e-300);
 }
 
 /* Homotopy from a problem with a prescribed uniform granular temperature
@@ -931,6 +941,91 @@ static int homotopy(riser_solver *s, riser_result *res, double t_end, int *damp,
     return done >= 1.0 ? KTC_OK : (st ? st : KTC_ENOCONV);
 }
 
+/* Natural-parameter continuation from an anchor case: the target with the
+ * parameters that make cold starts hard clamped into the range where the
+ * homotopy is measured to converge (docs/stability-map.md): e into [0.98, 1],
+ * G_s into [100, 400] kg/m2/s, V_s into [8, 15] m/s, specularity into
+ * [0.01, 0.3], e_w into [0.8, 1], d into [100, 200] um, the gas-source constant
+ * into [0.5, 2], and the gas source and conduction on (terms switched off at the
+ * target fade out along the path). The anchor is solved by
+ * the homotopy, then the parameters move to the target in adaptive steps, each a
+ * Newton solve (with its pseudo-transient fallback) from the previous one. */
+static double clampd(double x, double lo, double hi) { return x < lo ? lo : x > hi ? hi : x; }
+
+static void blend(const riser_case *a, const riser_case *b, double lam, riser_case *out)
+{
+    *out = *b;
+    out->e = a->e + lam * (b->e - a->e);
+    out->Gs = a->Gs * pow(b->Gs / a->Gs, lam);
+    out->Vs = a->Vs * pow(b->Vs / a->Vs, lam);
+    out->phi = a->phi + lam * (b->phi - a->phi);
+    out->e_w = a->e_w + lam * (b->e_w - a->e_w);
+    out->d = a->d * pow(b->d / a->d, lam);
+    /* model terms switched off at the target fade out along the path */
+    out->gas_source = a->gas_source;
+    out->c_source = a->c_source + lam * ((b->gas_source ? b->c_source : 0.0) - a->c_source);
+    out->conduction = a->conduction;
+    out->cond_scale = a->cond_scale + lam * ((b->conduction ? b->cond_scale : 0.0) - a->cond_scale);
+    if (lam >= 1.0)
+        *out = *b;
+}
+
+static int continuation(riser_solver *s, const riser_case *target, riser_result *res, double t_end,
+                        int *damp, int *ptc, char *what, size_t whatlen, double *lam_reached)
+{
+    riser_case anchor = *target;
+    anchor.e = clampd(target->e, 0.98, 1.0);
+    anchor.Gs = clampd(target->Gs, 100.0, 400.0);
+    anchor.Vs = clampd(target->Vs, 8.0, 15.0);
+    anchor.phi = clampd(target->phi, 0.01, 0.3);
+    anchor.e_w = clampd(target->e_w, 0.8, 1.0);
+    anchor.d = clampd(target->d, 100e-6, 200e-6);
+    anchor.gas_source = 1;
+    anchor.c_source = target->gas_source ? clampd(target->c_source, 0.5, 2.0) : 1.0;
+    anchor.conduction = 1;
+    anchor.cond_scale = 1.0;
+    what[0] = 0;
+    const char *names[] = {"e", "G_s", "V_s", "specularity", "e_w", "d", "cSource", "conduction"};
+    const double da[] = {anchor.e, anchor.Gs, anchor.Vs, anchor.phi, anchor.e_w, anchor.d,
+                         anchor.c_source, anchor.cond_scale};
+    const double dt[] = {target->e, target->Gs, target->Vs, target->phi, target->e_w, target->d,
+                         target->gas_source ? target->c_source : 0.0, target->conduction ? 1.0 : 0.0};
+    for (int k = 0; k < 8; ++k)
+        if (da[k] != dt[k])
+            snprintf(what + strlen(what), whatlen - strlen(what), "%s%s", what[0] ? "," : "", names[k]);
+    *lam_reached = -1.0;
+    if (!what[0])
+        return KTC_ENOCONV; /* nothing to continue in */
+    s->c = anchor;
+    riser_reset(s);
+    double th;
+    int st = homotopy(s, res, t_end, damp, ptc, &th);
+    if (st)
+        return st;
+    *lam_reached = 0.0;
+    double lam = 0.0, dl = 0.25;
+    double *xs = malloc((size_t)s->nt * sizeof(double));
+    while (lam < 1.0 && now_s() < t_end) {
+        double next = lam + dl > 1.0 ? 1.0 : lam + dl;
+        blend(&anchor, target, next, &s->c);
+        memcpy(xs, s->x, (size_t)s->nt * sizeof(double));
+        st = newton(s, res, t_end, damp, ptc, 0.0);
+        if (!st) {
+            lam = next;
+            *lam_reached = lam;
+            dl *= 1.5;
+        } else {
+            memcpy(s->x, xs, (size_t)s->nt * sizeof(double));
+            dl *= 0.25;
+            if (dl < 1e-3)
+                break;
+        }
+    }
+    free(xs);
+    s->c = *target;
+    return lam >= 1.0 ? KTC_OK : KTC_ENOCONV;
+}
+
 int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
 {
     const double t0 = now_s();
@@ -946,31 +1041,75 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
      * converges there (a direct Newton solve from the guess was measured to fail
      * on the paper's cases). */
     int st = KTC_ENOCONV;
-    char first_fail[256] = "";
-    if (s->have_state) {
+    char first_fail[1024] = "";
+    if (s->have_state || c->newton_only) {
         st = newton(s, res, t_end, &damp, &ptc, 0.0);
         snprintf(first_fail, sizeof first_fail, "%s", s->fail);
     }
-    if (st && now_s() < t_end) {
-        hom = 1;
-        if (s->have_state)
-            memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
-        else
-            riser_reset(s);
-        double reached = -1;
-        st = homotopy(s, res, t_end, &damp, &ptc, &reached);
-        if (st)
-            snprintf(s->fail + strlen(s->fail), sizeof s->fail - strlen(s->fail),
-                     "; homotopy from uniform T reached theta = %.4g", reached);
+    /* Cold start: if the case lies outside the range where the homotopy is
+     * known to work, continue from the anchor case first; the homotopy at the
+     * target itself is the last resort (and the first choice inside the range). */
+    char cont[96] = "", why[1024] = "";
+    for (int attempt = 0; attempt < 2 && st && now_s() < t_end && !c->newton_only; ++attempt) {
+        const int use_cont = attempt == 0;
+        if (use_cont) {
+            double lam;
+            st = continuation(s, c, res, t_end, &damp, &ptc, cont, sizeof cont, &lam);
+            if (!cont[0])
+                continue; /* inside the anchor range: nothing to continue in */
+            hom = 1; /* the anchor is solved by the homotopy */
+            if (st)
+                snprintf(why + strlen(why), sizeof why - strlen(why),
+                         "%scontinuation in %s from the anchor case reached %.3g of the way (%.300s)",
+                         why[0] ? "; " : "", cont, lam < 0 ? 0.0 : lam, s->fail);
+        } else {
+            hom = 1;
+            s->c = *c;
+            if (s->have_state)
+                memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
+            else
+                riser_reset(s);
+            double reached = -1;
+            st = homotopy(s, res, t_end, &damp, &ptc, &reached);
+            if (st)
+                snprintf(why + strlen(why), sizeof why - strlen(why),
+                         "%shomotopy from uniform T reached theta = %.4g (%.300s)", why[0] ? "; " : "", reached,
+                         s->fail);
+        }
     }
+    if (st) {
+        char tmp[1024];
+        snprintf(tmp, sizeof tmp, "%s%s%.900s", now_s() >= t_end ? "time limit reached; " : "",
+                 why[0] ? "" : "", why[0] ? why : s->fail);
+        snprintf(s->fail, sizeof s->fail, "%s", tmp);
+    }
+    s->c = *c;
     free(x0);
-    snprintf(res->strategy, sizeof res->strategy, "%s%s%s%s", "newton", damp ? "+damping" : "",
-             ptc ? "+pseudo-transient" : "", hom ? "+homotopy" : "");
+    snprintf(res->strategy, sizeof res->strategy, "%s%s%s%s%s%s", "newton", damp ? "+damping" : "",
+             ptc ? "+pseudo-transient" : "", hom ? "+homotopy" : "", cont[0] ? "+continuation-in-" : "", cont);
     res->wall_time_s = now_s() - t0;
     if (st) {
         res->converged = 0;
-        snprintf(res->message, sizeof res->message, "%s%s%s", first_fail,
-                 hom && first_fail[0] ? "; then " : "", hom ? s->fail : "");
+        char diag[200] = "";
+        if (!evaluate(s, s->x, s->Ft, s->w, s->contribt)) {
+            int im = 0, it = 0, iT = 0;
+            for (int i = 0; i < s->N; ++i) {
+                if (s->eps[i] > s->eps[im])
+                    im = i;
+                if (s->T[i] < s->T[it])
+                    it = i;
+                if (s->T[i] > s->T[iT])
+                    iT = i;
+            }
+            snprintf(diag, sizeof diag,
+                     "; last iterate: max eps/eps_max %.4g at r/R %.3f%s, T from %.3g to %.3g m2/s2",
+                     s->eps[im] / c->eps_max, s->rc[im] / c->R,
+                     s->eps[im] > 0.99 * c->eps_max ? " (packing reached: outside the model's validity)" : "",
+                     s->T[it], s->T[iT]);
+        }
+        snprintf(res->message, sizeof res->message, "%.300s%s%.600s%s", first_fail,
+                 first_fail[0] && strcmp(first_fail, s->fail) ? "; then " : "",
+                 strcmp(first_fail, s->fail) ? s->fail : "", diag);
         return st;
     }
     finish(s, res);

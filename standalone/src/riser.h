@@ -15,7 +15,7 @@ typedef struct riser_profiles {
 
 typedef struct riser_result {
     int converged;
-    char message[512];     /* why it stopped */
+    char message[1200];    /* why it stopped */
     char strategy[128];    /* newton | damped newton | pseudo-transient | continuation in e */
     int newton_iterations;
     int jacobians;
@@ -28,7 +28,8 @@ typedef struct riser_result {
     double mean_eps;
     double wall_shear_gas, wall_shear_solids; /* Pa */
     double energy_production, energy_source, energy_diss_coll, energy_diss_drag,
-        energy_wall_flux, energy_imbalance; /* integrated, W per m of pipe (per radian for pipe: x 2 pi) */
+        energy_wall_flux, energy_imbalance,
+        energy_imbalance_bound; /* bound implied by the residual tolerance; integrated, W per m of pipe (per radian for pipe: x 2 pi) */
 } riser_result;
 
 typedef struct riser_solver riser_solver;
