@@ -11,6 +11,7 @@
 #include "ktc/pressure.h"
 #include "ktc/transport.h"
 #include "ktc/energy.h"
+#include "partialSlipFvPatchFields.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -134,6 +135,30 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::ktcPeiranoLecknerKineticTheory
 {
     readCoeffs();
     checkWallConditionDict();
+
+    // OpenFOAM v1912 bug: partialSlip gained a refValue in v1912, and its
+    // (patch, internalField) constructor, used by the dictionary constructor
+    // of JohnsonJacksonParticleSlip, leaves refValue uninitialised. The slip
+    // velocity then depends on uninitialised memory (valgrind: "depends on
+    // uninitialised value(s)" from partialSlipFvPatchField; runs of the same
+    // case differ by several per cent). Set it to partialSlip's documented
+    // default, 0.
+    {
+        volVectorField& U = const_cast<volVectorField&>(U_);
+        volVectorField::Boundary& Ub = U.boundaryFieldRef();
+        forAll(Ub, patchi)
+        {
+            if
+            (
+                Ub[patchi].type() == "JohnsonJacksonParticleSlip"
+             && isA<partialSlipFvPatchVectorField>(Ub[patchi])
+            )
+            {
+                refCast<partialSlipFvPatchVectorField>(Ub[patchi]).refValue()
+                    = Zero;
+            }
+        }
+    }
 
     if (type == typeName)
     {

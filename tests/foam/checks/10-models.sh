@@ -130,11 +130,11 @@ then
 fi
 
 #--- Parallel: riser serial vs 2 processes ---------------------------------------------
-# The stock JohnsonJackson wall conditions of v1912 give serial/parallel
-# differences of a few per cent after 10 steps with OpenFOAM's own
-# kineticTheory too (see docs/foam-wrapper.md), so this check uses slip /
-# zeroGradient particle walls; the JJ variant is reported as information.
-for variant in slipWalls JJWalls
+# With Johnson-Jackson walls (the paper's) and with slip/zeroGradient walls.
+# OpenFOAM v1912's JohnsonJacksonParticleSlip leaves partialSlip's refValue
+# uninitialised; ktcPeiranoLecknerKineticTheory sets it to 0 at start-up.
+# Without that, two runs of the same case differed by several per cent.
+for variant in JJWalls slipWalls
 do
     rs="$work/riser-$variant-serial"; rp="$work/riser-$variant-parallel"
     rm -rf "$rs" "$rp"
@@ -161,13 +161,6 @@ do
     nutRel="$ktcMaxRel"
     ktcCompareCases "$rs" "$rp" "$t" alpha.particles alpha.air U.particles U.air p Theta.particles \
         > "$work/riser-$variant-parallel.txt"
-    if [ "$variant" = JJWalls ]
-    then
-        echo "# info: riser with JohnsonJackson walls, serial vs 2 processes, 20 steps, tolerances 1e-13:" \
-             "largest relative difference $ktcMaxRel (stock v1912 wall conditions; see docs)"
-        echo "#       (OpenFOAM's own kineticTheory with the same walls: a few per cent too)"
-        continue
-    fi
     if [ "$ktcCompareOK" = true ] && ! ktcLess 1e-3 "$ktcMaxRel"
     then
         ktcPass "foam-riser-parallel-$variant" "riser 20 steps serial vs 2 processes (simple 1x2)," \
@@ -176,5 +169,23 @@ do
     else
         ktcFail "foam-riser-parallel-$variant" "largest relative difference $ktcMaxRel > 1e-3" \
                 "or fields missing (see $work/riser-$variant-parallel.txt)"
+    fi
+
+    # Determinism: the same serial case again, from a folder with another name
+    if [ "$variant" = JJWalls ]
+    then
+        rd="$work/riser-JJWalls-serial-again-with-a-longer-name"
+        rm -rf "$rd"
+        cp -r "$rs" "$rd"
+        rm -rf "$rd/$t" "$rd"/log.*
+        ktcRunApp "$rd" twoPhaseEulerFoam
+        ktcCompareCases "$rs" "$rd" "$t" alpha.particles U.particles U.air p Theta.particles \
+            > "$work/riser-JJWalls-repeat.txt"
+        if [ "$ktcCompareOK" = true ] && [ "$ktcMaxRel" = 0 ]
+        then
+            ktcPass foam-riser-deterministic "the same JJ-wall riser run twice: bit-identical"
+        else
+            ktcFail foam-riser-deterministic "two runs of the same case differ: $ktcMaxRel"
+        fi
     fi
 done
