@@ -49,6 +49,8 @@ static const key_spec SPEC[] = {
     {"model.conduction", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(conduction), "conduction of T (6)"},
     {"model.dragFluctuations", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(drag_fluctuations), "|u_r| = sqrt((U-V)^2 + 8T/pi) in the drag"},
     {"model.sourceFluctuations", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(source_fluctuations), "8T/pi term of (11) in the source"},
+    {"model.gasInStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(jr_limit), "1/t12_x from the drag in (A3), (A7); off: Jenkins-Richman / Lun limit"},
+    {"model.reduced", K_WORD, "full", 0, 0, 0, 0, "full|jenkinsRichman|kineticStresses|algebraicT|noGasSource", OFF(reduced), "named reduced model (sets the switches, see docs)"},
     {"model.cSource", K_NUM, "1", 0, 100, 0, 0, NULL, OFF(c_source), "multiplier of the paper's source constant"},
     {"model.eddyViscosity", K_WORD, "mixingLength", 0, 0, 0, 0, "mixingLength|reichardt", OFF(eddy_model), "gas eddy viscosity: Nikuradse mixing length or Reichardt"},
     {"model.radial", K_WORD, "LunSavage", 0, 0, 0, 0, "LunSavage|CarnahanStarling", OFF(radial), "radial distribution"},
@@ -218,6 +220,23 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
         return -1;
     }
     c->cond_scale = 1.0;
+    c->jr_limit = !c->jr_limit; /* the key says "gas in stresses on" */
+    switch (c->reduced) {
+    case 1: /* jenkinsRichman: the gas leaves the stresses, 1/t12_x = 0 in (A3), (A7) */
+        c->jr_limit = 1;
+        break;
+    case 2: /* kineticStresses: no collisional viscosity and conductivity (A2), (A6) */
+        c->collisional_stresses = 0;
+        break;
+    case 3: /* algebraicT: no conduction, the local energy balance sets T */
+        c->conduction = 0;
+        break;
+    case 4: /* noGasSource */
+        c->gas_source = 0;
+        break;
+    default:
+        break;
+    }
     if (strcmp(c->sweep_key, "none")) {
         int ok = 0;
         for (size_t j = 0; j < NSPEC; ++j)

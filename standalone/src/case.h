@@ -22,6 +22,8 @@ typedef struct riser_case {
     int gas_source, psi, collisional_stresses, collisional_dissipation, drag_dissipation,
         shear_production, conduction, drag_fluctuations, source_fluctuations;
     double c_source;
+    int jr_limit;      /* 1: 1/t12_x = 0 in (A3), (A7): Jenkins-Richman / Lun limit of the stresses */
+    int reduced;       /* named reduced model (model.reduced), informational */
     double cond_scale; /* internal (continuation): multiplies the conductivity; 1 */
     int eddy_model;    /* 0 mixing length (Nikuradse), 1 Reichardt */
     int radial;        /* ktc_radial_model */

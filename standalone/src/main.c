@@ -1,6 +1,7 @@
 /* riser1d: fully developed gas-solid flow in a vertical pipe or channel.
  *   riser1d CASE_DIR [key=value ...]      solve the case in CASE_DIR/riserDict
  *   riser1d --sweep CASE_DIR [key=value]  sweep sweep.key with continuation
+ *   riser1d --recommend CASE_DIR [...]    solve, print regime diagnostics, recommend a reduced model
  *   riser1d --keys                        list every key, default and range */
 #include <errno.h>
 #include <math.h>
@@ -49,14 +50,15 @@ static int write_profiles(FILE *f, void *v)
     fprintf(f, "r_m,r_over_R,eps,U_m_per_s,V_m_per_s,T_m2_per_s2,Ps_Pa,nu_s_m2_per_s,kappa_m2_per_s,"
                "mu_t_Pa_s,beta_kg_per_m3_s,Gr_kg_per_m2_s,Gr_over_Gs,shear_production_W_per_m3,"
                "gas_source_W_per_m3,collisional_dissipation_W_per_m3,drag_dissipation_W_per_m3,"
-               "t12x_s,t2c_s\n");
+               "t12x_s,t2c_s,t_eddy_s,stokes,Re_p,nu_c_over_nu_t,conduction_W_per_m3\n");
     for (int i = 0; i < o->n; ++i)
         fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
-                   "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+                   "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
                 p->r[i], p->r[i] / o->c->R, p->eps[i], p->U[i], p->V[i], p->T[i], p->Ps[i],
                 p->nu_s[i], p->kappa[i], p->mu_t[i], p->beta[i], p->Gr[i], p->Gr[i] / o->c->Gs,
                 p->prod[i], p->src[i], p->diss_coll[i], p->diss_drag[i], p->t12x[i],
-                isfinite(p->t2c[i]) ? p->t2c[i] : -1.0);
+                isfinite(p->t2c[i]) ? p->t2c[i] : -1.0, isfinite(p->t_eddy[i]) ? p->t_eddy[i] : -1.0,
+                p->stokes[i], p->re_p[i], p->coll_ratio[i], p->cond[i]);
     return ferror(f) ? -1 : 0;
 }
 
@@ -96,18 +98,29 @@ static int write_summary(FILE *f, void *v)
             r->energy_diss_coll, r->energy_diss_drag, r->energy_wall_flux, r->energy_imbalance,
             r->energy_imbalance_bound);
     fprintf(f,
+            "  \"regime\": {\"t2c_over_t12x_median\": %.4g, \"t2c_over_t12x_max\": %.4g, \"stokes_median\": %.4g, "
+            "\"stokes_max\": %.4g, \"Re_p_max\": %.4g, \"nu_c_over_nu_t_median\": %.4g, "
+            "\"share_gas_in_stresses\": %.4g, \"share_collisional_viscosity\": %.4g, "
+            "\"share_conduction\": %.4g, \"share_gas_source\": %.4g},\n",
+            r->t2c_over_t12x_median, r->t2c_over_t12x_max, r->stokes_median, r->stokes_max, r->re_p_max,
+            r->coll_ratio_median, r->share_gas_in_stresses, r->share_collisional_viscosity, r->share_conduction,
+            r->share_gas_source);
+    fprintf(f,
             "  \"operating\": {\"Vs\": %.10g, \"Gs\": %.10g},\n"
             "  \"model\": {\"geometry\": \"%s\", \"gas_wall\": \"%s\", \"gasSource\": %d, \"psi\": %d, "
             "\"collisionalStresses\": %d, \"collisionalDissipation\": %d, \"dragDissipation\": %d, "
             "\"shearProduction\": %d, \"conduction\": %d, \"dragFluctuations\": %d, "
-            "\"sourceFluctuations\": %d, \"cSource\": %.6g, \"radial\": \"%s\", \"drag\": \"WenYu\", "
+            "\"sourceFluctuations\": %d, \"gasInStresses\": %d, \"eddyViscosity\": \"%s\", \"reduced\": \"%s\", "
+            "\"cSource\": %.6g, \"radial\": \"%s\", \"drag\": \"WenYu\", "
             "\"e\": %.6g, \"e_w\": %.6g, \"specularity\": %.6g, \"d\": %.6g, \"rho_s\": %.6g, "
             "\"eps_max\": %.6g, \"R\": %.6g, \"clustering\": %.6g, \"tolerance\": %.3g},\n"
             "  \"closures\": \"ktc %s\"\n}\n",
             c->Vs, c->Gs, c->geometry == GEOM_PIPE ? "pipe" : "channel",
             c->gas_wall == GASWALL_RESOLVED ? "resolved" : "wallFunction", c->gas_source, c->psi,
             c->collisional_stresses, c->collisional_dissipation, c->drag_dissipation,
-            c->shear_production, c->conduction, c->drag_fluctuations, c->source_fluctuations,
+            c->shear_production, c->conduction, c->drag_fluctuations, c->source_fluctuations, !c->jr_limit,
+            c->eddy_model ? "reichardt" : "mixingLength",
+            (const char *[]){"full", "jenkinsRichman", "kineticStresses", "algebraicT", "noGasSource"}[c->reduced],
             c->c_source, ktc_radial_model_name((ktc_radial_model)c->radial), c->e, c->e_w, c->phi,
             c->d, c->rho_s, c->eps_max, c->R, c->clustering, c->tol, ktc_version());
     return ferror(f) ? -1 : 0;
@@ -117,6 +130,7 @@ static void usage(FILE *f)
 {
     fprintf(f, "usage: riser1d CASE_DIR [key=value ...]\n"
                "       riser1d --sweep CASE_DIR [key=value ...]\n"
+               "       riser1d --recommend CASE_DIR [key=value ...]   (solve, then rank the reduced models)\n"
                "       riser1d --keys\n"
                "CASE_DIR holds riserDict (OpenFOAM syntax). Results: CASE_DIR/profiles.csv, summary.json\n");
 }
@@ -144,7 +158,7 @@ static void remove_results(const char *dir)
     remove(p);
 }
 
-static int run_single(const char *dir, riser_case *c)
+static int run_single(const char *dir, riser_case *c, int recommend, double recommend_tol)
 {
     char err[1024];
     riser_solver *s = riser_create(c);
@@ -181,6 +195,45 @@ static int run_single(const char *dir, riser_case *c)
     printf("  flux errors: solids %.1e, gas %.1e; max scaled residual %.1e\n", r.flux_error_solids,
            r.flux_error_gas, r.max_scaled_residual);
     printf("  results: %s/profiles.csv, %s/summary.json\n", dir, dir);
+    if (recommend) {
+        /* Each reduced model drops terms whose share the diagnostics measure; that
+         * share is a first-order estimate of the relative change it causes. The
+         * stated bound is twice the estimate: on the seven tutorial cases the
+         * measured dP/dz change stayed below it (docs/reduced-models.md). */
+        const struct {
+            const char *name, *what;
+            double share;
+            int applicable;
+        } opt[] = {
+            {"jenkinsRichman", "gas relaxation in the stresses (A3), (A7): (2/t12_x)/(2/t12_x + B/t2_c), solids-mass weighted",
+             r.share_gas_in_stresses, !c->jr_limit},
+            {"kineticStresses", "collisional viscosity (A2): nu_c/(nu_t + nu_c), solids-mass weighted",
+             r.share_collisional_viscosity, c->collisional_stresses},
+            {"algebraicT", "conduction: its share of the granular energy balance", r.share_conduction, c->conduction},
+            {"noGasSource", "gas-turbulence source: its share of the energy production", r.share_gas_source,
+             c->gas_source},
+        };
+        printf("\nregime: t2c/t12x median %.3g (max %.3g), Stokes median %.3g (max %.3g), Re_p max %.3g\n",
+               r.t2c_over_t12x_median, r.t2c_over_t12x_max, r.stokes_median, r.stokes_max, r.re_p_max);
+        printf("%-16s %-10s %-10s %s\n", "reduced model", "estimate", "bound", "term dropped");
+        const char *best = NULL;
+        double bound = recommend_tol;
+        for (size_t k = 0; k < sizeof opt / sizeof opt[0]; ++k) {
+            if (!opt[k].applicable)
+                continue;
+            printf("%-16s %-10.3g %-10.3g %s\n", opt[k].name, opt[k].share, 2.0 * opt[k].share, opt[k].what);
+            if (2.0 * opt[k].share < bound) {
+                bound = 2.0 * opt[k].share;
+                best = opt[k].name;
+            }
+        }
+        if (best)
+            printf("recommended: model.reduced=%s (stated error bound %.2g %% in dP/dz, below the %.2g %% asked)\n",
+                   best, 100 * bound, 100 * recommend_tol);
+        else
+            printf("recommended: full model (no reduced model with a stated bound below %.2g %%)\n",
+                   100 * recommend_tol);
+    }
     riser_free(s);
     return 0;
 }
@@ -269,16 +322,17 @@ int main(int argc, char **argv)
         return 0;
     }
     int sweep = !strcmp(argv[1], "--sweep");
-    if (sweep && argc < 3) {
+    int recommend = !strcmp(argv[1], "--recommend");
+    if ((sweep || recommend) && argc < 3) {
         usage(stderr);
         return 1;
     }
-    const char *dir = argv[sweep ? 2 : 1];
+    const char *dir = argv[sweep || recommend ? 2 : 1];
     riser_case c;
     char err[1024];
-    if (load(dir, argc, argv, sweep ? 3 : 2, &c, err, sizeof err)) {
+    if (load(dir, argc, argv, sweep || recommend ? 3 : 2, &c, err, sizeof err)) {
         fprintf(stderr, "riser1d: %s\n", err);
         return 1;
     }
-    return sweep ? run_sweep(dir, &c) : run_single(dir, &c);
+    return sweep ? run_sweep(dir, &c) : run_single(dir, &c, recommend, 0.05);
 }

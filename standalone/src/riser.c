@@ -26,6 +26,7 @@ struct riser_solver {
     double *eps_guess;
     /* cell and face work arrays of the last evaluation */
     double *eps, *T, *g0, *beta, *mus, *Kt, *gam, *S, *mutc, *mutf, *prod, *nus, *kap, *t12x, *t2c;
+    double *nut_s, *nuc_s, *cond, *ur;
     double Uw, cs_w, qgen_w, qdiss_w, tauw_g, tauw_s;
     gsl_matrix *AB, *Bm, *Cm, *Dm, *Sm;
     gsl_vector_uint *piv;
@@ -68,7 +69,7 @@ riser_solver *riser_create(const riser_case *c)
     s->contribt = dalloc(Nz * RISER_NG);
     double **carr[] = {&s->rc, &s->vol, &s->eps_guess, &s->eps, &s->T, &s->g0, &s->beta, &s->mus,
                        &s->Kt, &s->gam, &s->S, &s->mutc, &s->prod, &s->nus, &s->kap, &s->t12x,
-                       &s->t2c};
+                       &s->t2c, &s->nut_s, &s->nuc_s, &s->cond, &s->ur};
     for (size_t k = 0; k < sizeof carr / sizeof carr[0]; ++k)
         *carr[k] = dalloc(Nz);
     s->rf = dalloc(Nz + 1);
@@ -87,7 +88,8 @@ riser_solver *riser_create(const riser_case *c)
     riser_profiles *p = &s->prof;
     double **parr[] = {&p->r, &p->eps, &p->U, &p->V, &p->T, &p->Ps, &p->nu_s, &p->kappa, &p->mu_t,
                        &p->beta, &p->Gr, &p->prod, &p->src, &p->diss_coll, &p->diss_drag,
-                       &p->t12x, &p->t2c};
+                       &p->t12x, &p->t2c, &p->t_eddy, &p->stokes, &p->re_p, &p->coll_ratio,
+                       &p->cond};
     for (size_t k = 0; k < sizeof parr / sizeof parr[0]; ++k)
         *parr[k] = dalloc(Nz);
     /* grid: faces r_f = R tanh(b xi)/tanh(b), clustered at the wall for b > 0 */
@@ -118,10 +120,11 @@ void riser_free(riser_solver *s)
     double *all[] = {s->x, s->xt, s->F, s->Ft, s->absF, s->w, s->dx, s->h, s->contrib,
                      s->contribt, s->rc, s->vol, s->eps_guess, s->eps, s->T, s->g0, s->beta,
                      s->mus, s->Kt, s->gam, s->S, s->mutc, s->prod, s->nus, s->kap, s->t12x,
-                     s->t2c, s->rf, s->af, s->mutf, s->wT, s->lnTref, s->prof.r, s->prof.eps, s->prof.U,
+                     s->t2c, s->nut_s, s->nuc_s, s->cond, s->ur, s->rf, s->af, s->mutf, s->wT, s->lnTref, s->prof.r, s->prof.eps, s->prof.U,
                      s->prof.V, s->prof.T, s->prof.Ps, s->prof.nu_s, s->prof.kappa, s->prof.mu_t,
                      s->prof.beta, s->prof.Gr, s->prof.prod, s->prof.src, s->prof.diss_coll,
-                     s->prof.diss_drag, s->prof.t12x, s->prof.t2c};
+                     s->prof.diss_drag, s->prof.t12x, s->prof.t2c, s->prof.t_eddy, s->prof.stokes,
+                     s->prof.re_p, s->prof.coll_ratio, s->prof.cond};
     for (size_t k = 0; k < sizeof all / sizeof all[0]; ++k)
         free(all[k]);
     gsl_matrix_free(s->AB);
@@ -214,7 +217,7 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
             (st = ktc_drag_wenyu(eps, c->rho_g, c->mu, c->d, ur, &beta, &bpe)))
             return st;
         ktc_pl_result r;
-        if ((st = ktc_pl_transport(&pl, eps, T, g0, bpe / c->rho_s, 0.0, 0.0, &r)))
+        if ((st = ktc_pl_transport(&pl, eps, T, g0, c->jr_limit ? 0.0 : bpe / c->rho_s, 0.0, 0.0, &r)))
             return st;
         double gam = 0.0;
         if (c->collisional_dissipation &&
@@ -223,6 +226,9 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
         s->g0[i] = g0;
         s->beta[i] = beta;
         s->nus[i] = r.nu_t + (c->collisional_stresses ? r.nu_c : 0.0);
+        s->nut_s[i] = r.nu_t;
+        s->nuc_s[i] = c->collisional_stresses ? r.nu_c : 0.0;
+        s->ur[i] = ur;
         s->kap[i] = c->conduction ? c->cond_scale * (r.kappa_t + (c->collisional_stresses ? r.kappa_c : 0.0)) : 0.0;
         s->mus[i] = eps * c->rho_s * s->nus[i];
         s->Kt[i] = 1.5 * eps * c->rho_s * s->kap[i];
@@ -325,6 +331,7 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
         const double dcol = s->gam[i] * T, ddrag = c->drag_dissipation ? 3.0 * s->beta[i] * T : 0;
         s->prod[i] = prod;
         F[NV * i + 2] = FT_r - FT_l + vol * (prod + s->S[i] - dcol - ddrag);
+        s->cond[i] = (FT_r - FT_l) / vol;
         absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * (prod + s->S[i] + dcol + ddrag);
         if (s->theta < 1.0) {
             const double hom = s->wT[i] * (log(T) - s->lnTref[i]);
@@ -807,6 +814,12 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
     return rc;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
 static void finish(riser_solver *s, riser_result *res)
 {
     const riser_case *c = &s->c;
@@ -834,6 +847,18 @@ static void finish(riser_solver *s, riser_result *res)
         p->diss_drag[i] = c->drag_dissipation ? 3.0 * s->beta[i] * s->T[i] : 0.0;
         p->t12x[i] = s->t12x[i];
         p->t2c[i] = s->t2c[i];
+        /* regime diagnostics: eddy time 1/|dV/dr| (mixing-length turnover time),
+         * Stokes number t12_x / t_eddy, particle Reynolds number, ratio of
+         * collisional to kinetic viscosity, conduction (W/m3) */
+        {
+            const int a = i > 0 ? i - 1 : 0, b = i < N - 1 ? i + 1 : N - 1;
+            const double dV = fabs(s->x[NV * b + 1] - s->x[NV * a + 1]) / (s->rc[b] - s->rc[a]);
+            p->t_eddy[i] = dV > 0 ? 1.0 / dV : INFINITY;
+            p->stokes[i] = isfinite(p->t_eddy[i]) ? s->t12x[i] / p->t_eddy[i] : 0.0;
+            p->re_p[i] = (1.0 - s->eps[i]) * c->rho_g * s->ur[i] * c->d / c->mu;
+            p->coll_ratio[i] = s->nuc_s[i] / s->nut_s[i];
+            p->cond[i] = s->cond[i];
+        }
         me += s->eps[i] * s->vol[i];
         ms += p->Gr[i] * s->vol[i];
         mg += (1 - s->eps[i]) * p->V[i] * s->vol[i];
@@ -867,6 +892,40 @@ static void finish(riser_solver *s, riser_result *res)
     for (int i = 0; i < N; ++i)
         asum += s->absF[NV * i + 2];
     res->energy_imbalance_bound = c->tol * asum / (in + out + 1e-300);
+    /* regime diagnostics */
+    {
+        double *tmp = malloc((size_t)N * sizeof(double));
+        double wsum = 0, wjr = 0, wkin = 0, acond = 0, aall = 0;
+        const double e = c->e, B = 0.2 * (1 + e) * (3 - e);
+        for (int i = 0; i < N; ++i) {
+            const double w = s->eps[i] * s->vol[i];
+            const double inv12 = 1.0 / s->t12x[i], inv2c = isfinite(s->t2c[i]) ? 1.0 / s->t2c[i] : 0.0;
+            wsum += w;
+            wjr += w * (c->jr_limit ? 0.0 : 2.0 * inv12 / (2.0 * inv12 + B * inv2c));
+            wkin += w * s->nuc_s[i] / (s->nut_s[i] + s->nuc_s[i]);
+            acond += fabs(s->cond[i]) * s->vol[i];
+            aall += (fabs(s->cond[i]) + p->prod[i] + p->src[i] + p->diss_coll[i] + p->diss_drag[i]) * s->vol[i];
+        }
+        res->share_gas_in_stresses = wjr / wsum;
+        res->share_collisional_viscosity = wkin / wsum;
+        res->share_conduction = acond / (aall + 1e-300);
+        res->share_gas_source = sr / (pr + sr + (wall > 0 ? wall : 0) + 1e-300);
+        int k;
+#define KTC_MEDIAN(expr, out)                                                    \
+        for (k = 0; k < N; ++k)                                                  \
+            tmp[k] = (expr);                                                     \
+        qsort(tmp, (size_t)N, sizeof(double), cmp_double);                       \
+        out = tmp[N / 2];
+        KTC_MEDIAN(isfinite(s->t2c[k]) ? s->t2c[k] / s->t12x[k] : 0.0, res->t2c_over_t12x_median);
+        res->t2c_over_t12x_max = tmp[N - 1];
+        KTC_MEDIAN(p->stokes[k], res->stokes_median);
+        res->stokes_max = tmp[N - 1];
+        KTC_MEDIAN(p->re_p[k], res->re_p_max);
+        res->re_p_max = tmp[N - 1];
+        KTC_MEDIAN(p->coll_ratio[k], res->coll_ratio_median);
+#undef KTC_MEDIAN
+        free(tmp);
+    }
 }
 
 /* Homotopy from a problem with a prescribed uniform granular temperature

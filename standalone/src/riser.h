@@ -11,6 +11,8 @@ typedef struct riser_profiles {
     /* per cell */
     double *r, *eps, *U, *V, *T, *Ps, *nu_s, *kappa, *mu_t, *beta, *Gr;
     double *prod, *src, *diss_coll, *diss_drag, *t12x, *t2c;
+    /* regime diagnostics */
+    double *t_eddy, *stokes, *re_p, *coll_ratio, *cond;
 } riser_profiles;
 
 typedef struct riser_result {
@@ -29,7 +31,12 @@ typedef struct riser_result {
     double wall_shear_gas, wall_shear_solids; /* Pa */
     double energy_production, energy_source, energy_diss_coll, energy_diss_drag,
         energy_wall_flux, energy_imbalance,
-        energy_imbalance_bound; /* bound implied by the residual tolerance; integrated, W per m of pipe (per radian for pipe: x 2 pi) */
+        energy_imbalance_bound;
+    /* regime: medians and maxima over the cells, and the first-order size of
+     * each term a reduced model drops (solids-mass weighted) */
+    double t2c_over_t12x_median, t2c_over_t12x_max, stokes_median, stokes_max, re_p_max,
+        coll_ratio_median, share_gas_in_stresses, share_collisional_viscosity, share_conduction,
+        share_gas_source; /* bound implied by the residual tolerance; integrated, W per m of pipe (per radian for pipe: x 2 pi) */
 } riser_result;
 
 typedef struct riser_solver riser_solver;
