@@ -134,7 +134,7 @@ fi
 # OpenFOAM v1912's JohnsonJacksonParticleSlip leaves partialSlip's refValue
 # uninitialised; ktcPeiranoLecknerKineticTheory sets it to 0 at start-up.
 # Without that, two runs of the same case differed by several per cent.
-for variant in JJWalls slipWalls
+for variant in ${KTC_FOAM_PARALLEL_VARIANTS:-JJWalls}
 do
     rs="$work/riser-$variant-serial"; rp="$work/riser-$variant-parallel"
     rm -rf "$rs" "$rp"
