@@ -27,6 +27,8 @@ static const double pair_vals[] = {
 };
 #define NPAIR (sizeof pair_vals / sizeof pair_vals[0])
 
+static long nvectors; /* argument vectors checked (each: scalar and array form) */
+
 /* models to try: the valid ones, plus unknown ones for real selectors */
 static int model_list(const kc_case *c, int *m)
 {
@@ -98,6 +100,7 @@ static void test_case(const kc_case *c)
                 double a[KC_MAXARG];
                 memcpy(a, c->nom, sizeof a);
                 a[k] = single_vals[v];
+                nvectors++;
                 if (kc_check(c, a, models[mi], 1, msg, sizeof msg) && nbad++ == 0)
                     snprintf(first, sizeof first, "%s", msg);
             }
@@ -122,6 +125,7 @@ static void test_case(const kc_case *c)
                             a[k1] = pair_vals[v1];
                             a[k2] = pair_vals[v2];
                             ncalls++;
+                            nvectors++;
                             if (kc_check(c, a, models[mi], 0, msg, sizeof msg) && nbad++ == 0)
                                 snprintf(first, sizeof first, "%s", msg);
                         }
@@ -390,5 +394,6 @@ int main(void)
     for (int i = 0; i < KC_NCASES; ++i)
         test_case(&kc_cases[i]);
     test_null();
+    printf("# extremes: %d call forms, %ld argument vectors checked\n", KC_NCASES, nvectors);
     return ktc_test_done();
 }
