@@ -65,6 +65,7 @@ static const key_spec SPEC[] = {
     {"sweep.from", K_NUM, "0", -1e9, 1e9, 0, 0, NULL, OFF(sweep_from), "first value"},
     {"sweep.to", K_NUM, "0", -1e9, 1e9, 0, 0, NULL, OFF(sweep_to), "last value"},
     {"sweep.spacing", K_WORD, "linear", 0, 0, 0, 0, "linear|log", OFF(sweep_log), "spacing of the sweep values"},
+    {"sweep.method", K_WORD, "natural", 0, 0, 0, 0, "natural|arclength", OFF(sweep_arc), "natural-parameter steps, or pseudo-arclength (operating.Gs or operating.Vs; finds turning points)"},
     {"sweep.points", K_INT, "10", 1, 100000, 0, 0, NULL, OFF(sweep_points), "number of points"},
 };
 #define NSPEC (sizeof SPEC / sizeof SPEC[0])

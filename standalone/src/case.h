@@ -40,6 +40,7 @@ typedef struct riser_case {
     double sweep_from, sweep_to;
     int sweep_points;
     int sweep_log;     /* 1: logarithmic spacing */
+    int sweep_arc;     /* 1: pseudo-arclength continuation (G_s or V_s) */
 } riser_case;
 
 /* Fill c from d (and defaults). Returns 0 or -1 with a one-line message

@@ -238,8 +238,77 @@ static int run_single(const char *dir, riser_case *c, int recommend, double reco
     return 0;
 }
 
+typedef struct arc_ctx {
+    FILE *f;
+    int n, turning, tty;
+    double prev_p, prev_dpdz;
+} arc_ctx;
+
+static void arc_point(const riser_branch_point *p, void *v)
+{
+    arc_ctx *a = v;
+    fprintf(a->f, "%.10g,%.10g,%.10g,%.6g,%d,%d\n", p->p, p->dpdz, p->mean_eps, p->dp_ds, p->newton_iterations,
+            p->turning);
+    a->n++;
+    if (p->turning) {
+        /* the branch reversed between the previous point and this one: the
+         * previous point is the nearest to the fold */
+        a->turning++;
+        printf("  turning point (fold) of the branch near %.5g (dP/dz %.0f Pa/m; the next point is at %.5g, "
+               "%.0f Pa/m)\n", a->prev_p, a->prev_dpdz, p->p, p->dpdz);
+    }
+    a->prev_p = p->p;
+    a->prev_dpdz = p->dpdz;
+    if (a->tty)
+        fprintf(stderr, "\r  arclength point %d: p = %-10.5g dP/dz = %-10.1f", a->n, p->p, p->dpdz);
+}
+
+static int run_arclength(const char *dir, riser_case *c)
+{
+    int key = !strcmp(c->sweep_key, "operating.Gs") ? 1 : !strcmp(c->sweep_key, "operating.Vs") ? 2 : 0;
+    if (!key) {
+        fprintf(stderr, "riser1d: sweep.method arclength needs sweep.key operating.Gs or operating.Vs (got '%s')\n",
+                c->sweep_key);
+        return 1;
+    }
+    char err[1024];
+    riser_case c0 = *c;
+    if (case_set_number(&c0, c->sweep_key, c->sweep_from, err, sizeof err)) {
+        fprintf(stderr, "riser1d: %s\n", err);
+        return 1;
+    }
+    riser_solver *s = riser_create(&c0);
+    if (!s)
+        return 2;
+    char path[1200], tmp[1300], msg[1024];
+    snprintf(path, sizeof path, "%s/branch.csv", dir);
+    snprintf(tmp, sizeof tmp, "%s/.branch.csv.tmp%ld", dir, (long)getpid());
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        riser_free(s);
+        return 4;
+    }
+    fprintf(f, "%s,dpdz_Pa_per_m,mean_eps,dp_ds,newton_iterations,turning_point\n", c->sweep_key);
+    arc_ctx a = {f, 0, 0, isatty(2), 0.0, 0.0};
+    int n = riser_arclength(s, &c0, key, c->sweep_to, c->sweep_points, arc_point, &a, msg, sizeof msg);
+    if (a.tty)
+        fprintf(stderr, "\n");
+    fclose(f);
+    riser_free(s);
+    if (n < 0 || rename(tmp, path)) {
+        remove(tmp);
+        fprintf(stderr, "riser1d: arclength continuation failed: %s\n", msg);
+        return 3;
+    }
+    printf("riser1d: arclength branch in %s, %d points, %d turning points; stopped: %s -> %s\n", c->sweep_key, n,
+           a.turning, msg, path);
+    return 0;
+}
+
 static int run_sweep(const char *dir, riser_case *c)
 {
+    if (c->sweep_arc)
+        return run_arclength(dir, c);
     char err[1024];
     if (c->sweep_log && !(c->sweep_from > 0 && c->sweep_to > 0)) {
         fprintf(stderr, "riser1d: sweep.spacing log needs sweep.from and sweep.to > 0 (got %g, %g)\n", c->sweep_from,

@@ -35,6 +35,10 @@ struct riser_solver {
     int skip_factor; /* test aid: leave the band matrix unfactorised */
     /* homotopy: energy rows are theta F_energy + (1 - theta) wT (ln T - ln Tref) */
     double theta, *wT, *lnTref;
+    /* pseudo-arclength continuation: parameter x[n+3] = p / p_ref (key 1: G_s, 2: V_s);
+     * row n+3 is sum_k wk tk (x_k - x0_k) - ds, or x[n+3] - 1 when inactive */
+    int arc_key;
+    double p_ref, arc_ds, *arc_t, *arc_x0, *arc_w;
     double u_ref;
     riser_profiles prof;
     char fail[1024];
@@ -76,6 +80,9 @@ riser_solver *riser_create(const riser_case *c)
     s->wT = dalloc(Nz);
     s->lnTref = dalloc(Nz);
     s->theta = 1.0;
+    s->arc_t = dalloc(nt);
+    s->arc_x0 = dalloc(nt);
+    s->arc_w = dalloc(nt);
     s->af = dalloc(Nz + 1);
     s->mutf = dalloc(Nz + 1);
     s->AB = gsl_matrix_alloc((size_t)s->n, 2 * LB + UB + 1);
@@ -120,7 +127,7 @@ void riser_free(riser_solver *s)
     double *all[] = {s->x, s->xt, s->F, s->Ft, s->absF, s->w, s->dx, s->h, s->contrib,
                      s->contribt, s->rc, s->vol, s->eps_guess, s->eps, s->T, s->g0, s->beta,
                      s->mus, s->Kt, s->gam, s->S, s->mutc, s->prod, s->nus, s->kap, s->t12x,
-                     s->t2c, s->nut_s, s->nuc_s, s->cond, s->ur, s->rf, s->af, s->mutf, s->wT, s->lnTref, s->prof.r, s->prof.eps, s->prof.U,
+                     s->t2c, s->nut_s, s->nuc_s, s->cond, s->ur, s->arc_t, s->arc_x0, s->arc_w, s->rf, s->af, s->mutf, s->wT, s->lnTref, s->prof.r, s->prof.eps, s->prof.U,
                      s->prof.V, s->prof.T, s->prof.Ps, s->prof.nu_s, s->prof.kappa, s->prof.mu_t,
                      s->prof.beta, s->prof.Gr, s->prof.prod, s->prof.src, s->prof.diss_coll,
                      s->prof.diss_drag, s->prof.t12x, s->prof.t2c, s->prof.t_eddy, s->prof.stokes,
@@ -184,6 +191,10 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
     const riser_case *c = &s->c;
     const int N = s->N;
     const double G = x[s->n], P0 = exp(x[s->n + 1]), ut = x[s->n + 2];
+    const double Gs = s->arc_key == 1 ? x[s->n + 3] * s->p_ref : c->Gs;
+    const double Vs = s->arc_key == 2 ? x[s->n + 3] * s->p_ref : c->Vs;
+    if (!(Gs > 0.0 && Vs > 0.0))
+        return KTC_EPARAM;
     const double nu_g = c->mu / c->rho_g;
     ktc_radial_params rp;
     radial_params(c, &rp);
@@ -343,9 +354,13 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
         FT_l = FT_r;
         gU_l = gU_r;
         /* contributions to the global constraints */
-        contrib[RISER_NG * i + 0] = eps * c->rho_s * U * vol / (s->Vtot * c->Gs);
-        contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->Vtot * c->Vs);
+        contrib[RISER_NG * i + 0] = eps * c->rho_s * U * vol / (s->Vtot * Gs);
+        contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->Vtot * Vs);
         contrib[RISER_NG * i + 2] = 0.0;
+        contrib[RISER_NG * i + 3] = 0.0;
+        if (s->arc_key)
+            for (int a = 0; a < NV; ++a)
+                contrib[RISER_NG * i + 3] += s->arc_w[NV * i + a] * s->arc_t[NV * i + a] * (x[NV * i + a] - s->arc_x0[NV * i + a]);
     }
     {
         const double VN = x[NV * L + 1];
@@ -367,6 +382,13 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
         F[s->n + g] = g < 2 ? sum - 1.0 : sum;
         absF[s->n + g] = 1.0;
     }
+    if (s->arc_key) {
+        for (int k = s->n; k < s->nt; ++k)
+            F[s->n + 3] += s->arc_w[k] * s->arc_t[k] * (x[k] - s->arc_x0[k]);
+        F[s->n + 3] -= s->arc_ds;
+    } else {
+        F[s->n + 3] = x[s->n + 3] - 1.0;
+    }
     /* row scales: the sum of term magnitudes, floored at 1% of the mean over
      * the same equation's cells, so that rows whose terms all vanish (axis)
      * do not dominate the norm */
@@ -387,6 +409,7 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
 
 void riser_reset(riser_solver *s)
 {
+    s->x[s->n + 3] = 1.0;
     const riser_case *c = &s->c;
     const int N = s->N;
     const double nu = c->mu / c->rho_g, Dh = c->geometry == GEOM_PIPE ? 2 * c->R : 4 * c->R;
@@ -487,6 +510,7 @@ void riser_reset(riser_solver *s)
             s->x[NV * i + 2] = log(e_i / (c->eps_max - e_i));
         }
     }
+    s->x[s->n + 3] = 1.0;
     s->have_state = 0;
 }
 
@@ -1182,6 +1206,132 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
     s->have_state = 1;
     res->wall_time_s = now_s() - t0;
     return res->converged ? 0 : KTC_ENOCONV;
+}
+
+/* Weights of the arclength norm: velocities by V_s, dP/dz by 1000 Pa/m,
+ * u_tau by its reference, the rest (q, ln P0, p/p_ref) as they are. */
+static void arc_weights(riser_solver *s)
+{
+    for (int k = 0; k < s->nt; ++k) {
+        double sc = 1.0;
+        if (k < s->n && k % NV != 2)
+            sc = s->c.Vs;
+        else if (k == s->n)
+            sc = 1000.0;
+        else if (k == s->n + 2)
+            sc = s->u_ref;
+        s->arc_w[k] = 1.0 / (sc * sc);
+    }
+}
+
+static double arc_norm(const riser_solver *s, const double *a, const double *b)
+{
+    double r = 0;
+    for (int k = 0; k < s->nt; ++k)
+        r += s->arc_w[k] * (a[k] - b[k]) * (a[k] - b[k]);
+    return sqrt(r);
+}
+
+int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end, int max_points,
+                    void (*cb)(const riser_branch_point *, void *), void *ctx, char *msg, size_t msglen)
+{
+    riser_result res;
+    snprintf(msg, msglen, "end of the range reached");
+    s->arc_key = 0;
+    if (riser_solve(s, c, &res)) {
+        snprintf(msg, msglen, "start point did not converge: %s", res.message);
+        return -1;
+    }
+    const double p0 = key == 1 ? c->Gs : c->Vs;
+    const int n = s->n, nt = s->nt;
+    double *xa = malloc((size_t)nt * sizeof(double)), *xb = malloc((size_t)nt * sizeof(double));
+    double *xs = malloc((size_t)nt * sizeof(double));
+    riser_branch_point bp = {p0, res.dpdz, res.mean_eps, 0.0, res.newton_iterations, 0};
+    memcpy(xa, s->x, (size_t)nt * sizeof(double));
+    /* second point by a natural-parameter step of 2 % */
+    riser_case c1 = *c;
+    const double dir = p_end > p0 ? 1.0 : -1.0;
+    if (key == 1)
+        c1.Gs = p0 * (1.0 + 0.02 * dir);
+    else
+        c1.Vs = p0 * (1.0 + 0.02 * dir);
+    if (riser_solve(s, &c1, &res)) {
+        snprintf(msg, msglen, "second point did not converge: %s", res.message);
+        free(xa);
+        free(xb);
+        free(xs);
+        return -1;
+    }
+    memcpy(xb, s->x, (size_t)nt * sizeof(double));
+    s->p_ref = p0;
+    xa[n + 3] = 1.0;
+    xb[n + 3] = 1.0 + 0.02 * dir;
+    s->c = *c;
+    arc_weights(s);
+    if (cb)
+        cb(&bp, ctx);
+    int npts = 1;
+    double ds = arc_norm(s, xb, xa), prev_dp = dir;
+    const double ds_min = 1e-6 * ds;
+    riser_case cn = *c;
+    cn.newton_only = 1;
+    cn.max_iter = 20;
+    s->c = cn;
+    s->arc_key = key;
+    while (npts < max_points) {
+        /* secant tangent, predictor, corrector */
+        const double len = arc_norm(s, xb, xa);
+        for (int k = 0; k < nt; ++k)
+            s->arc_t[k] = (xb[k] - xa[k]) / len;
+        memcpy(s->arc_x0, xb, (size_t)nt * sizeof(double));
+        s->arc_ds = ds;
+        for (int k = 0; k < nt; ++k)
+            s->x[k] = xb[k] + ds * s->arc_t[k];
+        memcpy(xs, s->x, (size_t)nt * sizeof(double));
+        riser_result r2;
+        memset(&r2, 0, sizeof r2);
+        int damp = 0, ptc = 0;
+        int st = newton(s, &r2, now_s() + c->time_limit, &damp, &ptc, 0.0);
+        if (st) {
+            ds *= 0.5;
+            if (ds < ds_min) {
+                snprintf(msg, msglen, "arclength step fell below %.2g at p = %.6g: %s", ds_min,
+                         xb[n + 3] * s->p_ref, s->fail);
+                break;
+            }
+            continue;
+        }
+        const double pnew = s->x[n + 3] * s->p_ref;
+        const double dp_ds = (s->x[n + 3] - xb[n + 3]) / ds;
+        memcpy(xa, xb, (size_t)nt * sizeof(double));
+        memcpy(xb, s->x, (size_t)nt * sizeof(double));
+        /* point summary */
+        double me = 0;
+        for (int i = 0; i < s->N; ++i)
+            me += s->eps[i] * s->vol[i];
+        bp.p = pnew;
+        bp.dpdz = -s->x[n];
+        bp.mean_eps = me / s->Vtot;
+        bp.dp_ds = dp_ds;
+        bp.newton_iterations = r2.newton_iterations;
+        bp.turning = (dp_ds > 0) != (prev_dp > 0);
+        prev_dp = dp_ds;
+        if (cb)
+            cb(&bp, ctx);
+        ++npts;
+        if ((dir > 0 && pnew >= p_end) || (dir < 0 && pnew <= p_end) || !(pnew > 0))
+            break;
+        if (r2.newton_iterations <= 4)
+            ds *= 1.5;
+    }
+    if (npts >= max_points)
+        snprintf(msg, msglen, "sweep.points = %d points reached at p = %.6g", max_points, xb[n + 3] * s->p_ref);
+    s->arc_key = 0;
+    s->c = *c;
+    free(xa);
+    free(xb);
+    free(xs);
+    return npts;
 }
 
 const riser_profiles *riser_get_profiles(const riser_solver *s, int *ncells)

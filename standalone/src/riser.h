@@ -5,7 +5,7 @@
 #include <stddef.h>
 #include "case.h"
 
-#define RISER_NG 3 /* global unknowns: dP/dz, ln P0, u_tau */
+#define RISER_NG 4 /* global unknowns: dP/dz, ln P0, u_tau, continuation parameter */
 
 typedef struct riser_profiles {
     /* per cell */
@@ -54,6 +54,24 @@ const riser_profiles *riser_get_profiles(const riser_solver *s, int *ncells);
 
 /* Reset to the built-in initial guess. */
 void riser_reset(riser_solver *s);
+
+/* One point of a pseudo-arclength branch. */
+typedef struct riser_branch_point {
+    double p;          /* the parameter (G_s in kg/m2/s or V_s in m/s) */
+    double dpdz;       /* -dP/dz, Pa/m */
+    double mean_eps;
+    double dp_ds;      /* tangent component along the parameter */
+    int newton_iterations;
+    int turning;       /* 1 if dp/ds changed sign since the previous point: a fold */
+} riser_branch_point;
+
+/* Pseudo-arclength continuation of the solution branch in G_s (key 1) or V_s
+ * (key 2) from the case's value toward p_end, up to max_points points; folds
+ * (turning points of the branch) are flagged. Calls cb for every point; returns
+ * the number of points, or -1 if the start point does not converge. msg says why
+ * it stopped. */
+int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end, int max_points,
+                    void (*cb)(const riser_branch_point *, void *), void *ctx, char *msg, size_t msglen);
 
 /* Relative error of J^-1 applied to a finite-difference J v (test aid). */
 double riser_check_jacobian(riser_solver *s, unsigned seed);
