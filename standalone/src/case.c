@@ -42,6 +42,7 @@ static const key_spec SPEC[] = {
     {"operating.Gs", K_NUM, NULL, 0, 5000, 1, 0, NULL, OFF(Gs), "solids mass flux, kg/m2/s"},
     {"model.gasSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(gas_source), "gas-turbulence energy source (10)-(11)"},
     {"model.psi", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(psi), "turbulence modulation psi (13)"},
+    {"model.psiInSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(psi_in_source), "the source (10) uses the psi-reduced eddy viscosity"},
     {"model.collisionalStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(collisional_stresses), "collisional pressure, viscosity, conductivity"},
     {"model.collisionalDissipation", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(collisional_dissipation), "inelastic dissipation (7)"},
     {"model.dragDissipation", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(drag_dissipation), "drag dissipation 3 beta T"},

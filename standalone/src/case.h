@@ -25,6 +25,7 @@ typedef struct riser_case {
     int jr_limit;      /* 1: 1/t12_x = 0 in (A3), (A7): Jenkins-Richman / Lun limit of the stresses */
     int reduced;       /* named reduced model (model.reduced), informational */
     double cond_scale; /* internal (continuation): multiplies the conductivity; 1 */
+    int psi_in_source; /* 1: the source (10) uses mu_t* = psi mu_t; 0: mu_t */
     int eddy_model;    /* 0 mixing length (Nikuradse), 1 Reichardt */
     int radial;        /* ktc_radial_model */
     /* grid and solver */

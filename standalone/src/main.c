@@ -110,7 +110,7 @@ static int write_summary(FILE *f, void *v)
             "  \"model\": {\"geometry\": \"%s\", \"gas_wall\": \"%s\", \"gasSource\": %d, \"psi\": %d, "
             "\"collisionalStresses\": %d, \"collisionalDissipation\": %d, \"dragDissipation\": %d, "
             "\"shearProduction\": %d, \"conduction\": %d, \"dragFluctuations\": %d, "
-            "\"sourceFluctuations\": %d, \"gasInStresses\": %d, \"eddyViscosity\": \"%s\", \"reduced\": \"%s\", "
+            "\"sourceFluctuations\": %d, \"psiInSource\": %d, \"gasInStresses\": %d, \"eddyViscosity\": \"%s\", \"reduced\": \"%s\", "
             "\"cSource\": %.6g, \"radial\": \"%s\", \"drag\": \"WenYu\", "
             "\"e\": %.6g, \"e_w\": %.6g, \"specularity\": %.6g, \"d\": %.6g, \"rho_s\": %.6g, "
             "\"eps_max\": %.6g, \"R\": %.6g, \"clustering\": %.6g, \"tolerance\": %.3g},\n"
@@ -118,7 +118,7 @@ static int write_summary(FILE *f, void *v)
             c->Vs, c->Gs, c->geometry == GEOM_PIPE ? "pipe" : "channel",
             c->gas_wall == GASWALL_RESOLVED ? "resolved" : "wallFunction", c->gas_source, c->psi,
             c->collisional_stresses, c->collisional_dissipation, c->drag_dissipation,
-            c->shear_production, c->conduction, c->drag_fluctuations, c->source_fluctuations, !c->jr_limit,
+            c->shear_production, c->conduction, c->drag_fluctuations, c->source_fluctuations, c->psi_in_source, !c->jr_limit,
             c->eddy_model ? "reichardt" : "mixingLength",
             (const char *[]){"full", "jenkinsRichman", "kineticStresses", "algebraicT", "noGasSource"}[c->reduced],
             c->c_source, ktc_radial_model_name((ktc_radial_model)c->radial), c->e, c->e_w, c->phi,

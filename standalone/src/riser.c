@@ -26,7 +26,7 @@ struct riser_solver {
     double *eps_guess;
     /* cell and face work arrays of the last evaluation */
     double *eps, *T, *g0, *beta, *mus, *Kt, *gam, *S, *mutc, *mutf, *prod, *nus, *kap, *t12x, *t2c;
-    double *nut_s, *nuc_s, *cond, *ur;
+    double *nut_s, *nuc_s, *cond, *ur, *mutf_raw;
     double Uw, cs_w, qgen_w, qdiss_w, tauw_g, tauw_s;
     gsl_matrix *AB, *Bm, *Cm, *Dm, *Sm;
     gsl_vector_uint *piv;
@@ -85,6 +85,7 @@ riser_solver *riser_create(const riser_case *c)
     s->arc_w = dalloc(nt);
     s->af = dalloc(Nz + 1);
     s->mutf = dalloc(Nz + 1);
+    s->mutf_raw = dalloc(Nz + 1);
     s->AB = gsl_matrix_alloc((size_t)s->n, 2 * LB + UB + 1);
     s->Bm = gsl_matrix_alloc((size_t)s->n, RISER_NG);
     s->Cm = gsl_matrix_alloc(RISER_NG, (size_t)s->n);
@@ -127,7 +128,7 @@ void riser_free(riser_solver *s)
     double *all[] = {s->x, s->xt, s->F, s->Ft, s->absF, s->w, s->dx, s->h, s->contrib,
                      s->contribt, s->rc, s->vol, s->eps_guess, s->eps, s->T, s->g0, s->beta,
                      s->mus, s->Kt, s->gam, s->S, s->mutc, s->prod, s->nus, s->kap, s->t12x,
-                     s->t2c, s->nut_s, s->nuc_s, s->cond, s->ur, s->arc_t, s->arc_x0, s->arc_w, s->rf, s->af, s->mutf, s->wT, s->lnTref, s->prof.r, s->prof.eps, s->prof.U,
+                     s->t2c, s->nut_s, s->nuc_s, s->cond, s->ur, s->arc_t, s->arc_x0, s->arc_w, s->rf, s->af, s->mutf, s->mutf_raw, s->wT, s->lnTref, s->prof.r, s->prof.eps, s->prof.U,
                      s->prof.V, s->prof.T, s->prof.Ps, s->prof.nu_s, s->prof.kappa, s->prof.mu_t,
                      s->prof.beta, s->prof.Gr, s->prof.prod, s->prof.src, s->prof.diss_coll,
                      s->prof.diss_drag, s->prof.t12x, s->prof.t2c, s->prof.t_eddy, s->prof.stokes,
@@ -268,15 +269,20 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
         if (c->psi && (st = ktc_psi(0.5 * (s->eps[f - 1] + s->eps[f]), &psi, NULL)))
             return st;
         s->mutf[f] = psi * mut;
+        s->mutf_raw[f] = mut;
     }
     s->mutf[0] = N > 1 ? s->mutf[1] : 0.0; /* axis: extrapolated (dV/dr = 0 there) */
     s->mutf[N] = 0.0;
+    s->mutf_raw[0] = N > 1 ? s->mutf_raw[1] : 0.0;
+    s->mutf_raw[N] = 0.0;
     for (int i = 0; i < N; ++i) {
         s->mutc[i] = 0.5 * (s->mutf[i] + s->mutf[i + 1]);
         s->S[i] = 0.0;
         if (c->gas_source) {
             const double dU = x[NV * i] - x[NV * i + 1];
-            if ((st = ktc_gas_source(&gsp, s->eps[i], c->mu + s->mutc[i], c->rho_s, c->d, dU * dU,
+            /* the source's eddy viscosity: psi-reduced (mu_t*) or not (model.psiInSource) */
+            const double mut_src = c->psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
+            if ((st = ktc_gas_source(&gsp, s->eps[i], c->mu + mut_src, c->rho_s, c->d, dU * dU,
                                      s->T[i], &s->S[i], NULL)))
                 return st;
         }
