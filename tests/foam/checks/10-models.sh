@@ -189,3 +189,32 @@ do
         fi
     fi
 done
+
+#--- ktcJohnsonJacksonParticleSlip with OpenFOAM's own kineticTheory -------------------
+# (the stock condition with partialSlip's refValue initialised to 0)
+for c in "$work/riser-stockKT-ktcJJ" "$work/riser-stockKT-ktcJJ-again-with-a-longer-name"
+do
+    ktcPrepareRiser "$c" 10 || continue
+    f="$c/constant/turbulenceProperties.particles"
+    foamDictionary "$f" -entry RAS/RASModel -set kineticTheory > /dev/null
+    foamDictionary "$f" -entry RAS/kineticTheoryCoeffs -set "{ equilibrium off; e 0.98; alphaMax 0.645;
+        alphaMinFriction 0.5; residualAlpha 1e-6; viscosityModel ktcGidaspow; conductivityModel ktcGidaspow;
+        granularPressureModel ktcLun; frictionalStressModel JohnsonJackson; radialModel ktcLunSavage;
+        JohnsonJacksonCoeffs { Fr 0.05; eta 2; p 5; phi 28.5; alphaDeltaMin 0.05; } }" > /dev/null
+    foamDictionary "$c/0/U.particles" -entry boundaryField/walls/type -set ktcJohnsonJacksonParticleSlip > /dev/null
+    ktcRunApp "$c" twoPhaseEulerFoam
+done
+c1="$work/riser-stockKT-ktcJJ"; c2="$work/riser-stockKT-ktcJJ-again-with-a-longer-name"
+if ktcCheckRun "$c1" foam-ktcJohnsonJacksonParticleSlip && ktcCheckRun "$c2" foam-ktcJohnsonJacksonParticleSlip
+then
+    t="$(ktcLatestTime "$c1")"
+    ktcCompareCases "$c1" "$c2" "$t" alpha.particles U.particles U.air p Theta.particles \
+        > "$work/riser-stockKT-ktcJJ-repeat.txt"
+    if [ "$ktcCompareOK" = true ] && [ "$ktcMaxRel" = 0 ]
+    then
+        ktcPass foam-ktcJohnsonJacksonParticleSlip "OpenFOAM's kineticTheory (C-twin sub-models)" \
+                "with ktcJohnsonJacksonParticleSlip walls, riser 10 steps run twice: bit-identical"
+    else
+        ktcFail foam-ktcJohnsonJacksonParticleSlip "two runs of the same case differ: $ktcMaxRel"
+    fi
+fi
