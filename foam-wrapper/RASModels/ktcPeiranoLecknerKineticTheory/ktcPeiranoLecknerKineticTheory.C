@@ -136,6 +136,31 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::ktcPeiranoLecknerKineticTheory
     readCoeffs();
     checkWallConditionDict();
 
+    // Particle diameter and density (phaseProperties, thermophysicalProperties)
+    {
+        const twoPhaseSystem& fluid =
+            refCast<const twoPhaseSystem>(phase_.fluid());
+        const dictionary& phaseDict = fluid.subDict(phase_.name());
+        tmp<volScalarField> td(phase_.d());
+        const scalar dMin = gMin(td().primitiveField());
+        if (!(dMin > 0))
+        {
+            FatalIOErrorInFunction(phaseDict)
+                << "Particle diameter 'd' of phase " << phase_.name()
+                << " (diameterModel in " << phaseDict.name() << ") = " << dMin
+                << " is outside the allowed range (0, inf)"
+                << exit(FatalIOError);
+        }
+        const scalar rhoMin = gMin(phase_.rho().primitiveField());
+        if (!(rhoMin > 0))
+        {
+            FatalIOErrorInFunction(phaseDict)
+                << "Density 'rho' of phase " << phase_.name() << " = " << rhoMin
+                << " is outside the allowed range (0, inf)"
+                << exit(FatalIOError);
+        }
+    }
+
     // OpenFOAM v1912 bug: partialSlip gained a refValue in v1912, and its
     // (patch, internalField) constructor, used by the dictionary constructor
     // of JohnsonJacksonParticleSlip, leaves refValue uninitialised. The slip
