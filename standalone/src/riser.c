@@ -1385,19 +1385,14 @@ double riser_check_jacobian(riser_solver *s, unsigned seed)
     if (evaluate(s, s->xt, s->Ft, s->w, s->contribt))
         err = INFINITY;
     double jmax = 0;
-    int kmax = -1;
     for (int k = 0; k < nt; ++k) {
         double fd = (s->Ft[k] - s->F[k]) / t;
         double e = fabs(fd - Jv[k]) / (s->absF[k] + 1e-300);
-        if (e > err) {
+        if (e > err)
             err = e;
-            kmax = k;
-        }
         if (fabs(Jv[k]) / (s->absF[k] + 1e-300) > jmax)
             jmax = fabs(Jv[k]) / (s->absF[k] + 1e-300);
     }
-    if (getenv("RISER_DEBUG_JAC"))
-        fprintf(stderr, "jacobian check: worst row %d of %d (cell %d, eq %d)\n", kmax, nt, kmax / NV, kmax % NV);
     free(v);
     free(Jv);
     return err / (jmax + 1e-300);
