@@ -3,11 +3,21 @@
 #include "ktc/pressure.h"
 #include "internal.h"
 
+static int pressure_params(ktc_pressure_model m, double rho, double e)
+{
+    int st;
+    if ((st = ktc_check_pos(rho)) || (st = ktc_check_e(e)))
+        return st;
+    KTC_REQUIRE((int)m >= 0 && (int)m <= 1, KTC_EMODEL);
+    return KTC_OK;
+}
+
+/* per-cell part; the scalar parameters are checked by the caller */
 static int pressure_eval(ktc_pressure_model m, double eps, double g0, double g0p, double rho,
                          double e, double *coeff, double *dcoeff)
 {
     int st;
-    if ((st = ktc_check_eps01(eps)) || (st = ktc_check_pos(rho)) || (st = ktc_check_e(e)))
+    if ((st = ktc_check_eps01(eps)))
         return st;
     KTC_FINITE(g0);
     KTC_REQUIRE(g0 >= 1.0, KTC_EPARAM);
@@ -40,13 +50,17 @@ static int pressure_eval(ktc_pressure_model m, double eps, double g0, double g0p
 int ktc_pressure_coeff(ktc_pressure_model m, double eps, double g0, double g0p, double rho_s,
                        double e, double *coeff, double *dcoeff)
 {
-    return pressure_eval(m, eps, g0, g0p, rho_s, e, coeff, dcoeff);
+    int st = pressure_params(m, rho_s, e);
+    return st ? st : pressure_eval(m, eps, g0, g0p, rho_s, e, coeff, dcoeff);
 }
 
 int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
                              const double *g0p, double rho_s, double e, double *coeff,
                              double *dcoeff, size_t *ibad)
 {
+    int st0 = pressure_params(m, rho_s, e);
+    if (st0)
+        return ktc_array_fail(st0, 0, ibad);
     KTC_REQUIRE(n == 0 || (eps && g0 && (g0p || !dcoeff)), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
         int st = pressure_eval(m, eps[i], g0[i], g0p ? g0p[i] : 0.0, rho_s, e,
@@ -66,7 +80,8 @@ static int particle_pressure_eval(const ktc_radial_params *rp, double eps, doubl
         return st;
     if ((st = ktc_radial_g0(rp, eps, &g0, &g0p)))
         return st;
-    if ((st = pressure_eval(KTC_PRESSURE_LUN, eps, g0, g0p, rho, e, &c, &dc)))
+    if ((st = pressure_params(KTC_PRESSURE_LUN, rho, e)) ||
+        (st = pressure_eval(KTC_PRESSURE_LUN, eps, g0, g0p, rho, e, &c, &dc)))
         return st;
     KTC_RESULT(c * T);
     KTC_RESULT(dc * T);

@@ -38,27 +38,36 @@ static int radial_eval(const ktc_radial_params *p, double eps, double *g0, doubl
     const double am = p->eps_max;
     double g = 0.0, gp = 0.0;
     switch (p->model) {
+    /* each output is computed only when it is asked for (array calls for g0
+     * alone are the common case in the OpenFOAM shim) */
     case KTC_RADIAL_LUN_SAVAGE:
     case KTC_RADIAL_FOAM_LUN_SAVAGE: {
         KTC_REQUIRE(eps < am, KTC_EEPS);
         const double base = 1.0 - eps / am;
-        g = pow(base, -2.5 * am);
-        gp = 2.5 * pow(base, -2.5 * am - 1);
+        if (g0)
+            g = pow(base, -2.5 * am);
+        if (dg0)
+            gp = 2.5 * pow(base, -2.5 * am - 1);
         break;
     }
     case KTC_RADIAL_FOAM_CARNAHAN_STARLING: {
         KTC_REQUIRE(eps < 1.0, KTC_EEPS);
         const double s = 1.0 - eps;
-        g = 1.0 / s + 3.0 * eps / (2.0 * (s * s)) + (eps * eps) / (2.0 * (s * s * s));
-        gp = 2.5 / (s * s) + 4.0 * eps / (s * s * s) + 1.5 * (eps * eps) / ((s * s) * (s * s));
+        if (g0)
+            g = 1.0 / s + 3.0 * eps / (2.0 * (s * s)) + (eps * eps) / (2.0 * (s * s * s));
+        if (dg0)
+            gp = 2.5 / (s * s) + 4.0 * eps / (s * s * s) + 1.5 * (eps * eps) / ((s * s) * (s * s));
         break;
     }
     case KTC_RADIAL_FOAM_SINCLAIR_JACKSON: {
         const double amf = p->eps_min_friction;
-        g = 1.0 / (1.0 - cbrt(fmin(eps, amf) / am));
-        const double x = cbrt(fmin(fmax(eps, 1e-3), amf) / am);
-        const double t = x - x * x;
-        gp = (1.0 / (3 * am)) / (t * t);
+        if (g0)
+            g = 1.0 / (1.0 - cbrt(fmin(eps, amf) / am));
+        if (dg0) {
+            const double x = cbrt(fmin(fmax(eps, 1e-3), amf) / am);
+            const double t = x - x * x;
+            gp = (1.0 / (3 * am)) / (t * t);
+        }
         break;
     }
     default:

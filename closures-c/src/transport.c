@@ -138,16 +138,28 @@ int ktc_pl_transport_array(const ktc_pl_params *p, size_t n, const double *eps, 
 
 /* ---- OpenFOAM v1912 twins ------------------------------------------------ */
 
-static int foam_check(ktc_foam_transport_model m, double L, double eps, double T, double g0,
-                      double d, double e)
+/* scalar parameters, checked once per call (array forms: once per array) */
+static int foam_params(ktc_foam_transport_model m, double L, double d, double e)
 {
-    int st = check_common(eps, T, g0, d, e);
-    if (st)
+    int st;
+    if ((st = ktc_check_d(d)) || (st = ktc_check_e(e)))
         return st;
+    KTC_REQUIRE((int)m >= 0 && (int)m <= 3, KTC_EMODEL);
     if (m == KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR) {
         KTC_FINITE(L);
         KTC_REQUIRE(L > 0.0, KTC_EPARAM);
     }
+    return KTC_OK;
+}
+
+/* per-cell inputs */
+static inline int foam_cell(double eps, double T, double g0)
+{
+    int st;
+    if ((st = ktc_check_eps01(eps)) || (st = ktc_check_T(T)))
+        return st;
+    KTC_FINITE(g0);
+    KTC_REQUIRE(g0 >= 1.0, KTC_EPARAM);
     return KTC_OK;
 }
 
@@ -159,7 +171,7 @@ static double hs_lamda(double d, double a, double L)
 static int foam_nu_eval(ktc_foam_transport_model m, double L, double a, double T, double g0,
                         double d, double e, double *nu)
 {
-    int st = foam_check(m, L, a, T, g0, d, e);
+    int st = foam_cell(a, T, g0);
     if (st)
         return st;
     const double sqrtPi = sqrt(KTC_PI);
@@ -201,8 +213,8 @@ static int foam_nu_eval(ktc_foam_transport_model m, double L, double a, double T
 static int foam_kappa_eval(ktc_foam_transport_model m, double L, double a, double T, double g0,
                            double rho, double d, double e, double *kappa)
 {
-    int st = foam_check(m, L, a, T, g0, d, e);
-    if (st || (st = ktc_check_pos(rho)))
+    int st = foam_cell(a, T, g0);
+    if (st)
         return st;
     const double sqrtPi = sqrt(KTC_PI);
     const double E = (49.0 / 16.0 - 33.0 * e / 16.0);
@@ -246,13 +258,17 @@ static int foam_kappa_eval(ktc_foam_transport_model m, double L, double a, doubl
 int ktc_foam_viscosity(ktc_foam_transport_model m, double L, double eps, double T, double g0,
                        double d, double e, double *nu)
 {
-    return foam_nu_eval(m, L, eps, T, g0, d, e, nu);
+    int st = foam_params(m, L, d, e);
+    return st ? st : foam_nu_eval(m, L, eps, T, g0, d, e, nu);
 }
 
 int ktc_foam_viscosity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
                              const double *T, const double *g0, double d, double e, double *nu,
                              size_t *ibad)
 {
+    int st0 = foam_params(m, L, d, e);
+    if (st0)
+        return ktc_array_fail(st0, 0, ibad);
     KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
         int st = foam_nu_eval(m, L, eps[i], T[i], g0[i], d, e, nu ? nu + i : NULL);
@@ -265,13 +281,21 @@ int ktc_foam_viscosity_array(ktc_foam_transport_model m, double L, size_t n, con
 int ktc_foam_conductivity(ktc_foam_transport_model m, double L, double eps, double T, double g0,
                           double rho, double d, double e, double *kappa)
 {
-    return foam_kappa_eval(m, L, eps, T, g0, rho, d, e, kappa);
+    int st = foam_params(m, L, d, e);
+    if (!st)
+        st = ktc_check_pos(rho);
+    return st ? st : foam_kappa_eval(m, L, eps, T, g0, rho, d, e, kappa);
 }
 
 int ktc_foam_conductivity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
                                 const double *T, const double *g0, double rho, double d, double e,
                                 double *kappa, size_t *ibad)
 {
+    int st0 = foam_params(m, L, d, e);
+    if (!st0)
+        st0 = ktc_check_pos(rho);
+    if (st0)
+        return ktc_array_fail(st0, 0, ibad);
     KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
         int st = foam_kappa_eval(m, L, eps[i], T[i], g0[i], rho, d, e, kappa ? kappa + i : NULL);
