@@ -62,6 +62,52 @@ int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, 
     if (st0)
         return ktc_array_fail(st0, 0, ibad);
     KTC_REQUIRE(n == 0 || (eps && g0 && (g0p || !dcoeff)), KTC_EARG);
+    /* fast path: the same expressions as pressure_eval without per-cell
+     * branches; any invalid input or non-finite result sends the call to the
+     * checked loop below, which finds the status and the first bad index */
+    if (m == KTC_PRESSURE_LUN && coeff && !dcoeff) {
+        int ok = 1;
+        for (size_t i = 0; i < n; ++i) {
+            const double a = eps[i], g = g0[i];
+            const double c = rho_s * a * (1.0 + 2.0 * (1.0 + e) * a * g);
+            coeff[i] = c;
+            ok &= (a >= 0.0) & (a < 1.0) & (g >= 1.0) & (g < INFINITY) & (c < INFINITY);
+        }
+        if (ok)
+            return KTC_OK;
+    } else if (m == KTC_PRESSURE_LUN && dcoeff && !coeff) {
+        int ok = 1;
+        for (size_t i = 0; i < n; ++i) {
+            const double a = eps[i], g = g0[i], gp = g0p[i];
+            const double dc = rho_s * (1.0 + a * (1.0 + e) * (4.0 * g + 2.0 * gp * a));
+            dcoeff[i] = dc;
+            ok &= (a >= 0.0) & (a < 1.0) & (g >= 1.0) & (g < INFINITY) & (gp >= 0.0) & (gp < INFINITY) &
+                  (dc < INFINITY);
+        }
+        if (ok)
+            return KTC_OK;
+    } else if (m == KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN && coeff && !dcoeff) {
+        int ok = 1;
+        for (size_t i = 0; i < n; ++i) {
+            const double a = eps[i], g = g0[i];
+            const double c = 2.0 * rho_s * (1.0 + e) * (a * a) * g;
+            coeff[i] = c;
+            ok &= (a >= 0.0) & (a < 1.0) & (g >= 1.0) & (g < INFINITY) & (c < INFINITY);
+        }
+        if (ok)
+            return KTC_OK;
+    } else if (m == KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN && dcoeff && !coeff) {
+        int ok = 1;
+        for (size_t i = 0; i < n; ++i) {
+            const double a = eps[i], g = g0[i], gp = g0p[i];
+            const double dc = rho_s * a * (1.0 + e) * (4.0 * g + 2.0 * gp * a);
+            dcoeff[i] = dc;
+            ok &= (a >= 0.0) & (a < 1.0) & (g >= 1.0) & (g < INFINITY) & (gp >= 0.0) & (gp < INFINITY) &
+                  (dc < INFINITY);
+        }
+        if (ok)
+            return KTC_OK;
+    }
     for (size_t i = 0; i < n; ++i) {
         int st = pressure_eval(m, eps[i], g0[i], g0p ? g0p[i] : 0.0, rho_s, e,
                                coeff ? coeff + i : NULL, dcoeff ? dcoeff + i : NULL);

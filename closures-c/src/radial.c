@@ -95,6 +95,55 @@ int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
     if (st)
         return ktc_array_fail(st, 0, ibad);
     KTC_REQUIRE(n == 0 || eps != NULL, KTC_EARG);
+    /* fast path for one output (the OpenFOAM shim's calls): the same
+     * expressions as radial_eval without per-cell branches; any invalid input
+     * or non-finite result falls back to the checked loop, which reports the
+     * status and the first bad index */
+    if ((g0 == NULL) != (dg0 == NULL)) {
+        const double am = p->eps_max, amf = p->eps_min_friction;
+        double *out = g0 ? g0 : dg0;
+        int ok = 1;
+        switch (p->model) {
+        case KTC_RADIAL_LUN_SAVAGE:
+        case KTC_RADIAL_FOAM_LUN_SAVAGE:
+            for (size_t i = 0; i < n; ++i) {
+                const double base = 1.0 - eps[i] / am;
+                const double v = g0 ? pow(base, -2.5 * am) : 2.5 * pow(base, -2.5 * am - 1);
+                out[i] = v;
+                ok &= (eps[i] >= 0.0) & (eps[i] < am) & (v < INFINITY);
+            }
+            break;
+        case KTC_RADIAL_FOAM_CARNAHAN_STARLING:
+            for (size_t i = 0; i < n; ++i) {
+                const double a = eps[i], sm = 1.0 - a;
+                const double v = g0 ? 1.0 / sm + 3.0 * a / (2.0 * (sm * sm)) + (a * a) / (2.0 * (sm * sm * sm))
+                                    : 2.5 / (sm * sm) + 4.0 * a / (sm * sm * sm) +
+                                          1.5 * (a * a) / ((sm * sm) * (sm * sm));
+                out[i] = v;
+                ok &= (a >= 0.0) & (a < 1.0) & (v < INFINITY);
+            }
+            break;
+        case KTC_RADIAL_FOAM_SINCLAIR_JACKSON:
+            for (size_t i = 0; i < n; ++i) {
+                const double a = eps[i];
+                double v;
+                if (g0) {
+                    v = 1.0 / (1.0 - cbrt(fmin(a, amf) / am));
+                } else {
+                    const double x = cbrt(fmin(fmax(a, 1e-3), amf) / am);
+                    const double t = x - x * x;
+                    v = (1.0 / (3 * am)) / (t * t);
+                }
+                out[i] = v;
+                ok &= (a >= 0.0) & (a < INFINITY) & (v < INFINITY);
+            }
+            break;
+        default:
+            ok = 0;
+        }
+        if (ok)
+            return KTC_OK;
+    }
     for (size_t i = 0; i < n; ++i) {
         st = radial_eval(p, eps[i], g0 ? g0 + i : NULL, dg0 ? dg0 + i : NULL);
         if (st)

@@ -78,6 +78,17 @@ static int kc_pcoeff0_a(const double *a, double c[][KC_N], int m, double *o, siz
                                     NULL, ib);
 }
 
+/* derivative only */
+static int kc_pcoeffd(const double *a, int m, double *o)
+{
+    return ktc_pressure_coeff((ktc_pressure_model)m, a[0], a[1], a[2], a[3], a[4], NULL, &o[0]);
+}
+static int kc_pcoeffd_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
+{
+    return ktc_pressure_coeff_array((ktc_pressure_model)m, KC_N, c[0], c[1], c[2], a[3], a[4],
+                                    NULL, o, ib);
+}
+
 static int kc_ppress(const double *a, int m, double *o)
 {
     ktc_radial_params p = {(ktc_radial_model)m, a[0], a[1]};
@@ -369,6 +380,9 @@ static const kc_case kc_cases[] = {
      {1.2, 0.41, 0.5, 0.027, 0.005}, 1, 1, {0}, kc_reich, NULL, 0, 0},
     {"jj_wall", 8, {"phi", "e_w", "eps_max", "eps", "g0", "rho_s", "T", "v_slip"},
      {0.3, 0.9, 0.645, 0.05, 1.2, 2540, 0.1, 0.5}, 1, 3, {0}, kc_jj, NULL, 0, 0},
+    /* appended last so that the fuzz corpus keeps its function indices */
+    {"pressure_dcoeff_only", 5, {"eps", "g0", "g0p", "rho_s", "e"}, {0.05, 1.2, 3.0, 2540, 0.98},
+     2, 1, {0}, kc_pcoeffd, kc_pcoeffd_a, 1u | 2u | 4u, 0},
 };
 #undef B
 #define KC_NCASES ((int)(sizeof kc_cases / sizeof kc_cases[0]))

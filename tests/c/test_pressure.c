@@ -78,6 +78,24 @@ int main(void)
     for (int i = 0; i < 50; ++i)
         ktc_pressure_coeff(KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN, eps[i], g0[i], g0p[i], 2540, 0.8, cb + i, NULL);
     check_bits("array_equals_scalar_coeff", ca, cb, 50);
+    /* every single-output fast path, both models, against the scalar form */
+    for (int m = 0; m < 2; ++m) {
+        double sa[50], sb[50];
+        ktc_pressure_coeff_array((ktc_pressure_model)m, 50, eps, g0, g0p, 2540, 0.8, sa, NULL, NULL);
+        for (int i = 0; i < 50; ++i)
+            ktc_pressure_coeff((ktc_pressure_model)m, eps[i], g0[i], g0p[i], 2540, 0.8, sb + i, NULL);
+        check_bits("array_coeff_only_equals_scalar", sa, sb, 50);
+        ktc_pressure_coeff_array((ktc_pressure_model)m, 50, eps, g0, g0p, 2540, 0.8, NULL, sa, NULL);
+        for (int i = 0; i < 50; ++i)
+            ktc_pressure_coeff((ktc_pressure_model)m, eps[i], g0[i], g0p[i], 2540, 0.8, NULL, sb + i);
+        check_bits("array_dcoeff_only_equals_scalar", sa, sb, 50);
+        size_t ibx = 0;
+        double keep = eps[21];
+        eps[21] = -0.5;
+        check_status("array_fast_path_error", ktc_pressure_coeff_array((ktc_pressure_model)m, 50, eps, g0, g0p, 2540, 0.8, sa, NULL, &ibx), KTC_EEPS);
+        check_true("array_fast_path_error_index", ibx == 21);
+        eps[21] = keep;
+    }
     /* errors */
     check_status("err_T_negative", ktc_particle_pressure(&c.rp, 0.1, -1e-3, 2540, 0.98, &P, NULL, NULL), KTC_ETEMP);
     check_status("err_e_zero", ktc_particle_pressure(&c.rp, 0.1, 0.1, 2540, 0.0, &P, NULL, NULL), KTC_EREST);

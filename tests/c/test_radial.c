@@ -82,6 +82,11 @@ int main(void)
             ktc_radial_g0(&q, eps[i], gs + i, gps + i);
         check_bits("array_equals_scalar_g0", ga, gs, 64);
         check_bits("array_equals_scalar_dg0", gpa, gps, 64);
+        /* single-output calls take the fast path: still bit-identical */
+        check_status("array_g0_only_status", ktc_radial_g0_array(&q, 64, eps, ga, NULL, &bad), KTC_OK);
+        check_bits("array_g0_only_equals_scalar", ga, gs, 64);
+        check_status("array_dg0_only_status", ktc_radial_g0_array(&q, 64, eps, NULL, gpa, &bad), KTC_OK);
+        check_bits("array_dg0_only_equals_scalar", gpa, gps, 64);
     }
 
     /* errors */
@@ -106,6 +111,13 @@ int main(void)
     eps[17] = 0.65;
     check_status("err_array", ktc_radial_g0_array(&p, 64, eps, ga, NULL, &ib), KTC_EEPS);
     check_true("err_array_index", ib == 17);
+    ib = 0;
+    check_status("err_array_dg0_only", ktc_radial_g0_array(&p, 64, eps, NULL, gpa, &ib), KTC_EEPS);
+    check_true("err_array_dg0_only_index", ib == 17);
+    eps[17] = NAN;
+    ib = 0;
+    check_status("err_array_nan", ktc_radial_g0_array(&p, 64, eps, ga, NULL, &ib), KTC_ENAN);
+    check_true("err_array_nan_index", ib == 17);
     check_status("err_array_null", ktc_radial_g0_array(&p, 3, NULL, ga, NULL, &ib), KTC_EARG);
     ktc_radial_model mm;
     check_status("name_lookup", ktc_radial_model_from_name("SinclairJackson", &mm), KTC_OK);
