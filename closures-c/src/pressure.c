@@ -40,7 +40,8 @@ static int pressure_eval(ktc_pressure_model m, double eps, double g0, double g0p
     default:
         return KTC_EMODEL;
     }
-    KTC_RESULT(c);
+    if (coeff) /* only a requested output can overflow (as in the array fast paths) */
+        KTC_RESULT(c);
     KTC_RESULT(dc);
     ktc_put(coeff, c);
     ktc_put(dcoeff, dc);

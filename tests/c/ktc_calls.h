@@ -58,6 +58,28 @@ static int kc_radial_a(const double *a, double c[][KC_N], int m, double *o, size
     return ktc_radial_g0_array(&p, KC_N, c[2], o, o + KC_N, ib);
 }
 
+/* single outputs of g0 (the array forms have fast paths for them) */
+static int kc_radial_g(const double *a, int m, double *o)
+{
+    ktc_radial_params p = {(ktc_radial_model)m, a[0], a[1]};
+    return ktc_radial_g0(&p, a[2], &o[0], NULL);
+}
+static int kc_radial_g_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
+{
+    ktc_radial_params p = {(ktc_radial_model)m, a[0], a[1]};
+    return ktc_radial_g0_array(&p, KC_N, c[2], o, NULL, ib);
+}
+static int kc_radial_d(const double *a, int m, double *o)
+{
+    ktc_radial_params p = {(ktc_radial_model)m, a[0], a[1]};
+    return ktc_radial_g0(&p, a[2], NULL, &o[0]);
+}
+static int kc_radial_d_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
+{
+    ktc_radial_params p = {(ktc_radial_model)m, a[0], a[1]};
+    return ktc_radial_g0_array(&p, KC_N, c[2], NULL, o, ib);
+}
+
 static int kc_pcoeff(const double *a, int m, double *o)
 {
     return ktc_pressure_coeff((ktc_pressure_model)m, a[0], a[1], a[2], a[3], a[4], &o[0], &o[1]);
@@ -383,6 +405,10 @@ static const kc_case kc_cases[] = {
     /* appended last so that the fuzz corpus keeps its function indices */
     {"pressure_dcoeff_only", 5, {"eps", "g0", "g0p", "rho_s", "e"}, {0.05, 1.2, 3.0, 2540, 0.98},
      2, 1, {0}, kc_pcoeffd, kc_pcoeffd_a, 1u | 2u | 4u, 0},
+    {"radial_g0_only", 3, {"eps_max", "eps_min_friction", "eps"}, {0.645, 0.5, 0.05}, 4, 1,
+     {2u, 2u, 2u, 0}, kc_radial_g, kc_radial_g_a, 4u, 0},
+    {"radial_dg0_only", 3, {"eps_max", "eps_min_friction", "eps"}, {0.645, 0.5, 0.05}, 4, 1,
+     {2u, 2u, 2u, 0}, kc_radial_d, kc_radial_d_a, 4u, 0},
 };
 #undef B
 #define KC_NCASES ((int)(sizeof kc_cases / sizeof kc_cases[0]))
