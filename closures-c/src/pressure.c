@@ -65,46 +65,56 @@ int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, 
     KTC_REQUIRE(n == 0 || (eps && g0 && (g0p || !dcoeff)), KTC_EARG);
     /* fast path: the same expressions as pressure_eval without per-cell
      * branches; any invalid input or non-finite result sends the call to the
-     * checked loop below, which finds the status and the first bad index */
+     * checked loop below, which finds the status and the first bad index.
+     * Invalid cells are evaluated at safe stand-in values and the comparisons
+     * are the quiet ones, so no floating-point exception is raised. */
     if (m == KTC_PRESSURE_LUN && coeff && !dcoeff) {
         int ok = 1;
         for (size_t i = 0; i < n; ++i) {
-            const double a = eps[i], g = g0[i];
+            const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], 1.0) &&
+                              isgreaterequal(g0[i], 1.0) && isless(g0[i], INFINITY);
+            const double a = valid ? eps[i] : 0.0, g = valid ? g0[i] : 1.0;
             const double c = rho_s * a * (1.0 + 2.0 * (1.0 + e) * a * g);
             coeff[i] = c;
-            ok &= (a >= 0.0) & (a < 1.0) & (g >= 1.0) & (g < INFINITY) & (c < INFINITY);
+            ok &= valid & isless(c, INFINITY);
         }
         if (ok)
             return KTC_OK;
     } else if (m == KTC_PRESSURE_LUN && dcoeff && !coeff) {
         int ok = 1;
         for (size_t i = 0; i < n; ++i) {
-            const double a = eps[i], g = g0[i], gp = g0p[i];
+            const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], 1.0) &&
+                              isgreaterequal(g0[i], 1.0) && isless(g0[i], INFINITY) &&
+                              isgreaterequal(g0p[i], 0.0) && isless(g0p[i], INFINITY);
+            const double a = valid ? eps[i] : 0.0, g = valid ? g0[i] : 1.0, gp = valid ? g0p[i] : 0.0;
             const double dc = rho_s * (1.0 + a * (1.0 + e) * (4.0 * g + 2.0 * gp * a));
             dcoeff[i] = dc;
-            ok &= (a >= 0.0) & (a < 1.0) & (g >= 1.0) & (g < INFINITY) & (gp >= 0.0) & (gp < INFINITY) &
-                  (dc < INFINITY);
+            ok &= valid & isless(dc, INFINITY);
         }
         if (ok)
             return KTC_OK;
     } else if (m == KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN && coeff && !dcoeff) {
         int ok = 1;
         for (size_t i = 0; i < n; ++i) {
-            const double a = eps[i], g = g0[i];
+            const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], 1.0) &&
+                              isgreaterequal(g0[i], 1.0) && isless(g0[i], INFINITY);
+            const double a = valid ? eps[i] : 0.0, g = valid ? g0[i] : 1.0;
             const double c = 2.0 * rho_s * (1.0 + e) * (a * a) * g;
             coeff[i] = c;
-            ok &= (a >= 0.0) & (a < 1.0) & (g >= 1.0) & (g < INFINITY) & (c < INFINITY);
+            ok &= valid & isless(c, INFINITY);
         }
         if (ok)
             return KTC_OK;
     } else if (m == KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN && dcoeff && !coeff) {
         int ok = 1;
         for (size_t i = 0; i < n; ++i) {
-            const double a = eps[i], g = g0[i], gp = g0p[i];
+            const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], 1.0) &&
+                              isgreaterequal(g0[i], 1.0) && isless(g0[i], INFINITY) &&
+                              isgreaterequal(g0p[i], 0.0) && isless(g0p[i], INFINITY);
+            const double a = valid ? eps[i] : 0.0, g = valid ? g0[i] : 1.0, gp = valid ? g0p[i] : 0.0;
             const double dc = rho_s * a * (1.0 + e) * (4.0 * g + 2.0 * gp * a);
             dcoeff[i] = dc;
-            ok &= (a >= 0.0) & (a < 1.0) & (g >= 1.0) & (g < INFINITY) & (gp >= 0.0) & (gp < INFINITY) &
-                  (dc < INFINITY);
+            ok &= valid & isless(dc, INFINITY);
         }
         if (ok)
             return KTC_OK;

@@ -100,6 +100,9 @@ int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
      * or non-finite result falls back to the checked loop, which reports the
      * status and the first bad index */
     if ((g0 == NULL) != (dg0 == NULL)) {
+        /* Invalid cells are evaluated at a safe stand-in value and flagged, and
+         * all comparisons are the quiet ones: no floating-point exception is
+         * raised (OpenFOAM traps FE_INVALID). */
         const double am = p->eps_max, amf = p->eps_min_friction;
         double *out = g0 ? g0 : dg0;
         int ok = 1;
@@ -107,25 +110,28 @@ int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
         case KTC_RADIAL_LUN_SAVAGE:
         case KTC_RADIAL_FOAM_LUN_SAVAGE:
             for (size_t i = 0; i < n; ++i) {
-                const double base = 1.0 - eps[i] / am;
+                const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], am);
+                const double base = valid ? 1.0 - eps[i] / am : 1.0;
                 const double v = g0 ? pow(base, -2.5 * am) : 2.5 * pow(base, -2.5 * am - 1);
                 out[i] = v;
-                ok &= (eps[i] >= 0.0) & (eps[i] < am) & (v < INFINITY);
+                ok &= valid & isless(v, INFINITY);
             }
             break;
         case KTC_RADIAL_FOAM_CARNAHAN_STARLING:
             for (size_t i = 0; i < n; ++i) {
-                const double a = eps[i], sm = 1.0 - a;
+                const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], 1.0);
+                const double a = valid ? eps[i] : 0.0, sm = 1.0 - a;
                 const double v = g0 ? 1.0 / sm + 3.0 * a / (2.0 * (sm * sm)) + (a * a) / (2.0 * (sm * sm * sm))
                                     : 2.5 / (sm * sm) + 4.0 * a / (sm * sm * sm) +
                                           1.5 * (a * a) / ((sm * sm) * (sm * sm));
                 out[i] = v;
-                ok &= (a >= 0.0) & (a < 1.0) & (v < INFINITY);
+                ok &= valid & isless(v, INFINITY);
             }
             break;
         case KTC_RADIAL_FOAM_SINCLAIR_JACKSON:
             for (size_t i = 0; i < n; ++i) {
-                const double a = eps[i];
+                const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], INFINITY);
+                const double a = valid ? eps[i] : 0.0;
                 double v;
                 if (g0) {
                     v = 1.0 / (1.0 - cbrt(fmin(a, amf) / am));
@@ -135,7 +141,7 @@ int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
                     v = (1.0 / (3 * am)) / (t * t);
                 }
                 out[i] = v;
-                ok &= (a >= 0.0) & (a < INFINITY) & (v < INFINITY);
+                ok &= valid & isless(v, INFINITY);
             }
             break;
         default:
