@@ -100,8 +100,10 @@ void Foam::RASModels::ktcMixingLengthPsi::correctNut()
         }
     );
 
-    // Kinematic eddy viscosity of the phase
+    // Kinematic eddy viscosity of the phase. Wall functions keep their own
+    // patch values under assignment; evaluate them from the new field.
     nut_ = mut/rho_;
+    nut_.correctBoundaryConditions();
 }
 
 

@@ -16,8 +16,11 @@ Description
     No transport equation, so a riser case needs no k-epsilon. k() and
     epsilon() are not modelled and return zero fields.
 
-    Needs the wall distance (fvSchemes: wallDist { method meshWave; }); the
-    nut.<phase> patches should be "calculated" (no wall functions).
+    Needs the wall distance (fvSchemes: wallDist { method meshWave; }).
+    Wall patches of nut.<phase>: "calculated" gives nut = 0 at the wall (a
+    resolved wall, the wall cell inside the viscous sublayer), or a wall
+    function that needs only U, e.g. nutUSpaldingWallFunction (Spalding's
+    law; k is not modelled), for wall cells in the buffer or log layer.
 
     \verbatim
     RASModel ktcMixingLengthPsi;

@@ -61,6 +61,10 @@ Description
         collisionalDissipation  on;
         dragDissipation         on;
         gasTurbulenceSource     on;
+
+        // momentum: twoPhaseEulerFoam applies grad P_s only as
+        // pPrime() grad(alpha); on adds the Theta part (P_s/Theta) grad(Theta)
+        thetaPressureGradient   on;
     }
     kineticTheoryCoeffs { alphaMax 0.645; }   // only for the JJ wall conditions
     \endverbatim
@@ -109,6 +113,7 @@ class ktcPeiranoLecknerKineticTheory
             dimensionedScalar ThetaSmall_;
             scalar gasSourceCoeff_;
             bool gasSourceFluctuations_;
+            bool thetaPressureGradient_;
             ktc_radial_model radial_;
             bool relaxationFromDrag_;
 
@@ -157,6 +162,9 @@ class ktcPeiranoLecknerKineticTheory
             volScalarField* g0,
             volScalarField* g0prime
         ) const;
+
+        //- P_s/Theta of alpha (Lun, paper eq. 4)
+        tmp<volScalarField> PsCoeff() const;
 
         //- Drag coefficient K of the case
         tmp<volScalarField> dragK() const;
