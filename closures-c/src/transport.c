@@ -327,11 +327,30 @@ int ktc_foam_transport_model_from_name(const char *name, ktc_foam_transport_mode
 
 /* ---- Added by foam-wrapper ------------------------------------------------ */
 
+void ktc_pl_foam_options_default(ktc_pl_foam_options *o)
+{
+    if (!o)
+        return;
+    o->gas_in_stresses = 1;
+    o->collisional = 1;
+}
+
 int ktc_pl_foam_array(const ktc_pl_params *p, size_t n, const double *eps, const double *T,
                       const double *g0, const double *beta, double eps_floor, double *nu,
                       double *kappa, double *inv_t12x_out, size_t *ibad)
 {
-    KTC_REQUIRE(p != NULL, KTC_EARG);
+    const ktc_pl_foam_options o = {1, 1};
+    return ktc_pl_foam_opts_array(p, &o, n, eps, T, g0, beta, eps_floor, nu, kappa, inv_t12x_out,
+                                  NULL, NULL, NULL, ibad);
+}
+
+int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_pl_foam_options *o, size_t n,
+                           const double *eps, const double *T, const double *g0,
+                           const double *beta, double eps_floor, double *nu, double *kappa,
+                           double *inv_t12x_out, double *nu_t_out, double *nu_c_out,
+                           double *inv_t2c_out, size_t *ibad)
+{
+    KTC_REQUIRE(p != NULL && o != NULL, KTC_EARG);
     KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
     if (!isfinite(eps_floor))
         return ktc_array_fail(KTC_ENAN, 0, ibad);
@@ -356,15 +375,21 @@ int ktc_pl_foam_array(const ktc_pl_params *p, size_t n, const double *eps, const
             }
         }
         ktc_pl_result r;
-        int st = pl_eval(p, eps[i], T[i], g0[i], inv_t12x, 0.0, 0.0, &r);
+        int st = pl_eval(p, eps[i], T[i], g0[i], o->gas_in_stresses ? inv_t12x : 0.0, 0.0, 0.0,
+                         &r);
         if (st)
             return ktc_array_fail(st, i, ibad);
-        const double k = 1.5 * eps[i] * p->rho_s * (r.kappa_t + r.kappa_c);
+        const double nu_c = o->collisional ? r.nu_c : 0.0;
+        const double k = o->collisional ? 1.5 * eps[i] * p->rho_s * (r.kappa_t + r.kappa_c)
+                                        : 1.5 * eps[i] * p->rho_s * r.kappa_t;
         if (!isfinite(k))
             return ktc_array_fail(KTC_ERANGE, i, ibad);
-        ktc_put(nu ? nu + i : NULL, eps[i] * (r.nu_t + r.nu_c));
+        ktc_put(nu ? nu + i : NULL, o->collisional ? eps[i] * (r.nu_t + r.nu_c) : eps[i] * r.nu_t);
         ktc_put(kappa ? kappa + i : NULL, k);
         ktc_put(inv_t12x_out ? inv_t12x_out + i : NULL, inv_t12x);
+        ktc_put(nu_t_out ? nu_t_out + i : NULL, r.nu_t);
+        ktc_put(nu_c_out ? nu_c_out + i : NULL, nu_c);
+        ktc_put(inv_t2c_out ? inv_t2c_out + i : NULL, r.inv_t2c);
     }
     return KTC_OK;
 }

@@ -245,8 +245,11 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
         s->mus[i] = eps * c->rho_s * s->nus[i];
         s->Kt[i] = 1.5 * eps * c->rho_s * s->kap[i];
         s->gam[i] = gam;
-        s->t12x[i] = c->rho_s / bpe;
-        s->t2c[i] = r.inv_t2c > 0 ? 1.0 / r.inv_t2c : INFINITY;
+        /* time scales (A4), (A5) (regime.h); no collisions (1/t2_c = 0): infinite */
+        if ((st = ktc_relaxation_time(c->rho_s, bpe, &s->t12x[i])))
+            return st;
+        if (ktc_time_scale(r.inv_t2c, 0.0, &s->t2c[i]) != KTC_OK)
+            s->t2c[i] = INFINITY;
     }
     /* gas eddy viscosity at faces */
     for (int f = 1; f < N; ++f) {
@@ -850,6 +853,15 @@ static int cmp_double(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
+/* t2_c / t12_x, 0 where there are no collisions (t2_c infinite) */
+static double t2c_over_t12x(double t2c, double t12x)
+{
+    double r = 0.0;
+    if (isfinite(t2c) && ktc_collision_relaxation_ratio(t2c, t12x, &r) != KTC_OK)
+        r = NAN;
+    return r;
+}
+
 static void finish(riser_solver *s, riser_result *res)
 {
     const riser_case *c = &s->c;
@@ -883,10 +895,17 @@ static void finish(riser_solver *s, riser_result *res)
         {
             const int a = i > 0 ? i - 1 : 0, b = i < N - 1 ? i + 1 : N - 1;
             const double dV = fabs(s->x[NV * b + 1] - s->x[NV * a + 1]) / (s->rc[b] - s->rc[a]);
-            p->t_eddy[i] = dV > 0 ? 1.0 / dV : INFINITY;
-            p->stokes[i] = isfinite(p->t_eddy[i]) ? s->t12x[i] / p->t_eddy[i] : 0.0;
-            p->re_p[i] = (1.0 - s->eps[i]) * c->rho_g * s->ur[i] * c->d / c->mu;
-            p->coll_ratio[i] = s->nuc_s[i] / s->nut_s[i];
+            /* zero shear: infinite eddy time, Stokes number 0 */
+            if (ktc_eddy_time(dV, 0.0, &p->t_eddy[i]) != KTC_OK)
+                p->t_eddy[i] = INFINITY;
+            if (!isfinite(p->t_eddy[i]) ||
+                ktc_stokes_number(s->t12x[i], p->t_eddy[i], &p->stokes[i]) != KTC_OK)
+                p->stokes[i] = 0.0;
+            if (ktc_particle_reynolds(s->eps[i], c->rho_g, c->mu, c->d, s->ur[i], &p->re_p[i]) !=
+                KTC_OK)
+                p->re_p[i] = NAN;
+            if (ktc_collisional_ratio(s->nuc_s[i], s->nut_s[i], &p->coll_ratio[i]) != KTC_OK)
+                p->coll_ratio[i] = NAN;
             p->cond[i] = s->cond[i];
         }
         me += s->eps[i] * s->vol[i];
@@ -925,28 +944,37 @@ static void finish(riser_solver *s, riser_result *res)
     /* regime diagnostics */
     {
         double *tmp = malloc((size_t)N * sizeof(double));
-        double wsum = 0, wjr = 0, wkin = 0, acond = 0, aall = 0;
-        const double e = c->e, B = 0.2 * (1 + e) * (3 - e);
+        double wsum = 0, wjr = 0, wkin = 0, acond = 0;
         for (int i = 0; i < N; ++i) {
             const double w = s->eps[i] * s->vol[i];
             const double inv12 = 1.0 / s->t12x[i], inv2c = isfinite(s->t2c[i]) ? 1.0 / s->t2c[i] : 0.0;
+            double sh_gas = 0.0, sh_coll = 0.0;
+            if (!c->jr_limit)
+                ktc_gas_stress_share(c->e, inv12, inv2c, &sh_gas);
+            ktc_collisional_share(s->nuc_s[i], s->nut_s[i], &sh_coll);
             wsum += w;
-            wjr += w * (c->jr_limit ? 0.0 : 2.0 * inv12 / (2.0 * inv12 + B * inv2c));
-            wkin += w * s->nuc_s[i] / (s->nut_s[i] + s->nuc_s[i]);
+            wjr += w * sh_gas;
+            wkin += w * sh_coll;
             acond += fabs(s->cond[i]) * s->vol[i];
-            aall += (fabs(s->cond[i]) + p->prod[i] + p->src[i] + p->diss_coll[i] + p->diss_drag[i]) * s->vol[i];
         }
         res->share_gas_in_stresses = wjr / wsum;
         res->share_collisional_viscosity = wkin / wsum;
-        res->share_conduction = acond / (aall + 1e-300);
-        res->share_gas_source = sr / (pr + sr + (wall > 0 ? wall : 0) + 1e-300);
+        /* conduction: its share in the local balances (integrals of |term|);
+         * gas source: its share of the sources of the integrated balance, in
+         * which the conduction integrates to the wall flux */
+        ktc_energy_terms local = {pr, sr, acond, 0.0, -dc, -dd}, net = {pr, sr, wall, 0.0, -dc, -dd};
+        ktc_energy_terms sh_local, sh_gain;
+        ktc_energy_shares(&local, &sh_local, NULL);
+        ktc_energy_shares(&net, NULL, &sh_gain);
+        res->share_conduction = sh_local.conduction;
+        res->share_gas_source = sh_gain.source;
         int k;
 #define KTC_MEDIAN(expr, out)                                                    \
         for (k = 0; k < N; ++k)                                                  \
             tmp[k] = (expr);                                                     \
         qsort(tmp, (size_t)N, sizeof(double), cmp_double);                       \
         out = tmp[N / 2];
-        KTC_MEDIAN(isfinite(s->t2c[k]) ? s->t2c[k] / s->t12x[k] : 0.0, res->t2c_over_t12x_median);
+        KTC_MEDIAN(t2c_over_t12x(s->t2c[k], s->t12x[k]), res->t2c_over_t12x_median);
         res->t2c_over_t12x_max = tmp[N - 1];
         KTC_MEDIAN(p->stokes[k], res->stokes_median);
         res->stokes_max = tmp[N - 1];

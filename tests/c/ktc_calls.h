@@ -336,6 +336,122 @@ static int kc_jj(const double *a, int m, double *o)
     return ktc_jj_wall(&p, a[3], a[4], a[5], a[6], a[7], &o[0], &o[1], &o[2]);
 }
 
+/* regime.h and the options form of ktc_pl_foam_array */
+static int kc_plfoamo_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
+{
+    ktc_pl_params p = {a[0], a[1], a[2]};
+    ktc_pl_foam_options opt = {m & 1 ? 0 : 1, m & 2 ? 0 : 1};
+    return ktc_pl_foam_opts_array(&p, &opt, KC_N, c[3], c[4], c[5], c[6], a[7], o, o + KC_N,
+                                  o + 2 * KC_N, o + 3 * KC_N, o + 4 * KC_N, o + 5 * KC_N, ib);
+}
+static int kc_tscale(const double *a, int m, double *o)
+{
+    (void)m;
+    return ktc_time_scale(a[0], a[1], o);
+}
+static int kc_tscale_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
+{
+    (void)m;
+    return ktc_time_scale_array(KC_N, c[0], a[1], o, ib);
+}
+static int kc_teddy(const double *a, int m, double *o)
+{
+    (void)m;
+    return ktc_eddy_time(a[0], a[1], o);
+}
+static int kc_teddy_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
+{
+    (void)m;
+    return ktc_eddy_time_array(KC_N, c[0], a[1], o, ib);
+}
+static int kc_t12x(const double *a, int m, double *o)
+{
+    (void)m;
+    return ktc_relaxation_time(a[0], a[1], o);
+}
+static int kc_t12x_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
+{
+    (void)m;
+    return ktc_relaxation_time_array(KC_N, a[0], c[1], o, ib);
+}
+static int kc_stokes(const double *a, int m, double *o)
+{
+    (void)m;
+    return ktc_stokes_number(a[0], a[1], o);
+}
+static int kc_stokes_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
+{
+    (void)a, (void)m;
+    return ktc_stokes_number_array(KC_N, c[0], c[1], o, ib);
+}
+static int kc_rep(const double *a, int m, double *o)
+{
+    (void)m;
+    return ktc_particle_reynolds(a[0], a[1], a[2], a[3], a[4], o);
+}
+static int kc_rep_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
+{
+    (void)m;
+    return ktc_particle_reynolds_array(KC_N, c[0], c[1], c[2], a[3], c[4], o, ib);
+}
+static int kc_cratio(const double *a, int m, double *o)
+{
+    (void)m;
+    return ktc_collisional_ratio(a[0], a[1], o);
+}
+static int kc_cratio_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
+{
+    (void)a, (void)m;
+    return ktc_collisional_ratio_array(KC_N, c[0], c[1], o, ib);
+}
+static int kc_cshare(const double *a, int m, double *o)
+{
+    (void)m;
+    return ktc_collisional_share(a[0], a[1], o);
+}
+static int kc_gshare(const double *a, int m, double *o)
+{
+    (void)m;
+    return ktc_gas_stress_share(a[0], a[1], a[2], o);
+}
+static int kc_crratio(const double *a, int m, double *o)
+{
+    (void)m;
+    return ktc_collision_relaxation_ratio(a[0], a[1], o);
+}
+static void kc_eterms_out(const ktc_energy_terms *t, double *o, size_t stride)
+{
+    o[0] = t->production;
+    o[stride] = t->source;
+    o[2 * stride] = t->conduction;
+    o[3 * stride] = t->pressure_work;
+    o[4 * stride] = t->diss_coll;
+    o[5 * stride] = t->diss_drag;
+}
+/* m = 0: shares of all terms, m = 1: shares of the sources (a flag of the wrapper) */
+static int kc_eshares(const double *a, int m, double *o)
+{
+    const ktc_energy_terms t = {a[0], a[1], a[2], a[3], a[4], a[5]};
+    ktc_energy_terms s;
+    int st = m ? ktc_energy_shares(&t, NULL, &s) : ktc_energy_shares(&t, &s, NULL);
+    if (!st)
+        kc_eterms_out(&s, o, 1);
+    return st;
+}
+static int kc_eshares_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
+{
+    (void)a;
+    ktc_energy_terms t[KC_N], s[KC_N];
+    for (int i = 0; i < KC_N; ++i)
+        t[i] = (ktc_energy_terms){c[0][i], c[1][i], c[2][i], c[3][i], c[4][i], c[5][i]};
+    int st = m ? ktc_energy_shares_array(KC_N, t, NULL, s, ib)
+               : ktc_energy_shares_array(KC_N, t, s, NULL, ib);
+    if (!st)
+        for (int i = 0; i < KC_N; ++i)
+            kc_eterms_out(&s[i], o + i, KC_N);
+    return st;
+}
+
 #define B(k) (1u << (k))
 
 /* Nominal points: the seed paper's Table 1 (d 129 um, rho_s 2540, e 0.98,
@@ -409,6 +525,29 @@ static const kc_case kc_cases[] = {
      {2u, 2u, 2u, 0}, kc_radial_g, kc_radial_g_a, 4u, 0},
     {"radial_dg0_only", 3, {"eps_max", "eps_min_friction", "eps"}, {0.645, 0.5, 0.05}, 4, 1,
      {2u, 2u, 2u, 0}, kc_radial_d, kc_radial_d_a, 4u, 0},
+    {"pl_foam_opts_array", 8, {"d", "rho_s", "e", "eps", "T", "g0", "beta", "eps_floor"},
+     {129e-6, 2540, 0.98, 0.05, 0.1, 1.2, 5000, 1e-6}, 4, 6, {0}, NULL, kc_plfoamo_a,
+     B(3) | B(4) | B(5) | B(6), 1},
+    {"time_scale", 2, {"rate", "t_max"}, {50.0, 1e3}, 1, 1, {0}, kc_tscale, kc_tscale_a, B(0), 0},
+    {"eddy_time", 2, {"shear_rate", "t_max"}, {300.0, 0.0}, 1, 1, {0}, kc_teddy, kc_teddy_a, B(0),
+     0},
+    {"relaxation_time", 2, {"rho_s", "beta_over_eps"}, {2540, 1e5}, 1, 1, {0}, kc_t12x, kc_t12x_a,
+     B(1), 0},
+    {"stokes_number", 2, {"t12x", "t_eddy"}, {0.02, 0.003}, 1, 1, {0}, kc_stokes, kc_stokes_a,
+     B(0) | B(1), 0},
+    {"particle_reynolds", 5, {"eps", "rho_g", "mu", "d", "slip_speed"},
+     {0.05, 1.2, 1.8e-5, 129e-6, 0.8}, 1, 1, {0}, kc_rep, kc_rep_a, B(0) | B(1) | B(2) | B(4), 0},
+    {"collisional_ratio", 2, {"nu_c", "nu_t"}, {1e-4, 5e-3}, 1, 1, {0}, kc_cratio, kc_cratio_a,
+     B(0) | B(1), 0},
+    {"collisional_share", 2, {"nu_c", "nu_t"}, {1e-4, 5e-3}, 1, 1, {0}, kc_cshare, NULL, 0, 0},
+    {"gas_stress_share", 3, {"e", "inv_t12x", "inv_t2c"}, {0.98, 50.0, 2000.0}, 1, 1, {0},
+     kc_gshare, NULL, 0, 0},
+    {"collision_relaxation_ratio", 2, {"t2c", "t12x"}, {1e-3, 0.02}, 1, 1, {0}, kc_crratio, NULL,
+     0, 0},
+    {"energy_shares", 6,
+     {"production", "source", "conduction", "pressure_work", "diss_coll", "diss_drag"},
+     {100.0, 20.0, -10.0, 5.0, -80.0, -35.0}, 2, 6, {0}, kc_eshares, kc_eshares_a,
+     B(0) | B(1) | B(2) | B(3) | B(4) | B(5), 1},
 };
 #undef B
 #define KC_NCASES ((int)(sizeof kc_cases / sizeof kc_cases[0]))

@@ -5,7 +5,8 @@
  * Families: status.h (error codes), radial.h (g0), pressure.h (P_s),
  * transport.h (viscosities, conductivities), energy.h (granular energy sources
  * and sinks), drag.h (beta), turbulence.h (psi, mixing length, wall function),
- * wall.h (Johnson-Jackson). All quantities SI. No global state.
+ * wall.h (Johnson-Jackson), regime.h (time scales, Stokes and Reynolds
+ * numbers, stress ratios, energy shares). All quantities SI. No global state.
  */
 #ifndef KTC_KTC_H
 #define KTC_KTC_H
@@ -18,6 +19,7 @@
 #include "ktc/drag.h"
 #include "ktc/turbulence.h"
 #include "ktc/wall.h"
+#include "ktc/regime.h"
 
 #define KTC_VERSION_MAJOR 0
 #define KTC_VERSION_MINOR 1

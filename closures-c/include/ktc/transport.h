@@ -158,6 +158,36 @@ int ktc_pl_foam_array(const ktc_pl_params *p, size_t n, const double *eps, const
                       const double *g0, const double *beta, double eps_floor, double *nu,
                       double *kappa, double *inv_t12x_out, size_t *ibad);
 
+/** Options of ktc_pl_foam_opts_array (the named reduced models of the 1D solver). */
+typedef struct ktc_pl_foam_options {
+    int gas_in_stresses; /**< 1: 1/t12_x = beta/(max(eps, eps_floor) rho_s) in (A3), (A7);
+                              0: 1/t12_x = 0 there (Jenkins-Richman / Lun limit,
+                              reduced model jenkinsRichman); inv_t12x_out still reports the
+                              drag's 1/t12_x */
+    int collisional;     /**< 1: the collisional parts nu_c (A2) and kappa_c (A6) are included;
+                              0: kinetic parts only, nu = eps nu_t, kappa = (3/2) eps rho_s
+                              kappa_t (reduced model kineticStresses, as the 1D solver's
+                              model.collisionalStresses off) */
+} ktc_pl_foam_options;
+
+/** The full model: gas_in_stresses = 1, collisional = 1. */
+void ktc_pl_foam_options_default(ktc_pl_foam_options *o);
+
+/**
+ * ktc_pl_foam_array with options, and the per-cell parts for diagnostics
+ * (regime.h): with o->gas_in_stresses = 1 and o->collisional = 1 the outputs
+ * nu, kappa, inv_t12x_out are bit for bit those of ktc_pl_foam_array; beta ==
+ * NULL is ktc_pl_foam_array's Jenkins-Richman limit (inv_t12x_out 0).
+ * Extra outputs (any may be NULL): nu_t_out (A3), nu_c_out (A2; 0 where
+ * o->collisional = 0, the model as solved), inv_t2c_out (A5), all per cell.
+ * o == NULL: KTC_EARG. Domain and errors as ktc_pl_foam_array.
+ */
+int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_pl_foam_options *o, size_t n,
+                           const double *eps, const double *T, const double *g0,
+                           const double *beta, double eps_floor, double *nu, double *kappa,
+                           double *inv_t12x_out, double *nu_t_out, double *nu_c_out,
+                           double *inv_t2c_out, size_t *ibad);
+
 #ifdef __cplusplus
 }
 #endif

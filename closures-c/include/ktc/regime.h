@@ -1,0 +1,176 @@
+/**
+ * @file regime.h
+ * @brief Regime diagnostics: the local time scales of the seed paper's
+ *        closures, the particle Stokes and Reynolds numbers, the ratio of
+ *        collisional to kinetic stress, the first-order size of the terms the
+ *        named reduced models drop, and the shares of the granular energy
+ *        balance. Used by the 1D solver (profiles.csv, summary.json "regime",
+ *        riser1d --recommend) and by foam-wrapper (writeDiagnostics).
+ *
+ * Time scales (all in s):
+ *   t12_x  = eps rho_s / beta = rho_s / (beta/eps)     gas-particle relaxation, (A4)
+ *   t2_c   = d / (24 eps g0 sqrt(T/pi))                 inter-particle collisions, (A5)
+ *   t_eddy = 1 / |dV/dr|                                gas eddy turnover time of the
+ *            mixing-length model (in a CFD field: 1/|grad U_g|, the magnitude of
+ *            the gas velocity gradient, equal to |dV/dr| in a fully developed pipe)
+ * Numbers (dimensionless):
+ *   St   = t12_x / t_eddy                               particle Stokes number
+ *   Re_p = (1 - eps) rho_g |u_r| d / mu                 particle Reynolds number
+ *                                                       (the Wen-Yu drag's Re)
+ *   nu_c / nu_t                                         collisional over kinetic
+ *        viscosity, (A2) over (A3): the ratio of the collisional to the kinetic
+ *        shear stress (both act on the same strain rate in (3))
+ * First-order sizes of dropped terms (dimensionless, in [0, 1]):
+ *   gas share of the stresses   (2/t12_x) / (2/t12_x + B/t2_c), B = (1/5)(1+e)(3-e):
+ *        the gas relaxation's part of the denominator of (A3) (jenkinsRichman);
+ *   collisional share           nu_c / (nu_t + nu_c) (kineticStresses).
+ * Energy shares: the terms of the granular energy equation (5), each the
+ * term's contribution to the right-hand side (the closures-c convention:
+ * sources > 0, sinks < 0; magnitudes are also accepted, only |term| and the
+ * sign of gains matter), see ::ktc_energy_terms.
+ *
+ * Singular limits: a rate of 0 has an infinite time scale. The time-scale
+ * functions take a cap t_max: with t_max > 0 the result is min(1/rate, t_max)
+ * (never singular, for CFD fields); with t_max = 0 a zero rate returns
+ * KTC_ESINGULAR (the caller chooses what to store, the 1D solver INFINITY).
+ * No function divides before checking its domain: no floating-point
+ * exception is raised for any input (tests/c/test_fpe.c).
+ */
+#ifndef KTC_REGIME_H
+#define KTC_REGIME_H
+
+#include <stddef.h>
+#include "ktc/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/**
+ * Time scale of a rate: t = 1/rate (s, for a rate in 1/s), capped at t_max.
+ *   t_max > 0: t = t_max where rate <= 1/t_max (including rate = 0), else 1/rate;
+ *   t_max = 0: no cap; rate = 0 returns KTC_ESINGULAR (infinite time scale),
+ *              a rate so small that 1/rate overflows returns KTC_ERANGE.
+ * Used for t2_c from 1/t2_c (ktc_pl_transport's inv_t2c, (A5)) and t12_x
+ * from 1/t12_x (ktc_pl_foam_array's inv_t12x_out, (A4)).
+ * Domain: rate >= 0 (KTC_EPARAM), t_max = 0 or DBL_MIN <= t_max (finite)
+ * (KTC_EPARAM); NaN/inf: KTC_ENAN.
+ */
+int ktc_time_scale(double rate, double t_max, double *t);
+int ktc_time_scale_array(size_t n, const double *rate, double t_max, double *t, size_t *ibad);
+
+/**
+ * Gas eddy time t_eddy = 1/|dV/dr| (s) of the mixing-length model, from the
+ * shear rate |dV/dr| (1/s; a CFD field passes |grad U_g|). Same cap rules,
+ * domain and statuses as ktc_time_scale (shear_rate >= 0).
+ */
+int ktc_eddy_time(double shear_rate, double t_max, double *t_eddy);
+int ktc_eddy_time_array(size_t n, const double *shear_rate, double t_max, double *t_eddy,
+                        size_t *ibad);
+
+/**
+ * Gas-particle relaxation time t12_x = rho_s / (beta/eps) (s), (A4), from the
+ * drag's beta/eps (kg/(m3 s), ktc_drag_wenyu's beta_over_eps, finite at eps = 0).
+ * Domain: rho_s > 0 (KTC_EDENS), beta_over_eps >= 0 (KTC_EPARAM);
+ * beta_over_eps = 0 (no gas): KTC_ESINGULAR; overflow: KTC_ERANGE.
+ */
+int ktc_relaxation_time(double rho_s, double beta_over_eps, double *t12x);
+int ktc_relaxation_time_array(size_t n, double rho_s, const double *beta_over_eps, double *t12x,
+                              size_t *ibad);
+
+/**
+ * Particle Stokes number St = t12_x / t_eddy (dimensionless).
+ * Domain: t12x >= 0, t_eddy > 0 (KTC_EPARAM); overflow: KTC_ERANGE.
+ * (An infinite t_eddy, zero shear, has St = 0: pass the capped t_eddy, or
+ * store 0 when ktc_eddy_time returned KTC_ESINGULAR.)
+ */
+int ktc_stokes_number(double t12x, double t_eddy, double *St);
+int ktc_stokes_number_array(size_t n, const double *t12x, const double *t_eddy, double *St,
+                            size_t *ibad);
+
+/**
+ * Particle Reynolds number Re_p = (1 - eps) rho_g |u_r| d / mu (dimensionless),
+ * the Reynolds number of the Wen-Yu drag (drag.h).
+ * Domain: 0 <= eps < 1 (KTC_EEPS), rho_g > 0 and mu > 0 (KTC_EDENS), d > 0
+ * (KTC_EDIAM), slip_speed = |u_r| >= 0 (m/s, KTC_EPARAM); overflow: KTC_ERANGE.
+ * Array form: eps, rho_g, mu, slip_speed per cell; d shared.
+ */
+int ktc_particle_reynolds(double eps, double rho_g, double mu, double d, double slip_speed,
+                          double *Re_p);
+int ktc_particle_reynolds_array(size_t n, const double *eps, const double *rho_g,
+                                const double *mu, double d, const double *slip_speed,
+                                double *Re_p, size_t *ibad);
+
+/**
+ * Ratio of collisional to kinetic viscosity nu_c / nu_t (dimensionless), (A2)
+ * over (A3) (ktc_pl_transport's nu_c, nu_t, m2/s): the ratio of the
+ * collisional to the kinetic shear stress.
+ * Domain: nu_c >= 0, nu_t >= 0 (KTC_EPARAM); nu_t = 0 (T = 0): KTC_ESINGULAR;
+ * overflow: KTC_ERANGE.
+ */
+int ktc_collisional_ratio(double nu_c, double nu_t, double *ratio);
+int ktc_collisional_ratio_array(size_t n, const double *nu_c, const double *nu_t, double *ratio,
+                                size_t *ibad);
+
+/**
+ * Collisional share of the shear viscosity nu_c / (nu_t + nu_c) in [0, 1]: the
+ * first-order size of the kineticStresses reduced model (drops (A2), (A6)).
+ * Domain: nu_c >= 0, nu_t >= 0 (KTC_EPARAM); both 0: KTC_ESINGULAR.
+ */
+int ktc_collisional_share(double nu_c, double nu_t, double *share);
+
+/**
+ * Gas share of the stresses (2/t12_x) / (2/t12_x + B/t2_c) in [0, 1],
+ * B = (1/5)(1+e)(3-e): the gas relaxation's part of the denominator of (A3),
+ * the first-order size of the jenkinsRichman reduced model (1/t12_x = 0 in
+ * (A3), (A7)). Rates in 1/s (pass inv_t2c = 0 where t2_c is infinite).
+ * Domain: 0 < e <= 1 (KTC_EREST), inv_t12x >= 0, inv_t2c >= 0 (KTC_EPARAM);
+ * both rates 0: KTC_ESINGULAR; overflow: KTC_ERANGE.
+ */
+int ktc_gas_stress_share(double e, double inv_t12x, double inv_t2c, double *share);
+
+/**
+ * Ratio of the collision time to the relaxation time t2_c / t12_x
+ * (dimensionless): the paper's k12 = 0 assumes t2_c << t12_x.
+ * Domain: t2c >= 0, t12x > 0 (KTC_EPARAM); overflow: KTC_ERANGE.
+ */
+int ktc_collision_relaxation_ratio(double t2c, double t12x, double *ratio);
+
+/**
+ * Terms of the granular energy equation (5), per unit volume (W/m3, cell
+ * values) or integrated (W, or W/m in 1D). Each is the term's contribution to
+ * the right-hand side: sources > 0, sinks < 0 (energy.h). The member order is
+ * the order of summation in ktc_energy_shares.
+ */
+typedef struct ktc_energy_terms {
+    double production;    /**< shear production tau : grad U, (3) */
+    double source;        /**< gas-turbulence source S, (10)-(11) */
+    double conduction;    /**< -div q, flux (6) (integrated over a domain: the net boundary flux) */
+    double pressure_work; /**< -P_s div U, (4) */
+    double diss_coll;     /**< collisional dissipation I = -gamma T, (7) */
+    double diss_drag;     /**< drag dissipation -3 beta T */
+} ktc_energy_terms;
+
+/**
+ * Shares of the granular energy balance:
+ *   share->x      = |t->x| / sum_y |t->y|           (of all terms, in [0, 1], sum 1)
+ *   gain_share->x = max(t->x, 0) / sum_y max(t->y, 0)   (of the sources, in [0, 1])
+ * Summation in member order. A balance with every term 0 has every share 0
+ * (KTC_OK). share or gain_share may be NULL.
+ * Domain: finite terms (KTC_ENAN); t == NULL: KTC_EARG; a sum that overflows:
+ * KTC_ERANGE.
+ * For cell-by-cell shares pass one cell's terms; for a domain pass the
+ * integrated terms (signed: the share of the net balance) or the integrals of
+ * |term| (the share in the local balances, what the 1D solver's
+ * share_conduction and foam-wrapper's log line report).
+ */
+int ktc_energy_shares(const ktc_energy_terms *t, ktc_energy_terms *share,
+                      ktc_energy_terms *gain_share);
+/** Array form over n cells (array of structs); share or gain_share may be NULL. */
+int ktc_energy_shares_array(size_t n, const ktc_energy_terms *t, ktc_energy_terms *share,
+                            ktc_energy_terms *gain_share, size_t *ibad);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* KTC_REGIME_H */
