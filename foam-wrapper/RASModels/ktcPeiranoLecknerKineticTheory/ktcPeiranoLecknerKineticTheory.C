@@ -11,7 +11,9 @@
 #include "ktc/pressure.h"
 #include "ktc/transport.h"
 #include "ktc/energy.h"
+#include "ktc/regime.h"
 #include "partialSlipFvPatchFields.H"
+#include "IOmanip.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -60,6 +62,9 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::ktcPeiranoLecknerKineticTheory
     collisionalDissipation_(true),
     dragDissipation_(true),
     gasTurbulenceSource_(true),
+    collisionalStresses_(true),
+    reducedModel_("full"),
+    writeDiagnostics_(false),
 
     frictionalStressModel_(),
 
@@ -131,7 +136,9 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::ktcPeiranoLecknerKineticTheory
     nClipLow_(0),
     nClipHigh_(0),
     nProdClip_(0),
-    nSourceFloor_(0)
+    nSourceFloor_(0),
+    diagnostics_(),
+    diagnosticsTimeIndex_(-1)
 {
     readCoeffs();
     checkWallConditionDict();
@@ -244,6 +251,10 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::readCoeffs()
     collisionalDissipation_ = readSwitch(d, "collisionalDissipation", true);
     dragDissipation_ = readSwitch(d, "dragDissipation", true);
     gasTurbulenceSource_ = readSwitch(d, "gasTurbulenceSource", true);
+    collisionalStresses_ = readSwitch(d, "collisionalStresses", true);
+    writeDiagnostics_ = readSwitch(d, "writeDiagnostics", false);
+
+    readReducedModel(d);
 
     const word friction(d.lookupOrDefault<word>("frictionalStressModel", "none"));
     if (friction == "none")
@@ -262,6 +273,219 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::readCoeffs()
 
     // Check the radial parameters once
     radialParams();
+}
+
+
+void Foam::RASModels::ktcPeiranoLecknerKineticTheory::readReducedModel
+(
+    const dictionary& d
+)
+{
+    // The 1D solver's model.reduced (standalone/src/case.c), same names
+    static const wordList names
+    ({
+        "full", "jenkinsRichman", "kineticStresses", "algebraicT", "noGasSource"
+    });
+
+    reducedModel_ = d.lookupOrDefault<word>("reducedModel", "full");
+    if (!names.found(reducedModel_))
+    {
+        FatalIOErrorInFunction(d)
+            << "Coefficient 'reducedModel' = " << reducedModel_
+            << " in dictionary " << d.name()
+            << " is not one of the allowed values"
+            << " (full jenkinsRichman kineticStresses algebraicT noGasSource)"
+            << exit(FatalIOError);
+    }
+
+    // The switch the reduced model sets, and its value
+    word key;
+    word value;
+    if (reducedModel_ == "jenkinsRichman")
+    {
+        key = "relaxationTime";
+        value = "none";
+        relaxationFromDrag_ = false;
+    }
+    else if (reducedModel_ == "kineticStresses")
+    {
+        key = "collisionalStresses";
+        value = "off";
+        collisionalStresses_ = false;
+    }
+    else if (reducedModel_ == "algebraicT")
+    {
+        key = "conduction";
+        value = "off";
+        conduction_ = false;
+    }
+    else if (reducedModel_ == "noGasSource")
+    {
+        key = "gasTurbulenceSource";
+        value = "off";
+        gasTurbulenceSource_ = false;
+    }
+
+    // An explicit entry must agree
+    if (!key.empty() && d.found(key))
+    {
+        bool agrees;
+        word given;
+        if (key == "relaxationTime")
+        {
+            given = d.get<word>(key);
+            agrees = (given == value);
+        }
+        else
+        {
+            const Switch sw(d.get<Switch>(key));
+            given = sw.c_str();
+            agrees = !sw;
+        }
+        if (!agrees)
+        {
+            FatalIOErrorInFunction(d)
+                << "Coefficient '" << key << "' = " << given
+                << " in dictionary " << d.name()
+                << " contradicts reducedModel " << reducedModel_
+                << ", which sets " << key << ' ' << value
+                << "; allowed: " << key << ' ' << value
+                << " or no entry" << exit(FatalIOError);
+        }
+    }
+}
+
+
+ktc_pl_foam_options
+Foam::RASModels::ktcPeiranoLecknerKineticTheory::stressOptions() const
+{
+    ktc_pl_foam_options o;
+    ktc_pl_foam_options_default(&o);
+    o.gas_in_stresses = relaxationFromDrag_ ? 1 : 0;
+    o.collisional = collisionalStresses_ ? 1 : 0;
+    return o;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::ktcPeiranoLecknerKineticTheory::PsCoeff
+(
+    const volScalarField& alpha
+) const
+{
+    const volScalarField& rho = phase_.rho();
+    tmp<volScalarField> tPsCoeff
+    (
+        ktcFoam::newField("PsCoeff", alpha, rho.dimensions())
+    );
+    const double ev = e_.value();
+    ktcFoam::evaluate
+    (
+        typeName + "::PsCoeff",
+        {&alpha, &gs0_},
+        {&rho},
+        {&tPsCoeff.ref()},
+        [ev]
+        (
+            std::size_t n, const double* const* in, const double* uni,
+            double* const* out, std::size_t* ibad
+        )
+        {
+            return ktc_pressure_coeff_array
+            (
+                KTC_PRESSURE_LUN, n, in[0], in[1], nullptr, uni[0], ev,
+                out[0], nullptr, ibad
+            );
+        }
+    );
+    return tPsCoeff;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::ktcPeiranoLecknerKineticTheory::shearProduction
+(
+    const volTensorField& gradU,
+    label& nClip
+) const
+{
+    // tau : grad U with the Peirano-Leckner shear and bulk viscosities
+    const volScalarField& rho = phase_.rho();
+    const volSymmTensorField D(symm(gradU));
+    tmp<volScalarField> tproduction
+    (
+        new volScalarField
+        (
+            "production",
+            rho*((2.0*nut_*D + (lambda_ - (2.0/3.0)*nut_)*tr(D)*I) && gradU)
+        )
+    );
+    volScalarField& production = tproduction.ref();
+    forAll(production, celli)
+    {
+        if (production[celli] < 0)
+        {
+            production[celli] = 0;
+            ++nClip;
+        }
+    }
+    return tproduction;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::ktcPeiranoLecknerKineticTheory::gasSource
+(
+    const volScalarField& alpha,
+    label& nFloor
+) const
+{
+    // S of eqs. (10)-(11), explicit and >= 0; evaluated at
+    // max(Theta, ThetaSmall) (singular as 1/sqrt(Theta))
+    const twoPhaseSystem& fluid = refCast<const twoPhaseSystem>(phase_.fluid());
+    const phaseModel& gas = fluid.otherPhase(phase_);
+    const volScalarField& rho = phase_.rho();
+    tmp<volScalarField> tda(phase_.d());
+    const volScalarField& da = tda();
+
+    const volScalarField muEff("muEffGas", gas.turbulence().muEff());
+    const volScalarField slip2("slip2", magSqr(U_ - gas.U()));
+    volScalarField ThetaEval("ThetaEval", max(Theta_, ThetaSmall_));
+    forAll(Theta_, celli)
+    {
+        if (Theta_[celli] < ThetaSmall_.value()) ++nFloor;
+    }
+    tmp<volScalarField> tS
+    (
+        ktcFoam::newField
+        (
+            "gasSource", alpha, rho.dimensions()*sqr(dimVelocity)/dimTime
+        )
+    );
+    ktc_gas_source_params gp;
+    ktc_gas_source_params_default(&gp);
+    gp.c_source = gasSourceCoeff_;
+    gp.fluctuations = gasSourceFluctuations_ ? 1 : 0;
+    ktcFoam::evaluate
+    (
+        typeName + "::gasTurbulenceSource",
+        {&alpha, &muEff, &slip2, &ThetaEval},
+        {&rho, &da},
+        {&tS.ref()},
+        [&gp]
+        (
+            std::size_t n, const double* const* in, const double* uni,
+            double* const* out, std::size_t* ibad
+        )
+        {
+            return ktc_gas_source_array
+            (
+                &gp, n, in[0], in[1], uni[0], uni[1], in[2], in[3],
+                out[0], nullptr, ibad
+            );
+        }
+    );
+    return tS;
 }
 
 
@@ -392,6 +616,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
     const double ev = e_.value();
     const double epsFloor = phase_.residualAlpha().value();
     const bool fromDrag = relaxationFromDrag_;
+    const ktc_pl_foam_options opts(stressOptions());
 
     ktcFoam::evaluate
     (
@@ -399,17 +624,18 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
         {&alpha, &Theta_, &gs0_, &beta},
         {&rho, &da},
         {&nut_, &kappa_},
-        [ev, epsFloor, fromDrag]
+        [ev, epsFloor, fromDrag, opts]
         (
             std::size_t n, const double* const* in, const double* uni,
             double* const* out, std::size_t* ibad
         )
         {
             ktc_pl_params p{uni[1], uni[0], ev};
-            return ktc_pl_foam_array
+            return ktc_pl_foam_opts_array
             (
-                &p, n, in[0], in[1], in[2], fromDrag ? in[3] : nullptr,
-                epsFloor, out[0], out[1], nullptr, ibad
+                &p, &opts, n, in[0], in[1], in[2], fromDrag ? in[3] : nullptr,
+                epsFloor, out[0], out[1], nullptr, nullptr, nullptr, nullptr,
+                ibad
             );
         }
     );
@@ -604,9 +830,6 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::divDevRhoReff
 
 void Foam::RASModels::ktcPeiranoLecknerKineticTheory::correct()
 {
-    const twoPhaseSystem& fluid = refCast<const twoPhaseSystem>(phase_.fluid());
-    const phaseModel& gas = fluid.otherPhase(phase_);
-
     const volScalarField alpha("alpha", max(alpha_, scalar(0)));
     const volScalarField& rho = phase_.rho();
     const surfaceScalarField& alphaRhoPhi = alphaRhoPhi_;
@@ -647,46 +870,12 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::correct()
     if (pressureWork_)
     {
         // P_s = PsCoeff Theta, eq. (4); work -P_s div U
-        volScalarField PsCoeff(ktcFoam::newField("PsCoeff", alpha, rho.dimensions()));
-        ktcFoam::evaluate
-        (
-            typeName + "::PsCoeff",
-            {&alpha, &gs0_},
-            {&rho},
-            {&PsCoeff},
-            [ev]
-            (
-                std::size_t n, const double* const* in, const double* uni,
-                double* const* out, std::size_t* ibad
-            )
-            {
-                return ktc_pressure_coeff_array
-                (
-                    KTC_PRESSURE_LUN, n, in[0], in[1], nullptr, uni[0], ev,
-                    out[0], nullptr, ibad
-                );
-            }
-        );
-        ThetaEqn += fvm::SuSp(PsCoeff*tr(gradU), Theta_);
+        ThetaEqn += fvm::SuSp(PsCoeff(alpha)*tr(gradU), Theta_);
     }
 
     if (shearProduction_)
     {
-        // tau : grad U with the Peirano-Leckner shear and bulk viscosities
-        volScalarField production
-        (
-            "production",
-            rho*((2.0*nut_*D + (lambda_ - (2.0/3.0)*nut_)*tr(D)*I) && gradU)
-        );
-        forAll(production, celli)
-        {
-            if (production[celli] < 0)
-            {
-                production[celli] = 0;
-                ++nProd;
-            }
-        }
-        ThetaEqn -= production;
+        ThetaEqn -= shearProduction(gradU, nProd);
     }
 
     if (collisionalDissipation_)
@@ -745,46 +934,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::correct()
 
     if (gasTurbulenceSource_)
     {
-        // S of eqs. (10)-(11), explicit and >= 0; evaluated at
-        // max(Theta, ThetaSmall) (singular as 1/sqrt(Theta))
-        const volScalarField muEff("muEffGas", gas.turbulence().muEff());
-        const volScalarField slip2("slip2", magSqr(U_ - gas.U()));
-        volScalarField ThetaEval("ThetaEval", max(Theta_, ThetaSmall_));
-        forAll(Theta_, celli)
-        {
-            if (Theta_[celli] < ThetaSmall_.value()) ++nFloor;
-        }
-        volScalarField S
-        (
-            ktcFoam::newField
-            (
-                "gasSource", alpha, rho.dimensions()*sqr(dimVelocity)/dimTime
-            )
-        );
-        ktc_gas_source_params gp;
-        ktc_gas_source_params_default(&gp);
-        gp.c_source = gasSourceCoeff_;
-        gp.fluctuations = gasSourceFluctuations_ ? 1 : 0;
-        ktcFoam::evaluate
-        (
-            typeName + "::gasTurbulenceSource",
-            {&alpha, &muEff, &slip2, &ThetaEval},
-            {&rho, &da},
-            {&S},
-            [&gp]
-            (
-                std::size_t n, const double* const* in, const double* uni,
-                double* const* out, std::size_t* ibad
-            )
-            {
-                return ktc_gas_source_array
-                (
-                    &gp, n, in[0], in[1], uni[0], uni[1], in[2], in[3],
-                    out[0], nullptr, ibad
-                );
-            }
-        );
-        ThetaEqn -= S;
+        ThetaEqn -= gasSource(alpha, nFloor);
     }
 
     fv::options& fvOptions(fv::options::New(mesh_));
@@ -855,6 +1005,314 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::correct()
     nut_.min(maxNut_);
     nuFric_ = min(nuFric_, maxNut_ - nut_);
     nut_ += nuFric_;
+
+    if (writeDiagnostics_ && runTime_.writeTime())
+    {
+        diagnostics(alpha, beta, gradU);
+    }
+}
+
+
+Foam::volScalarField&
+Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnosticField
+(
+    const label i,
+    const word& name,
+    const dimensionSet& dims
+)
+{
+    if (diagnostics_.size() <= i)
+    {
+        diagnostics_.resize(i + 1);
+    }
+    if (!diagnostics_.set(i))
+    {
+        diagnostics_.set
+        (
+            i,
+            new volScalarField
+            (
+                IOobject
+                (
+                    IOobject::groupName(name, phase_.name()),
+                    runTime_.timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::AUTO_WRITE
+                ),
+                mesh_,
+                dimensionedScalar(dims, Zero)
+            )
+        );
+    }
+    return diagnostics_[i];
+}
+
+
+void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
+(
+    const volScalarField& alpha,
+    const volScalarField& beta,
+    const volTensorField& gradU
+)
+{
+    const twoPhaseSystem& fluid = refCast<const twoPhaseSystem>(phase_.fluid());
+    const phaseModel& gas = fluid.otherPhase(phase_);
+    const volScalarField& rho = phase_.rho();
+    tmp<volScalarField> tda(phase_.d());
+    const volScalarField& da = tda();
+    const double ev = e_.value();
+    const double epsFloor = phase_.residualAlpha().value();
+    const ktc_pl_foam_options opts(stressOptions());
+
+    // Cap of the time scales where their rate is 0 [s]
+    const double tMax = GREAT;
+
+    // Peirano-Leckner parts at the new Theta: the drag's 1/t12_x (A4),
+    // nu_t (A3), nu_c (A2) of the model as solved, 1/t2_c (A5)
+    volScalarField invT12x(ktcFoam::newField("invT12x", alpha, inv(dimTime)));
+    volScalarField nuT(ktcFoam::newField("nuT", alpha, dimViscosity));
+    volScalarField nuC(ktcFoam::newField("nuC", alpha, dimViscosity));
+    volScalarField invT2c(ktcFoam::newField("invT2c", alpha, inv(dimTime)));
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::PeiranoLeckner",
+        {&alpha, &Theta_, &gs0_, &beta},
+        {&rho, &da},
+        {&invT12x, &nuT, &nuC, &invT2c},
+        [ev, epsFloor, opts]
+        (
+            std::size_t n, const double* const* in, const double* uni,
+            double* const* out, std::size_t* ibad
+        )
+        {
+            ktc_pl_params p{uni[1], uni[0], ev};
+            return ktc_pl_foam_opts_array
+            (
+                &p, &opts, n, in[0], in[1], in[2], in[3], epsFloor,
+                nullptr, nullptr, out[0], out[1], out[2], out[3], ibad
+            );
+        }
+    );
+
+    // Time scales
+    const auto timeScale = [tMax]
+    (
+        std::size_t n, const double* const* in, const double*,
+        double* const* out, std::size_t* ibad
+    )
+    {
+        return ktc_time_scale_array(n, in[0], tMax, out[0], ibad);
+    };
+    volScalarField& t12x = diagnosticField(0, "t12x", dimTime);
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::t12x", {&invT12x}, {}, {&t12x}, timeScale
+    );
+    volScalarField& t2c = diagnosticField(1, "t2c", dimTime);
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::t2c", {&invT2c}, {}, {&t2c}, timeScale
+    );
+    const volScalarField shearGas("magGradUGas", mag(fvc::grad(gas.U())));
+    volScalarField& tEddy = diagnosticField(2, "tEddy", dimTime);
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::tEddy",
+        {&shearGas},
+        {},
+        {&tEddy},
+        [tMax]
+        (
+            std::size_t n, const double* const* in, const double*,
+            double* const* out, std::size_t* ibad
+        )
+        {
+            return ktc_eddy_time_array(n, in[0], tMax, out[0], ibad);
+        }
+    );
+
+    // Numbers
+    volScalarField& St = diagnosticField(3, "St", dimless);
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::St",
+        {&t12x, &tEddy},
+        {},
+        {&St},
+        []
+        (
+            std::size_t n, const double* const* in, const double*,
+            double* const* out, std::size_t* ibad
+        )
+        {
+            return ktc_stokes_number_array(n, in[0], in[1], out[0], ibad);
+        }
+    );
+    const volScalarField rhoGas("rhoGas", gas.rho());
+    const volScalarField muGas("muGas", gas.mu());
+    const volScalarField magUr("magUr", mag(U_ - gas.U()));
+    volScalarField& Rep = diagnosticField(4, "Rep", dimless);
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::Rep",
+        {&alpha, &rhoGas, &muGas, &magUr},
+        {&da},
+        {&Rep},
+        []
+        (
+            std::size_t n, const double* const* in, const double* uni,
+            double* const* out, std::size_t* ibad
+        )
+        {
+            return ktc_particle_reynolds_array
+            (
+                n, in[0], in[1], in[2], uni[0], in[3], out[0], ibad
+            );
+        }
+    );
+    volScalarField& nucByNut = diagnosticField(5, "nucByNut", dimless);
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::nucByNut",
+        {&nuC, &nuT},
+        {},
+        {&nucByNut},
+        []
+        (
+            std::size_t n, const double* const* in, const double*,
+            double* const* out, std::size_t* ibad
+        )
+        {
+            // Theta = 0 (nu_t = 0, documented singular limit): 0
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const int st = ktc_collisional_ratio(in[0][i], in[1][i], out[0] + i);
+                if (st == KTC_ESINGULAR)
+                {
+                    out[0][i] = 0;
+                }
+                else if (st != KTC_OK)
+                {
+                    *ibad = i;
+                    return st;
+                }
+            }
+            return int(KTC_OK);
+        }
+    );
+
+    // Terms of eq. (5) per unit volume: contributions to the right-hand side
+    const dimensionSet dimRate(rho.dimensions()*sqr(dimVelocity)/dimTime);
+    volScalarField& production = diagnosticField(6, "ThetaProduction", dimRate);
+    volScalarField& conduction = diagnosticField(7, "ThetaConduction", dimRate);
+    volScalarField& pressureWork = diagnosticField(8, "ThetaPressureWork", dimRate);
+    volScalarField& collisional =
+        diagnosticField(9, "ThetaCollisionalDissipation", dimRate);
+    volScalarField& drag = diagnosticField(10, "ThetaDragDissipation", dimRate);
+    volScalarField& source = diagnosticField(11, "ThetaGasSource", dimRate);
+    const dimensionedScalar zero(dimRate, Zero);
+
+    label nClip = 0, nFloor = 0;
+    production = shearProduction_ ? shearProduction(gradU, nClip) : zero*alpha;
+    conduction =
+        conduction_
+      ? fvc::laplacian(kappa_, Theta_, "laplacian(kappa,Theta)")
+      : zero*alpha;
+    pressureWork =
+        pressureWork_ ? -PsCoeff(alpha)*Theta_*tr(gradU) : zero*alpha;
+    if (collisionalDissipation_)
+    {
+        ktcFoam::evaluate
+        (
+            typeName + "::diagnostics::collisionalDissipation",
+            {&alpha, &Theta_, &gs0_},
+            {&rho, &da},
+            {&collisional},
+            [ev]
+            (
+                std::size_t n, const double* const* in, const double* uni,
+                double* const* out, std::size_t* ibad
+            )
+            {
+                return ktc_collisional_dissipation_array
+                (
+                    n, in[0], in[1], in[2], uni[0], uni[1], ev, nullptr,
+                    out[0], ibad
+                );
+            }
+        );
+    }
+    else
+    {
+        collisional = zero*alpha;
+    }
+    if (dragDissipation_)
+    {
+        ktcFoam::evaluate
+        (
+            typeName + "::diagnostics::dragDissipation",
+            {&beta, &Theta_},
+            {},
+            {&drag},
+            []
+            (
+                std::size_t n, const double* const* in, const double*,
+                double* const* out, std::size_t* ibad
+            )
+            {
+                return ktc_drag_dissipation_array
+                (
+                    n, in[0], in[1], nullptr, out[0], ibad
+                );
+            }
+        );
+    }
+    else
+    {
+        drag = zero*alpha;
+    }
+    source = gasTurbulenceSource_ ? gasSource(alpha, nFloor) : zero*alpha;
+
+    // Volume-integrated shares, one log line per write time
+    if (diagnosticsTimeIndex_ == runTime_.timeIndex()) return;
+    diagnosticsTimeIndex_ = runTime_.timeIndex();
+
+    const scalarField& V = mesh_.V().field();
+    const auto integralMag = [&V](const volScalarField& f)
+    {
+        return gSum(mag(f.primitiveField())*V);
+    };
+    const ktc_energy_terms terms
+    {
+        integralMag(production),
+        integralMag(source),
+        integralMag(conduction),
+        integralMag(pressureWork),
+        integralMag(collisional),
+        integralMag(drag)
+    };
+    ktc_energy_terms share;
+    const int st = ktc_energy_shares(&terms, &share, nullptr);
+    if (st != KTC_OK)
+    {
+        FatalErrorInFunction
+            << typeName << "::diagnostics: energy shares: "
+            << ktcFoam::statusText(st).c_str() << exit(FatalError);
+    }
+    const scalar total =
+        terms.production + terms.source + terms.conduction
+      + terms.pressure_work + terms.diss_coll + terms.diss_drag;
+
+    Info<< setprecision(4)
+        << "ktc energy shares (of sum integral |term| dV = " << total
+        << " W): production " << share.production
+        << " source " << share.source
+        << " conduction " << share.conduction
+        << " pressureWork " << share.pressure_work
+        << " collisionalDissipation " << share.diss_coll
+        << " dragDissipation " << share.diss_drag
+        << setprecision(IOstream::defaultPrecision()) << endl;
 }
 
 

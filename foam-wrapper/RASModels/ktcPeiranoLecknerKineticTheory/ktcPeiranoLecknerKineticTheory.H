@@ -61,9 +61,43 @@ Description
         collisionalDissipation  on;
         dragDissipation         on;
         gasTurbulenceSource     on;
+        collisionalStresses     on;     // nu_c (A2) and kappa_c (A6)
+
+        reducedModel            full;   // full | jenkinsRichman |
+                                        // kineticStresses | algebraicT |
+                                        // noGasSource (as riser1d)
+        writeDiagnostics        off;    // regime fields at write times
     }
     kineticTheoryCoeffs { alphaMax 0.645; }   // only for the JJ wall conditions
     \endverbatim
+
+    Reduced models (the 1D solver's model.reduced, same names and meaning):
+    a reduced model sets switches: jenkinsRichman relaxationTime none
+    (1/t12_x = 0 in (A3), (A7)); kineticStresses collisionalStresses off (no
+    (A2), (A6); the pressure (4) and bulk viscosity (A1) stay); algebraicT
+    conduction off; noGasSource gasTurbulenceSource off. An explicit entry
+    with the same value is accepted, one that contradicts the reduced model
+    is a FatalIOError naming the key, its value and the allowed value.
+
+    Diagnostics (writeDiagnostics on; nothing is computed when off): at
+    every write time, after the Theta solve, the volScalarFields
+        t12x.<phase>    gas-particle relaxation time t12_x (A4)     [s]
+        t2c.<phase>     collision time t2_c (A5)                    [s]
+        tEddy.<phase>   gas eddy time 1/|grad U_gas|                [s]
+        St.<phase>      Stokes number t12x/tEddy                    [-]
+        Rep.<phase>     (1 - alpha) rho_gas |U - U_gas| d / mu_gas  [-]
+        nucByNut.<phase> collisional/kinetic viscosity (A2)/(A3)    [-]
+    (time scales capped at GREAT = 1e15 s where the rate is 0; nucByNut 0
+    where Theta = 0), and the terms of eq. (5) per unit volume [W/m3], each
+    its contribution to the right-hand side (sources > 0, sinks < 0; 0 for a
+    term switched off):
+        ThetaProduction.<phase>, ThetaConduction.<phase>,
+        ThetaPressureWork.<phase>, ThetaCollisionalDissipation.<phase>,
+        ThetaDragDissipation.<phase>, ThetaGasSource.<phase>;
+    and one log line "ktc energy shares: ..." with each term's share of
+    sum_terms integral |term| dV (closures-c ktc_energy_shares). All values
+    come from closures-c calls (regime.h, transport.h, energy.h,
+    pressure.h).
 
 SourceFiles
     ktcPeiranoLecknerKineticTheory.C
@@ -80,6 +114,8 @@ SourceFiles
 #include "phaseModel.H"
 #include "frictionalStressModel.H"
 #include "ktc/radial.h"
+#include "ktc/transport.h"
+#include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -118,6 +154,13 @@ class ktcPeiranoLecknerKineticTheory
             bool collisionalDissipation_;
             bool dragDissipation_;
             bool gasTurbulenceSource_;
+            bool collisionalStresses_;
+
+            //- Named reduced model (full, jenkinsRichman, ...)
+            word reducedModel_;
+
+            //- Write the regime diagnostic fields at write times
+            bool writeDiagnostics_;
 
         //- Optional OpenFOAM frictional stress model (not C-backed)
         autoPtr<kineticTheoryModels::frictionalStressModel>
@@ -137,6 +180,12 @@ class ktcPeiranoLecknerKineticTheory
             label nClipHigh_;
             label nProdClip_;
             label nSourceFloor_;
+
+        //- Diagnostic fields (allocated on the first write time when on)
+        PtrList<volScalarField> diagnostics_;
+
+        //- Time index of the last "ktc energy shares" log line
+        label diagnosticsTimeIndex_;
 
 
     // Private Member Functions
@@ -163,6 +212,48 @@ class ktcPeiranoLecknerKineticTheory
 
         //- nut_ and kappa_ (Peirano-Leckner) and lambda_ at the current Theta
         void transport(const volScalarField& alpha, const volScalarField& beta);
+
+        //- Set the switches of the named reduced model, check explicit
+        //  entries against it
+        void readReducedModel(const dictionary& d);
+
+        //- Options of the Peirano-Leckner stresses (reduced models)
+        ktc_pl_foam_options stressOptions() const;
+
+        //- P_s/Theta (Lun, eq. 4)
+        tmp<volScalarField> PsCoeff(const volScalarField& alpha) const;
+
+        //- Shear production tau : grad U, negative cells clipped to 0
+        //  (counted in nClip)
+        tmp<volScalarField> shearProduction
+        (
+            const volTensorField& gradU,
+            label& nClip
+        ) const;
+
+        //- Gas-turbulence source S at max(Theta, ThetaSmall) (cells below
+        //  ThetaSmall counted in nFloor)
+        tmp<volScalarField> gasSource
+        (
+            const volScalarField& alpha,
+            label& nFloor
+        ) const;
+
+        //- Diagnostic field i (created on first use)
+        volScalarField& diagnosticField
+        (
+            const label i,
+            const word& name,
+            const dimensionSet& dims
+        );
+
+        //- Compute the diagnostic fields and log the energy shares
+        void diagnostics
+        (
+            const volScalarField& alpha,
+            const volScalarField& beta,
+            const volTensorField& gradU
+        );
 
         //- nut is set in correct()
         void correctNut()
