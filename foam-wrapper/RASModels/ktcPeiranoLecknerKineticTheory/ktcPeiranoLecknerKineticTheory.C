@@ -830,51 +830,16 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::divDevRhoReff
     // twoPhaseEulerFoam applies the particle pressure only through
     // pPrime() grad(alpha) (the pressure equation's phase-pressure flux).
     // The paper's momentum balance has the whole grad P_s: add its Theta
-    // part, (P_s/Theta)(alpha) grad(Theta), explicitly.
+    // part, (P_s/Theta)(alpha) grad(Theta), explicitly, with g0 and nut
+    // from the last correct().
     if (thetaPressureGradient_)
     {
-        tEqn.ref() += PsCoeff()*fvc::grad(Theta_);
+        tEqn.ref() +=
+            PsCoeff(volScalarField("alpha", max(alpha_, scalar(0))))
+           *fvc::grad(Theta_);
     }
 
     return tEqn;
-}
-
-
-Foam::tmp<Foam::volScalarField>
-Foam::RASModels::ktcPeiranoLecknerKineticTheory::PsCoeff() const
-{
-    const volScalarField& rho = phase_.rho();
-    const volScalarField alpha(max(alpha_, scalar(0)));
-
-    tmp<volScalarField> tg0(ktcFoam::newField("g0", alpha, dimless));
-    radial(alpha, &tg0.ref(), nullptr);
-
-    // P_s/Theta, Lun (paper eq. 4)
-    tmp<volScalarField> tc
-    (
-        ktcFoam::newField("PsCoeff", alpha, rho.dimensions())
-    );
-    const double ev = e_.value();
-    ktcFoam::evaluate
-    (
-        typeName + "::PsCoeff",
-        {&alpha, &tg0()},
-        {&rho},
-        {&tc.ref()},
-        [ev]
-        (
-            std::size_t n, const double* const* in, const double* uni,
-            double* const* out, std::size_t* ibad
-        )
-        {
-            return ktc_pressure_coeff_array
-            (
-                KTC_PRESSURE_LUN, n, in[0], in[1], nullptr, uni[0], ev,
-                out[0], nullptr, ibad
-            );
-        }
-    );
-    return tc;
 }
 
 

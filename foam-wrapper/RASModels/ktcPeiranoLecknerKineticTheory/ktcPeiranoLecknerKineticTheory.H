@@ -212,9 +212,6 @@ class ktcPeiranoLecknerKineticTheory
             volScalarField* g0prime
         ) const;
 
-        //- P_s/Theta of alpha (Lun, paper eq. 4)
-        tmp<volScalarField> PsCoeff() const;
-
         //- Drag coefficient K of the case
         tmp<volScalarField> dragK() const;
 
