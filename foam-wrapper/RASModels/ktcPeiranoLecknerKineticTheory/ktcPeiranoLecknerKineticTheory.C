@@ -371,7 +371,8 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::stressOptions() const
 Foam::tmp<Foam::volScalarField>
 Foam::RASModels::ktcPeiranoLecknerKineticTheory::PsCoeff
 (
-    const volScalarField& alpha
+    const volScalarField& alpha,
+    const volScalarField& g0
 ) const
 {
     const volScalarField& rho = phase_.rho();
@@ -383,7 +384,7 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::PsCoeff
     ktcFoam::evaluate
     (
         typeName + "::PsCoeff",
-        {&alpha, &gs0_},
+        {&alpha, &g0},
         {&rho},
         {&tPsCoeff.ref()},
         [ev]
@@ -830,13 +831,13 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::divDevRhoReff
     // twoPhaseEulerFoam applies the particle pressure only through
     // pPrime() grad(alpha) (the pressure equation's phase-pressure flux).
     // The paper's momentum balance has the whole grad P_s: add its Theta
-    // part, (P_s/Theta)(alpha) grad(Theta), explicitly, with g0 and nut
-    // from the last correct().
+    // part, (P_s/Theta)(alpha) grad(Theta), explicitly.
     if (thetaPressureGradient_)
     {
-        tEqn.ref() +=
-            PsCoeff(volScalarField("alpha", max(alpha_, scalar(0))))
-           *fvc::grad(Theta_);
+        const volScalarField alpha("alpha", max(alpha_, scalar(0)));
+        volScalarField g0(ktcFoam::newField("g0", alpha, dimless));
+        radial(alpha, &g0, nullptr);
+        tEqn.ref() += PsCoeff(alpha, g0)*fvc::grad(Theta_);
     }
 
     return tEqn;
@@ -885,7 +886,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::correct()
     if (pressureWork_)
     {
         // P_s = PsCoeff Theta, eq. (4); work -P_s div U
-        ThetaEqn += fvm::SuSp(PsCoeff(alpha)*tr(gradU), Theta_);
+        ThetaEqn += fvm::SuSp(PsCoeff(alpha, gs0_)*tr(gradU), Theta_);
     }
 
     if (shearProduction_)
@@ -1235,7 +1236,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
       ? fvc::laplacian(kappa_, Theta_, "laplacian(kappa,Theta)")
       : zero*alpha;
     pressureWork =
-        pressureWork_ ? -PsCoeff(alpha)*Theta_*tr(gradU) : zero*alpha;
+        pressureWork_ ? -PsCoeff(alpha, gs0_)*Theta_*tr(gradU) : zero*alpha;
     if (collisionalDissipation_)
     {
         ktcFoam::evaluate

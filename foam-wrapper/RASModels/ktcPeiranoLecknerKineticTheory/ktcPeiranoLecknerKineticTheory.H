@@ -226,7 +226,11 @@ class ktcPeiranoLecknerKineticTheory
         ktc_pl_foam_options stressOptions() const;
 
         //- P_s/Theta (Lun, eq. 4)
-        tmp<volScalarField> PsCoeff(const volScalarField& alpha) const;
+        tmp<volScalarField> PsCoeff
+        (
+            const volScalarField& alpha,
+            const volScalarField& g0
+        ) const;
 
         //- Shear production tau : grad U, negative cells clipped to 0
         //  (counted in nClip)
