@@ -497,11 +497,13 @@ const
     bool usesJJ = false;
     forAll(Theta_.boundaryField(), patchi)
     {
-        if (Theta_.boundaryField()[patchi].type().find("JohnsonJackson") == 0)
+        const word& tt = Theta_.boundaryField()[patchi].type();
+        if (tt.find("JohnsonJackson") == 0 || tt.find("ktcJohnsonJackson") == 0)
         {
             usesJJ = true;
         }
-        if (U_.boundaryField()[patchi].type().find("JohnsonJackson") == 0)
+        const word& ut = U_.boundaryField()[patchi].type();
+        if (ut.find("JohnsonJackson") == 0 || ut.find("ktcJohnsonJackson") == 0)
         {
             usesJJ = true;
         }

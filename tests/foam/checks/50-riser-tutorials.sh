@@ -9,7 +9,8 @@
 #     - periodic: runs, no NaN, solids inventory constant, gas superficial
 #       velocity held, profiles and pressure gradient within a stated
 #       distance of the 1D twin; and without the Theta part of the particle
-#       pressure gradient the solids fraction profile is further from it.
+#       pressure gradient the solids fraction profile is further from it;
+#     - ktcJohnsonJacksonParticleTheta: e_w = 1.5 stops with the key and range.
 #     Tolerances (measured values are printed with each PASS):
 #       mass balance |G_out - G_in|/G_in              < 1e-2
 #       periodic inventory variation in the window    < 1e-2
@@ -29,6 +30,28 @@ ktcRiserCopy()
     mkdir -p "$(dirname "$dest")"
     cp -r "$src" "$dest"
     (cd "$dest" && ./Allclean)
+}
+
+# ktcExpectFatalLog name log pattern...: the run stopped with a FOAM FATAL
+# message containing every pattern
+ktcExpectFatalLog()
+{
+    local name="$1" log="$2"; shift 2
+    if [ ! -f "$log" ] || grep -q "^End" "$log" || ! grep -q "FOAM FATAL" "$log"
+    then
+        ktcFail "$name" "the run did not stop with a FOAM FATAL message ($log)"
+        return
+    fi
+    local p
+    for p in "$@"
+    do
+        if ! grep -qF -- "$p" "$log"
+        then
+            ktcFail "$name" "message lacks '$p': $(grep -m1 -A3 "FOAM FATAL" "$log" | tr '\n' ' ' | cut -c1-200)"
+            return
+        fi
+    done
+    ktcPass "$name" "$(grep -m1 -A2 "FOAM FATAL" "$log" | tail -2 | tr '\n' ' ' | cut -c1-160)"
 }
 
 # ktcRiserFixedStep dest: fixed deltaT 5e-4 s (sed, not foamDictionary, which
@@ -187,4 +210,17 @@ then
     else
         ktcFail foam-riser-periodic-vs-1d "compare-cfd-1d failed: $(tail -3 "$p/log.compare" | tr '\n' ' ')"
     fi
+fi
+
+#--- ktcJohnsonJacksonParticleTheta: a coefficient out of range stops the run --
+q="$work/riser-badWallTheta"
+ktcRiserCopy periodic "$q"
+sed -i 's/^\( *restitutionCoefficient\) 0.9;/\1 1.5;/' "$q/0.orig/Theta.particles"
+if grep -q "restitutionCoefficient 1.5;" "$q/0.orig/Theta.particles"
+then
+    (cd "$q" && ./Allrun -small > log.Allrun 2>&1)
+    ktcExpectFatalLog foam-validate-wall-Theta-e_w "$q/log.twoPhaseEulerFoam" \
+        "'restitutionCoefficient' = 1.5" "(0, 1]"
+else
+    ktcFail foam-validate-wall-Theta-e_w "could not set restitutionCoefficient in the copy"
 fi
