@@ -7,12 +7,14 @@
 #include "dragModel.H"
 #include "fvOptions.H"
 #include "ktcFoamFields.H"
+#include "mixedFvPatchFields.H"
 #include "ktcCoeffs.H"
 #include "ktc/pressure.h"
 #include "ktc/transport.h"
 #include "ktc/energy.h"
 #include "ktc/regime.h"
 #include "partialSlipFvPatchFields.H"
+#include "mixedFvPatchFields.H"
 #include "IOmanip.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -188,6 +190,31 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::ktcPeiranoLecknerKineticTheory
             {
                 refCast<partialSlipFvPatchVectorField>(Ub[patchi]).refValue()
                     = Zero;
+            }
+        }
+    }
+
+    // The same class of v1912 bug in JohnsonJacksonParticleTheta: its
+    // dictionary constructor uses mixed's (patch, internalField) constructor
+    // and leaves refValue, refGrad and valueFraction uninitialised until the
+    // first updateCoeffs. A gradient of Theta taken before that (this
+    // model's momentum term at the first step) reads them: a floating-point
+    // exception or garbage. Start them as zero gradient at the read value.
+    {
+        volScalarField::Boundary& Tb = Theta_.boundaryFieldRef();
+        forAll(Tb, patchi)
+        {
+            if
+            (
+                Tb[patchi].type() == "JohnsonJacksonParticleTheta"
+             && isA<mixedFvPatchScalarField>(Tb[patchi])
+            )
+            {
+                mixedFvPatchScalarField& m =
+                    refCast<mixedFvPatchScalarField>(Tb[patchi]);
+                m.refValue() = m;
+                m.refGrad() = Zero;
+                m.valueFraction() = Zero;
             }
         }
     }

@@ -6,6 +6,7 @@
 #include "fvMatrices.H"
 #include "volFields.H"
 #include "IFstream.H"
+#include "uniformDimensionedFields.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -33,6 +34,19 @@ void Foam::fv::ktcMeanSuperficialVelocityForce::update()
     if (timeIndex_ == mesh_.time().timeIndex())
     {
         return;
+    }
+    if (timeIndex_ == -1 && mag(g_) > 0)
+    {
+        // constant/g is read after the options: check at the first update
+        const uniformDimensionedVectorField* gSolver =
+            mesh_.findObject<uniformDimensionedVectorField>("g");
+        if (gSolver && mag(gSolver->value()) > 0)
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "g " << g_ << " given here and constant/g = "
+                << gSolver->value() << " is not zero: the weight would count"
+                << " twice; allowed: one of them zero" << exit(FatalIOError);
+        }
     }
     timeIndex_ = mesh_.time().timeIndex();
 
@@ -128,6 +142,7 @@ Foam::fv::ktcMeanSuperficialVelocityForce::ktcMeanSuperficialVelocityForce
     Vs_(0),
     flowDir_(Zero),
     tau_(0),
+    g_(Zero),
     gradPI_(0),
     gradP_(0),
     timeIndex_(-1)
@@ -176,7 +191,9 @@ void Foam::fv::ktcMeanSuperficialVelocityForce::addSup
         mesh_,
         dimensionedVector(eqn.dimensions()/dimVolume, Zero)
     );
-    Su.field() = alpha.primitiveField()*(gradP_*flowDir_);
+    Su.field() =
+        alpha.primitiveField()
+       *(gradP_*flowDir_ + rho.primitiveField()*g_);
 
     eqn += Su;
 }
@@ -226,6 +243,7 @@ bool Foam::fv::ktcMeanSuperficialVelocityForce::read(const dictionary& dict)
     Vs_ = coeffs_.get<scalar>("Vs");
     tau_ = coeffs_.get<scalar>("tau");
     gradPI_ = coeffs_.lookupOrDefault<scalar>("gradP0", 0);
+    g_ = coeffs_.lookupOrDefault<vector>("g", Zero);
 
     const vector dir(coeffs_.get<vector>("flowDir"));
     if (!(mag(dir) > SMALL))
@@ -242,12 +260,13 @@ bool Foam::fv::ktcMeanSuperficialVelocityForce::read(const dictionary& dict)
             << "tau " << tau_ << ": must be in (0, inf) [s]"
             << exit(FatalIOError);
     }
-    if (!std::isfinite(Vs_) || !std::isfinite(gradPI_))
+    if (!std::isfinite(Vs_) || !std::isfinite(gradPI_) || !std::isfinite(mag(g_)))
     {
         FatalIOErrorInFunction(coeffs_)
-            << "Vs " << Vs_ << ", gradP0 " << gradPI_ << ": must be finite"
-            << exit(FatalIOError);
+            << "Vs " << Vs_ << ", gradP0 " << gradPI_ << ", g " << g_
+            << ": must be finite" << exit(FatalIOError);
     }
+
 
     return true;
 }

@@ -20,11 +20,20 @@ Description
 
         G = G_I + (rho_m/tau) e,    dG_I/dt = (rho_m/tau) e / (4 tau)
 
-    (critically damped for a first-order response of inertia rho_m). With
-    cyclic p_rgh the suspension's weight is carried by the hydrostatic part
-    of p, so the time-mean G is the frictional pressure gradient and
+    (critically damped for a first-order response of inertia rho_m).
 
-        -dP/dz = <G> + rho_m g.
+    Gravity in a periodic column: with constant/g non-zero and cyclic p_rgh,
+    p = p_rgh + rho g h carries the weight with the local mixture density,
+    so the axial pressure gradient differs across the section (larger where
+    the suspension is denser) instead of being uniform as in fully developed
+    flow. Set constant/g to zero and give the gravity here (entry g): the
+    option adds the weight alpha_k rho_k g to each phase, the pressure
+    gradient G is the same at every radius, and
+
+        -dP/dz = <G>.
+
+    With constant/g non-zero and no g here, -dP/dz = <G> + rho_m |g| (and the
+    caveat above); both non-zero is a FatalIOError.
 
     Every step the log gets one line
         ktcMeanSuperficialVelocityForce: Vs <Vs> target <Vs_t> gradP <G>
@@ -41,6 +50,7 @@ Description
         flowDir         (0 1 0);              // unit vector is taken
         tau             0.1;                  // [s], > 0, controller time constant
         gradP0          50;                   // [Pa/m], initial G_I
+        g               (0 -9.81 0);          // [m/s2], optional (default 0)
     }
     \endverbatim
 
@@ -82,6 +92,9 @@ class ktcMeanSuperficialVelocityForce
 
         //- Controller time constant [s]
         scalar tau_;
+
+        //- Gravity applied here as the phases' weight alpha rho g [m/s2]
+        vector g_;
 
         //- Integral part of the gradient [Pa/m]
         scalar gradPI_;

@@ -13,10 +13,11 @@
 #     - ktcJohnsonJacksonParticleTheta: e_w = 1.5 stops with the key and range.
 #     Tolerances (measured values are printed with each PASS):
 #       mass balance |G_out - G_in|/G_in              < 1e-2
-#       periodic inventory variation in the window    < 1e-2
+#       periodic inventory variation in the window    < 1e-4 (measured 3e-7)
 #       periodic V_s                                  within 1 % of 10 m/s
-#       periodic against 1D (1.5 s of a 24-cell slice): relative L2 of U and
-#       V < 0.10, of eps < 0.40, of T < 0.30; -dP/dz within 15 %
+#       periodic against 1D (1.5 s of a 24-cell slice): relative L2 of U
+#       < 0.03, V < 0.05, Theta < 0.06, eps < 0.35; -dP/dz within 5 %
+#       (measured 0.007, 0.022, 0.023, 0.28 and -1.4 %)
 #       serial against parallel profiles (fixed time step) relative L2 < 1e-2
 #       (measured 4.5e-3, in V; the time-averaged profiles of a developing
 #       transient amplify the decomposed pressure solve's differences; an
@@ -169,7 +170,7 @@ ktcRiserCopy periodic "$p"
 if ktcRiserRun "$p" foam-riser-periodic
 then
     s="$p/postProcessing/summary.json"
-    ktcBelow foam-riser-periodic-inventory "$(ktcJson "$s" inventory_variation_rel)" 1e-2 \
+    ktcBelow foam-riser-periodic-inventory "$(ktcJson "$s" inventory_variation_rel)" 1e-4 \
         "solids inventory variation (max - min)/mean in the averaging window"
     vs="$(ktcJson "$s" Vs_profile_m_per_s)"
     ktcBelow foam-riser-periodic-Vs "$(awk -v v="$vs" 'BEGIN { print (v - 10)/10 }')" 1e-2 \
@@ -179,7 +180,7 @@ then
     if [ -f "$p/compare.json" ]
     then
         c="$p/compare.json"
-        for q in U:0.10 V:0.10 eps:0.40 T:0.30
+        for q in U:0.03 V:0.05 eps:0.35 T:0.06
         do
             k="${q%%:*}"; tol="${q##*:}"
             ktcBelow "foam-riser-periodic-vs-1d-$k" \
@@ -188,7 +189,7 @@ then
         done
         ktcBelow foam-riser-periodic-vs-1d-dpdz \
             "$(python3 -c "import json; r=json.load(open('$c'))['cases'][0]; print('%.4g' % ((r['dpdz_cfd'] - r['dpdz_1d'])/r['dpdz_1d']))")" \
-            0.15 "(dP/dz CFD - 1D)/1D"
+            0.05 "(dP/dz CFD - 1D)/1D"
 
         # the Theta part of grad P_s is what moves the solids to the axis
         po="$work/riser-periodic-noThetaGradient"
