@@ -19,7 +19,7 @@
 #       < 0.03, V < 0.05, Theta < 0.06, eps < 0.35; -dP/dz within 5 %
 #       (measured 0.007, 0.022, 0.023, 0.28 and -1.4 %)
 #       serial against parallel profiles (fixed time step) relative L2 < 1e-2
-#       (measured 4.5e-3, in V; the time-averaged profiles of a developing
+#       (measured 3.5e-3, in V; the time-averaged profiles of a developing
 #       transient amplify the decomposed pressure solve's differences; an
 #       order of magnitude below the CFD-1D differences being judged)
 #------------------------------------------------------------------------------
