@@ -12,6 +12,7 @@ void ktc_pl_params_default(ktc_pl_params *p)
     p->d = 129e-6;
     p->rho_s = 2540.0;
     p->e = 0.98;
+    p->L_free = 0.0;
 }
 
 static int check_common(double eps, double T, double g0, double d, double e)
@@ -65,6 +66,8 @@ static int pl_eval(const ktc_pl_params *p, double eps, double T, double g0, doub
     KTC_FINITE(k12);
     KTC_FINITE(t12t);
     KTC_REQUIRE(inv_t12x >= 0.0 && k12 >= 0.0 && t12t >= 0.0, KTC_EPARAM);
+    KTC_FINITE(p->L_free);
+    KTC_REQUIRE(p->L_free >= 0.0, KTC_EPARAM);
 
     const double e = p->e, d = p->d;
     const double A = 0.4 * (1.0 + e) * (3.0 * e - 1.0);
@@ -79,7 +82,11 @@ static int pl_eval(const ktc_pl_params *p, double eps, double T, double g0, doub
     const double den_nu = 2.0 * inv_t12x + B * inv_t2c;
     const double den_ka = 1.8 * inv_t12x + D * inv_t2c;
     double nu_t, kappa_t;
-    if (den_nu > 0.0) {
+    if (p->L_free > 0.0 && !(eps > 0.0)) {
+        /* Hrenya-Sinclair bound: lambda -> infinity, kinetic parts -> 0 */
+        nu_t = 0.0;
+        kappa_t = 0.0;
+    } else if (den_nu > 0.0) {
         nu_t = (gas_nu + (1.0 + eg * A) * T) / den_nu;
         kappa_t = (gas_ka + (1.0 + eg * C) * T) / den_ka;
     } else if (eps > 0.0) {
@@ -88,6 +95,11 @@ static int pl_eval(const ktc_pl_params *p, double eps, double T, double g0, doub
         kappa_t = 0.0;
     } else {
         return KTC_ESINGULAR;
+    }
+    if (p->L_free > 0.0 && eps > 0.0) {
+        const double hs = 1.0 + d / (6.0 * sqrt(2.0) * eps * p->L_free);
+        nu_t /= hs;
+        kappa_t /= hs;
     }
     double lambda;
     if ((st = bulk_eval(eps, T, g0, d, e, &lambda)))

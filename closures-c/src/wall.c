@@ -39,3 +39,36 @@ int ktc_jj_wall(const ktc_jj_params *p, double eps, double g0, double rho_s, dou
     ktc_put(q_diss, qd);
     return KTC_OK;
 }
+
+/* Jenkins-Louge flat frictional wall, sliding limit: see ktc/wall.h. */
+void ktc_jl_params_default(ktc_jl_params *p)
+{
+    if (!p)
+        return;
+    p->mu_w = 0.092;
+    p->e_w = 0.9;
+}
+
+int ktc_jl_wall(const ktc_jl_params *p, double Ps, double T, double *tau_w, double *q_gen,
+                double *q_diss)
+{
+    int st;
+    KTC_REQUIRE(p != NULL, KTC_EARG);
+    KTC_FINITE(p->mu_w);
+    KTC_REQUIRE(p->mu_w >= 0.0 && p->mu_w <= 1.0, KTC_EPARAM);
+    if ((st = ktc_check_e(p->e_w)) || (st = ktc_check_T(T)))
+        return st;
+    KTC_FINITE(Ps);
+    KTC_REQUIRE(Ps >= 0.0, KTC_EPARAM);
+    const double s3T = sqrt(3.0 * T);
+    const double tau = p->mu_w * Ps;
+    const double qg = (21.0 / 16.0) * p->mu_w * p->mu_w * (1.0 + p->e_w) * Ps * s3T;
+    const double qd = 0.375 * (1.0 - p->e_w) * Ps * s3T;
+    KTC_RESULT(tau);
+    KTC_RESULT(qg);
+    KTC_RESULT(qd);
+    ktc_put(tau_w, tau);
+    ktc_put(q_gen, qg);
+    ktc_put(q_diss, qd);
+    return KTC_OK;
+}

@@ -36,6 +36,8 @@ static const key_spec SPEC[] = {
     {"particles.eps_max", K_NUM, "0.645", 0, 1, 1, 1, NULL, OFF(eps_max), "maximum packing, (0, 1)"},
     {"wall.specularity", K_NUM, "0.3", 0, 1, 0, 0, NULL, OFF(phi), "Johnson-Jackson specularity, [0, 1]"},
     {"wall.e_w", K_NUM, "0.9", 0, 1, 1, 0, NULL, OFF(e_w), "particle-wall restitution, (0, 1]"},
+    {"wall.model", K_WORD, "johnsonJackson", 0, 0, 0, 0, "johnsonJackson|jenkinsLouge", OFF(wall_model), "particle wall: Johnson-Jackson (specularity, e_w) or Jenkins-Louge flat frictional wall, sliding (friction, e_w)"},
+    {"wall.friction", K_NUM, "0.092", 0, 0.5, 0, 0, NULL, OFF(mu_w), "particle-wall friction coefficient (jenkinsLouge), [0, 0.5]"},
     {"wall.gas", K_WORD, "resolved", 0, 0, 0, 0, "resolved|wallFunction", OFF(gas_wall), "gas wall treatment"},
     {"wall.A_plus", K_NUM, "26", 1, 100, 0, 0, NULL, OFF(A_plus), "van Driest constant (resolved wall)"},
     {"operating.Vs", K_NUM, NULL, 0.01, 100, 0, 0, NULL, OFF(Vs), "superficial gas velocity, m/s"},
@@ -53,7 +55,12 @@ static const key_spec SPEC[] = {
     {"model.gasInStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(jr_limit), "1/t12_x from the drag in (A3), (A7); off: Jenkins-Richman / Lun limit"},
     {"model.reduced", K_WORD, "full", 0, 0, 0, 0, "full|jenkinsRichman|kineticStresses|algebraicT|noGasSource", OFF(reduced), "named reduced model (sets the switches, see docs)"},
     {"model.cSource", K_NUM, "1", 0, 100, 0, 0, NULL, OFF(c_source), "multiplier of the paper's source constant"},
-    {"model.eddyViscosity", K_WORD, "mixingLength", 0, 0, 0, 0, "mixingLength|reichardt", OFF(eddy_model), "gas eddy viscosity: Nikuradse mixing length or Reichardt"},
+    {"model.eddyViscosity", K_WORD, "mixingLength", 0, 0, 0, 0, "mixingLength|reichardt|mixingLengthFloor|kl", OFF(eddy_model), "gas eddy viscosity: Nikuradse mixing length, Reichardt (u_tau), mixing length with Reichardt floor, one-equation k-l"},
+    {"model.klParticleSink", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(kl_sink), "particle sink 2 beta k/(1+eta) in the k equation (kl)"},
+    {"model.freePath", K_WORD, "unbounded", 0, 0, 0, 0, "unbounded|hrenyaSinclair", OFF(free_path), "kinetic stresses: as (A3), (A7), or bounded by the mean free path over R (Hrenya-Sinclair 1997)"},
+    {"model.sourceForm", K_WORD, "paper", 0, 0, 0, 0, "paper|koch", OFF(source_form), "constant of the source (10): the paper's, or Koch's (9) limit (paper / (2 sqrt(pi)))"},
+    {"model.particleStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(particle_stresses), "solids viscosity and solids wall shear (off: test of the drag-weight limit)"},
+    {"model.preset", K_WORD, "asWritten", 0, 0, 0, 0, "asWritten|recommended", OFF(preset), "defaults of the model keys: the paper as written, or the recommended set (docs/paper-reproduction.md)"},
     {"model.radial", K_WORD, "LunSavage", 0, 0, 0, 0, "LunSavage|CarnahanStarling", OFF(radial), "radial distribution"},
     {"grid.cells", K_INT, "200", 4, 100000, 0, 0, NULL, OFF(cells), "radial cells"},
     {"grid.clustering", K_NUM, "3", 0, 8, 0, 0, NULL, OFF(clustering), "tanh wall clustering (0 = uniform)"},
@@ -70,6 +77,28 @@ static const key_spec SPEC[] = {
     {"sweep.points", K_INT, "10", 1, 100000, 0, 0, NULL, OFF(sweep_points), "number of points"},
 };
 #define NSPEC (sizeof SPEC / sizeof SPEC[0])
+
+/* Defaults that model.preset recommended changes (keys given in the case
+ * file or on the command line still win). The choice and its sources:
+ * docs/paper-reproduction.md. */
+typedef struct preset_value {
+    const char *key, *value;
+} preset_value;
+static const preset_value PRESET_RECOMMENDED_VALUES[] = {
+    {"model.eddyViscosity", "kl"},
+    {"wall.gas", "wallFunction"},
+    {"wall.model", "jenkinsLouge"},
+    {"model.freePath", "hrenyaSinclair"},
+};
+
+static const char *preset_default(int preset, const key_spec *s)
+{
+    if (preset == PRESET_RECOMMENDED)
+        for (size_t i = 0; i < sizeof PRESET_RECOMMENDED_VALUES / sizeof PRESET_RECOMMENDED_VALUES[0]; ++i)
+            if (!strcmp(PRESET_RECOMMENDED_VALUES[i].key, s->key))
+                return PRESET_RECOMMENDED_VALUES[i].value;
+    return s->def;
+}
 
 static size_t lev(const char *a, const char *b)
 {
@@ -184,15 +213,27 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
 {
     memset(c, 0, sizeof *c);
     char loc[600];
+    /* the preset first: it changes the defaults of the other keys */
+    for (size_t i = 0; i < NSPEC; ++i) {
+        const key_spec *s = &SPEC[i];
+        if (strcmp(s->key, "model.preset"))
+            continue;
+        dict_entry *e = dict_find(d, s->key);
+        where(loc, sizeof loc, d, e);
+        if (set_value(c, s, e ? e->value : s->def, e ? loc : "default", err, errlen))
+            return -1;
+    }
+    const int preset = c->preset;
     for (size_t i = 0; i < NSPEC; ++i) {
         const key_spec *s = &SPEC[i];
         dict_entry *e = dict_find(d, s->key);
         if (!e) {
-            if (!s->def) {
+            const char *def = preset_default(preset, s);
+            if (!def) {
                 snprintf(err, errlen, "%s: missing required key '%s' (%s)", d->file, s->key, s->help);
                 return -1;
             }
-            if (set_value(c, s, s->def, "default", err, errlen))
+            if (set_value(c, s, def, "default", err, errlen))
                 return -1;
             continue;
         }

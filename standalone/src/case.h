@@ -7,6 +7,10 @@
 
 typedef enum { GEOM_PIPE = 0, GEOM_CHANNEL = 1 } geometry_kind;
 typedef enum { GASWALL_RESOLVED = 0, GASWALL_FUNCTION = 1 } gas_wall_kind;
+typedef enum { EDDY_MIXING_LENGTH = 0, EDDY_REICHARDT = 1, EDDY_MIXING_LENGTH_FLOOR = 2, EDDY_KL = 3 } eddy_kind;
+typedef enum { WALL_JOHNSON_JACKSON = 0, WALL_JENKINS_LOUGE = 1 } wall_kind;
+typedef enum { SOURCE_PAPER = 0, SOURCE_KOCH = 1 } source_kind;
+typedef enum { PRESET_AS_WRITTEN = 0, PRESET_RECOMMENDED = 1 } preset_kind;
 
 typedef struct riser_case {
     geometry_kind geometry;
@@ -26,7 +30,14 @@ typedef struct riser_case {
     int reduced;       /* named reduced model (model.reduced), informational */
     double cond_scale; /* internal (continuation): multiplies the conductivity; 1 */
     int psi_in_source; /* 1: the source (10) uses mu_t* = psi mu_t; 0: mu_t */
-    int eddy_model;    /* 0 mixing length (Nikuradse), 1 Reichardt */
+    int eddy_model;    /* EDDY_*: gas eddy viscosity (model.eddyViscosity) */
+    int wall_model;    /* WALL_*: particle-wall condition (wall.model) */
+    double mu_w;       /* particle-wall friction coefficient (wall.friction) */
+    int free_path;     /* 1: kinetic stresses bounded by the mean free path over R (Hrenya-Sinclair) */
+    int source_form;   /* SOURCE_*: constant of the gas source (model.sourceForm) */
+    int kl_sink;       /* 1: particle sink in the k equation (model.klParticleSink) */
+    int particle_stresses; /* 0: no solids viscosity and no solids wall shear (test aid) */
+    int preset;        /* PRESET_*: the preset the defaults came from (model.preset) */
     int radial;        /* ktc_radial_model */
     /* grid and solver */
     int cells;

@@ -50,15 +50,17 @@ static int write_profiles(FILE *f, void *v)
     fprintf(f, "r_m,r_over_R,eps,U_m_per_s,V_m_per_s,T_m2_per_s2,Ps_Pa,nu_s_m2_per_s,kappa_m2_per_s,"
                "mu_t_Pa_s,beta_kg_per_m3_s,Gr_kg_per_m2_s,Gr_over_Gs,shear_production_W_per_m3,"
                "gas_source_W_per_m3,collisional_dissipation_W_per_m3,drag_dissipation_W_per_m3,"
-               "t12x_s,t2c_s,t_eddy_s,stokes,Re_p,nu_c_over_nu_t,conduction_W_per_m3\n");
+               "t12x_s,t2c_s,t_eddy_s,stokes,Re_p,nu_c_over_nu_t,conduction_W_per_m3,k_m2_per_s2,"
+               "k_production_W_per_m3,k_dissipation_W_per_m3,k_particle_sink_W_per_m3\n");
     for (int i = 0; i < o->n; ++i)
         fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
-                   "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+                   "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
                 p->r[i], p->r[i] / o->c->R, p->eps[i], p->U[i], p->V[i], p->T[i], p->Ps[i],
                 p->nu_s[i], p->kappa[i], p->mu_t[i], p->beta[i], p->Gr[i], p->Gr[i] / o->c->Gs,
                 p->prod[i], p->src[i], p->diss_coll[i], p->diss_drag[i], p->t12x[i],
                 isfinite(p->t2c[i]) ? p->t2c[i] : -1.0, isfinite(p->t_eddy[i]) ? p->t_eddy[i] : -1.0,
-                p->stokes[i], p->re_p[i], p->coll_ratio[i], p->cond[i]);
+                p->stokes[i], p->re_p[i], p->coll_ratio[i], p->cond[i], p->k[i], p->k_prod[i], p->k_diss[i],
+                p->k_sink[i]);
     return ferror(f) ? -1 : 0;
 }
 
@@ -113,16 +115,21 @@ static int write_summary(FILE *f, void *v)
             "\"sourceFluctuations\": %d, \"psiInSource\": %d, \"gasInStresses\": %d, \"eddyViscosity\": \"%s\", \"reduced\": \"%s\", "
             "\"cSource\": %.6g, \"radial\": \"%s\", \"drag\": \"WenYu\", "
             "\"e\": %.6g, \"e_w\": %.6g, \"specularity\": %.6g, \"d\": %.6g, \"rho_s\": %.6g, "
-            "\"eps_max\": %.6g, \"R\": %.6g, \"clustering\": %.6g, \"tolerance\": %.3g},\n"
+            "\"eps_max\": %.6g, \"R\": %.6g, \"clustering\": %.6g, \"tolerance\": %.3g, "
+            "\"preset\": \"%s\", \"wallModel\": \"%s\", \"friction\": %.6g, \"freePath\": \"%s\", "
+            "\"sourceForm\": \"%s\", \"klParticleSink\": %d, \"particleStresses\": %d},\n"
             "  \"closures\": \"ktc %s\"\n}\n",
             c->Vs, c->Gs, c->geometry == GEOM_PIPE ? "pipe" : "channel",
             c->gas_wall == GASWALL_RESOLVED ? "resolved" : "wallFunction", c->gas_source, c->psi,
             c->collisional_stresses, c->collisional_dissipation, c->drag_dissipation,
             c->shear_production, c->conduction, c->drag_fluctuations, c->source_fluctuations, c->psi_in_source, !c->jr_limit,
-            c->eddy_model ? "reichardt" : "mixingLength",
+            (const char *[]){"mixingLength", "reichardt", "mixingLengthFloor", "kl"}[c->eddy_model],
             (const char *[]){"full", "jenkinsRichman", "kineticStresses", "algebraicT", "noGasSource"}[c->reduced],
             c->c_source, ktc_radial_model_name((ktc_radial_model)c->radial), c->e, c->e_w, c->phi,
-            c->d, c->rho_s, c->eps_max, c->R, c->clustering, c->tol, ktc_version());
+            c->d, c->rho_s, c->eps_max, c->R, c->clustering, c->tol,
+            c->preset ? "recommended" : "asWritten", c->wall_model ? "jenkinsLouge" : "johnsonJackson", c->mu_w,
+            c->free_path ? "hrenyaSinclair" : "unbounded", c->source_form ? "koch" : "paper", c->kl_sink,
+            c->particle_stresses, ktc_version());
     return ferror(f) ? -1 : 0;
 }
 

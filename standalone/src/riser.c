@@ -14,13 +14,17 @@
 
 #include "ktc/ktc.h"
 
-#define NV 3  /* unknowns per cell: U, V, q = logit(eps/eps_max) */
-#define LB 5  /* band width: cells i-1..i+1 with NV = 3 */
-#define UB 5
+/* unknowns per cell: U, V, q = logit(eps/eps_max), and z = ln k with the k-l
+ * gas model; band widths: cells i-1..i+1 */
+#define NV (s->nv)
+#define LB (s->lb)
+#define UB (s->ub)
 
 struct riser_solver {
     riser_case c;
     int N, n, nt; /* cells, band unknowns (NV N), total (n + NG) */
+    int nv, lb, ub; /* unknowns per cell (3, or 4 with k), band widths (2 nv - 1) */
+    double *kk, *Pk, *Dk, *Sk; /* k-l model: k, its production, dissipation, particle sink */
     double *rf, *rc, *vol, *af, Vtot, delta_w;
     double *x, *xt, *F, *Ft, *absF, *w, *contrib, *contribt, *dx, *h;
     double *eps_guess;
@@ -63,6 +67,8 @@ riser_solver *riser_create(const riser_case *c)
     s->c = *c;
     const int N = c->cells;
     s->N = N;
+    s->nv = c->eddy_model == EDDY_KL ? 4 : 3;
+    s->lb = s->ub = 2 * s->nv - 1;
     s->n = NV * N;
     s->nt = s->n + RISER_NG;
     size_t nt = (size_t)s->nt, Nz = (size_t)N;
@@ -73,7 +79,7 @@ riser_solver *riser_create(const riser_case *c)
     s->contribt = dalloc(Nz * RISER_NG);
     double **carr[] = {&s->rc, &s->vol, &s->eps_guess, &s->eps, &s->T, &s->g0, &s->beta, &s->mus,
                        &s->Kt, &s->gam, &s->S, &s->mutc, &s->prod, &s->nus, &s->kap, &s->t12x,
-                       &s->t2c, &s->nut_s, &s->nuc_s, &s->cond, &s->ur};
+                       &s->t2c, &s->nut_s, &s->nuc_s, &s->cond, &s->ur, &s->kk, &s->Pk, &s->Dk, &s->Sk};
     for (size_t k = 0; k < sizeof carr / sizeof carr[0]; ++k)
         *carr[k] = dalloc(Nz);
     s->rf = dalloc(Nz + 1);
@@ -97,7 +103,7 @@ riser_solver *riser_create(const riser_case *c)
     double **parr[] = {&p->r, &p->eps, &p->U, &p->V, &p->T, &p->Ps, &p->nu_s, &p->kappa, &p->mu_t,
                        &p->beta, &p->Gr, &p->prod, &p->src, &p->diss_coll, &p->diss_drag,
                        &p->t12x, &p->t2c, &p->t_eddy, &p->stokes, &p->re_p, &p->coll_ratio,
-                       &p->cond};
+                       &p->cond, &p->k, &p->k_prod, &p->k_diss, &p->k_sink};
     for (size_t k = 0; k < sizeof parr / sizeof parr[0]; ++k)
         *parr[k] = dalloc(Nz);
     /* grid: faces r_f = R tanh(b xi)/tanh(b), clustered at the wall for b > 0 */
@@ -128,7 +134,7 @@ void riser_free(riser_solver *s)
     double *all[] = {s->x, s->xt, s->F, s->Ft, s->absF, s->w, s->dx, s->h, s->contrib,
                      s->contribt, s->rc, s->vol, s->eps_guess, s->eps, s->T, s->g0, s->beta,
                      s->mus, s->Kt, s->gam, s->S, s->mutc, s->prod, s->nus, s->kap, s->t12x,
-                     s->t2c, s->nut_s, s->nuc_s, s->cond, s->ur, s->arc_t, s->arc_x0, s->arc_w, s->rf, s->af, s->mutf, s->mutf_raw, s->wT, s->lnTref, s->prof.r, s->prof.eps, s->prof.U,
+                     s->t2c, s->nut_s, s->nuc_s, s->cond, s->ur, s->kk, s->Pk, s->Dk, s->Sk, s->prof.k, s->prof.k_prod, s->prof.k_diss, s->prof.k_sink, s->arc_t, s->arc_x0, s->arc_w, s->rf, s->af, s->mutf, s->mutf_raw, s->wT, s->lnTref, s->prof.r, s->prof.eps, s->prof.U,
                      s->prof.V, s->prof.T, s->prof.Ps, s->prof.nu_s, s->prof.kappa, s->prof.mu_t,
                      s->prof.beta, s->prof.Gr, s->prof.prod, s->prof.src, s->prof.diss_coll,
                      s->prof.diss_drag, s->prof.t12x, s->prof.t2c, s->prof.t_eddy, s->prof.stokes,
@@ -143,6 +149,23 @@ void riser_free(riser_solver *s)
     gsl_vector_uint_free(s->piv);
     gsl_permutation_free(s->perm);
     free(s);
+}
+
+/* gas-source options of the case: the paper's constant, or Koch's (9) limit
+ * (the paper's eq. (10) times n is 2 sqrt(pi) times Koch's at mu_t = 0) */
+static void source_params(const riser_case *c, ktc_gas_source_params *gsp)
+{
+    ktc_gas_source_params_default(gsp);
+    gsp->c_source = c->source_form == SOURCE_KOCH ? c->c_source / (2.0 * sqrt(M_PI)) : c->c_source;
+    gsp->fluctuations = c->source_fluctuations;
+}
+
+/* k-l constants; the near-wall damping only when the wall is resolved */
+static void kl_params(const riser_case *c, ktc_kl_params *kp)
+{
+    ktc_kl_params_default(kp);
+    if (c->gas_wall == GASWALL_FUNCTION)
+        kp->A_mu = kp->A_eps = 0.0;
 }
 
 static void radial_params(const riser_case *c, ktc_radial_params *rp)
@@ -199,11 +222,12 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
     const double nu_g = c->mu / c->rho_g;
     ktc_radial_params rp;
     radial_params(c, &rp);
-    ktc_pl_params pl = {c->d, c->rho_s, c->e};
+    ktc_pl_params pl = {c->d, c->rho_s, c->e, c->free_path ? c->R : 0.0};
     ktc_gas_source_params gsp;
-    ktc_gas_source_params_default(&gsp);
-    gsp.c_source = c->c_source;
-    gsp.fluctuations = c->source_fluctuations;
+    source_params(c, &gsp);
+    ktc_kl_params klp;
+    kl_params(c, &klp);
+    const int kl = c->eddy_model == EDDY_KL;
     int st;
     /* cell stage */
     for (int i = 0; i < N; ++i) {
@@ -237,7 +261,10 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
             return st;
         s->g0[i] = g0;
         s->beta[i] = beta;
-        s->nus[i] = r.nu_t + (c->collisional_stresses ? r.nu_c : 0.0);
+        s->kk[i] = kl ? exp(x[NV * i + 3]) : 0.0;
+        if (kl && !(s->kk[i] > 0.0 && isfinite(s->kk[i])))
+            return KTC_ERANGE;
+        s->nus[i] = c->particle_stresses ? r.nu_t + (c->collisional_stresses ? r.nu_c : 0.0) : 0.0;
         s->nut_s[i] = r.nu_t;
         s->nuc_s[i] = c->collisional_stresses ? r.nu_c : 0.0;
         s->ur[i] = ur;
@@ -252,22 +279,34 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
             s->t2c[i] = INFINITY;
     }
     /* gas eddy viscosity at faces */
+    ktc_loglaw_params lp_w;
+    ktc_loglaw_params_default(&lp_w);
     for (int f = 1; f < N; ++f) {
         const double y = c->R - s->rf[f];
         double l, fvd = 1.0, mut, psi = 1.0;
         if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)))
             return st;
-        if (c->gas_wall == GASWALL_RESOLVED &&
+        if (c->gas_wall == GASWALL_RESOLVED && !kl &&
             (st = ktc_van_driest(y * fabs(ut) / nu_g, c->A_plus, &fvd)))
             return st;
         l *= fvd;
         const double dVdr = (x[NV * f + 1] - x[NV * (f - 1) + 1]) / (s->rc[f] - s->rc[f - 1]);
-        if (c->eddy_model == 1) {
-            if ((st = ktc_eddy_viscosity_reichardt(c->rho_g, 0.41, fabs(ut), c->R, y, &mut)))
+        if (kl) {
+            /* k at the face: arithmetic mean of the cells */
+            if ((st = ktc_kl_viscosity(&klp, c->rho_g, nu_g, l, y, 0.5 * (s->kk[f - 1] + s->kk[f]),
+                                       &mut, NULL)))
+                return st;
+        } else if (c->eddy_model == EDDY_REICHARDT) {
+            if ((st = ktc_eddy_viscosity_reichardt(c->rho_g, lp_w.kappa, fabs(ut), c->R, y, &mut)))
                 return st;
             mut *= fvd * fvd;
         } else if ((st = ktc_mixing_length_viscosity(c->rho_g, l, dVdr, &mut))) {
             return st;
+        } else if (c->eddy_model == EDDY_MIXING_LENGTH_FLOOR) {
+            double mR;
+            if ((st = ktc_eddy_viscosity_reichardt(c->rho_g, lp_w.kappa, fabs(ut), c->R, y, &mR)) ||
+                (st = ktc_eddy_viscosity_floor(mut, mR * fvd * fvd, &mut)))
+                return st;
         }
         if (c->psi && (st = ktc_psi(0.5 * (s->eps[f - 1] + s->eps[f]), &psi, NULL)))
             return st;
@@ -290,10 +329,42 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
                 return st;
         }
     }
-    /* wall: Johnson-Jackson for the solids, resolved or log-law for the gas */
+    /* k-l model: dissipation and particle sink per cell (the production needs
+     * the face gradients: in the assembly below) */
+    for (int i = 0; i < N && kl; ++i) {
+        const double y = c->R - s->rc[i];
+        double l;
+        if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)) ||
+            (st = ktc_kl_dissipation(&klp, c->rho_g, nu_g, l, y, s->kk[i], &s->Dk[i], NULL)))
+            return st;
+        s->Dk[i] *= 1.0 - s->eps[i];
+        s->Sk[i] = 0.0;
+        if (c->kl_sink && (st = ktc_kl_particle_sink(&klp, s->beta[i], 1.0 / s->t12x[i], l, s->kk[i], &s->Sk[i])))
+            return st;
+    }
+    /* wall: Johnson-Jackson or Jenkins-Louge for the solids, resolved or
+     * log-law for the gas */
     const int L = N - 1;
     const double dw = s->delta_w;
-    {
+    if (!c->particle_stresses) {
+        /* no solids stresses: no wall shear, the wall exchanges no energy */
+        s->Uw = x[NV * L];
+        s->cs_w = s->qgen_w = s->qdiss_w = s->tauw_s = 0.0;
+    } else if (c->wall_model == WALL_JENKINS_LOUGE) {
+        /* sliding: the wall shear is mu_w P_s against the slip, with P_s = P0
+         * (uniform across the pipe); the slip is the wall-cell velocity
+         * extrapolated with that shear. The direction is smoothed over
+         * 1e-3 V_s so that the residual stays differentiable at zero slip. */
+        double tau, qg, qd;
+        if ((st = ktc_jl_wall(&(ktc_jl_params){c->mu_w, c->e_w}, P0, s->T[L], &tau, &qg, &qd)))
+            return st;
+        const double UN = x[NV * L], u0 = 1e-3 * Vs;
+        s->tauw_s = tau * UN / sqrt(UN * UN + u0 * u0);
+        s->Uw = s->mus[L] > 0.0 ? UN - s->tauw_s * dw / s->mus[L] : UN;
+        s->cs_w = s->Uw != 0.0 ? s->tauw_s / s->Uw : 0.0;
+        s->qgen_w = qg;
+        s->qdiss_w = qd;
+    } else {
         double cs, qg, qd;
         if ((st = ktc_jj_wall(&(ktc_jj_params){c->phi, c->e_w, c->eps_max}, s->eps[L], s->g0[L],
                               c->rho_s, s->T[L], 0.0, &cs, NULL, NULL)))
@@ -307,6 +378,8 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
         s->qgen_w = qg;
         s->qdiss_w = qd;
         s->tauw_s = cs * s->Uw;
+    }
+    {
         const double VN = x[NV * L + 1];
         if (c->gas_wall == GASWALL_RESOLVED) {
             s->tauw_g = (1.0 - s->eps[L]) * c->mu * VN / dw;
@@ -320,21 +393,28 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
         }
     }
     /* assemble cell residuals */
-    double FU_l = 0, FV_l = 0, FT_l = 0; /* fluxes through the left face (axis: 0) */
-    double gU_l = 0;                      /* dU/dr at left face */
+    double FU_l = 0, FV_l = 0, FT_l = 0, FK_l = 0; /* fluxes through the left face (axis: 0) */
+    double gU_l = 0, gV_l = 0;                    /* dU/dr, dV/dr at the left face */
     for (int i = 0; i < N; ++i) {
-        double FU_r, FV_r, FT_r, gU_r;
+        double FU_r, FV_r, FT_r, FK_r = 0, gU_r, gV_r;
         if (i < N - 1) {
             const double dr = s->rc[i + 1] - s->rc[i], a = s->af[i + 1];
             gU_r = (x[NV * (i + 1)] - x[NV * i]) / dr;
+            gV_r = (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
             FU_r = a * 0.5 * (s->mus[i] + s->mus[i + 1]) * gU_r;
             const double epsf = 0.5 * (s->eps[i] + s->eps[i + 1]);
             FV_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1]) *
                    (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
             FT_r = a * 0.5 * (s->Kt[i] + s->Kt[i + 1]) * (s->T[i + 1] - s->T[i]) / dr;
+            if (kl)
+                FK_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1] / klp.sigma_k) * (s->kk[i + 1] - s->kk[i]) / dr;
         } else {
             const double a = s->af[N];
             gU_r = (s->Uw - x[NV * i]) / dw;
+            gV_r = -x[NV * i + 1] / dw;
+            /* resolved wall: k = 0 on the wall (only the wall-function row is replaced below) */
+            if (kl)
+                FK_r = -a * (1.0 - s->eps[i]) * c->mu * s->kk[i] / dw;
             FU_r = -a * s->tauw_s;
             FV_r = -a * s->tauw_g;
             FT_r = a * (s->qgen_w - s->qdiss_w);
@@ -358,10 +438,27 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
             F[NV * i + 2] = s->theta * F[NV * i + 2] + (1.0 - s->theta) * hom;
             absF[NV * i + 2] = s->theta * absF[NV * i + 2] + (1.0 - s->theta) * s->wT[i];
         }
+        if (kl) {
+            /* k equation: diffusion + eps_g mu_t* |dV/dr|^2 - eps_g rho_g eps_k - Pi_k */
+            const double Pk = (1.0 - eps) * s->mutc[i] * 0.5 * (gV_l * gV_l + gV_r * gV_r);
+            s->Pk[i] = Pk;
+            F[NV * i + 3] = FK_r - FK_l + vol * (Pk - s->Dk[i] - s->Sk[i]);
+            absF[NV * i + 3] = fabs(FK_r) + fabs(FK_l) + vol * (Pk + s->Dk[i] + s->Sk[i]);
+            if (i == N - 1 && c->gas_wall == GASWALL_FUNCTION) {
+                /* wall function: k of the first cell from u_tau */
+                double kw;
+                if ((st = ktc_kl_wall_k(&klp, fabs(ut), &kw)))
+                    return st;
+                F[NV * i + 3] = x[NV * i + 3] - log(kw > 1e-300 ? kw : 1e-300);
+                absF[NV * i + 3] = 1.0;
+            }
+        }
         FU_l = FU_r;
         FV_l = FV_r;
         FT_l = FT_r;
+        FK_l = FK_r;
         gU_l = gU_r;
+        gV_l = gV_r;
         /* contributions to the global constraints */
         contrib[RISER_NG * i + 0] = eps * c->rho_s * U * vol / (s->Vtot * Gs);
         contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->Vtot * Vs);
@@ -453,6 +550,12 @@ void riser_reset(riser_solver *s)
         s->x[NV * i] = Um * (0.2 + 0.8 * sh);
         s->x[NV * i + 1] = V;
         s->x[NV * i + 2] = log(eps0 / (c->eps_max - eps0));
+        if (NV > 3) {
+            /* k: single-phase pipe shape, about 3.3 u_tau^2 near the wall and
+             * u_tau^2 on the axis (Laufer's measurements) */
+            const double yw = (c->R - s->rc[i]) / c->R;
+            s->x[NV * i + 3] = log(s->u_ref * s->u_ref * (1.0 + 2.3 * exp(-yw / 0.1)));
+        }
         s->eps_guess[i] = eps0;
     }
     ktc_radial_params rp;
@@ -469,9 +572,7 @@ void riser_reset(riser_solver *s)
         if (evaluate(s, s->x, s->F, s->absF, s->contrib))
             break;
         ktc_gas_source_params gsp;
-        ktc_gas_source_params_default(&gsp);
-        gsp.c_source = c->c_source;
-        gsp.fluctuations = c->source_fluctuations;
+        source_params(c, &gsp);
         for (int i = 0; i < N; ++i) {
             const double dU = s->x[NV * i] - s->x[NV * i + 1];
             double lo = 1e-8, hi = 1e3;
@@ -531,7 +632,7 @@ static int jacobian(riser_solver *s, const double *x, const double *F, const dou
     gsl_matrix_set_zero(s->AB);
     memcpy(s->xt, x, (size_t)nt * sizeof(double));
     for (int j = 0; j < nt; ++j)
-        s->h[j] = 1e-7 * (fabs(x[j]) + (j < n ? (j % NV == 2 ? 1.0 : s->c.Vs) : 1.0));
+        s->h[j] = 1e-7 * (fabs(x[j]) + (j < n ? (j % NV >= 2 ? 1.0 : s->c.Vs) : 1.0));
     s->h[n] = 1e-7 * (fabs(x[n]) + 10.0);
     s->h[n + 2] = 1e-7 * (fabs(x[n + 2]) + s->u_ref);
     const int ncol = LB + UB + 1;
@@ -673,6 +774,8 @@ static void mass_matrix(const riser_solver *s, double *M)
         ktc_pressure_coeff(KTC_PRESSURE_LUN, e, g0, g0p, s->c.rho_s, s->c.e, &co, &dco);
         const double deps_dq = e * (1.0 - e / s->c.eps_max);
         M[NV * i + 2] = 1.5 * e * s->c.rho_s * s->vol[i] * (-s->T[i] * dco / co * deps_dq);
+        if (NV > 3) /* k = exp(z): dk/dz = k */
+            M[NV * i + 3] = (1.0 - e) * s->c.rho_g * s->vol[i] * s->kk[i];
     }
 }
 
@@ -706,7 +809,7 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
                 if (fabs(s->F[k]) / s->absF[k] > fabs(s->F[kw]) / s->absF[kw])
                     kw = k;
             fprintf(stderr, "  iter %3d  scaled residual %.3e (row %d: %s %d)  dpdz %.6g  T_axis %.3g  T_wall %.3g  dt %.3g\n",
-                    it, r, kw, kw >= s->n ? "global" : (kw % NV == 0 ? "U" : kw % NV == 1 ? "V" : "T"),
+                    it, r, kw, kw >= s->n ? "global" : (kw % NV == 0 ? "U" : kw % NV == 1 ? "V" : kw % NV == 2 ? "T" : "k"),
                     kw >= s->n ? kw - s->n : kw / NV, -s->x[s->n], s->T[0], s->T[s->N - 1], dt);
             if (kw < s->n) {
                 evaluate(s, s->x, s->Ft, s->w, s->contribt);
@@ -749,8 +852,8 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
         /* bounds: q and ln P0 change by at most 2 per step, velocities by 0.5 Vs */
         double lam = 1.0;
         for (int k = 0; k < s->n; ++k) {
-            if (k % NV == 2) {
-                /* logit of eps/eps_max: at most 2 per step */
+            if (k % NV >= 2) {
+                /* logit of eps/eps_max and ln k: at most 2 per step */
                 if (fabs(s->dx[k]) * lam > 2.0)
                     lam = 2.0 / fabs(s->dx[k]);
                 continue;
@@ -786,7 +889,7 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
                          * aim at |dq| = 0.2 and relative velocity change 5% per step */
                         double chg = 0.0;
                         for (int k = 0; k < s->n; ++k) {
-                            double rel = k % NV == 2 ? fabs(lam * s->dx[k]) / 0.2
+                            double rel = k % NV >= 2 ? fabs(lam * s->dx[k]) / 0.2
                                                      : fabs(lam * s->dx[k]) / (0.05 * (fabs(s->x[k]) + 0.1 * c->Vs));
                             if (rel > chg)
                                 chg = rel;
@@ -889,6 +992,10 @@ static void finish(riser_solver *s, riser_result *res)
         p->diss_drag[i] = c->drag_dissipation ? 3.0 * s->beta[i] * s->T[i] : 0.0;
         p->t12x[i] = s->t12x[i];
         p->t2c[i] = s->t2c[i];
+        p->k[i] = s->kk[i];
+        p->k_prod[i] = NV > 3 ? s->Pk[i] : 0.0;
+        p->k_diss[i] = NV > 3 ? s->Dk[i] : 0.0;
+        p->k_sink[i] = NV > 3 ? s->Sk[i] : 0.0;
         /* regime diagnostics: eddy time 1/|dV/dr| (mixing-length turnover time),
          * Stokes number t12_x / t_eddy, particle Reynolds number, ratio of
          * collisional to kinetic viscosity, conduction (W/m3) */
@@ -1248,7 +1355,7 @@ static void arc_weights(riser_solver *s)
 {
     for (int k = 0; k < s->nt; ++k) {
         double sc = 1.0;
-        if (k < s->n && k % NV != 2)
+        if (k < s->n && k % NV < 2)
             sc = s->c.Vs;
         else if (k == s->n)
             sc = 1000.0;

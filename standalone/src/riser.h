@@ -13,6 +13,8 @@ typedef struct riser_profiles {
     double *prod, *src, *diss_coll, *diss_drag, *t12x, *t2c;
     /* regime diagnostics */
     double *t_eddy, *stokes, *re_p, *coll_ratio, *cond;
+    /* k-l gas model (zero otherwise): k, its production, dissipation, particle sink */
+    double *k, *k_prod, *k_diss, *k_sink;
 } riser_profiles;
 
 typedef struct riser_result {

@@ -26,6 +26,17 @@
  * T = 0 returns exactly 0. The dilute limit with no gas (eps = 0 and
  * 1/t12_x = 0) has infinite kinetic viscosity: KTC_ESINGULAR.
  * With gas (1/t12_x > 0) the dilute limit is finite: nu_t -> T t12_x / 2.
+ *
+ * Mean free path bounded by the pipe scale (L_free > 0): Hrenya & Sinclair
+ * (1997, AIChE J. 43, 853) divide the kinetic parts of the viscosity and the
+ * conductivity by
+ *   lambda = 1 + lambda_mfp / L_free,   lambda_mfp = d / (6 sqrt(2) eps),
+ * the particles' mean free path over a length of the apparatus (they take the
+ * riser radius), so that in a dilute suspension the kinetic stresses vanish
+ * with the collision rate instead of growing to T t12_x / 2 (OpenFOAM's
+ * HrenyaSinclair sub-model uses the same lambda with eps + 1e-5). Here nu_t and
+ * kappa_t of (A3), (A7) are divided by lambda, and the collisional parts (A2),
+ * (A6) use the bounded nu_t, kappa_t. eps = 0 then gives nu_t = kappa_t = 0.
  */
 #ifndef KTC_TRANSPORT_H
 #define KTC_TRANSPORT_H
@@ -42,6 +53,7 @@ typedef struct ktc_pl_params {
     double d;     /**< particle diameter, m (> 0); paper 129e-6 */
     double rho_s; /**< particle density, kg/m3 (> 0); paper 2540 */
     double e;     /**< restitution coefficient, (0, 1]; paper 0.98 */
+    double L_free; /**< length of the mean-free-path bound, m (>= 0; 0: no bound, the paper). See above. */
 } ktc_pl_params;
 
 /** Peirano-Leckner coefficients at one point. */

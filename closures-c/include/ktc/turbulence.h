@@ -85,6 +85,73 @@ int ktc_mixing_length_psi_array(size_t n, const double *y, double R, const doubl
 int ktc_eddy_viscosity_reichardt(double rho, double kappa, double u_tau, double R, double y,
                                  double *mu_t);
 
+
+/* ---- One-equation (k-l) gas turbulence ----------------------------------- */
+
+/**
+ * Constants of the one-equation k-l model (Prandtl-Kolmogorov; the near-wall
+ * damping of Wolfshtein 1969, Int. J. Heat Mass Transfer 12, 301):
+ *   mu_t  = rho C_mu^(1/4) l sqrt(k) f_mu,   f_mu  = 1 - exp(-Re_y / A_mu)
+ *   eps_k = C_mu^(3/4) k^(3/2) / (l f_eps),  f_eps = 1 - exp(-Re_y / A_eps)
+ * with l the mixing length (Nikuradse in a pipe, kappa y near the wall) and
+ * Re_y = y sqrt(k) / nu. With l = kappa y these are Wolfshtein's
+ * l_mu = C_l y f_mu, l_eps = C_l y f_eps, C_l = kappa C_mu^(-3/4) (A_mu = 70,
+ * A_eps = 2 C_l = 5.08); in local equilibrium (production = dissipation, no
+ * damping) mu_t = rho l^2 |dV/dy|, the mixing-length value.
+ * The particle sink of the gas k equation is the two-fluid form of Simonin
+ * (1996, VKI LS 1996-02; Balzer, Boelle & Simonin 1995, as coded in MFiX):
+ *   Pi_k = beta (k12 - 2 k),  k12 = 2 k eta / (1 + eta),  eta = t_L / t12_x,
+ *   so Pi_k = -2 beta k / (1 + eta),  t_L = (3/2) C_mu k / eps_k (the fluid
+ * Lagrangian time, here (3/2) C_mu^(1/4) l / sqrt(k)).
+ * Wall function: in the first cell k = u_tau^2 / sqrt(C_mu) (log-law region).
+ */
+typedef struct ktc_kl_params {
+    double C_mu;    /**< 0.09, (0, 1) */
+    double sigma_k; /**< turbulent Prandtl number of k, 1.0, > 0 */
+    double A_mu;    /**< Wolfshtein damping constant of mu_t, 70; 0: no damping */
+    double A_eps;   /**< Wolfshtein damping constant of eps_k, 5.08; 0: no damping */
+} ktc_kl_params;
+
+/** Defaults: C_mu 0.09, sigma_k 1, A_mu 70, A_eps 5.08 (Wolfshtein 1969). */
+void ktc_kl_params_default(ktc_kl_params *p);
+
+/**
+ * Eddy viscosity mu_t (Pa s) of the k-l model and d mu_t / dk (either output
+ * may be NULL). Inputs: rho (kg/m3, > 0), nu (m2/s, > 0), l (m, >= 0), y wall
+ * distance (m, >= 0), k (m2/s2, >= 0). Statuses: KTC_EDENS, KTC_EPARAM, KTC_ENAN.
+ */
+int ktc_kl_viscosity(const ktc_kl_params *p, double rho, double nu, double l, double y, double k,
+                     double *mu_t, double *dmu_dk);
+
+/**
+ * Dissipation of k per unit volume, D = rho eps_k (W/m3), and dD/dk. l > 0 and
+ * y > 0 (the damping vanishes at the wall), k >= 0; other domains as above.
+ */
+int ktc_kl_dissipation(const ktc_kl_params *p, double rho, double nu, double l, double y, double k,
+                       double *D, double *dD_dk);
+
+/**
+ * Particle sink of the gas k equation (W/m3, >= 0, to be subtracted):
+ * 2 beta k / (1 + eta), eta = (3/2) C_mu^(1/4) l / sqrt(k) * inv_t12x (Simonin).
+ * beta kg/(m3 s) >= 0, inv_t12x = 1/t12_x (1/s) >= 0, l m >= 0, k m2/s2 >= 0.
+ */
+int ktc_kl_particle_sink(const ktc_kl_params *p, double beta, double inv_t12x, double l, double k,
+                         double *Pi);
+
+/** Wall-function value of k in the first cell, u_tau^2 / sqrt(C_mu) (m2/s2); u_tau >= 0. */
+int ktc_kl_wall_k(const ktc_kl_params *p, double u_tau, double *k);
+
+/**
+ * Mixing length with a finite core: the smooth maximum
+ *   mu_t = sqrt(mu_ml^2 + mu_R^2)
+ * of the mixing-length value mu_ml and Reichardt's distribution mu_R (both Pa
+ * s, >= 0, computed by the caller with ktc_mixing_length_viscosity and
+ * ktc_eddy_viscosity_reichardt): Reichardt's profile is the measured single-phase
+ * eddy viscosity (about 0.07 u_tau R on the axis, kappa u_tau y at the wall), so
+ * it acts as the floor where the mixing length collapses (flat V in the core).
+ */
+int ktc_eddy_viscosity_floor(double mu_ml, double mu_R, double *mu_t);
+
 #ifdef __cplusplus
 }
 #endif

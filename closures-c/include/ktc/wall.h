@@ -36,6 +36,32 @@ void ktc_jj_params_default(ktc_jj_params *p);
 int ktc_jj_wall(const ktc_jj_params *p, double eps, double g0, double rho_s, double T,
                 double v_slip, double *c_s, double *q_gen, double *q_diss);
 
+
+/**
+ * Flat, frictional wall in the small-friction (all collisions slide) limit of
+ * Jenkins (1992, J. Appl. Mech. 59, 120), as written by Jenkins & Louge (1997,
+ * Phys. Fluids 9, 2835, eqs. 2-3) and coded in MFiX (JENKINS option):
+ *   shear stress on the solids:   tau_w = mu_w P_s               [Pa], against the slip
+ *   energy flux into the medium:  q_w = q_gen - q_diss,
+ *       q_gen  = (21/16) mu_w^2 (1 + e_w) P_s sqrt(3 T)         [W/m2]
+ *       q_diss = (3/8) (1 - e_w) P_s sqrt(3 T)                   [W/m2]
+ * with P_s the particle pressure at the wall (eq. 4) and mu_w the particle-wall
+ * friction coefficient. Valid for small mu_w (the theory expands in mu_w; in
+ * use mu_w <= 0.5) when the slip is large compared with mu_w sqrt(T).
+ * Domain: 0 <= mu_w <= 1, 0 < e_w <= 1, P_s >= 0, T >= 0.
+ */
+typedef struct ktc_jl_params {
+    double mu_w; /**< particle-wall friction coefficient, [0, 1] */
+    double e_w;  /**< particle-wall normal restitution, (0, 1] */
+} ktc_jl_params;
+
+/** mu_w = 0.092 (glass spheres, Foerster et al. 1994, Phys. Fluids 6, 1108), e_w = 0.9. */
+void ktc_jl_params_default(ktc_jl_params *p);
+
+/** Wall shear magnitude and energy fluxes; any output may be NULL. */
+int ktc_jl_wall(const ktc_jl_params *p, double Ps, double T, double *tau_w, double *q_gen,
+                double *q_diss);
+
 #ifdef __cplusplus
 }
 #endif
