@@ -68,6 +68,7 @@ static const key_spec SPEC[] = {
     {"solver.maxIterations", K_INT, "200", 1, 100000, 0, 0, NULL, OFF(max_iter), "Newton iterations per stage"},
     {"solver.timeLimit", K_NUM, "30", 0.01, 86400, 0, 0, NULL, OFF(time_limit), "wall-time limit per solve, s"},
     {"solver.globalisation", K_WORD, "auto", 0, 0, 0, 0, "auto|newton", OFF(newton_only), "auto: damped Newton, pseudo-transient, homotopy; newton: damped Newton only"},
+    {"solver.guess", K_WORD, "uniformT", 0, 0, 0, 0, "uniformT|coreAnnulus", OFF(guess), "temperature profile the homotopy starts from (branch search)"},
     {"solver.verbose", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(verbose), "print Newton history"},
     {"sweep.key", K_WORD, "none", 0, 0, 0, 0, NULL, OFF(sweep_key), "dotted key to sweep (sweep mode)"},
     {"sweep.from", K_NUM, "0", -1e9, 1e9, 0, 0, NULL, OFF(sweep_from), "first value"},
@@ -85,8 +86,8 @@ typedef struct preset_value {
     const char *key, *value;
 } preset_value;
 static const preset_value PRESET_RECOMMENDED_VALUES[] = {
-    {"model.eddyViscosity", "kl"},
-    {"wall.gas", "wallFunction"},
+    {"model.eddyViscosity", "mixingLengthFloor"},
+    {"model.psi", "off"},
     {"wall.model", "jenkinsLouge"},
     {"model.freePath", "hrenyaSinclair"},
 };

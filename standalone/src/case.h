@@ -10,6 +10,7 @@ typedef enum { GASWALL_RESOLVED = 0, GASWALL_FUNCTION = 1 } gas_wall_kind;
 typedef enum { EDDY_MIXING_LENGTH = 0, EDDY_REICHARDT = 1, EDDY_MIXING_LENGTH_FLOOR = 2, EDDY_KL = 3 } eddy_kind;
 typedef enum { WALL_JOHNSON_JACKSON = 0, WALL_JENKINS_LOUGE = 1 } wall_kind;
 typedef enum { SOURCE_PAPER = 0, SOURCE_KOCH = 1 } source_kind;
+typedef enum { GUESS_UNIFORM_T = 0, GUESS_CORE_ANNULUS = 1 } guess_kind;
 typedef enum { PRESET_AS_WRITTEN = 0, PRESET_RECOMMENDED = 1 } preset_kind;
 
 typedef struct riser_case {
@@ -46,6 +47,7 @@ typedef struct riser_case {
     int max_iter;
     double time_limit;
     int verbose;
+    int guess;         /* GUESS_*: prescribed T profile the homotopy starts from (solver.guess) */
     int newton_only;   /* solver.globalisation newton: no pseudo-transient, no homotopy */
     /* sweep (optional) */
     char sweep_key[DICT_MAX_KEY];

@@ -1111,8 +1111,18 @@ static int homotopy(riser_solver *s, riser_result *res, double t_end, int *damp,
     }
     Tmean /= s->Vtot;
     const double Th = Tmean < 0.01 ? 0.01 : Tmean > 10 ? 10 : Tmean;
+    /* prescribed T of the theta = 0 problem: uniform, or (solver.guess
+     * coreAnnulus) falling from the axis to a tenth at the wall, with the same
+     * volume mean, so that the homotopy starts on a core-annulus profile */
+    double shape_mean = 0.0;
+    for (int i = 0; i < N; ++i) {
+        const double xi = s->rc[i] / s->c.R;
+        s->lnTref[i] = s->c.guess == GUESS_CORE_ANNULUS ? log(0.1 + 0.9 * (1.0 - xi * xi)) : 0.0;
+        shape_mean += exp(s->lnTref[i]) * s->vol[i];
+    }
+    shape_mean /= s->Vtot;
     for (int i = 0; i < N; ++i)
-        s->lnTref[i] = log(Th);
+        s->lnTref[i] += log(Th / shape_mean);
     /* start the theta = 0 problem from its own consistent state: uniform T = Th,
      * eps uniform with the particle pressure that gives the solids flux */
     {
