@@ -1,6 +1,5 @@
 /* Gas turbulence closures: see ktc/turbulence.h. */
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
+#include <float.h>
 #include "ktc/turbulence.h"
 #include "internal.h"
 
@@ -104,10 +103,97 @@ struct loglaw_ctx {
     double V, y, nu;
 };
 
-static double loglaw_residual(double ut, void *vctx)
+static double loglaw_residual(double ut, const struct loglaw_ctx *c)
 {
-    const struct loglaw_ctx *c = vctx;
     return c->V / ut - (log(c->y * ut / c->nu) / c->p->kappa + c->p->B);
+}
+
+/* Root of the log-law residual in the bracket [lo, hi] by Brent's method
+ * (R. P. Brent, Algorithms for Minimization without Derivatives, 1973, ch. 4:
+ * bisection safeguarding inverse quadratic or secant interpolation), with the
+ * step rules of GSL's gsl_root_fsolver_brent, which this replaced, so the
+ * iterates are the same. Stops when the bracket [b, c] satisfies
+ * |c - b| < rtol min(|b|, |c|) (GSL's gsl_root_test_interval with epsabs = 0).
+ * Requires f(lo) > 0 > f(hi) (checked by the caller). Returns KTC_OK with the
+ * best estimate b in *root, or KTC_ENOCONV after maxit iterations or on a
+ * non-finite residual. No global state (no GSL error handler). */
+static int loglaw_brent(const struct loglaw_ctx *ctx, double lo, double hi, double rtol, int maxit,
+                        double *root)
+{
+    double a = lo, b = hi, c = hi;
+    double fa = loglaw_residual(lo, ctx), fb = loglaw_residual(hi, ctx), fc = fb;
+    double d = hi - lo, e = hi - lo;
+    if (!isfinite(fa) || !isfinite(fb))
+        return KTC_ENOCONV;
+    for (int it = 0; it < maxit; ++it) {
+        int ac_equal = 0;
+        if ((fb < 0 && fc < 0) || (fb > 0 && fc > 0)) {
+            ac_equal = 1;
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = b - a;
+        }
+        if (fabs(fc) < fabs(fb)) {
+            ac_equal = 1;
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        const double tol = 0.5 * DBL_EPSILON * fabs(b), m = 0.5 * (c - b);
+        if (fb == 0 || fabs(m) <= tol) {
+            *root = b;
+            return KTC_OK;
+        }
+        if (fabs(e) < tol || fabs(fa) <= fabs(fb)) {
+            d = m; /* bisection */
+            e = m;
+        } else {
+            const double s = fb / fa;
+            double p, q;
+            if (ac_equal) { /* secant */
+                p = 2 * m * s;
+                q = 1 - s;
+            } else { /* inverse quadratic interpolation */
+                const double qa = fa / fc, r = fb / fc;
+                p = s * (2 * m * qa * (qa - r) - (b - a) * (r - 1));
+                q = (qa - 1) * (r - 1) * (s - 1);
+            }
+            if (p > 0)
+                q = -q;
+            else
+                p = -p;
+            const double lim1 = 3 * m * q - fabs(tol * q), lim2 = fabs(e * q);
+            if (2 * p < (lim1 < lim2 ? lim1 : lim2)) {
+                e = d;
+                d = p / q;
+            } else {
+                d = m; /* interpolation rejected: bisection */
+                e = m;
+            }
+        }
+        a = b;
+        fa = fb;
+        if (fabs(d) > tol)
+            b += d;
+        else
+            b += (m > 0 ? +tol : -tol);
+        fb = loglaw_residual(b, ctx);
+        if (!isfinite(fb))
+            return KTC_ENOCONV;
+        /* the bracket after this step: b and c, or b and a on a sign change */
+        const double cn = ((fb < 0 && fc < 0) || (fb > 0 && fc > 0)) ? a : c;
+        const double xl = b < cn ? b : cn, xu = b < cn ? cn : b;
+        const double min_abs = (xl > 0 && xu > 0) || (xl < 0 && xu < 0) ? fmin(fabs(xl), fabs(xu)) : 0.0;
+        if (fabs(xu - xl) < rtol * min_abs) {
+            *root = b;
+            return KTC_OK;
+        }
+    }
+    return KTC_ENOCONV;
 }
 
 int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, double *utau,
@@ -131,8 +217,7 @@ int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, d
         ut = ut_lin;
         dut = 0.5 * ut / V;
     } else {
-        struct loglaw_ctx ctx = {p, V, y, nu};
-        gsl_function F = {loglaw_residual, &ctx};
+        const struct loglaw_ctx ctx = {p, V, y, nu};
         /* The residual decreases with ut. At the laminar estimate ut_lin it is
          * > 0 (u+ of the log law is below y+ there); grow hi until it is < 0. */
         double lo = ut_lin, hi = 2.0 * ut_lin;
@@ -141,26 +226,8 @@ int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, d
             hi *= 2.0;
         if (!(loglaw_residual(lo, &ctx) > 0.0 && loglaw_residual(hi, &ctx) < 0.0))
             return KTC_ENOCONV;
-        gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-        if (!s)
-            return KTC_ENOCONV;
-        gsl_error_handler_t *old = gsl_set_error_handler_off();
-        int gst = gsl_root_fsolver_set(s, &F, lo, hi);
-        int it = 0;
-        do {
-            if (gst)
-                break;
-            gst = gsl_root_fsolver_iterate(s);
-            lo = gsl_root_fsolver_x_lower(s);
-            hi = gsl_root_fsolver_x_upper(s);
-            if (gsl_root_test_interval(lo, hi, 0.0, 1e-14) == GSL_SUCCESS)
-                break;
-        } while (++it < 200);
-        ut = gsl_root_fsolver_root(s);
-        gsl_root_fsolver_free(s);
-        gsl_set_error_handler(old);
-        if (gst || it >= 200)
-            return KTC_ENOCONV;
+        if ((st = loglaw_brent(&ctx, lo, hi, 1e-14, 200, &ut)))
+            return st;
         /* implicit derivative of V/ut - ln(y ut/nu)/kappa - B = 0 */
         dut = (1.0 / ut) / (V / (ut * ut) + 1.0 / (p->kappa * ut));
     }

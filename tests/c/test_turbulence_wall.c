@@ -1,5 +1,79 @@
 /* Tests of ktc/turbulence.h and ktc/wall.h. */
 #include "ktc_test.h"
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+
+/* Reference for ktc_loglaw_utau's own Brent root finder: GSL's Brent fsolver
+ * with the bracket and stopping test the library used before it dropped GSL's
+ * (global) error handler. Returns the root or NAN. */
+struct ref_ctx {
+    double kappa, B, V, y, nu;
+};
+static double ref_residual(double ut, void *v)
+{
+    const struct ref_ctx *c = v;
+    return c->V / ut - (log(c->y * ut / c->nu) / c->kappa + c->B);
+}
+static double ref_utau_gsl(double kappa, double B, double V, double y, double nu)
+{
+    struct ref_ctx c = {kappa, B, V, y, nu};
+    gsl_function F = {ref_residual, &c};
+    const double ut_lin = sqrt(V * nu / y);
+    double lo = ut_lin, hi = 2.0 * ut_lin;
+    int grow = 0;
+    while (ref_residual(hi, &c) >= 0.0 && grow++ < 200)
+        hi *= 2.0;
+    gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+    int gst = gsl_root_fsolver_set(s, &F, lo, hi), it = 0;
+    do {
+        if (gst)
+            break;
+        gst = gsl_root_fsolver_iterate(s);
+        lo = gsl_root_fsolver_x_lower(s);
+        hi = gsl_root_fsolver_x_upper(s);
+        if (gsl_root_test_interval(lo, hi, 0.0, 1e-14) == GSL_SUCCESS)
+            break;
+    } while (++it < 200);
+    const double ut = gsl_root_fsolver_root(s);
+    gsl_root_fsolver_free(s);
+    return (gst || it >= 200) ? NAN : ut;
+}
+
+/* ktc_loglaw_utau against the GSL reference, bit for bit, on a log grid of
+ * V (0.05 to 50 m/s), y (1e-6 to 1e-2 m) and nu (1e-6 to 1e-4 m2/s), log-law
+ * branch only, and for two sets of log-law constants. */
+static void check_utau_against_gsl(void)
+{
+    size_t n = 0, nbad = 0;
+    double worst = 0.0;
+    const double consts[2][2] = {{0.41, 5.2}, {0.4, 5.5}};
+    for (int k = 0; k < 2; ++k) {
+        ktc_loglaw_params lp = {consts[k][0], consts[k][1]};
+        double ylam;
+        ktc_loglaw_yplus_lam(&lp, &ylam);
+        for (int iv = 0; iv <= 24; ++iv)
+            for (int iy = 0; iy <= 16; ++iy)
+                for (int in = 0; in <= 8; ++in) {
+                    const double V = 0.05 * pow(10.0, iv / 8.0), y = 1e-6 * pow(10.0, iy / 4.0),
+                                 nu = 1e-6 * pow(10.0, in / 4.0);
+                    if (sqrt(V * nu / y) * y / nu <= ylam)
+                        continue; /* linear branch: no root finding */
+                    double ut;
+                    const int st = ktc_loglaw_utau(&lp, V, y, nu, &ut, NULL, NULL);
+                    const double want = ref_utau_gsl(lp.kappa, lp.B, V, y, nu);
+                    ++n;
+                    if (st != KTC_OK || memcmp(&ut, &want, sizeof ut) != 0) {
+                        ++nbad;
+                        const double rel = fabs(ut - want) / fabs(want);
+                        if (!(rel <= worst))
+                            worst = rel;
+                    }
+                }
+    }
+    char detail[160];
+    snprintf(detail, sizeof detail, "%zu points, %zu differ, worst relative difference %.1e", n, nbad, worst);
+    ktc_test_result(n > 1000 && nbad == 0, "loglaw_utau_bitwise_gsl_brent", detail);
+}
 
 static double psi_of(double e, void *v)
 {
@@ -76,6 +150,7 @@ int main(void)
     ktc_loglaw_params bl = lp;
     bl.kappa = 0;
     check_status("loglaw_err_kappa", ktc_loglaw_utau(&bl, 1, 1e-3, 1e-5, &ut, NULL, NULL), KTC_EPARAM);
+    check_utau_against_gsl();
 
     ktc_jj_params jp;
     ktc_jj_params_default(&jp);

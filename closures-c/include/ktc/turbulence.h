@@ -51,10 +51,14 @@ int ktc_loglaw_yplus_lam(const ktc_loglaw_params *p, double *yplus_lam);
 
 /**
  * Friction velocity from the velocity V at distance y from the wall (wall
- * function), solved with GSL's Brent root finder on the log law (linear law
- * below y+_lam). Also returns y+ and du_tau/dV (for Newton Jacobians); any
- * output may be NULL. Domain: V >= 0, y > 0, nu > 0.
- * Errors: KTC_ENOCONV if the root finder fails (not expected).
+ * function), m/s: the root of V/u_tau = ln(y u_tau/nu)/kappa + B by Brent's
+ * method (bracket [u_lin, 2^k u_lin], u_lin the linear-law value, stopped at a
+ * bracket width of 1e-14 relative; the same iterates as GSL's Brent fsolver,
+ * without its global error handler), the linear law u_tau = sqrt(V nu / y)
+ * below y+_lam. Also returns y+ and du_tau/dV (dimensionless, for
+ * Newton Jacobians); any output may be NULL. Domain: V >= 0, y > 0, nu > 0.
+ * Errors: KTC_ENAN, KTC_EPARAM, KTC_EDENS on bad arguments; KTC_ENOCONV if
+ * the root is not bracketed or not found in 200 steps (not expected).
  */
 int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, double *utau,
                     double *yplus, double *dutau_dV);
