@@ -173,8 +173,9 @@ int dict_read_text(dict *d, const char *name, const char *text, size_t len, char
                      t == T_SEMI ? ';' : '{');
             return -1;
         }
-        if (strlen(tok) >= 64) {
-            snprintf(err, errlen, "%s:%d: keyword longer than 63 characters", name, L.line);
+        if (strlen(tok) >= DICT_MAX_WORD) {
+            snprintf(err, errlen, "%s:%d: keyword longer than %d characters", name, L.line,
+                     DICT_MAX_WORD - 1);
             return -1;
         }
         snprintf(key, sizeof key, "%s", tok);

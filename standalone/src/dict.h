@@ -1,15 +1,19 @@
 /* A small reader for OpenFOAM-syntax dictionaries:
  *   keyword value;   keyword { ... }   // line comments   block comments
  * Entries are flattened to dotted keys ("particles.d"). Every entry keeps its
- * line so errors can name file:line. Limits: file size 1 MiB, depth 8,
- * key length 64, value length 256, 1024 entries. */
+ * line so errors can name file:line. Limits (each exceeded one is a one-line
+ * error): file size 1 MiB, depth 8, one keyword 63 characters
+ * (DICT_MAX_WORD - 1), a dotted key 127 (DICT_MAX_KEY - 1), a value 254 in a
+ * file and 255 on the command line (DICT_MAX_VALUE - 2 and - 1), 1024
+ * entries (DICT_MAX_ENTRIES). */
 #ifndef RISER_DICT_H
 #define RISER_DICT_H
 
 #include <stddef.h>
 
 #define DICT_MAX_ENTRIES 1024
-#define DICT_MAX_KEY 128
+#define DICT_MAX_WORD 64 /* one keyword, with its NUL */
+#define DICT_MAX_KEY 128  /* a dotted key, with its NUL */
 #define DICT_MAX_VALUE 256
 
 typedef struct dict_entry {

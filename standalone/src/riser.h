@@ -29,14 +29,23 @@ typedef struct riser_result {
     double u_tau;
     double mean_eps;
     double wall_shear_gas, wall_shear_solids; /* Pa */
+    /* granular energy balance integrated over the cross-section, W per m of
+     * riser length (pipe: the per-radian integral x 2 pi; channel: both
+     * halves, per m of depth); energy_wall_flux > 0 into the suspension */
     double energy_production, energy_source, energy_diss_coll, energy_diss_drag,
-        energy_wall_flux, energy_imbalance,
-        energy_imbalance_bound;
+        energy_wall_flux;
+    /* |in - out| / (in + out), in = production + source + wall flux in, out =
+     * dissipation + wall flux out (dimensionless) */
+    double energy_imbalance;
+    /* the relative imbalance the residual tolerance allows: tol sum_i |F_T,i|
+     * / (in + out), sum over the energy equations' absolute terms (a converged
+     * state has |sum_i F_T,i| <= tol sum_i |F_T,i|) */
+    double energy_imbalance_bound;
     /* regime: medians and maxima over the cells, and the first-order size of
      * each term a reduced model drops (solids-mass weighted) */
     double t2c_over_t12x_median, t2c_over_t12x_max, stokes_median, stokes_max, re_p_max,
         coll_ratio_median, share_gas_in_stresses, share_collisional_viscosity, share_conduction,
-        share_gas_source; /* bound implied by the residual tolerance; integrated, W per m of pipe (per radian for pipe: x 2 pi) */
+        share_gas_source;
 } riser_result;
 
 typedef struct riser_solver riser_solver;
@@ -73,7 +82,11 @@ typedef struct riser_branch_point {
 int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end, int max_points,
                     void (*cb)(const riser_branch_point *, void *), void *ctx, char *msg, size_t msglen);
 
-/* Relative error of J^-1 applied to a finite-difference J v (test aid). */
+/* Check of the assembled Jacobian J at the current state (test aid): for a
+ * random direction v (seed), the finite difference (F(x + t v) - F(x)) / t,
+ * t = 1e-6, against J v, each row scaled by its absolute residual terms;
+ * returns max_k |fd_k - (J v)_k| / max_k |(J v)_k| (scaled), INFINITY if an
+ * evaluation fails. */
 double riser_check_jacobian(riser_solver *s, unsigned seed);
 
 #endif
