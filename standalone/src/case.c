@@ -26,7 +26,7 @@ typedef struct key_spec {
 
 static const key_spec SPEC[] = {
     {"geometry", K_WORD, "pipe", 0, 0, 0, 0, "pipe|channel", OFF(geometry), "pipe (axisymmetric) or planar channel"},
-    {"R", K_NUM, "0.027", 1e-4, 10, 0, 0, NULL, OFF(R), "pipe radius or channel half-width, m"},
+    {"R", K_NUM, NULL, 1e-4, 10, 0, 0, NULL, OFF(R), "pipe radius or channel half-width, m"},
     {"g", K_NUM, "9.81", 0, 100, 0, 0, NULL, OFF(g), "gravity, m/s2"},
     {"gas.rho", K_NUM, "1.2", 1e-3, 1e3, 0, 0, NULL, OFF(rho_g), "gas density, kg/m3"},
     {"gas.mu", K_NUM, "1.8e-5", 1e-7, 1e-1, 0, 0, NULL, OFF(mu), "gas viscosity, Pa s"},
