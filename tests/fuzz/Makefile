@@ -1,7 +1,8 @@
 # Fuzz targets of closures-c and of the standalone case reader.
 #   make                 libFuzzer build (clang -fsanitize=fuzzer,address,undefined)
 #   make MODE=driver     replay-only build with a plain main() (any C compiler, ASan+UBSan)
-# Binaries: $(BUILD)/fuzz/fuzz_closures, $(BUILD)/fuzz/fuzz_dict.
+# Binaries: $(BUILD)/fuzz/fuzz_closures, $(BUILD)/fuzz/fuzz_dict, $(BUILD)/fuzz/fuzz_riser
+# (the case reader and the solver, closures-c compiled in).
 TOP   := $(abspath ../..)
 BUILD ?= $(TOP)/build
 BUILD := $(abspath $(BUILD))
@@ -26,7 +27,10 @@ KTC_HDRS  := $(wildcard $(TOP)/closures-c/include/ktc/*.h) $(TOP)/closures-c/src
 DICT_SRCS := $(TOP)/standalone/src/dict.c $(TOP)/standalone/src/case.c
 DICT_HDRS := $(TOP)/standalone/src/dict.h $(TOP)/standalone/src/case.h
 
-all: $(OUT)/fuzz_closures $(OUT)/fuzz_dict
+RISER_SRCS := $(DICT_SRCS) $(TOP)/standalone/src/riser.c
+RISER_HDRS := $(DICT_HDRS) $(TOP)/standalone/src/riser.h
+
+all: $(OUT)/fuzz_closures $(OUT)/fuzz_dict $(OUT)/fuzz_riser
 
 $(OUT)/fuzz_closures: fuzz_closures.c $(TOP)/tests/c/ktc_calls.h $(KTC_SRCS) $(KTC_HDRS) $(DRIVER) Makefile
 	@mkdir -p $(OUT)
@@ -38,7 +42,12 @@ $(OUT)/fuzz_dict: fuzz_dict.c $(DICT_SRCS) $(DICT_HDRS) $(DRIVER) Makefile
 	$(CC) $(CFLAGS) $(SANF) -I$(TOP)/closures-c/include -I$(TOP)/standalone/src \
 	  fuzz_dict.c $(DICT_SRCS) $(DRIVER) -o $@ -lm
 
+$(OUT)/fuzz_riser: fuzz_riser.c $(RISER_SRCS) $(RISER_HDRS) $(KTC_SRCS) $(KTC_HDRS) $(DRIVER) Makefile
+	@mkdir -p $(OUT)
+	$(CC) $(CFLAGS) $(SANF) $(GSL_CFLAGS) -I$(TOP)/closures-c/include -I$(TOP)/closures-c/src \
+	  -I$(TOP)/standalone/src fuzz_riser.c $(RISER_SRCS) $(KTC_SRCS) $(DRIVER) -o $@ $(GSL_LIBS) -lm
+
 clean:
-	rm -f $(OUT)/fuzz_closures $(OUT)/fuzz_dict
+	rm -f $(OUT)/fuzz_closures $(OUT)/fuzz_dict $(OUT)/fuzz_riser
 
 .PHONY: all clean
