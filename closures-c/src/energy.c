@@ -130,6 +130,7 @@ void ktc_gas_source_params_default(ktc_gas_source_params *p)
         return;
     p->c_source = 1.0;
     p->fluctuations = 1;
+    p->form = KTC_SOURCE_PAPER;
 }
 
 int ktc_gas_source_coeff(const ktc_gas_source_params *p, double eps, double mu_eff,
@@ -139,10 +140,12 @@ int ktc_gas_source_coeff(const ktc_gas_source_params *p, double eps, double mu_e
     KTC_REQUIRE(p != NULL, KTC_EARG);
     KTC_FINITE(p->c_source);
     KTC_REQUIRE(p->c_source >= 0.0, KTC_EPARAM);
+    KTC_REQUIRE(p->form == KTC_SOURCE_PAPER || p->form == KTC_SOURCE_KOCH, KTC_EMODEL);
     if ((st = ktc_check_eps01(eps)) || (st = ktc_check_pos(mu_eff)) ||
         (st = ktc_check_pos(rho_s)) || (st = ktc_check_d(d)))
         return st;
-    const double v = p->c_source * 162.0 * eps * mu_eff * mu_eff / (rho_s * d * d * d);
+    const double c = p->form == KTC_SOURCE_KOCH ? p->c_source / (2.0 * KTC_SQRT_PI) : p->c_source;
+    const double v = c * 162.0 * eps * mu_eff * mu_eff / (rho_s * d * d * d);
     KTC_RESULT(v);
     ktc_put(a, v);
     return KTC_OK;

@@ -140,7 +140,7 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
                 double* const* out, std::size_t* ibad
             )
             {
-                ktc_pl_params p{uni[1], uni[0], ev};
+                ktc_pl_params p{uni[1], uni[0], ev, 0.0};
                 return ktc_pl_foam_array
                 (
                     &p, n, in[0], in[1], in[2], in[3], epsFloor,
@@ -164,7 +164,7 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
                 double* const* out, std::size_t* ibad
             )
             {
-                ktc_pl_params p{uni[1], uni[0], ev};
+                ktc_pl_params p{uni[1], uni[0], ev, 0.0};
                 return ktc_pl_foam_array
                 (
                     &p, n, in[0], in[1], in[2], nullptr, 0,

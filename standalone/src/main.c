@@ -108,6 +108,11 @@ static int write_summary(FILE *f, void *v)
             r->coll_ratio_median, r->share_gas_in_stresses, r->share_collisional_viscosity, r->share_conduction,
             r->share_gas_source);
     fprintf(f,
+            "  \"k_balance_W_per_m\": {\"production\": %.6g, \"dissipation\": %.6g, \"particle_sink\": %.6g, "
+            "\"flux_in\": %.6g, \"relative_imbalance\": %.3e, \"imbalance_bound_from_tolerance\": %.3e},\n",
+            r->k_production, r->k_dissipation, r->k_particle_sink, r->k_wall_flux, r->k_imbalance,
+            r->k_imbalance_bound);
+    fprintf(f,
             "  \"operating\": {\"Vs\": %.10g, \"Gs\": %.10g},\n"
             "  \"model\": {\"geometry\": \"%s\", \"gas_wall\": \"%s\", \"gasSource\": %d, \"psi\": %d, "
             "\"collisionalStresses\": %d, \"collisionalDissipation\": %d, \"dragDissipation\": %d, "

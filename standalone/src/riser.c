@@ -151,13 +151,13 @@ void riser_free(riser_solver *s)
     free(s);
 }
 
-/* gas-source options of the case: the paper's constant, or Koch's (9) limit
- * (the paper's eq. (10) times n is 2 sqrt(pi) times Koch's at mu_t = 0) */
+/* gas-source options of the case (the constant's form: ktc_source_form) */
 static void source_params(const riser_case *c, ktc_gas_source_params *gsp)
 {
     ktc_gas_source_params_default(gsp);
-    gsp->c_source = c->source_form == SOURCE_KOCH ? c->c_source / (2.0 * sqrt(M_PI)) : c->c_source;
+    gsp->c_source = c->c_source;
     gsp->fluctuations = c->source_fluctuations;
+    gsp->form = c->source_form == SOURCE_KOCH ? KTC_SOURCE_KOCH : KTC_SOURCE_PAPER;
 }
 
 /* k-l constants; the near-wall damping only when the wall is resolved */
@@ -1048,6 +1048,38 @@ static void finish(riser_solver *s, riser_result *res)
     for (int i = 0; i < N; ++i)
         asum += s->absF[NV * i + 2];
     res->energy_imbalance_bound = c->tol * asum / (in + out + 1e-300);
+    /* k equation (k-l model): its integrated balance over the cells where the
+     * k row is the transport equation (every cell with a resolved wall; all but
+     * the first cell with the wall function, whose k is set by u_tau), with the
+     * diffusive flux through the last face of that region */
+    if (NV > 3) {
+        const int last = c->gas_wall == GASWALL_FUNCTION ? N - 2 : N - 1;
+        double kp = 0, kd = 0, ks = 0, kabs = 0;
+        for (int i = 0; i <= last; ++i) {
+            kp += s->Pk[i] * s->vol[i];
+            kd += s->Dk[i] * s->vol[i];
+            ks += s->Sk[i] * s->vol[i];
+            kabs += s->absF[NV * i + 3];
+        }
+        /* the diffusive flux through the region's outer face, from the face values */
+        ktc_kl_params klp;
+        kl_params(c, &klp);
+        double kflux;
+        if (last == N - 2) {
+            const double dr = s->rc[N - 1] - s->rc[N - 2], epsf = 0.5 * (s->eps[N - 2] + s->eps[N - 1]);
+            kflux = s->af[N - 1] * (1.0 - epsf) * (c->mu + s->mutf[N - 1] / klp.sigma_k) *
+                    (s->kk[N - 1] - s->kk[N - 2]) / dr;
+        } else {
+            kflux = -s->af[N] * (1.0 - s->eps[N - 1]) * c->mu * s->kk[N - 1] / s->delta_w;
+        }
+        res->k_production = geo * kp;
+        res->k_dissipation = geo * kd;
+        res->k_particle_sink = geo * ks;
+        res->k_wall_flux = geo * kflux;
+        const double kin = kp + (kflux > 0 ? kflux : 0), kout = kd + ks + (kflux < 0 ? -kflux : 0);
+        res->k_imbalance = fabs(kin - kout) / (kin + kout + 1e-300);
+        res->k_imbalance_bound = c->tol * kabs / (kin + kout + 1e-300);
+    }
     /* regime diagnostics */
     {
         double *tmp = malloc((size_t)N * sizeof(double));

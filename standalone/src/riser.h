@@ -48,6 +48,10 @@ typedef struct riser_result {
     double t2c_over_t12x_median, t2c_over_t12x_max, stokes_median, stokes_max, re_p_max,
         coll_ratio_median, share_gas_in_stresses, share_collisional_viscosity, share_conduction,
         share_gas_source;
+    /* k-l model: integrated k budget (W per m of pipe, as the energy terms):
+     * production, dissipation, particle sink, diffusive flux into the region
+     * where k is transported, and the relative imbalance with its bound */
+    double k_production, k_dissipation, k_particle_sink, k_wall_flux, k_imbalance, k_imbalance_bound;
 } riser_result;
 
 typedef struct riser_solver riser_solver;

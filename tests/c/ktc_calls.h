@@ -126,7 +126,7 @@ static int kc_ppress_a(const double *a, double c[][KC_N], int m, double *o, size
 static int kc_pl(const double *a, int m, double *o)
 {
     (void)m;
-    ktc_pl_params p = {a[0], a[1], a[2]};
+    ktc_pl_params p = {a[0], a[1], a[2], 0.0};
     ktc_pl_result r;
     int st = ktc_pl_transport(&p, a[3], a[4], a[5], a[6], a[7], a[8], &r);
     if (st == KTC_OK) {
@@ -138,7 +138,7 @@ static int kc_pl(const double *a, int m, double *o)
 static int kc_pl_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     (void)m;
-    ktc_pl_params p = {a[0], a[1], a[2]};
+    ktc_pl_params p = {a[0], a[1], a[2], 0.0};
     return ktc_pl_transport_array(&p, KC_N, c[3], c[4], c[5], c[6], c[7], c[8], o, o + KC_N,
                                   o + 2 * KC_N, o + 3 * KC_N, o + 4 * KC_N, o + 5 * KC_N, ib);
 }
@@ -177,7 +177,7 @@ static int kc_fkappa_a(const double *a, double c[][KC_N], int m, double *o, size
 
 static int kc_plfoam_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
-    ktc_pl_params p = {a[0], a[1], a[2]};
+    ktc_pl_params p = {a[0], a[1], a[2], 0.0};
     return ktc_pl_foam_array(&p, KC_N, c[3], c[4], c[5], m == 0 ? c[6] : NULL, a[7], o, o + KC_N,
                              o + 2 * KC_N, ib);
 }
@@ -229,23 +229,23 @@ static int kc_J2_a(const double *a, double c[][KC_N], int m, double *o, size_t *
 
 static int kc_gscoeff(const double *a, int m, double *o)
 {
-    ktc_gas_source_params p = {a[0], m};
+    ktc_gas_source_params p = {a[0], m, KTC_SOURCE_PAPER};
     return ktc_gas_source_coeff(&p, a[1], a[2], a[3], a[4], o);
 }
 static int kc_gscoeff_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
-    ktc_gas_source_params p = {a[0], m};
+    ktc_gas_source_params p = {a[0], m, KTC_SOURCE_PAPER};
     return ktc_gas_source_coeff_array(&p, KC_N, c[1], c[2], a[3], a[4], o, ib);
 }
 
 static int kc_gs(const double *a, int m, double *o)
 {
-    ktc_gas_source_params p = {a[0], m};
+    ktc_gas_source_params p = {a[0], m, KTC_SOURCE_PAPER};
     return ktc_gas_source(&p, a[1], a[2], a[3], a[4], a[5], a[6], &o[0], &o[1]);
 }
 static int kc_gs_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
-    ktc_gas_source_params p = {a[0], m};
+    ktc_gas_source_params p = {a[0], m, KTC_SOURCE_PAPER};
     return ktc_gas_source_array(&p, KC_N, c[1], c[2], a[3], a[4], c[5], c[6], o, o + KC_N, ib);
 }
 
@@ -339,7 +339,7 @@ static int kc_jj(const double *a, int m, double *o)
 /* regime.h and the options form of ktc_pl_foam_array */
 static int kc_plfoamo_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
-    ktc_pl_params p = {a[0], a[1], a[2]};
+    ktc_pl_params p = {a[0], a[1], a[2], 0.0};
     ktc_pl_foam_options opt = {m & 1 ? 0 : 1, m & 2 ? 0 : 1};
     return ktc_pl_foam_opts_array(&p, &opt, KC_N, c[3], c[4], c[5], c[6], a[7], o, o + KC_N,
                                   o + 2 * KC_N, o + 3 * KC_N, o + 4 * KC_N, o + 5 * KC_N, ib);

@@ -85,6 +85,12 @@ int main(void)
         const double koch = rho * d * eps * w2 / (4 * sqrt(M_PI) * ts * ts * sqrt(T));
         ktc_gas_source(&nf, eps, mu, rho, d, w2, T, &S, NULL);
         check_rel("source_koch_ratio_2sqrtpi", S / koch, 2 * sqrt(M_PI), 1e-13);
+        /* the Koch form reduces to Koch's (9) itself */
+        nf.form = KTC_SOURCE_KOCH;
+        ktc_gas_source(&nf, eps, mu, rho, d, w2, T, &S, NULL);
+        check_rel("source_koch_form_equals_koch", S / koch, 1.0, 1e-13);
+        nf.form = (ktc_source_form)7;
+        check_status("source_form_bad", ktc_gas_source(&nf, eps, mu, rho, d, w2, T, &S, NULL), KTC_EMODEL);
     }
     /* arrays */
     enum { N = 30 };

@@ -73,18 +73,27 @@ int ktc_foam_J2_array(size_t n, const double *beta, double d, const double *slip
                       const double *eps, double rho, const double *T, double residual_alpha,
                       double theta_small, double *J2, size_t *ibad);
 
+/** Constant of the gas-turbulence source (10): the two readings of the paper. */
+typedef enum ktc_source_form {
+    KTC_SOURCE_PAPER = 0, /**< eq. (10) as printed, per particle, times n = 6 eps/(pi d^3) */
+    KTC_SOURCE_KOCH = 1   /**< the form that reduces to Koch (1990) eq. (9) at mu_t = 0:
+                               the paper's divided by 2 sqrt(pi) */
+} ktc_source_form;
+
 /** Options of the gas-turbulence energy source (10)-(11). */
 typedef struct ktc_gas_source_params {
-    double c_source;   /**< multiplies the paper's constant; 1 = paper, >= 0 */
+    double c_source;   /**< multiplies the constant of the chosen form; 1 = as published, >= 0 */
     int fluctuations;  /**< 1: <(u-v)^2> = (U-V)^2 + 8T/pi (eq. 11); 0: (U-V)^2 only */
+    ktc_source_form form; /**< KTC_SOURCE_PAPER (default) or KTC_SOURCE_KOCH */
 } ktc_gas_source_params;
 
-/** Paper defaults: c_source = 1, fluctuations = 1. */
+/** Paper defaults: c_source = 1, fluctuations = 1, form KTC_SOURCE_PAPER. */
 void ktc_gas_source_params_default(ktc_gas_source_params *p);
 
 /**
  * Coefficient a (kg/(m2 s2)) such that
- * S = a (slip2/sqrt(T) + f (8/pi) sqrt(T)):  a = c_source 162 eps mu_eff^2 / (rho_s d^3).
+ * S = a (slip2/sqrt(T) + f (8/pi) sqrt(T)):  a = c_source 162 eps mu_eff^2 / (rho_s d^3)
+ * (form KTC_SOURCE_PAPER), or that divided by 2 sqrt(pi) (KTC_SOURCE_KOCH).
  * mu_eff = mu + mu_t (Pa s, > 0). Domain: 0 <= eps < 1, mu_eff > 0, rho_s > 0, d > 0.
  */
 int ktc_gas_source_coeff(const ktc_gas_source_params *p, double eps, double mu_eff,

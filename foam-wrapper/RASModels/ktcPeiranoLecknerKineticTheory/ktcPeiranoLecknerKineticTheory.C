@@ -661,7 +661,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
             double* const* out, std::size_t* ibad
         )
         {
-            ktc_pl_params p{uni[1], uni[0], ev};
+            ktc_pl_params p{uni[1], uni[0], ev, 0.0};
             return ktc_pl_foam_opts_array
             (
                 &p, &opts, n, in[0], in[1], in[2], fromDrag ? in[3] : nullptr,
@@ -1131,7 +1131,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
             double* const* out, std::size_t* ibad
         )
         {
-            ktc_pl_params p{uni[1], uni[0], ev};
+            ktc_pl_params p{uni[1], uni[0], ev, 0.0};
             return ktc_pl_foam_opts_array
             (
                 &p, &opts, n, in[0], in[1], in[2], in[3], epsFloor,

@@ -1,0 +1,161 @@
+/* Tests of the k-l gas turbulence closures, the finite-core eddy viscosity,
+ * the Jenkins-Louge wall and the Hrenya-Sinclair bound of the kinetic stresses. */
+#include "ktc_test.h"
+
+static double mu_of(double k, void *v)
+{
+    const double *a = v; /* rho, nu, l, y */
+    ktc_kl_params p;
+    ktc_kl_params_default(&p);
+    double m;
+    ktc_kl_viscosity(&p, a[0], a[1], a[2], a[3], k, &m, NULL);
+    return m;
+}
+
+static double D_of(double k, void *v)
+{
+    const double *a = v;
+    ktc_kl_params p;
+    ktc_kl_params_default(&p);
+    double D;
+    ktc_kl_dissipation(&p, a[0], a[1], a[2], a[3], k, &D, NULL);
+    return D;
+}
+
+int main(void)
+{
+    ktc_test_suite = "kl_wall";
+    ktc_kl_params kp;
+    ktc_kl_params_default(&kp);
+    check_true("kl_defaults", kp.C_mu == 0.09 && kp.sigma_k == 1.0 && kp.A_mu == 70.0 && kp.A_eps == 5.08);
+
+    /* local equilibrium without damping: production = dissipation gives the
+     * mixing-length viscosity rho l^2 |dV/dy| */
+    {
+        ktc_kl_params nd = kp;
+        nd.A_mu = nd.A_eps = 0.0;
+        const double rho = 1.2, nu = 1.5e-5, l = 2e-3, y = 5e-3, S = 300.0;
+        /* k with mu_t S^2 = D: rho C^(1/4) l sqrt(k) S^2 = rho C^(3/4) k^(3/2) / l */
+        const double k = l * l * S * S / sqrt(0.09);
+        double mu, D;
+        ktc_kl_viscosity(&nd, rho, nu, l, y, k, &mu, NULL);
+        ktc_kl_dissipation(&nd, rho, nu, l, y, k, &D, NULL);
+        check_rel("kl_equilibrium_mixing_length", mu, rho * l * l * S, 1e-13);
+        check_rel("kl_equilibrium_balance", mu * S * S, D, 1e-13);
+    }
+    /* Wolfshtein's form: l = kappa y gives mu_t = rho C_mu k^(1/2) C_l y f_mu, C_l = kappa C_mu^(-3/4) */
+    {
+        const double rho = 1.2, nu = 1.5e-5, y = 1e-3, k = 0.4, kap = 0.41;
+        const double Cl = kap * pow(0.09, -0.75), Rey = y * sqrt(k) / nu;
+        double mu, D;
+        ktc_kl_viscosity(&kp, rho, nu, kap * y, y, k, &mu, NULL);
+        ktc_kl_dissipation(&kp, rho, nu, kap * y, y, k, &D, NULL);
+        check_rel("kl_wolfshtein_mu", mu, rho * 0.09 * sqrt(k) * Cl * y * (1 - exp(-Rey / 70.0)), 1e-13);
+        check_rel("kl_wolfshtein_eps", D, rho * pow(k, 1.5) / (Cl * y * (1 - exp(-Rey / 5.08))), 1e-13);
+    }
+    /* derivatives against central differences, damped and undamped */
+    {
+        double a[4] = {1.2, 1.5e-5, 1.5e-3, 4e-4};
+        const double ks[] = {1e-4, 0.01, 0.5, 3.0};
+        for (int i = 0; i < 4; ++i) {
+            double m, dm, D, dD;
+            char name[64];
+            ktc_kl_viscosity(&kp, a[0], a[1], a[2], a[3], ks[i], &m, &dm);
+            ktc_kl_dissipation(&kp, a[0], a[1], a[2], a[3], ks[i], &D, &dD);
+            snprintf(name, sizeof name, "kl_dmu_dk_fd_%g", ks[i]);
+            check_fd(name, mu_of, a, ks[i], dm, 1e-6);
+            snprintf(name, sizeof name, "kl_dD_dk_fd_%g", ks[i]);
+            check_fd(name, D_of, a, ks[i], dD, 1e-6);
+        }
+    }
+    /* k = 0 */
+    {
+        double m, D;
+        ktc_kl_viscosity(&kp, 1.2, 1.5e-5, 1e-3, 1e-3, 0.0, &m, NULL);
+        ktc_kl_dissipation(&kp, 1.2, 1.5e-5, 1e-3, 1e-3, 0.0, &D, NULL);
+        check_true("kl_zero_k", m == 0.0 && D == 0.0);
+    }
+    /* particle sink: 2 beta k when the eddies are short against t12_x, less when long */
+    {
+        double P0, P1;
+        ktc_kl_particle_sink(&kp, 500.0, 0.0, 3e-3, 0.5, &P0);
+        check_rel("kl_sink_heavy_particles", P0, 2 * 500.0 * 0.5, 1e-15);
+        const double eta = 1.5 * pow(0.09, 0.25) * 3e-3 / sqrt(0.5) * 10.0;
+        ktc_kl_particle_sink(&kp, 500.0, 10.0, 3e-3, 0.5, &P1);
+        check_rel("kl_sink_simonin", P1, 2 * 500.0 * 0.5 / (1 + eta), 1e-14);
+        check_status("kl_sink_err_beta", ktc_kl_particle_sink(&kp, -1.0, 1.0, 1e-3, 0.5, &P1), KTC_EPARAM);
+    }
+    {
+        double k;
+        ktc_kl_wall_k(&kp, 0.5, &k);
+        check_rel("kl_wall_k", k, 0.25 / 0.3, 1e-15);
+        check_status("kl_wall_k_err", ktc_kl_wall_k(&kp, -0.1, &k), KTC_EPARAM);
+    }
+    /* errors */
+    {
+        double m;
+        ktc_kl_params bad = kp;
+        bad.C_mu = 1.5;
+        check_status("kl_err_cmu", ktc_kl_viscosity(&bad, 1.2, 1.5e-5, 1e-3, 1e-3, 0.1, &m, NULL), KTC_EPARAM);
+        check_status("kl_err_k", ktc_kl_viscosity(&kp, 1.2, 1.5e-5, 1e-3, 1e-3, -0.1, &m, NULL), KTC_EPARAM);
+        check_status("kl_err_rho", ktc_kl_viscosity(&kp, 0.0, 1.5e-5, 1e-3, 1e-3, 0.1, &m, NULL), KTC_EDENS);
+        check_status("kl_err_y_dissipation", ktc_kl_dissipation(&kp, 1.2, 1.5e-5, 1e-3, 0.0, 0.1, &m, NULL),
+                     KTC_EPARAM);
+        check_status("kl_err_null", ktc_kl_viscosity(NULL, 1.2, 1.5e-5, 1e-3, 1e-3, 0.1, &m, NULL), KTC_EARG);
+    }
+    /* finite-core floor: the larger of the two dominates, the smooth maximum */
+    {
+        double m;
+        ktc_eddy_viscosity_floor(3e-3, 4e-3, &m);
+        check_rel("floor_hypot", m, 5e-3, 1e-15);
+        ktc_eddy_viscosity_floor(0.0, 1e-3, &m);
+        check_rel("floor_core", m, 1e-3, 1e-15);
+        check_status("floor_err", ktc_eddy_viscosity_floor(-1e-3, 1e-3, &m), KTC_EPARAM);
+    }
+    /* Jenkins-Louge: tau = mu_w P_s; q = P_s sqrt(3T) ((21/16) mu^2 (1+e_w) - (3/8)(1-e_w)) */
+    {
+        ktc_jl_params jp;
+        ktc_jl_params_default(&jp);
+        check_true("jl_defaults", jp.mu_w == 0.092 && jp.e_w == 0.9);
+        double tau, qg, qd;
+        check_status("jl_status", ktc_jl_wall(&jp, 80.0, 0.25, &tau, &qg, &qd), KTC_OK);
+        check_rel("jl_tau", tau, 0.092 * 80.0, 1e-15);
+        check_rel("jl_qgen", qg, 21.0 / 16.0 * 0.092 * 0.092 * 1.9 * 80.0 * sqrt(0.75), 1e-14);
+        check_rel("jl_qdiss", qd, 3.0 / 8.0 * 0.1 * 80.0 * sqrt(0.75), 1e-14);
+        jp.e_w = 1.0;
+        ktc_jl_wall(&jp, 80.0, 0.25, NULL, NULL, &qd);
+        check_true("jl_elastic_no_dissipation", qd == 0.0);
+        jp.mu_w = 0.0;
+        ktc_jl_wall(&jp, 80.0, 0.25, &tau, &qg, NULL);
+        check_true("jl_frictionless", tau == 0.0 && qg == 0.0);
+        jp.mu_w = 1.2;
+        check_status("jl_err_mu", ktc_jl_wall(&jp, 80.0, 0.25, &tau, NULL, NULL), KTC_EPARAM);
+        ktc_jl_params_default(&jp);
+        check_status("jl_err_T", ktc_jl_wall(&jp, 80.0, -0.25, &tau, NULL, NULL), KTC_ETEMP);
+        check_status("jl_err_Ps", ktc_jl_wall(&jp, -1.0, 0.25, &tau, NULL, NULL), KTC_EPARAM);
+    }
+    /* Hrenya-Sinclair bound: kinetic parts divided by 1 + d/(6 sqrt2 eps L) */
+    {
+        ktc_pl_params p;
+        ktc_pl_params_default(&p);
+        check_true("pl_default_unbounded", p.L_free == 0.0);
+        ktc_pl_result a, b;
+        const double eps = 2e-3, T = 0.5, g0 = 1.01, inv = 8.0;
+        ktc_pl_transport(&p, eps, T, g0, inv, 0.0, 0.0, &a);
+        p.L_free = 0.027;
+        ktc_pl_transport(&p, eps, T, g0, inv, 0.0, 0.0, &b);
+        const double lam = 1.0 + p.d / (6.0 * sqrt(2.0) * eps * 0.027);
+        check_rel("hs_nu_t", b.nu_t, a.nu_t / lam, 1e-14);
+        check_rel("hs_kappa_t", b.kappa_t, a.kappa_t / lam, 1e-14);
+        check_rel("hs_nu_c_uses_bounded", b.nu_c, 0.8 * eps * g0 * 1.98 * (b.nu_t + p.d * sqrt(T / M_PI)), 1e-14);
+        check_true("hs_pressure_and_bulk_unchanged", b.zeta == a.zeta && b.inv_t2c == a.inv_t2c);
+        /* the dilute limit: bounded, vanishing with eps, instead of T t12_x / 2 */
+        ktc_pl_transport(&p, 1e-7, T, 1.0, inv, 0.0, 0.0, &b);
+        check_true("hs_dilute_vanishes", b.nu_t < 1e-3 * (T / (2 * inv)));
+        ktc_pl_transport(&p, 0.0, T, 1.0, 0.0, 0.0, 0.0, &b);
+        check_true("hs_eps0_no_gas_finite", b.nu_t == 0.0 && b.kappa_t == 0.0);
+        p.L_free = -1.0;
+        check_status("hs_err_L", ktc_pl_transport(&p, eps, T, g0, inv, 0.0, 0.0, &b), KTC_EPARAM);
+    }
+    return ktc_test_done();
+}
