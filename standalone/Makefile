@@ -1,39 +1,81 @@
-# standalone: riser1d, linked against closures-c (pkg-config ktc) and GSL.
+# standalone: libktcriser (the 1D riser solver as a library: static + shared +
+# pkg-config, header ktc/riser1d.h) and riser1d, its command-line client, linked
+# against closures-c (pkg-config ktc) and GSL.
 TOP    := $(abspath ..)
 BUILD  ?= $(TOP)/build
 BUILD  := $(abspath $(BUILD))
 SAN    ?= 0
 CC     ?= cc
-CFLAGS := -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wshadow -O2 -g -ffp-contract=off
+CFLAGS := -std=c11 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wshadow -O2 -g -ffp-contract=off -fPIC
 ifeq ($(SAN),1)
 CFLAGS += -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 endif
 PKG    := PKG_CONFIG_PATH=$(BUILD)/lib/pkgconfig pkg-config
-KTC_CFLAGS := $(shell $(PKG) --cflags ktc)
-LIBS   := $(BUILD)/lib/libktc.a $(shell pkg-config --libs gsl) -lm
-SRCS   := $(wildcard src/*.c)
-OBJS   := $(patsubst src/%.c,$(BUILD)/obj/standalone/%.o,$(SRCS))
+KTC_CFLAGS := $(shell $(PKG) --cflags ktc) -Iinclude
+GSL_LIBS := $(shell pkg-config --libs gsl)
+LIBS   := $(BUILD)/lib/libktc.a $(GSL_LIBS) -lm -pthread
+HDRS   := $(wildcard src/*.h) include/ktc/riser1d.h
+LIB_SRCS := $(filter-out src/main.c,$(wildcard src/*.c))
+LIB_OBJS := $(patsubst src/%.c,$(BUILD)/obj/standalone/%.o,$(LIB_SRCS))
+MAIN_OBJ := $(BUILD)/obj/standalone/main.o
 BIN    := $(BUILD)/bin/riser1d
+LIBA   := $(BUILD)/lib/libktcriser.a
+LIBSO  := $(BUILD)/lib/libktcriser.so
+PC     := $(BUILD)/lib/pkgconfig/ktcriser.pc
+HDR_OUT := $(BUILD)/include/ktc/riser1d.h
 
-all: $(BIN) tests
+all: $(LIBA) $(LIBSO) $(PC) $(HDR_OUT) $(BIN) tests
 
-$(BUILD)/obj/standalone/%.o: src/%.c $(wildcard src/*.h) $(BUILD)/lib/libktc.a
+# library objects: only the public API is exported from the shared library
+$(BUILD)/obj/standalone/%.o: src/%.c $(HDRS) $(BUILD)/lib/libktc.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(KTC_CFLAGS) -c $< -o $@
+	$(CC) $(CFLAGS) -fvisibility=hidden $(KTC_CFLAGS) -c $< -o $@
 
-$(BIN): $(OBJS)
+$(LIBA): $(LIB_OBJS)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -o $@ $(OBJS) $(LIBS)
+	rm -f $@ && ar rcs $@ $(LIB_OBJS)
+
+# the shared library finds libktc.so next to itself
+$(LIBSO): $(LIB_OBJS) $(BUILD)/lib/libktc.so
+	@mkdir -p $(dir $@)
+	$(CC) -shared -Wl,-soname,libktcriser.so -Wl,-rpath,'$$ORIGIN' $(if $(filter 1,$(SAN)),-fsanitize=address$(,)undefined) \
+	  -o $@ $(LIB_OBJS) -L$(BUILD)/lib -lktc $(GSL_LIBS) -lm -pthread
+
+$(HDR_OUT): include/ktc/riser1d.h
+	@mkdir -p $(dir $@)
+	cp -f $< $@
+
+$(PC): Makefile
+	@mkdir -p $(dir $@)
+	printf '%s\n' \
+	  'prefix=$(BUILD)' \
+	  'libdir=$${prefix}/lib' \
+	  'includedir=$${prefix}/include' \
+	  '' \
+	  'Name: ktcriser' \
+	  'Description: the 1D riser solver of ktc (fully developed gas-solid flow) as a library' \
+	  'Version: 0.1.0' \
+	  'Requires: ktc' \
+	  'Requires.private: gsl' \
+	  'Cflags: -I$${includedir}' \
+	  'Libs: -L$${libdir} -lktcriser' \
+	  'Libs.private: -lm -pthread' > $@
+
+# riser1d: a client of the static library
+$(BIN): $(MAIN_OBJ) $(LIBA)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -o $@ $(MAIN_OBJ) $(LIBA) $(LIBS)
 
 clean:
-	rm -rf $(BUILD)/obj/standalone $(BIN)
+	rm -rf $(BUILD)/obj/standalone $(BIN) $(LIBA) $(LIBSO) $(PC) $(HDR_OUT)
 
 .PHONY: all clean
 
-# test program of tests/standalone (links the solver objects except main)
+# test program of tests/standalone (links the solver objects)
 TEST_JAC := $(BUILD)/tests/standalone_test_jacobian
 tests: $(TEST_JAC)
-$(TEST_JAC): $(TOP)/tests/standalone/test_jacobian.c $(filter-out $(BUILD)/obj/standalone/main.o,$(OBJS))
+$(TEST_JAC): $(TOP)/tests/standalone/test_jacobian.c $(LIBA)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(KTC_CFLAGS) -Isrc $^ -o $@ $(LIBS)
+	$(CC) $(CFLAGS) $(KTC_CFLAGS) -Isrc $< -o $@ $(LIBA) $(LIBS)
 .PHONY: tests
+, := ,

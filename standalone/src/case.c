@@ -281,3 +281,31 @@ void case_print_schema(void)
                s->def ? s->def : "(required)", rng, s->help);
     }
 }
+
+size_t case_key_count(void) { return NSPEC; }
+
+int case_key_info(size_t i, const char **key, const char **type, const char **def, char *range, size_t rangelen,
+                  const char **help)
+{
+    if (i >= NSPEC)
+        return -1;
+    const key_spec *s = &SPEC[i];
+    if (key)
+        *key = s->key;
+    if (type)
+        *type = s->type == K_NUM ? "number" : s->type == K_INT ? "int" : s->type == K_BOOL ? "bool" : "word";
+    if (def)
+        *def = s->def;
+    if (help)
+        *help = s->help;
+    if (range && rangelen) {
+        range[0] = 0;
+        if (s->type == K_NUM || s->type == K_INT)
+            range_text(range, rangelen, s);
+        else if (s->type == K_WORD && s->words)
+            snprintf(range, rangelen, "%s", s->words);
+        else if (s->type == K_BOOL)
+            snprintf(range, rangelen, "on|off");
+    }
+    return 0;
+}

@@ -52,6 +52,14 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen);
 /* Set one numeric parameter by dotted key (used by sweeps). 0 or -1. */
 int case_set_number(riser_case *c, const char *key, double v, char *err, size_t errlen);
 
+/* Number of keys of the schema, and key i's name, type ("number", "int",
+ * "bool", "word"), default (NULL: required), allowed range or words (into
+ * range, rangelen bytes) and meaning. Any output may be NULL. 0, or -1 if i
+ * is out of range. */
+size_t case_key_count(void);
+int case_key_info(size_t i, const char **key, const char **type, const char **def, char *range, size_t rangelen,
+                  const char **help);
+
 /* Write the schema (every key, default and range) as a table to stdout. */
 void case_print_schema(void);
 

@@ -10,9 +10,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "case.h"
-#include "riser.h"
 #include "ktc/ktc.h"
+#include "ktcriser_internal.h"
 
 static int write_atomic(const char *dir, const char *name, const char *tmpl_suffix,
                         int (*writer)(FILE *, void *), void *ctx, char *err, size_t errlen)
@@ -39,26 +38,30 @@ static int write_atomic(const char *dir, const char *name, const char *tmpl_suff
 typedef struct out_ctx {
     const riser_case *c;
     const riser_result *r;
-    const riser_profiles *p;
+    const ktc_riser *s;
     int n;
 } out_ctx;
 
+/* profiles.csv: every column of the library's profile table */
 static int write_profiles(FILE *f, void *v)
 {
     const out_ctx *o = v;
-    const riser_profiles *p = o->p;
-    fprintf(f, "r_m,r_over_R,eps,U_m_per_s,V_m_per_s,T_m2_per_s2,Ps_Pa,nu_s_m2_per_s,kappa_m2_per_s,"
-               "mu_t_Pa_s,beta_kg_per_m3_s,Gr_kg_per_m2_s,Gr_over_Gs,shear_production_W_per_m3,"
-               "gas_source_W_per_m3,collisional_dissipation_W_per_m3,drag_dissipation_W_per_m3,"
-               "t12x_s,t2c_s,t_eddy_s,stokes,Re_p,nu_c_over_nu_t,conduction_W_per_m3\n");
-    for (int i = 0; i < o->n; ++i)
-        fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
-                   "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
-                p->r[i], p->r[i] / o->c->R, p->eps[i], p->U[i], p->V[i], p->T[i], p->Ps[i],
-                p->nu_s[i], p->kappa[i], p->mu_t[i], p->beta[i], p->Gr[i], p->Gr[i] / o->c->Gs,
-                p->prod[i], p->src[i], p->diss_coll[i], p->diss_drag[i], p->t12x[i],
-                isfinite(p->t2c[i]) ? p->t2c[i] : -1.0, isfinite(p->t_eddy[i]) ? p->t_eddy[i] : -1.0,
-                p->stokes[i], p->re_p[i], p->coll_ratio[i], p->cond[i]);
+    const int nc = ktc_riser_profile_count(), n = o->n;
+    double *cols = malloc((size_t)nc * (size_t)n * sizeof(double));
+    if (!cols)
+        return -1;
+    for (int k = 0; k < nc; ++k) {
+        fprintf(f, "%s%s", k ? "," : "", ktc_riser_profile_name(k));
+        if (ktc_riser_profile(o->s, k, cols + (size_t)k * (size_t)n, (size_t)n)) {
+            free(cols);
+            return -1;
+        }
+    }
+    fputc('\n', f);
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < nc; ++k)
+            fprintf(f, "%.10g%c", cols[(size_t)k * (size_t)n + (size_t)i], k + 1 < nc ? ',' : '\n');
+    free(cols);
     return ferror(f) ? -1 : 0;
 }
 
@@ -135,18 +138,12 @@ static void usage(FILE *f)
                "CASE_DIR holds riserDict (OpenFOAM syntax). Results: CASE_DIR/profiles.csv, summary.json\n");
 }
 
-static int load(const char *dir, int argc, char **argv, int first, riser_case *c, char *err,
+static int load(const char *dir, int argc, char **argv, int first, ktc_riser_case **c, char *err,
                 size_t errlen)
 {
-    static dict d;
     char path[1100];
     snprintf(path, sizeof path, "%s/riserDict", dir);
-    if (dict_read_file(&d, path, err, errlen))
-        return -1;
-    for (int i = first; i < argc; ++i)
-        if (dict_override(&d, argv[i], err, errlen))
-            return -1;
-    return case_from_dict(c, &d, err, errlen);
+    return ktc_riser_case_read(c, path, (const char *const *)argv + first, argc - first, err, errlen) ? -1 : 0;
 }
 
 static void remove_results(const char *dir)
@@ -158,34 +155,32 @@ static void remove_results(const char *dir)
     remove(p);
 }
 
-static int run_single(const char *dir, riser_case *c, int recommend, double recommend_tol)
+static int run_single(const char *dir, const ktc_riser_case *kc, int recommend, double recommend_tol)
 {
     char err[1024];
-    riser_solver *s = riser_create(c);
-    if (!s) {
-        fprintf(stderr, "riser1d: cannot allocate the solver for %d cells\n", c->cells);
+    ktc_riser *s;
+    if (ktc_riser_new(&s, kc, err, sizeof err)) {
+        fprintf(stderr, "riser1d: %s\n", err);
         return 2;
     }
-    riser_result r;
+    const riser_case *c = ktc_riser_internal_case(s);
     remove_results(dir); /* never leave a stale result that looks valid */
-    int st = riser_solve(s, c, &r);
-    int n;
-    const riser_profiles *p = riser_get_profiles(s, &n);
-    out_ctx o = {c, &r, p, n};
+    int st = ktc_riser_solve(s);
+    const riser_result r = *ktc_riser_internal_result(s);
+    out_ctx o = {c, &r, s, ktc_riser_ncells(s)};
     if (st || !r.converged) {
-        fprintf(stderr, "riser1d: no converged solution for Vs = %g m/s, Gs = %g kg/m2/s: %s (tried %s, %d Newton iterations, %.3g s)\n",
-                c->Vs, c->Gs, r.message, r.strategy, r.newton_iterations, r.wall_time_s);
+        fprintf(stderr, "riser1d: %s\n", ktc_riser_message(s));
         /* a summary that says converged: false, no profiles */
         if (write_atomic(dir, "summary.json", "tmp", write_summary, &o, err, sizeof err))
             fprintf(stderr, "riser1d: %s\n", err);
-        riser_free(s);
+        ktc_riser_free(s);
         return 3;
     }
     if (write_atomic(dir, "profiles.csv", "tmp", write_profiles, &o, err, sizeof err) ||
         write_atomic(dir, "summary.json", "tmp", write_summary, &o, err, sizeof err)) {
         fprintf(stderr, "riser1d: %s\n", err);
         remove_results(dir);
-        riser_free(s);
+        ktc_riser_free(s);
         return 4;
     }
     printf("riser1d: converged (%s) in %d Newton iterations, %.2f ms on %d cells\n", r.strategy,
@@ -234,7 +229,7 @@ static int run_single(const char *dir, riser_case *c, int recommend, double reco
             printf("recommended: full model (no reduced model with a stated bound below %.2g %%)\n",
                    100 * recommend_tol);
     }
-    riser_free(s);
+    ktc_riser_free(s);
     return 0;
 }
 
@@ -244,7 +239,7 @@ typedef struct arc_ctx {
     double prev_p, prev_dpdz;
 } arc_ctx;
 
-static void arc_point(const riser_branch_point *p, void *v)
+static void arc_point(const ktc_riser_branch_point *p, void *v)
 {
     arc_ctx *a = v;
     fprintf(a->f, "%.10g,%.10g,%.10g,%.6g,%d,%d\n", p->p, p->dpdz, p->mean_eps, p->dp_ds, p->newton_iterations,
@@ -263,8 +258,9 @@ static void arc_point(const riser_branch_point *p, void *v)
         fprintf(stderr, "\r  arclength point %d: p = %-10.5g dP/dz = %-10.1f", a->n, p->p, p->dpdz);
 }
 
-static int run_arclength(const char *dir, riser_case *c)
+static int run_arclength(const char *dir, const ktc_riser_case *kc)
 {
+    const riser_case *c = ktc_riser_case_internal(kc);
     int key = !strcmp(c->sweep_key, "operating.Gs") ? 1 : !strcmp(c->sweep_key, "operating.Vs") ? 2 : 0;
     if (!key) {
         fprintf(stderr, "riser1d: sweep.method arclength needs sweep.key operating.Gs or operating.Vs (got '%s')\n",
@@ -272,29 +268,31 @@ static int run_arclength(const char *dir, riser_case *c)
         return 1;
     }
     char err[1024];
-    riser_case c0 = *c;
-    if (case_set_number(&c0, c->sweep_key, c->sweep_from, err, sizeof err)) {
-        fprintf(stderr, "riser1d: %s\n", err);
+    ktc_riser *s;
+    if (ktc_riser_new(&s, kc, err, sizeof err))
+        return 2;
+    if (ktc_riser_set_number(s, c->sweep_key, c->sweep_from)) {
+        fprintf(stderr, "riser1d: sweep: %s\n", ktc_riser_message(s));
+        ktc_riser_free(s);
         return 1;
     }
-    riser_solver *s = riser_create(&c0);
-    if (!s)
-        return 2;
-    char path[1200], tmp[1300], msg[1024];
+    char path[1200], tmp[1300];
     snprintf(path, sizeof path, "%s/branch.csv", dir);
     snprintf(tmp, sizeof tmp, "%s/.branch.csv.tmp%ld", dir, (long)getpid());
     FILE *f = fopen(tmp, "w");
     if (!f) {
-        riser_free(s);
+        ktc_riser_free(s);
         return 4;
     }
     fprintf(f, "%s,dpdz_Pa_per_m,mean_eps,dp_ds,newton_iterations,turning_point\n", c->sweep_key);
     arc_ctx a = {f, 0, 0, isatty(2), 0.0, 0.0};
-    int n = riser_arclength(s, &c0, key, c->sweep_to, c->sweep_points, arc_point, &a, msg, sizeof msg);
+    int n = ktc_riser_arclength(s, c->sweep_key, c->sweep_to, c->sweep_points, arc_point, &a);
     if (a.tty)
         fprintf(stderr, "\n");
     fclose(f);
-    riser_free(s);
+    char msg[1500];
+    snprintf(msg, sizeof msg, "%s", ktc_riser_message(s));
+    ktc_riser_free(s);
     if (n < 0 || rename(tmp, path)) {
         remove(tmp);
         fprintf(stderr, "riser1d: arclength continuation failed: %s\n", msg);
@@ -305,10 +303,34 @@ static int run_arclength(const char *dir, riser_case *c)
     return 0;
 }
 
-static int run_sweep(const char *dir, riser_case *c)
+typedef struct sweep_ctx {
+    FILE *f;
+    const char *key;
+    int points, tty;
+    double total;
+} sweep_ctx;
+
+static int sweep_point(ktc_riser *s, int k, double v, int st, void *ctx)
 {
+    (void)st;
+    sweep_ctx *w = ctx;
+    const riser_result *r = ktc_riser_internal_result(s);
+    w->total += r->wall_time_s;
+    fprintf(w->f, "%.10g,%d,%.10g,%.10g,%.10g,%.10g,%d,%.6f,%s,\"%s\"\n", v, r->converged,
+            r->converged ? r->dpdz : NAN, r->converged ? r->mean_eps : NAN,
+            r->converged ? r->wall_shear_gas : NAN, r->converged ? r->wall_shear_solids : NAN,
+            r->newton_iterations, r->wall_time_s, r->strategy, r->message);
+    if (w->tty)
+        fprintf(stderr, "\r  sweep %3d/%d  %s = %-10.4g %s", k + 1, w->points, w->key, v,
+                r->converged ? "ok    " : "FAILED");
+    return 0;
+}
+
+static int run_sweep(const char *dir, const ktc_riser_case *kc)
+{
+    const riser_case *c = ktc_riser_case_internal(kc);
     if (c->sweep_arc)
-        return run_arclength(dir, c);
+        return run_arclength(dir, kc);
     char err[1024];
     if (c->sweep_log && !(c->sweep_from > 0 && c->sweep_to > 0)) {
         fprintf(stderr, "riser1d: sweep.spacing log needs sweep.from and sweep.to > 0 (got %g, %g)\n", c->sweep_from,
@@ -319,8 +341,8 @@ static int run_sweep(const char *dir, riser_case *c)
         fprintf(stderr, "riser1d: --sweep needs sweep.key (for example sweep.key=operating.Gs)\n");
         return 1;
     }
-    riser_solver *s = riser_create(c);
-    if (!s)
+    ktc_riser *s;
+    if (ktc_riser_new(&s, kc, err, sizeof err))
         return 2;
     char path[1200], tmp[1300];
     snprintf(path, sizeof path, "%s/sweep.csv", dir);
@@ -328,51 +350,31 @@ static int run_sweep(const char *dir, riser_case *c)
     FILE *f = fopen(tmp, "w");
     if (!f) {
         fprintf(stderr, "riser1d: %s: cannot write\n", tmp);
-        riser_free(s);
+        ktc_riser_free(s);
         return 4;
     }
     fprintf(f, "%s,converged,dpdz_Pa_per_m,mean_eps,wall_shear_gas_Pa,wall_shear_solids_Pa,newton_iterations,wall_time_s,strategy,message\n", c->sweep_key);
-    int nfail = 0;
-    double total = 0;
-    const int tty = isatty(2);
-    for (int k = 0; k < c->sweep_points; ++k) {
-        const double frac = c->sweep_points > 1 ? (double)k / (c->sweep_points - 1) : 0.0;
-        double v = c->sweep_log ? c->sweep_from * pow(c->sweep_to / c->sweep_from, frac)
-                                : c->sweep_from + (c->sweep_to - c->sweep_from) * frac;
-        riser_case ck = *c;
-        if (case_set_number(&ck, c->sweep_key, v, err, sizeof err)) {
-            fprintf(stderr, "riser1d: %s\n", err);
-            fclose(f);
-            remove(tmp);
-            riser_free(s);
-            return 1;
-        }
-        riser_result r;
-        int st = riser_solve(s, &ck, &r);
-        if (st) {
-            nfail++;
-            riser_reset(s); /* next point starts fresh */
-        }
-        total += r.wall_time_s;
-        fprintf(f, "%.10g,%d,%.10g,%.10g,%.10g,%.10g,%d,%.6f,%s,\"%s\"\n", v, r.converged,
-                r.converged ? r.dpdz : NAN, r.converged ? r.mean_eps : NAN,
-                r.converged ? r.wall_shear_gas : NAN, r.converged ? r.wall_shear_solids : NAN,
-                r.newton_iterations, r.wall_time_s, r.strategy, r.message);
-        if (tty)
-            fprintf(stderr, "\r  sweep %3d/%d  %s = %-10.4g %s", k + 1, c->sweep_points, c->sweep_key, v,
-                    r.converged ? "ok    " : "FAILED");
+    sweep_ctx w = {f, c->sweep_key, c->sweep_points, isatty(2), 0.0};
+    int nfail = ktc_riser_sweep(s, c->sweep_key, c->sweep_from, c->sweep_to, c->sweep_points, c->sweep_log,
+                                sweep_point, &w);
+    if (nfail < 0) {
+        fprintf(stderr, "riser1d: %s\n", ktc_riser_message(s));
+        fclose(f);
+        remove(tmp);
+        ktc_riser_free(s);
+        return nfail == -KTC_RISER_ENOMEM ? 2 : 1;
     }
-    if (tty)
+    if (w.tty)
         fprintf(stderr, "\n");
     fclose(f);
     if (rename(tmp, path)) {
         remove(tmp);
-        riser_free(s);
+        ktc_riser_free(s);
         return 4;
     }
     printf("riser1d: sweep of %s, %d points, %d failed, total solve time %.3f s -> %s\n", c->sweep_key,
-           c->sweep_points, nfail, total, path);
-    riser_free(s);
+           c->sweep_points, nfail, w.total, path);
+    ktc_riser_free(s);
     return nfail ? 3 : 0;
 }
 
@@ -397,11 +399,13 @@ int main(int argc, char **argv)
         return 1;
     }
     const char *dir = argv[sweep || recommend ? 2 : 1];
-    riser_case c;
+    ktc_riser_case *c;
     char err[1024];
     if (load(dir, argc, argv, sweep || recommend ? 3 : 2, &c, err, sizeof err)) {
         fprintf(stderr, "riser1d: %s\n", err);
         return 1;
     }
-    return sweep ? run_sweep(dir, &c) : run_single(dir, &c, recommend, 0.05);
+    int rc = sweep ? run_sweep(dir, c) : run_single(dir, c, recommend, 0.05);
+    ktc_riser_case_free(c);
+    return rc;
 }

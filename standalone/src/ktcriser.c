@@ -1,0 +1,808 @@
+/* libktcriser: the 1D riser solver (riser.h) behind an opaque-handle API
+ * (include/ktc/riser1d.h). A case is a dictionary of key=value entries, so
+ * that setting a key by name goes through the case reader (case.c) with its
+ * validation, messages and the cross-key rules applied after every key
+ * (model.reduced, gasInStresses). No global mutable state except GSL's error
+ * handler, switched off once (pthread_once). */
+#include "ktcriser_internal.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include <gsl/gsl_errno.h>
+
+#define MSG_LEN 1600
+
+struct ktc_riser_case {
+    dict *d;       /* the entries set (validated), line 0 */
+    riser_case c;  /* the case built from d; valid when complete */
+    int complete;  /* required keys present and the whole case valid */
+    char msg[MSG_LEN];
+};
+
+struct ktc_riser {
+    ktc_riser_case *kc;
+    riser_solver *rs;
+    riser_case grid; /* the case rs was created for */
+    riser_result res;
+    int have_result, have_profiles, warm;
+    char msg[MSG_LEN];
+};
+
+/* ---------------------------------------------------------------- basics */
+
+static pthread_once_t init_once = PTHREAD_ONCE_INIT;
+static void init_gsl(void) { gsl_set_error_handler_off(); }
+void ktc_riser_init(void) { pthread_once(&init_once, init_gsl); }
+
+const char *ktc_riser_version(void) { return "0.1.0"; }
+
+const char *ktc_riser_status_name(int st)
+{
+    static const char *const names[] = {"KTC_RISER_OK",     "KTC_RISER_EINVAL",    "KTC_RISER_EIO",
+                                        "KTC_RISER_ENOCONV", "KTC_RISER_ENOMEM",   "KTC_RISER_ENORESULT",
+                                        "KTC_RISER_ESIZE",  "KTC_RISER_ESTOPPED"};
+    if (st < 0)
+        st = -st;
+    return st < (int)(sizeof names / sizeof names[0]) ? names[st] : "KTC_RISER_UNKNOWN";
+}
+
+static void put(char *dst, size_t n, const char *src)
+{
+    if (dst && n)
+        snprintf(dst, n, "%s", src);
+}
+
+/* the case reader names overrides "command line"; through the API the caller
+ * knows where the key came from */
+static void strip_location(char *m)
+{
+    static const char *const pre[] = {"command line: ", "case: "};
+    for (size_t k = 0; k < sizeof pre / sizeof pre[0]; ++k) {
+        size_t l = strlen(pre[k]);
+        if (!strncmp(m, pre[k], l))
+            memmove(m, m + l, strlen(m + l) + 1);
+    }
+}
+
+static dict *dict_new(void)
+{
+    dict *d = malloc(sizeof *d);
+    if (d) {
+        d->n = 0;
+        snprintf(d->file, sizeof d->file, "case");
+    }
+    return d;
+}
+
+/* ------------------------------------------------------------------- keys */
+
+int ktc_riser_key_count(void) { return (int)case_key_count(); }
+
+int ktc_riser_key_info(int i, const char **name, const char **type, const char **def, char *range, size_t rangelen,
+                       const char **help)
+{
+    if (i < 0 || case_key_info((size_t)i, name, type, def, range, rangelen, help))
+        return KTC_RISER_EINVAL;
+    return KTC_RISER_OK;
+}
+
+static int key_index(const char *key)
+{
+    const int n = ktc_riser_key_count();
+    for (int i = 0; i < n; ++i) {
+        const char *k;
+        case_key_info((size_t)i, &k, NULL, NULL, NULL, 0, NULL);
+        if (!strcmp(k, key))
+            return i;
+    }
+    return -1;
+}
+
+/* ------------------------------------------------------------------- case */
+
+static int has_required(const dict *d)
+{
+    const int n = ktc_riser_key_count();
+    for (int i = 0; i < n; ++i) {
+        const char *k, *def;
+        case_key_info((size_t)i, &k, NULL, &def, NULL, 0, NULL);
+        if (!def && !dict_find((dict *)d, k))
+            return 0;
+    }
+    return 1;
+}
+
+/* rebuild kc->c from kc->d; 0 or -1 with the message in err */
+static int rebuild(ktc_riser_case *kc, char *err, size_t errlen)
+{
+    riser_case c;
+    if (case_from_dict(&c, kc->d, err, errlen)) {
+        strip_location(err);
+        return -1;
+    }
+    kc->c = c;
+    kc->complete = 1;
+    return 0;
+}
+
+int ktc_riser_case_new(ktc_riser_case **out)
+{
+    ktc_riser_init();
+    *out = NULL;
+    ktc_riser_case *kc = calloc(1, sizeof *kc);
+    if (!kc)
+        return KTC_RISER_ENOMEM;
+    kc->d = dict_new();
+    if (!kc->d) {
+        free(kc);
+        return KTC_RISER_ENOMEM;
+    }
+    *out = kc;
+    return KTC_RISER_OK;
+}
+
+int ktc_riser_case_read(ktc_riser_case **out, const char *path, const char *const *overrides, int n, char *err,
+                        size_t errlen)
+{
+    char e[1024] = "", file[1100];
+    *out = NULL;
+    if (!path) {
+        put(err, errlen, "no case path given");
+        return KTC_RISER_EINVAL;
+    }
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+        snprintf(file, sizeof file, "%s/riserDict", path);
+    else
+        snprintf(file, sizeof file, "%s", path);
+    ktc_riser_case *kc;
+    if (ktc_riser_case_new(&kc))
+        return KTC_RISER_ENOMEM;
+    if (dict_read_file(kc->d, file, e, sizeof e)) {
+        put(err, errlen, e);
+        ktc_riser_case_free(kc);
+        return KTC_RISER_EIO;
+    }
+    for (int i = 0; i < n; ++i)
+        if (dict_override(kc->d, overrides[i], e, sizeof e)) {
+            put(err, errlen, e);
+            ktc_riser_case_free(kc);
+            return KTC_RISER_EINVAL;
+        }
+    riser_case c;
+    if (case_from_dict(&c, kc->d, e, sizeof e)) {
+        put(err, errlen, e); /* riser1d's message: file:line or "command line" */
+        ktc_riser_case_free(kc);
+        return KTC_RISER_EINVAL;
+    }
+    kc->c = c;
+    kc->complete = 1;
+    /* from now on the entries are ours: messages name no file line */
+    for (size_t i = 0; i < kc->d->n; ++i)
+        kc->d->e[i].line = 0;
+    snprintf(kc->d->file, sizeof kc->d->file, "case");
+    *out = kc;
+    return KTC_RISER_OK;
+}
+
+int ktc_riser_case_copy(ktc_riser_case **out, const ktc_riser_case *c)
+{
+    *out = NULL;
+    ktc_riser_case *kc = calloc(1, sizeof *kc);
+    if (!kc)
+        return KTC_RISER_ENOMEM;
+    *kc = *c;
+    kc->d = malloc(sizeof *kc->d);
+    if (!kc->d) {
+        free(kc);
+        return KTC_RISER_ENOMEM;
+    }
+    memcpy(kc->d, c->d, offsetof(dict, e) + c->d->n * sizeof(dict_entry));
+    *out = kc;
+    return KTC_RISER_OK;
+}
+
+void ktc_riser_case_free(ktc_riser_case *c)
+{
+    if (!c)
+        return;
+    free(c->d);
+    free(c);
+}
+
+int ktc_riser_case_set(ktc_riser_case *kc, const char *key, const char *value)
+{
+    kc->msg[0] = 0;
+    if (!key || !value || !key[0] || strchr(key, '=') || strlen(key) >= DICT_MAX_KEY) {
+        snprintf(kc->msg, sizeof kc->msg, "'%.200s' is not a case key", key ? key : "(null)");
+        return KTC_RISER_EINVAL;
+    }
+    char kv[DICT_MAX_KEY + DICT_MAX_VALUE + 2];
+    if (strlen(value) >= DICT_MAX_VALUE || !value[0]) {
+        snprintf(kc->msg, sizeof kc->msg, "key '%s': %s value", key, value[0] ? "too long a" : "empty");
+        return KTC_RISER_EINVAL;
+    }
+    snprintf(kv, sizeof kv, "%s=%s", key, value);
+    /* 1. the key on its own, with stand-ins for the required keys, so that
+     *    the message is about this key even while the case is incomplete */
+    dict *t = dict_new();
+    if (!t)
+        return KTC_RISER_ENOMEM;
+    char err[1024];
+    int bad = dict_override(t, kv, err, sizeof err);
+    if (!bad && strcmp(key, "operating.Vs"))
+        bad = dict_override(t, "operating.Vs=10", err, sizeof err);
+    if (!bad && strcmp(key, "operating.Gs"))
+        bad = dict_override(t, "operating.Gs=300", err, sizeof err);
+    riser_case tc;
+    if (!bad && case_from_dict(&tc, t, err, sizeof err))
+        bad = 1;
+    free(t);
+    if (bad) {
+        strip_location(err);
+        snprintf(kc->msg, sizeof kc->msg, "%s", err);
+        return KTC_RISER_EINVAL;
+    }
+    /* 2. into the case; the whole case again once it is complete */
+    dict_entry *e = dict_find(kc->d, key), old;
+    const int existed = e != NULL;
+    if (e)
+        old = *e;
+    if (dict_override(kc->d, kv, err, sizeof err)) {
+        strip_location(err);
+        snprintf(kc->msg, sizeof kc->msg, "%s", err);
+        return KTC_RISER_EINVAL;
+    }
+    if (has_required(kc->d) && rebuild(kc, err, sizeof err)) {
+        if (existed)
+            *dict_find(kc->d, key) = old;
+        else
+            kc->d->n--; /* dict_override appended it */
+        snprintf(kc->msg, sizeof kc->msg, "%s", err);
+        if (has_required(kc->d))
+            rebuild(kc, err, sizeof err);
+        return KTC_RISER_EINVAL;
+    }
+    if (!has_required(kc->d))
+        kc->complete = 0;
+    return KTC_RISER_OK;
+}
+
+int ktc_riser_case_set_number(ktc_riser_case *kc, const char *key, double v)
+{
+    char buf[64];
+    snprintf(buf, sizeof buf, "%.17g", v);
+    return ktc_riser_case_set(kc, key, buf);
+}
+
+int ktc_riser_case_unset(ktc_riser_case *kc, const char *key)
+{
+    kc->msg[0] = 0;
+    if (!key || key_index(key) < 0) {
+        snprintf(kc->msg, sizeof kc->msg, "'%.200s' is not a case key", key ? key : "(null)");
+        return KTC_RISER_EINVAL;
+    }
+    dict_entry *e = dict_find(kc->d, key);
+    if (e) {
+        size_t i = (size_t)(e - kc->d->e);
+        memmove(e, e + 1, (kc->d->n - i - 1) * sizeof *e);
+        kc->d->n--;
+    }
+    char err[1024];
+    if (has_required(kc->d))
+        rebuild(kc, err, sizeof err);
+    else
+        kc->complete = 0;
+    return KTC_RISER_OK;
+}
+
+int ktc_riser_case_get(const ktc_riser_case *kc, const char *key, char *buf, size_t len)
+{
+    int i = key ? key_index(key) : -1;
+    if (i < 0)
+        return KTC_RISER_EINVAL;
+    const dict_entry *e = dict_find(kc->d, key);
+    const char *def;
+    case_key_info((size_t)i, NULL, NULL, &def, NULL, 0, NULL);
+    const char *v = e ? e->value : def ? def : "";
+    if (!buf || len == 0)
+        return KTC_RISER_ESIZE;
+    int w = snprintf(buf, len, "%s", v);
+    return (size_t)w >= len ? KTC_RISER_ESIZE : KTC_RISER_OK;
+}
+
+int ktc_riser_case_check(ktc_riser_case *kc)
+{
+    char err[1024];
+    kc->msg[0] = 0;
+    if (rebuild(kc, err, sizeof err)) {
+        snprintf(kc->msg, sizeof kc->msg, "%s", err);
+        return KTC_RISER_EINVAL;
+    }
+    return KTC_RISER_OK;
+}
+
+const char *ktc_riser_case_message(const ktc_riser_case *c) { return c->msg; }
+
+const riser_case *ktc_riser_case_internal(const ktc_riser_case *c) { return c->complete ? &c->c : NULL; }
+
+/* ----------------------------------------------------------------- solver */
+
+static int same_grid(const riser_case *a, const riser_case *b)
+{
+    return a->geometry == b->geometry && a->R == b->R && a->cells == b->cells && a->clustering == b->clustering;
+}
+
+/* a fresh riser_solver for the current case (cold start) */
+static int recreate(ktc_riser *s)
+{
+    riser_free(s->rs);
+    s->rs = riser_create(&s->kc->c);
+    s->warm = 0;
+    s->have_profiles = 0;
+    if (!s->rs) {
+        snprintf(s->msg, sizeof s->msg, "cannot allocate the solver for %d cells", s->kc->c.cells);
+        return KTC_RISER_ENOMEM;
+    }
+    s->grid = s->kc->c;
+    return KTC_RISER_OK;
+}
+
+int ktc_riser_new(ktc_riser **out, const ktc_riser_case *c, char *err, size_t errlen)
+{
+    ktc_riser_init();
+    *out = NULL;
+    ktc_riser *s = calloc(1, sizeof *s);
+    if (!s)
+        return KTC_RISER_ENOMEM;
+    if (ktc_riser_case_copy(&s->kc, c)) {
+        free(s);
+        return KTC_RISER_ENOMEM;
+    }
+    int st = ktc_riser_case_check(s->kc);
+    if (st) {
+        put(err, errlen, s->kc->msg);
+        ktc_riser_free(s);
+        return st;
+    }
+    st = recreate(s);
+    if (st) {
+        put(err, errlen, s->msg);
+        ktc_riser_free(s);
+        return st;
+    }
+    *out = s;
+    return KTC_RISER_OK;
+}
+
+void ktc_riser_free(ktc_riser *s)
+{
+    if (!s)
+        return;
+    riser_free(s->rs);
+    ktc_riser_case_free(s->kc);
+    free(s);
+}
+
+const ktc_riser_case *ktc_riser_get_case(const ktc_riser *s) { return s->kc; }
+
+int ktc_riser_set(ktc_riser *s, const char *key, const char *value)
+{
+    s->msg[0] = 0;
+    int st = ktc_riser_case_set(s->kc, key, value);
+    if (st) {
+        snprintf(s->msg, sizeof s->msg, "%s", s->kc->msg);
+        return st;
+    }
+    if (!same_grid(&s->kc->c, &s->grid))
+        s->warm = 0; /* a new grid: the next solve starts cold on it */
+    return KTC_RISER_OK;
+}
+
+int ktc_riser_set_number(ktc_riser *s, const char *key, double v)
+{
+    char buf[64];
+    snprintf(buf, sizeof buf, "%.17g", v);
+    return ktc_riser_set(s, key, buf);
+}
+
+/* one solve; fresh: a cold start gets a new riser_solver for the current case
+ * (else the built-in guess of the last case solved, as riser1d's sweeps do) */
+static int solve(ktc_riser *s, int fresh)
+{
+    if ((!s->warm && fresh) || !same_grid(&s->kc->c, &s->grid) || !s->rs) {
+        int st = recreate(s);
+        if (st)
+            return st;
+    }
+    int st = riser_solve(s->rs, &s->kc->c, &s->res);
+    s->have_result = 1;
+    if (st) {
+        s->have_profiles = 0;
+        s->warm = 0;
+        riser_reset(s->rs); /* the next solve starts fresh */
+        snprintf(s->msg, sizeof s->msg, "no converged solution for Vs = %g m/s, Gs = %g kg/m2/s: %s (tried %s, %d "
+                 "Newton iterations, %.3g s)", s->kc->c.Vs, s->kc->c.Gs, s->res.message, s->res.strategy,
+                 s->res.newton_iterations, s->res.wall_time_s);
+        return KTC_RISER_ENOCONV;
+    }
+    s->have_profiles = 1;
+    s->warm = 1;
+    snprintf(s->msg, sizeof s->msg, "%s", s->res.message);
+    return KTC_RISER_OK;
+}
+
+int ktc_riser_solve(ktc_riser *s)
+{
+    s->msg[0] = 0;
+    return solve(s, 1);
+}
+
+int ktc_riser_continue(ktc_riser *s, const char *key, double value)
+{
+    int st = ktc_riser_set_number(s, key, value);
+    return st ? st : ktc_riser_solve(s);
+}
+
+void ktc_riser_reset(ktc_riser *s)
+{
+    s->warm = 0;
+    if (s->rs)
+        riser_reset(s->rs);
+}
+
+int ktc_riser_sweep(ktc_riser *s, const char *key, double from, double to, int points, int log_spacing,
+                    ktc_riser_sweep_cb cb, void *ctx)
+{
+    s->msg[0] = 0;
+    int ki = key ? key_index(key) : -1;
+    const char *type = "";
+    if (ki >= 0)
+        case_key_info((size_t)ki, NULL, &type, NULL, NULL, 0, NULL);
+    if (ki < 0 || strcmp(type, "number")) {
+        snprintf(s->msg, sizeof s->msg, "sweep: '%.200s' is not a numeric key", key ? key : "(null)");
+        return -KTC_RISER_EINVAL;
+    }
+    if (points < 1) {
+        snprintf(s->msg, sizeof s->msg, "sweep: points = %d must be >= 1", points);
+        return -KTC_RISER_EINVAL;
+    }
+    if (log_spacing && !(from > 0 && to > 0)) {
+        snprintf(s->msg, sizeof s->msg, "sweep.spacing log needs sweep.from and sweep.to > 0 (got %g, %g)", from, to);
+        return -KTC_RISER_EINVAL;
+    }
+    int nfail = 0;
+    for (int k = 0; k < points; ++k) {
+        const double frac = points > 1 ? (double)k / (points - 1) : 0.0;
+        const double v = log_spacing ? from * pow(to / from, frac) : from + (to - from) * frac;
+        if (ktc_riser_set_number(s, key, v)) {
+            char tmp[MSG_LEN];
+            snprintf(tmp, sizeof tmp, "sweep: %.1300s", s->msg);
+            snprintf(s->msg, sizeof s->msg, "%s", tmp);
+            return -KTC_RISER_EINVAL;
+        }
+        int st = solve(s, 0);
+        if (st == KTC_RISER_ENOMEM)
+            return -st;
+        nfail += st != 0;
+        if (cb && cb(s, k, v, st, ctx))
+            return -KTC_RISER_ESTOPPED;
+    }
+    return nfail;
+}
+
+typedef struct arc_tramp {
+    ktc_riser_branch_cb cb;
+    void *ctx;
+} arc_tramp;
+
+static void arc_point(const riser_branch_point *p, void *v)
+{
+    const arc_tramp *a = v;
+    ktc_riser_branch_point q = {p->p, p->dpdz, p->mean_eps, p->dp_ds, p->newton_iterations, p->turning};
+    if (a->cb)
+        a->cb(&q, a->ctx);
+}
+
+int ktc_riser_arclength(ktc_riser *s, const char *key, double p_end, int max_points, ktc_riser_branch_cb cb,
+                        void *ctx)
+{
+    s->msg[0] = 0;
+    const int k = key && !strcmp(key, "operating.Gs") ? 1 : key && !strcmp(key, "operating.Vs") ? 2 : 0;
+    if (!k) {
+        snprintf(s->msg, sizeof s->msg, "sweep.method arclength needs sweep.key operating.Gs or operating.Vs (got '%.200s')",
+                 key ? key : "(null)");
+        return -KTC_RISER_EINVAL;
+    }
+    if (max_points < 2) {
+        snprintf(s->msg, sizeof s->msg, "arclength: max_points = %d must be >= 2", max_points);
+        return -KTC_RISER_EINVAL;
+    }
+    if (!s->warm || !same_grid(&s->kc->c, &s->grid)) {
+        int st = recreate(s);
+        if (st)
+            return -st;
+    }
+    arc_tramp a = {cb, ctx};
+    char msg[1024];
+    int n = riser_arclength(s->rs, &s->kc->c, k, p_end, max_points, arc_point, &a, msg, sizeof msg);
+    snprintf(s->msg, sizeof s->msg, "%s", msg);
+    /* the state is the last branch point, with the continuation parameter set */
+    s->warm = 0;
+    s->have_profiles = 0;
+    s->have_result = 0;
+    riser_reset(s->rs);
+    return n < 0 ? -KTC_RISER_ENOCONV : n;
+}
+
+const char *ktc_riser_message(const ktc_riser *s) { return s->msg; }
+const char *ktc_riser_strategy(const ktc_riser *s) { return s->have_result ? s->res.strategy : ""; }
+int ktc_riser_ncells(const ktc_riser *s) { return s->kc->c.cells; }
+
+const riser_case *ktc_riser_internal_case(const ktc_riser *s) { return &s->kc->c; }
+const riser_result *ktc_riser_internal_result(const ktc_riser *s) { return s->have_result ? &s->res : NULL; }
+
+/* --------------------------------------------------------------- profiles */
+
+typedef double (*col_fn)(const riser_profiles *p, const riser_case *c, int i);
+
+#define FIELD(f)                                                                                                 \
+    static double col_##f(const riser_profiles *p, const riser_case *c, int i)                                 \
+    {                                                                                                          \
+        (void)c;                                                                                               \
+        return p->f[i];                                                                                        \
+    }
+FIELD(r)
+FIELD(eps)
+FIELD(U)
+FIELD(V)
+FIELD(T)
+FIELD(Ps)
+FIELD(nu_s)
+FIELD(kappa)
+FIELD(mu_t)
+FIELD(beta)
+FIELD(Gr)
+FIELD(prod)
+FIELD(src)
+FIELD(diss_coll)
+FIELD(diss_drag)
+FIELD(t12x)
+FIELD(stokes)
+FIELD(re_p)
+FIELD(coll_ratio)
+FIELD(cond)
+static double col_r_over_R(const riser_profiles *p, const riser_case *c, int i) { return p->r[i] / c->R; }
+static double col_Gr_over_Gs(const riser_profiles *p, const riser_case *c, int i) { return p->Gr[i] / c->Gs; }
+static double col_t2c(const riser_profiles *p, const riser_case *c, int i)
+{
+    (void)c;
+    return isfinite(p->t2c[i]) ? p->t2c[i] : -1.0;
+}
+static double col_t_eddy(const riser_profiles *p, const riser_case *c, int i)
+{
+    (void)c;
+    return isfinite(p->t_eddy[i]) ? p->t_eddy[i] : -1.0;
+}
+
+typedef struct col_spec {
+    const char *name, *shortname, *unit, *help;
+    col_fn f;
+} col_spec;
+
+/* the columns of profiles.csv, in its order */
+static const col_spec COLS[] = {
+    {"r_m", "r", "m", "radius of the cell centre", col_r},
+    {"r_over_R", "r_over_R", "-", "radius over the pipe radius", col_r_over_R},
+    {"eps", "eps", "-", "solids volume fraction", col_eps},
+    {"U_m_per_s", "U", "m/s", "gas axial velocity", col_U},
+    {"V_m_per_s", "V", "m/s", "solids axial velocity", col_V},
+    {"T_m2_per_s2", "T", "m2/s2", "granular temperature", col_T},
+    {"Ps_Pa", "Ps", "Pa", "particle pressure", col_Ps},
+    {"nu_s_m2_per_s", "nu_s", "m2/s", "solids kinematic viscosity", col_nu_s},
+    {"kappa_m2_per_s", "kappa", "m2/s", "granular conductivity (kinematic)", col_kappa},
+    {"mu_t_Pa_s", "mu_t", "Pa s", "gas eddy viscosity (with psi)", col_mu_t},
+    {"beta_kg_per_m3_s", "beta", "kg/m3/s", "drag coefficient", col_beta},
+    {"Gr_kg_per_m2_s", "Gr", "kg/m2/s", "local solids mass flux rho_s eps V", col_Gr},
+    {"Gr_over_Gs", "Gr_over_Gs", "-", "local solids flux over G_s", col_Gr_over_Gs},
+    {"shear_production_W_per_m3", "shear_production", "W/m3", "shear production of granular energy", col_prod},
+    {"gas_source_W_per_m3", "gas_source", "W/m3", "gas-turbulence source of granular energy", col_src},
+    {"collisional_dissipation_W_per_m3", "collisional_dissipation", "W/m3", "inelastic collisional dissipation",
+     col_diss_coll},
+    {"drag_dissipation_W_per_m3", "drag_dissipation", "W/m3", "drag dissipation 3 beta T", col_diss_drag},
+    {"t12x_s", "t12x", "s", "particle relaxation time t12_x", col_t12x},
+    {"t2c_s", "t2c", "s", "time between collisions t2_c (-1: infinite)", col_t2c},
+    {"t_eddy_s", "t_eddy", "s", "eddy time 1/|dV/dr| (-1: infinite)", col_t_eddy},
+    {"stokes", "stokes", "-", "Stokes number t12_x / t_eddy", col_stokes},
+    {"Re_p", "Re_p", "-", "particle Reynolds number", col_re_p},
+    {"nu_c_over_nu_t", "nu_c_over_nu_t", "-", "collisional over kinetic viscosity", col_coll_ratio},
+    {"conduction_W_per_m3", "conduction", "W/m3", "conduction of granular energy", col_cond},
+};
+#define NCOLS ((int)(sizeof COLS / sizeof COLS[0]))
+
+int ktc_riser_profile_count(void) { return NCOLS; }
+const char *ktc_riser_profile_name(int i) { return i >= 0 && i < NCOLS ? COLS[i].name : NULL; }
+
+int ktc_riser_profile_info(int i, const char **name, const char **shortname, const char **unit, const char **help)
+{
+    if (i < 0 || i >= NCOLS)
+        return KTC_RISER_EINVAL;
+    if (name)
+        *name = COLS[i].name;
+    if (shortname)
+        *shortname = COLS[i].shortname;
+    if (unit)
+        *unit = COLS[i].unit;
+    if (help)
+        *help = COLS[i].help;
+    return KTC_RISER_OK;
+}
+
+int ktc_riser_profile_index(const char *name)
+{
+    for (int i = 0; name && i < NCOLS; ++i)
+        if (!strcmp(COLS[i].name, name) || !strcmp(COLS[i].shortname, name))
+            return i;
+    return -1;
+}
+
+int ktc_riser_profile(const ktc_riser *s, int i, double *out, size_t n)
+{
+    if (i < 0 || i >= NCOLS || !out)
+        return KTC_RISER_EINVAL;
+    if (!s->have_profiles)
+        return KTC_RISER_ENORESULT;
+    int N;
+    const riser_profiles *p = riser_get_profiles(s->rs, &N);
+    if (n < (size_t)N)
+        return KTC_RISER_ESIZE;
+    for (int k = 0; k < N; ++k)
+        out[k] = COLS[i].f(p, &s->kc->c, k);
+    return KTC_RISER_OK;
+}
+
+int ktc_riser_profile_by_name(const ktc_riser *s, const char *name, double *out, size_t n)
+{
+    return ktc_riser_profile(s, ktc_riser_profile_index(name), out, n);
+}
+
+/* ---------------------------------------------------------------- summary */
+
+typedef enum { S_RD, S_RI, S_CD, S_CI } sum_kind;
+
+typedef struct sum_spec {
+    const char *name, *shortname, *unit, *help;
+    sum_kind kind;
+    size_t off;
+} sum_spec;
+
+#define RD(f) S_RD, offsetof(riser_result, f)
+#define RI(f) S_RI, offsetof(riser_result, f)
+#define CD(f) S_CD, offsetof(riser_case, f)
+#define CI(f) S_CI, offsetof(riser_case, f)
+
+/* the numeric entries of summary.json, in its order */
+static const sum_spec SUMS[] = {
+    {"converged", "converged", "-", "1 if converged", RI(converged)},
+    {"dpdz_Pa_per_m", "dpdz", "Pa/m", "pressure drop per length -dP/dz", RD(dpdz)},
+    {"mean_solids_fraction", "mean_eps", "-", "area-mean solids fraction", RD(mean_eps)},
+    {"flux_error_solids_rel", "flux_error_solids", "-", "relative error of the solids flux", RD(flux_error_solids)},
+    {"flux_error_gas_rel", "flux_error_gas", "-", "relative error of the gas flux", RD(flux_error_gas)},
+    {"max_scaled_residual", "max_scaled_residual", "-", "max scaled residual", RD(max_scaled_residual)},
+    {"newton_iterations", "newton_iterations", "-", "Newton iterations", RI(newton_iterations)},
+    {"jacobians", "jacobians", "-", "Jacobian evaluations", RI(jacobians)},
+    {"cells", "cells", "-", "radial cells", CI(cells)},
+    {"wall_time_s", "wall_time", "s", "wall time of the solve", RD(wall_time_s)},
+    {"particle_pressure_Pa", "particle_pressure", "Pa", "particle pressure level P0", RD(P0)},
+    {"u_tau_m_per_s", "u_tau", "m/s", "gas friction velocity", RD(u_tau)},
+    {"wall_shear_gas_Pa", "wall_shear_gas", "Pa", "gas wall shear stress", RD(wall_shear_gas)},
+    {"wall_shear_solids_Pa", "wall_shear_solids", "Pa", "solids wall shear stress", RD(wall_shear_solids)},
+    {"energy_balance_W_per_m.shear_production", "energy_balance.shear_production", "W/m",
+     "integrated shear production (pipe: per radian)", RD(energy_production)},
+    {"energy_balance_W_per_m.gas_source", "energy_balance.gas_source", "W/m", "integrated gas-turbulence source",
+     RD(energy_source)},
+    {"energy_balance_W_per_m.collisional_dissipation", "energy_balance.collisional_dissipation", "W/m",
+     "integrated collisional dissipation", RD(energy_diss_coll)},
+    {"energy_balance_W_per_m.drag_dissipation", "energy_balance.drag_dissipation", "W/m",
+     "integrated drag dissipation", RD(energy_diss_drag)},
+    {"energy_balance_W_per_m.wall_flux_in", "energy_balance.wall_flux_in", "W/m", "granular energy flux in at the wall",
+     RD(energy_wall_flux)},
+    {"energy_balance_W_per_m.relative_imbalance", "energy_balance.relative_imbalance", "-",
+     "relative imbalance of the energy balance", RD(energy_imbalance)},
+    {"energy_balance_W_per_m.imbalance_bound_from_tolerance", "energy_balance.imbalance_bound_from_tolerance", "-",
+     "imbalance bound implied by the tolerance", RD(energy_imbalance_bound)},
+    {"regime.t2c_over_t12x_median", "regime.t2c_over_t12x_median", "-", "median t2_c / t12_x",
+     RD(t2c_over_t12x_median)},
+    {"regime.t2c_over_t12x_max", "regime.t2c_over_t12x_max", "-", "max t2_c / t12_x", RD(t2c_over_t12x_max)},
+    {"regime.stokes_median", "regime.stokes_median", "-", "median Stokes number", RD(stokes_median)},
+    {"regime.stokes_max", "regime.stokes_max", "-", "max Stokes number", RD(stokes_max)},
+    {"regime.Re_p_max", "regime.Re_p_max", "-", "max particle Reynolds number", RD(re_p_max)},
+    {"regime.nu_c_over_nu_t_median", "regime.nu_c_over_nu_t_median", "-", "median nu_c / nu_t",
+     RD(coll_ratio_median)},
+    {"regime.share_gas_in_stresses", "regime.share_gas_in_stresses", "-", "share of the gas in the stresses",
+     RD(share_gas_in_stresses)},
+    {"regime.share_collisional_viscosity", "regime.share_collisional_viscosity", "-",
+     "share of the collisional viscosity", RD(share_collisional_viscosity)},
+    {"regime.share_conduction", "regime.share_conduction", "-", "share of conduction in the energy balance",
+     RD(share_conduction)},
+    {"regime.share_gas_source", "regime.share_gas_source", "-", "share of the gas source in the production",
+     RD(share_gas_source)},
+    {"operating.Vs", "Vs", "m/s", "superficial gas velocity", CD(Vs)},
+    {"operating.Gs", "Gs", "kg/m2/s", "solids mass flux", CD(Gs)},
+};
+#define NSUMS ((int)(sizeof SUMS / sizeof SUMS[0]))
+
+int ktc_riser_summary_count(void) { return NSUMS; }
+const char *ktc_riser_summary_name(int i) { return i >= 0 && i < NSUMS ? SUMS[i].name : NULL; }
+
+int ktc_riser_summary_info(int i, const char **name, const char **shortname, const char **unit, const char **help)
+{
+    if (i < 0 || i >= NSUMS)
+        return KTC_RISER_EINVAL;
+    if (name)
+        *name = SUMS[i].name;
+    if (shortname)
+        *shortname = SUMS[i].shortname;
+    if (unit)
+        *unit = SUMS[i].unit;
+    if (help)
+        *help = SUMS[i].help;
+    return KTC_RISER_OK;
+}
+
+int ktc_riser_summary_index(const char *name)
+{
+    for (int i = 0; name && i < NSUMS; ++i)
+        if (!strcmp(SUMS[i].name, name) || !strcmp(SUMS[i].shortname, name))
+            return i;
+    return -1;
+}
+
+static double sum_value(const ktc_riser *s, int i)
+{
+    const sum_spec *q = &SUMS[i];
+    const char *base = q->kind == S_RD || q->kind == S_RI ? (const char *)&s->res : (const char *)&s->kc->c;
+    double v;
+    if (q->kind == S_RD || q->kind == S_CD)
+        memcpy(&v, base + q->off, sizeof v);
+    else {
+        int iv;
+        memcpy(&iv, base + q->off, sizeof iv);
+        v = iv;
+    }
+    return v;
+}
+
+int ktc_riser_summary(const ktc_riser *s, int i, double *v)
+{
+    if (i < 0 || i >= NSUMS || !v)
+        return KTC_RISER_EINVAL;
+    if (!s->have_result)
+        return KTC_RISER_ENORESULT;
+    *v = sum_value(s, i);
+    return KTC_RISER_OK;
+}
+
+int ktc_riser_summary_by_name(const ktc_riser *s, const char *name, double *v)
+{
+    return ktc_riser_summary(s, ktc_riser_summary_index(name), v);
+}
+
+int ktc_riser_summary_all(const ktc_riser *s, double *out, size_t n)
+{
+    if (!out)
+        return KTC_RISER_EINVAL;
+    if (!s->have_result)
+        return KTC_RISER_ENORESULT;
+    if (n < (size_t)NSUMS)
+        return KTC_RISER_ESIZE;
+    for (int i = 0; i < NSUMS; ++i)
+        out[i] = sum_value(s, i);
+    return KTC_RISER_OK;
+}
