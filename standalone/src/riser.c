@@ -580,9 +580,9 @@ static int jacobian(riser_solver *s, const double *x, const double *F, const dou
     }
     if (s->skip_factor)
         return KTC_OK;
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    /* GSL's error handler is off process-wide (ktc_riser_init): toggling it
+     * here would race with other threads */
     int gst = gsl_linalg_LU_band_decomp((size_t)n, LB, UB, s->AB, s->piv);
-    gsl_set_error_handler(old);
     return gst ? KTC_ESINGULAR : KTC_OK;
 }
 
@@ -590,8 +590,7 @@ static int jacobian(riser_solver *s, const double *x, const double *F, const dou
 static int bordered_solve(riser_solver *s, const double *F, double *dx)
 {
     const int n = s->n;
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
-    int st = 0;
+    int st = 0; /* GSL's error handler is off (ktc_riser_init): failures are statuses */
     gsl_vector_view y = gsl_vector_view_array(dx, (size_t)n);
     for (int i = 0; i < n; ++i)
         dx[i] = -F[i];
@@ -624,7 +623,6 @@ static int bordered_solve(riser_solver *s, const double *F, double *dx)
     gsl_vector_view rv = gsl_vector_view_array(rhs, RISER_NG);
     st |= gsl_linalg_LU_decomp(s->Sm, s->perm, &sign);
     st |= gsl_linalg_LU_svx(s->Sm, s->perm, &rv.vector);
-    gsl_set_error_handler(old);
     for (int g = 0; g < RISER_NG; ++g)
         dx[n + g] = rhs[g];
     for (int i = 0; i < n; ++i)

@@ -41,7 +41,9 @@ typedef struct riser_result {
 
 typedef struct riser_solver riser_solver;
 
-/* Allocate for a case; NULL on bad grid. */
+/* Allocate for a case; NULL on bad grid. GSL's error handler must be off
+ * (gsl_set_error_handler_off(), done once by ktc_riser_init()): the solver
+ * handles GSL failures through return codes and never toggles the handler. */
 riser_solver *riser_create(const riser_case *c);
 void riser_free(riser_solver *s);
 

@@ -4,11 +4,13 @@
 #include <stdio.h>
 #include "case.h"
 #include "riser.h"
+#include "ktc/riser1d.h"
 
 int main(int argc, char **argv)
 {
     if (argc < 2)
         return 2;
+    ktc_riser_init(); /* GSL's error handler off, as every user of riser.c needs */
     const char *opts[][3] = {{"grid.cells=8", "", ""},
                              {"grid.cells=50", "", ""},
                              {"grid.cells=200", "", ""},
