@@ -2,7 +2,9 @@
 
 Runs build/bin/riser1d on copies of the tutorial cases (results never go into
 the tutorials), reads summary.json / profiles.csv, interpolates profiles and
-draws PNG plots with gnuplot. Standard library only.
+draws PNG plots with gnuplot; or solves in-process with the ktc Python module
+(python/ktc over libktcriser: no case folders, no files). Standard library
+only (ktc uses numpy where installed).
 """
 import csv
 import json
@@ -10,11 +12,42 @@ import math
 import os
 import shutil
 import subprocess
+import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(TOP, "build", "bin", "riser1d")
 TUT = os.path.join(TOP, "tutorials", "standalone")
 WORK = os.path.join(TOP, "build", "validation")
+sys.path.insert(0, os.path.join(TOP, "python"))
+
+
+def module():
+    """The ktc Python module (imported on first use)."""
+    import ktc
+    return ktc
+
+
+def tutorial_case(name, overrides=()):
+    """A ktc.Case from tutorials/standalone/<name>/riserDict with "key=value"
+    overrides (as riser1d's command line); raises ktc.CaseError."""
+    ktc = module()
+    case = ktc.Case.read(os.path.join(TUT, name, "riserDict"))
+    for o in overrides:
+        k, v = o.split("=", 1)
+        case.set(**{k: v})
+    return case
+
+
+def solve(case):
+    """Solve a ktc.Case in-process, like run(): (status as riser1d's exit
+    status 0 / 1 / 3, ktc.Result or None, message)."""
+    ktc = module()
+    try:
+        return 0, ktc.Solver(case).solve(), ""
+    except ktc.CaseError as e:
+        return 1, None, str(e)
+    except ktc.SolveError as e:
+        return 3, e.result, str(e)
 
 
 def case_dir(name, tag=None):
