@@ -604,7 +604,10 @@ def solve(case=None, **kw):
 
 def sweep(name, values, case=None, progress=None, **kw):
     """``ktc.sweep("Gs", range(50, 601, 50), Vs=10)``: a generator of Results,
-    see Solver.sweep."""
+    see Solver.sweep. The swept key starts at the first value."""
+    values = list(values)
+    if values:
+        kw.setdefault(name, values[0])
     return Solver(case, **kw).sweep(name, values, progress=progress)
 
 
