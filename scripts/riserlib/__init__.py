@@ -14,13 +14,15 @@ Modules (everything below is also available as riserlib.<name>):
   plot      gnuplot
   foam      readers of ASCII OpenFOAM output (dictionaries, fields, time series)
   stability the stability map's points (scripts/stability-map)
+  inproc    module, tutorial_case, solve (in-process solves through python/ktc)
 """
 from .paths import TOP, BIN, TUT, RISER_TUT, WORK, DOCS
 from .runner import case_dir, run, solve_copy, sh
 from .io import profiles, sweep_rows, read_csv_rows, read_data, table
 from .curves import interp, rel_l2, rel_l2_on_samples, rel_l2_weighted
 from .plot import gnuplot
+from .inproc import module, tutorial_case, solve
 
 __all__ = ["TOP", "BIN", "TUT", "RISER_TUT", "WORK", "DOCS", "case_dir", "run", "solve_copy", "sh",
            "profiles", "sweep_rows", "read_csv_rows", "read_data", "table", "interp", "rel_l2",
-           "rel_l2_on_samples", "rel_l2_weighted", "gnuplot"]
+           "rel_l2_on_samples", "rel_l2_weighted", "gnuplot", "module", "tutorial_case", "solve"]
