@@ -143,7 +143,10 @@ int ktc_eddy_viscosity_floor(double mu_ml, double mu_R, double *mu_t)
     KTC_FINITE(mu_ml);
     KTC_FINITE(mu_R);
     KTC_REQUIRE(mu_ml >= 0.0 && mu_R >= 0.0, KTC_EPARAM);
-    const double v = hypot(mu_ml, mu_R);
+    /* smooth maximum: exact away from the crossing, 5 % above max there
+     * (a kink would stall Newton's method where the two cross) */
+    const double dm = mu_ml - mu_R, w = 0.05 * (mu_ml + mu_R);
+    const double v = 0.5 * (mu_ml + mu_R + sqrt(dm * dm + w * w));
     KTC_RESULT(v);
     ktc_put(mu_t, v);
     return KTC_OK;

@@ -60,7 +60,7 @@ static const key_spec SPEC[] = {
     {"model.freePath", K_WORD, "unbounded", 0, 0, 0, 0, "unbounded|hrenyaSinclair", OFF(free_path), "kinetic stresses: as (A3), (A7), or bounded by the mean free path over R (Hrenya-Sinclair 1997)"},
     {"model.sourceForm", K_WORD, "paper", 0, 0, 0, 0, "paper|koch", OFF(source_form), "constant of the source (10): the paper's, or Koch's (9) limit (paper / (2 sqrt(pi)))"},
     {"model.particleStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(particle_stresses), "solids viscosity and solids wall shear (off: test of the drag-weight limit)"},
-    {"model.preset", K_WORD, "asWritten", 0, 0, 0, 0, "asWritten|recommended", OFF(preset), "defaults of the model keys: the paper as written, or the recommended set (docs/paper-reproduction.md)"},
+    {"model.preset", K_WORD, "recommended", 0, 0, 0, 0, "asWritten|recommended", OFF(preset), "defaults of the model keys: the paper as written, or the recommended set (docs/paper-reproduction.md)"},
     {"model.radial", K_WORD, "LunSavage", 0, 0, 0, 0, "LunSavage|CarnahanStarling", OFF(radial), "radial distribution"},
     {"grid.cells", K_INT, "200", 4, 100000, 0, 0, NULL, OFF(cells), "radial cells"},
     {"grid.clustering", K_NUM, "3", 0, 8, 0, 0, NULL, OFF(clustering), "tanh wall clustering (0 = uniform)"},

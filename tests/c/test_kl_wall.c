@@ -106,10 +106,15 @@ int main(void)
     /* finite-core floor: the larger of the two dominates, the smooth maximum */
     {
         double m;
-        ktc_eddy_viscosity_floor(3e-3, 4e-3, &m);
-        check_rel("floor_hypot", m, 5e-3, 1e-15);
-        ktc_eddy_viscosity_floor(0.0, 1e-3, &m);
-        check_rel("floor_core", m, 1e-3, 1e-15);
+        ktc_eddy_viscosity_floor(1e-4, 4e-3, &m);
+        check_rel("floor_core_wins", m, 4e-3, 2e-3);
+        check_true("floor_above_max", m >= 4e-3);
+        ktc_eddy_viscosity_floor(5e-3, 1e-4, &m);
+        check_rel("floor_mixing_length_wins", m, 5e-3, 2e-3);
+        ktc_eddy_viscosity_floor(2e-3, 2e-3, &m);
+        check_rel("floor_rounding_at_crossing", m, 2e-3 * 1.05, 1e-14);
+        ktc_eddy_viscosity_floor(0.0, 0.0, &m);
+        check_true("floor_zero", m == 0.0);
         check_status("floor_err", ktc_eddy_viscosity_floor(-1e-3, 1e-3, &m), KTC_EPARAM);
     }
     /* Jenkins-Louge: tau = mu_w P_s; q = P_s sqrt(3T) ((21/16) mu^2 (1+e_w) - (3/8)(1-e_w)) */

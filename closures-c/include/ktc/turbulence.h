@@ -147,12 +147,16 @@ int ktc_kl_wall_k(const ktc_kl_params *p, double u_tau, double *k);
 
 /**
  * Mixing length with a finite core: the smooth maximum
- *   mu_t = sqrt(mu_ml^2 + mu_R^2)
- * of the mixing-length value mu_ml and Reichardt's distribution mu_R (both Pa
- * s, >= 0, computed by the caller with ktc_mixing_length_viscosity and
- * ktc_eddy_viscosity_reichardt): Reichardt's profile is the measured single-phase
- * eddy viscosity (about 0.07 u_tau R on the axis, kappa u_tau y at the wall), so
- * it acts as the floor where the mixing length collapses (flat V in the core).
+ *   mu_t = (mu_ml + mu_R + sqrt((mu_ml - mu_R)^2 + (0.05 (mu_ml + mu_R))^2)) / 2
+ * the mixing-length value mu_ml and Reichardt's distribution mu_R (both Pa s,
+ * >= 0, computed by the caller with ktc_mixing_length_viscosity and
+ * ktc_eddy_viscosity_reichardt). Reichardt's profile is the measured
+ * single-phase eddy viscosity (about 0.07 u_tau R on the axis, kappa u_tau y,
+ * the mixing-length value, in the log region), so it is the floor where the
+ * mixing length collapses (flat V in the core) and leaves the wall region to
+ * the mixing length. The rounding is 5 % where the two are equal (a kink
+ * would stall Newton's method at the crossing; sqrt(a^2 + b^2) would put the
+ * log-region viscosity 41 % high, where the two agree).
  */
 int ktc_eddy_viscosity_floor(double mu_ml, double mu_R, double *mu_t);
 
