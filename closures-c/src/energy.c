@@ -225,3 +225,17 @@ int ktc_gas_source_coeff_array(const ktc_gas_source_params *p, size_t n, const d
     }
     return KTC_OK;
 }
+
+int ktc_gas_source_simonin(double beta, double k, double t_L, double t12x, double *S)
+{
+    KTC_FINITE(beta);
+    KTC_FINITE(k);
+    KTC_FINITE(t_L);
+    KTC_FINITE(t12x);
+    KTC_REQUIRE(beta >= 0.0 && k >= 0.0 && t_L >= 0.0 && t12x > 0.0, KTC_EPARAM);
+    const double eta = t_L / t12x;
+    const double v = beta * 2.0 * k * eta / (1.0 + eta);
+    KTC_RESULT(v);
+    ktc_put(S, v);
+    return KTC_OK;
+}

@@ -117,7 +117,7 @@ int ktc_kl_particle_sink(const ktc_kl_params *p, double beta, double inv_t12x, d
     KTC_REQUIRE(beta >= 0.0 && inv_t12x >= 0.0 && l >= 0.0 && k >= 0.0, KTC_EPARAM);
     double v = 0.0;
     if (k > 0.0) {
-        const double eta = 1.5 * pow(p->C_mu, 0.25) * l / sqrt(k) * inv_t12x;
+        const double eta = 1.5 * pow(p->C_mu, 0.25) * l / sqrt(k) * inv_t12x; /* t_L / t12_x */
         v = 2.0 * beta * k / (1.0 + eta);
     }
     KTC_RESULT(v);
@@ -149,5 +149,33 @@ int ktc_eddy_viscosity_floor(double mu_ml, double mu_R, double *mu_t)
     const double v = 0.5 * (mu_ml + mu_R + sqrt(dm * dm + w * w));
     KTC_RESULT(v);
     ktc_put(mu_t, v);
+    return KTC_OK;
+}
+
+int ktc_kl_lagrangian_time(const ktc_kl_params *p, double l, double k, double *t_L)
+{
+    int st;
+    if ((st = kl_check(p)))
+        return st;
+    KTC_FINITE(l);
+    KTC_FINITE(k);
+    KTC_REQUIRE(l > 0.0 && k > 0.0, KTC_EPARAM);
+    const double v = 1.5 * pow(p->C_mu, 0.25) * l / sqrt(k);
+    KTC_RESULT(v);
+    ktc_put(t_L, v);
+    return KTC_OK;
+}
+
+int ktc_kl_k_from_viscosity(const ktc_kl_params *p, double rho, double l, double mu_t, double *k)
+{
+    int st;
+    if ((st = kl_check(p)) || (st = ktc_check_pos(rho)))
+        return st;
+    KTC_FINITE(l);
+    KTC_FINITE(mu_t);
+    KTC_REQUIRE(l > 0.0 && mu_t >= 0.0, KTC_EPARAM);
+    const double q = mu_t / (rho * pow(p->C_mu, 0.25) * l);
+    KTC_RESULT(q * q);
+    ktc_put(k, q * q);
     return KTC_OK;
 }

@@ -58,7 +58,7 @@ static const key_spec SPEC[] = {
     {"model.eddyViscosity", K_WORD, "mixingLength", 0, 0, 0, 0, "mixingLength|reichardt|mixingLengthFloor|kl", OFF(eddy_model), "gas eddy viscosity: Nikuradse mixing length, Reichardt (u_tau), mixing length with Reichardt floor, one-equation k-l"},
     {"model.klParticleSink", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(kl_sink), "particle sink 2 beta k/(1+eta) in the k equation (kl)"},
     {"model.freePath", K_WORD, "unbounded", 0, 0, 0, 0, "unbounded|hrenyaSinclair", OFF(free_path), "kinetic stresses: as (A3), (A7), or bounded by the mean free path over R (Hrenya-Sinclair 1997)"},
-    {"model.sourceForm", K_WORD, "paper", 0, 0, 0, 0, "paper|koch", OFF(source_form), "constant of the source (10): the paper's, or Koch's (9) limit (paper / (2 sqrt(pi)))"},
+    {"model.sourceForm", K_WORD, "paper", 0, 0, 0, 0, "paper|koch|simonin", OFF(source_form), "gas source beta <u'.v'>: eq. (10) as printed, its Koch (9) limit (paper / (2 sqrt(pi))), or Simonin's beta k12"},
     {"model.particleStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(particle_stresses), "solids viscosity and solids wall shear (off: test of the drag-weight limit)"},
     {"model.preset", K_WORD, "recommended", 0, 0, 0, 0, "asWritten|recommended", OFF(preset), "defaults of the model keys: the paper as written, or the recommended set (docs/paper-reproduction.md)"},
     {"model.radial", K_WORD, "LunSavage", 0, 0, 0, 0, "LunSavage|CarnahanStarling", OFF(radial), "radial distribution"},

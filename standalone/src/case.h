@@ -9,7 +9,7 @@ typedef enum { GEOM_PIPE = 0, GEOM_CHANNEL = 1 } geometry_kind;
 typedef enum { GASWALL_RESOLVED = 0, GASWALL_FUNCTION = 1 } gas_wall_kind;
 typedef enum { EDDY_MIXING_LENGTH = 0, EDDY_REICHARDT = 1, EDDY_MIXING_LENGTH_FLOOR = 2, EDDY_KL = 3 } eddy_kind;
 typedef enum { WALL_JOHNSON_JACKSON = 0, WALL_JENKINS_LOUGE = 1 } wall_kind;
-typedef enum { SOURCE_PAPER = 0, SOURCE_KOCH = 1 } source_kind;
+typedef enum { SOURCE_PAPER = 0, SOURCE_KOCH = 1, SOURCE_SIMONIN = 2 } source_kind;
 typedef enum { GUESS_UNIFORM_T = 0, GUESS_CORE_ANNULUS = 1 } guess_kind;
 typedef enum { PRESET_AS_WRITTEN = 0, PRESET_RECOMMENDED = 1 } preset_kind;
 

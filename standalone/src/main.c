@@ -134,7 +134,7 @@ static int write_summary(FILE *f, void *v)
             c->c_source, ktc_radial_model_name((ktc_radial_model)c->radial), c->e, c->e_w, c->phi,
             c->d, c->rho_s, c->eps_max, c->R, c->clustering, c->tol,
             c->preset ? "recommended" : "asWritten", c->wall_model ? "jenkinsLouge" : "johnsonJackson", c->mu_w,
-            c->free_path ? "hrenyaSinclair" : "unbounded", c->source_form ? "koch" : "paper", c->kl_sink,
+            c->free_path ? "hrenyaSinclair" : "unbounded", (const char *[]){"paper", "koch", "simonin"}[c->source_form], c->kl_sink,
             c->particle_stresses, ktc_version());
     return ferror(f) ? -1 : 0;
 }

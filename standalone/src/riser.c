@@ -160,6 +160,36 @@ static void source_params(const riser_case *c, ktc_gas_source_params *gsp)
     gsp->form = c->source_form == SOURCE_KOCH ? KTC_SOURCE_KOCH : KTC_SOURCE_PAPER;
 }
 
+/* The gas source beta <u'.v'> of cell i (W/m3) at temperature T, with the
+ * eddy viscosity mut (Pa s) the source sees, the drag coefficient beta and
+ * t12x of that state: eq. (10)-(11) (paper or Koch constant), or Simonin's
+ * beta k12 with k the k-l unknown or, for an algebraic gas model, the k its
+ * eddy viscosity implies. */
+static int cell_gas_source(const riser_solver *s, const ktc_gas_source_params *gsp, int i, double mut, double slip2,
+                           double T, double beta, double t12x, double *S)
+{
+    const riser_case *c = &s->c;
+    if (c->source_form != SOURCE_SIMONIN)
+        return ktc_gas_source(gsp, s->eps[i], c->mu + mut, c->rho_s, c->d, slip2, T, S, NULL);
+    ktc_kl_params kp;
+    ktc_kl_params_default(&kp);
+    double l, k, tL;
+    int st;
+    if ((st = ktc_mixing_length_nikuradse(c->R - s->rc[i], c->R, &l)))
+        return st;
+    if (c->eddy_model == EDDY_KL)
+        k = s->kk[i];
+    else if ((st = ktc_kl_k_from_viscosity(&kp, c->rho_g, l, mut, &k)))
+        return st;
+    if (!(k > 0.0)) {
+        *S = 0.0;
+        return KTC_OK;
+    }
+    if ((st = ktc_kl_lagrangian_time(&kp, l, k, &tL)))
+        return st;
+    return ktc_gas_source_simonin(beta, k, tL, t12x, S);
+}
+
 /* k-l constants; the near-wall damping only when the wall is resolved */
 static void kl_params(const riser_case *c, ktc_kl_params *kp)
 {
@@ -324,8 +354,7 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
             const double dU = x[NV * i] - x[NV * i + 1];
             /* the source's eddy viscosity: psi-reduced (mu_t*) or not (model.psiInSource) */
             const double mut_src = c->psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
-            if ((st = ktc_gas_source(&gsp, s->eps[i], c->mu + mut_src, c->rho_s, c->d, dU * dU,
-                                     s->T[i], &s->S[i], NULL)))
+            if ((st = cell_gas_source(s, &gsp, i, mut_src, dU * dU, s->T[i], s->beta[i], s->t12x[i], &s->S[i])))
                 return st;
         }
     }
@@ -583,7 +612,9 @@ void riser_reset(riser_solver *s)
                 ktc_radial_g0(&rp, s->eps[i], &g0, NULL);
                 ktc_slip_speed(dU, T, c->drag_fluctuations, &ur);
                 ktc_drag_wenyu(s->eps[i], c->rho_g, c->mu, c->d, ur, &beta, &bpe);
-                ktc_gas_source(&gsp, s->eps[i], c->mu + s->mutc[i], c->rho_s, c->d, dU * dU, T, &S, NULL);
+                double t12x = 1.0;
+                ktc_relaxation_time(c->rho_s, bpe, &t12x);
+                cell_gas_source(s, &gsp, i, s->mutc[i], dU * dU, T, beta, t12x, &S);
                 if (c->collisional_dissipation)
                     ktc_collisional_dissipation(s->eps[i], T, g0, c->rho_s, c->d, c->e, &gam, NULL);
                 if (S > (gam + 3.0 * beta) * T)

@@ -80,6 +80,22 @@ typedef enum ktc_source_form {
                                the paper's divided by 2 sqrt(pi) */
 } ktc_source_form;
 
+/**
+ * The gas-turbulence source beta <u'.v'> in Simonin's two-fluid form (Simonin
+ * 1996, VKI Lecture Series 1996-02; Balzer, Boelle & Simonin 1995; the K_12 of
+ * MFiX's Simonin model): beta k12 with the gas-particle covariance of
+ * Tchen-Hinze theory
+ *   k12 = 2 k eta / (1 + eta),   eta = t_L / t12_x,
+ * k the gas turbulent kinetic energy (m2/s2), t_L the fluid Lagrangian time
+ * seen by the particles (s), t12_x the particle relaxation time (s). The
+ * particles take from the eddies only the part they can follow: heavy
+ * particles (eta -> 0) little, tracers (eta -> inf) 2 beta k. Together with the
+ * drag dissipation -3 beta T of eq. (5) this is Simonin's interphase term
+ * beta (k12 - 2 q^2), q^2 = 3T/2.
+ * S in W/m3 (>= 0). Domain: beta >= 0 (kg/(m3 s)), k >= 0, t_L >= 0, t12x > 0.
+ */
+int ktc_gas_source_simonin(double beta, double k, double t_L, double t12x, double *S);
+
 /** Options of the gas-turbulence energy source (10)-(11). */
 typedef struct ktc_gas_source_params {
     double c_source;   /**< multiplies the constant of the chosen form; 1 = as published, >= 0 */

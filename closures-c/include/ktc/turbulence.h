@@ -142,6 +142,21 @@ int ktc_kl_dissipation(const ktc_kl_params *p, double rho, double nu, double l, 
 int ktc_kl_particle_sink(const ktc_kl_params *p, double beta, double inv_t12x, double l, double k,
                          double *Pi);
 
+/**
+ * Fluid Lagrangian time of the k-l model, t_L = (3/2) C_mu k / eps_k =
+ * (3/2) C_mu^(1/4) l / sqrt(k) (s; undamped), the eddy time the particle sink
+ * and Simonin's covariance use. l m > 0, k m2/s2 > 0.
+ */
+int ktc_kl_lagrangian_time(const ktc_kl_params *p, double l, double k, double *t_L);
+
+/**
+ * k that an eddy viscosity mu_t implies in the k-l relation without damping,
+ * k = (mu_t / (rho C_mu^(1/4) l))^2 (m2/s2): the local-equilibrium k of an
+ * algebraic model (for the mixing length, k = (l dV/dy)^2 / sqrt(C_mu)).
+ * rho > 0, l > 0, mu_t >= 0.
+ */
+int ktc_kl_k_from_viscosity(const ktc_kl_params *p, double rho, double l, double mu_t, double *k);
+
 /** Wall-function value of k in the first cell, u_tau^2 / sqrt(C_mu) (m2/s2); u_tau >= 0. */
 int ktc_kl_wall_k(const ktc_kl_params *p, double u_tau, double *k);
 
