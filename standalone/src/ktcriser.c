@@ -711,6 +711,7 @@ static const sum_spec SUMS[] = {
     {"wall_time_s", "wall_time", "s", "wall time of the solve", RD(wall_time_s)},
     {"particle_pressure_Pa", "particle_pressure", "Pa", "particle pressure level P0", RD(P0)},
     {"u_tau_m_per_s", "u_tau", "m/s", "gas friction velocity", RD(u_tau)},
+    {"first_cell_yplus", "first_cell_yplus", "-", "y+ of the first cell centre", RD(first_cell_yplus)},
     {"wall_shear_gas_Pa", "wall_shear_gas", "Pa", "gas wall shear stress", RD(wall_shear_gas)},
     {"wall_shear_solids_Pa", "wall_shear_solids", "Pa", "solids wall shear stress", RD(wall_shear_solids)},
     {"energy_balance_W_per_m.shear_production", "energy_balance.shear_production", "W/m",

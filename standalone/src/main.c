@@ -91,12 +91,12 @@ static int write_summary(FILE *f, void *v)
             "  \"flux_error_solids_rel\": %.3e,\n  \"flux_error_gas_rel\": %.3e,\n"
             "  \"max_scaled_residual\": %.3e,\n  \"newton_iterations\": %d,\n  \"jacobians\": %d,\n"
             "  \"cells\": %d,\n  \"wall_time_s\": %.6f,\n  \"particle_pressure_Pa\": %.10g,\n"
-            "  \"u_tau_m_per_s\": %.10g,\n  \"wall_shear_gas_Pa\": %.10g,\n  \"wall_shear_solids_Pa\": %.10g,\n"
+            "  \"u_tau_m_per_s\": %.10g,\n  \"first_cell_yplus\": %.6g,\n  \"wall_shear_gas_Pa\": %.10g,\n  \"wall_shear_solids_Pa\": %.10g,\n"
             "  \"energy_balance_W_per_m\": {\"shear_production\": %.6g, \"gas_source\": %.6g, "
             "\"collisional_dissipation\": %.6g, \"drag_dissipation\": %.6g, \"wall_flux_in\": %.6g, "
             "\"relative_imbalance\": %.3e, \"imbalance_bound_from_tolerance\": %.3e},\n",
             r->dpdz, r->mean_eps, r->flux_error_solids, r->flux_error_gas, r->max_scaled_residual,
-            r->newton_iterations, r->jacobians, c->cells, r->wall_time_s, r->P0, r->u_tau,
+            r->newton_iterations, r->jacobians, c->cells, r->wall_time_s, r->P0, r->u_tau, r->first_cell_yplus,
             r->wall_shear_gas, r->wall_shear_solids, r->energy_production, r->energy_source,
             r->energy_diss_coll, r->energy_diss_drag, r->energy_wall_flux, r->energy_imbalance,
             r->energy_imbalance_bound);
@@ -200,6 +200,11 @@ static int run_single(const char *dir, const ktc_riser_case *kc, int recommend, 
     printf("  flux errors: solids %.1e, gas %.1e; max scaled residual %.1e\n", r.flux_error_solids,
            r.flux_error_gas, r.max_scaled_residual);
     printf("  results: %s/profiles.csv, %s/summary.json\n", dir, dir);
+    if (c->gas_wall == GASWALL_FUNCTION && r.first_cell_yplus < 11.1)
+        fprintf(stderr,
+                "riser1d: warning: wall.gas wallFunction with the first cell at y+ = %.3g (below 11.1, where the "
+                "log law starts): use fewer cells or less grid.clustering, or wall.gas resolved\n",
+                r.first_cell_yplus);
     if (recommend) {
         /* Each reduced model drops terms whose share the diagnostics measure; that
          * share is a first-order estimate of the relative change it causes. The

@@ -1061,6 +1061,7 @@ static void finish(riser_solver *s, riser_result *res)
     res->dpdz = -s->x[s->n];
     res->P0 = exp(s->x[s->n + 1]);
     res->u_tau = s->x[s->n + 2];
+    res->first_cell_yplus = fabs(res->u_tau) * s->delta_w * c->rho_g / c->mu;
     res->wall_shear_gas = s->tauw_g;
     res->wall_shear_solids = s->tauw_s;
     /* integrated energy balance per unit length (pipe: per radian, x 2 pi below) */

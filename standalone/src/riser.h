@@ -52,6 +52,7 @@ typedef struct riser_result {
      * production, dissipation, particle sink, diffusive flux into the region
      * where k is transported, and the relative imbalance with its bound */
     double k_production, k_dissipation, k_particle_sink, k_wall_flux, k_imbalance, k_imbalance_bound;
+    double first_cell_yplus; /* y+ of the first cell centre, u_tau delta / nu */
 } riser_result;
 
 typedef struct riser_solver riser_solver;

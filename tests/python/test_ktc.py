@@ -132,7 +132,11 @@ def _readme():
                        cwd=TOP)
     assert p.returncode == 0, p.stderr
     v = float(p.stdout)
-    assert 3000 < v < 3400, v
+    q, d = run_cli("paper_Vs10_Gs300", [])
+    assert q.returncode == 0, q.stderr
+    with open(os.path.join(d, "summary.json")) as f:
+        ref = json.load(f)["dpdz_Pa_per_m"]
+    assert close(v, ref), (v, ref)
     return p.stdout.strip()
 
 
@@ -250,12 +254,14 @@ def _sweep():
 
 @check("arclength_same_as_riser1d")
 def _arc():
-    p, d = run_cli("paper_Vs10_Gs300", ["sweep.key=operating.Vs", "sweep.from=10", "sweep.to=0.5",
-                                         "sweep.points=200", "sweep.method=arclength"], sweep=True)
+    # the paper as written: its branch has the two choking folds (the recommended set has none above 0.5 m/s)
+    p, d = run_cli("paper_Vs10_Gs300", ["model.preset=asWritten", "sweep.key=operating.Vs", "sweep.from=10",
+                                         "sweep.to=0.5", "sweep.points=200", "sweep.method=arclength"], sweep=True)
     assert p.returncode == 0, p.stderr
     with open(os.path.join(d, "branch.csv")) as f:
         rows = list(csv.DictReader(f))
-    b = ktc.Solver(ktc.Case.read(os.path.join(TUT, "paper_Vs10_Gs300"))).arclength("Vs", 0.5, 200)
+    b = ktc.Solver(ktc.Case.read(os.path.join(TUT, "paper_Vs10_Gs300"), **{"model.preset": "asWritten"})).arclength(
+        "Vs", 0.5, 200)
     assert len(b) == len(rows), (len(b), len(rows))
     for i, row in enumerate(rows):
         assert close(b.p[i], float(row["operating.Vs"])) and close(b.dpdz[i], float(row["dpdz_Pa_per_m"]))

@@ -3,9 +3,11 @@
 
 Figure 5 of Zhang & Reese (2003): the local solids flux G_r/G_s across the
 riser at V_s = 10 m/s for G_s = 200, 300 and 400 kg/m2/s (Table 1 properties,
-the defaults of every case key). The choking curve: -dP/dz against V_s at
-G_s = 300 kg/m2/s by pseudo-arclength continuation, which follows the branch
-around its two folds (between them three solutions share one V_s).
+the defaults of every case key: the recommended model set). The choking curve:
+-dP/dz against V_s at G_s = 300 kg/m2/s by pseudo-arclength continuation, for
+both model presets: the paper as written has two folds near 2.1 and 2.3 m/s
+(between them three solutions share one V_s), the recommended set none between
+10 and 0.5 m/s: -dP/dz grows monotonically as V_s falls (docs/paper-reproduction.md).
 
     export PYTHONPATH=$PWD/python         # from the repository root, after ./Allwmake
     /usr/bin/python3 tutorials/python/figure5_and_choking.py [OUT_DIR]
@@ -21,18 +23,21 @@ import ktc
 # Figure 5: three solves, profiles as arrays
 fig5 = {Gs: ktc.solve(R=0.027, Vs=10, Gs=Gs) for Gs in (200, 300, 400)}
 
-# the choking curve: one arclength continuation in V_s from 10 m/s down to 0.5 m/s
-branch = ktc.Solver(R=0.027, Vs=10, Gs=300).arclength("Vs", 0.5, max_points=200)
+# the choking curve: one arclength continuation in V_s from 10 m/s down to 0.5 m/s per preset
+branches = {pre: ktc.Solver(R=0.027, Vs=10, Gs=300, model_preset=pre).arclength("Vs", 0.5, max_points=200)
+            for pre in ("recommended", "asWritten")}
 
 print("Figure 5: G_r/G_s at V_s = 10 m/s")
 print("%8s" % "r/R" + "".join("%12s" % ("G_s=%d" % g) for g in fig5))
 r300 = fig5[300]
 for i in range(0, len(r300.r_over_R), 20):
     print("%8.3f" % r300.r_over_R[i] + "".join("%12.4f" % fig5[g].Gr_over_Gs[i] for g in fig5))
-print("\n-dP/dz against V_s at G_s = 300 kg/m2/s (%d branch points; %s)" % (len(branch), branch.message))
-for p, dp, t in zip(branch.p, branch.dpdz, branch.turning):
-    print("  V_s = %7.4f m/s   -dP/dz = %8.1f Pa/m%s" % (p, dp, "   <- turned: fold" if t else ""))
-print("folds near V_s = " + ", ".join("%.3f m/s (%.0f Pa/m)" % f for f in branch.folds))
+for pre, branch in branches.items():
+    print("\n-dP/dz against V_s at G_s = 300 kg/m2/s, model.preset %s (%d branch points; %s)"
+          % (pre, len(branch), branch.message))
+    for p, dp, t in zip(branch.p, branch.dpdz, branch.turning):
+        print("  V_s = %7.4f m/s   -dP/dz = %8.1f Pa/m%s" % (p, dp, "   <- turned: fold" if t else ""))
+    print("folds near V_s = " + (", ".join("%.3f m/s (%.0f Pa/m)" % f for f in branch.folds) or "none"))
 
 try:
     import matplotlib
@@ -49,7 +54,10 @@ ax.set_ylabel("G_r / G_s")
 ax.legend()
 fig.tight_layout()
 fig.savefig(out + "/figure5.png", dpi=120)
-ax = branch.plot(label="G_s = 300 kg/m2/s")
+ax = None
+for pre, branch in branches.items():
+    ax = branch.plot(ax=ax, label="G_s = 300 kg/m2/s, %s" % pre) if ax is not None else branch.plot(
+        label="G_s = 300 kg/m2/s, %s" % pre)
 ax.legend()
 ax.figure.savefig(out + "/choking.png", dpi=120)
 print("wrote %s/figure5.png, %s/choking.png" % (out, out))
