@@ -44,9 +44,17 @@ struct riser_solver {
     int arc_key;
     double p_ref, arc_ds, *arc_t, *arc_x0, *arc_w;
     double u_ref;
+    /* arclength along the continuation path (arc_key 3): the case is
+     * blend(arc_a, arc_b, x[n+3]) with the solver controls of arc_ctl */
+    riser_case arc_a, arc_b, arc_ctl;
+    /* diagnosis of the last failed continuation: kind (DIAG_*) and text */
+    int diag_kind;
+    char diag[600];
     riser_profiles prof;
     char fail[1024];
 };
+
+enum { DIAG_NONE = 0, DIAG_FOLD = 1, DIAG_NO_T = 2, DIAG_PACKING = 3 };
 
 static double now_s(void)
 {
@@ -56,6 +64,32 @@ static double now_s(void)
 }
 
 static double *dalloc(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
+
+/* The radial grid for radius (half-width) R: faces r_f = R tanh(b xi)/tanh(b),
+ * clustered at the wall for b > 0, cell centres, volumes (per radian, or per m
+ * of depth) and face areas. The continuation in R calls it at every step; the
+ * unknowns are nondimensional in r/R, so a state carries over. */
+static void set_grid(riser_solver *s, double R)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    const double b = c->clustering;
+    for (int f = 0; f <= N; ++f) {
+        double xi = (double)f / N;
+        s->rf[f] = b > 1e-6 ? R * tanh(b * xi) / tanh(b) : R * xi;
+        s->af[f] = c->geometry == GEOM_PIPE ? s->rf[f] : 1.0;
+    }
+    s->rf[N] = R;
+    s->Vtot = 0;
+    for (int i = 0; i < N; ++i) {
+        s->rc[i] = 0.5 * (s->rf[i] + s->rf[i + 1]);
+        s->vol[i] = c->geometry == GEOM_PIPE
+                        ? 0.5 * (s->rf[i + 1] * s->rf[i + 1] - s->rf[i] * s->rf[i])
+                        : s->rf[i + 1] - s->rf[i];
+        s->Vtot += s->vol[i];
+    }
+    s->delta_w = R - s->rc[N - 1];
+}
 
 riser_solver *riser_create(const riser_case *c)
 {
@@ -106,23 +140,7 @@ riser_solver *riser_create(const riser_case *c)
                        &p->cond, &p->k, &p->k_prod, &p->k_diss, &p->k_sink};
     for (size_t k = 0; k < sizeof parr / sizeof parr[0]; ++k)
         *parr[k] = dalloc(Nz);
-    /* grid: faces r_f = R tanh(b xi)/tanh(b), clustered at the wall for b > 0 */
-    const double R = c->R, b = c->clustering;
-    for (int f = 0; f <= N; ++f) {
-        double xi = (double)f / N;
-        s->rf[f] = b > 1e-6 ? R * tanh(b * xi) / tanh(b) : R * xi;
-        s->af[f] = c->geometry == GEOM_PIPE ? s->rf[f] : 1.0;
-    }
-    s->rf[N] = R;
-    s->Vtot = 0;
-    for (int i = 0; i < N; ++i) {
-        s->rc[i] = 0.5 * (s->rf[i] + s->rf[i + 1]);
-        s->vol[i] = c->geometry == GEOM_PIPE
-                        ? 0.5 * (s->rf[i + 1] * s->rf[i + 1] - s->rf[i] * s->rf[i])
-                        : s->rf[i + 1] - s->rf[i];
-        s->Vtot += s->vol[i];
-    }
-    s->delta_w = R - s->rc[N - 1];
+    set_grid(s, c->R);
     riser_reset(s);
     return s;
 }
@@ -238,6 +256,10 @@ static int eps_from_pressure(const riser_case *c, const ktc_radial_params *rp, d
     return KTC_ENOCONV;
 }
 
+static void path_case(riser_solver *s, double lam);
+static void arc_weights(riser_solver *s);
+static double arc_norm(const riser_solver *s, const double *a, const double *b);
+
 /* Residuals F (length nt), absolute term sums absF (row scales), and the
  * per-cell contributions to the global constraints. Returns 0 or a ktc status. */
 static int evaluate(riser_solver *s, const double *x, double *F, double *absF, double *contrib)
@@ -245,6 +267,8 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
     const riser_case *c = &s->c;
     const int N = s->N;
     const double G = x[s->n], P0 = exp(x[s->n + 1]), ut = x[s->n + 2];
+    if (s->arc_key == 3)
+        path_case(s, x[s->n + 3]);
     const double Gs = s->arc_key == 1 ? x[s->n + 3] * s->p_ref : c->Gs;
     const double Vs = s->arc_key == 2 ? x[s->n + 3] * s->p_ref : c->Vs;
     if (!(Gs > 0.0 && Vs > 0.0))
@@ -1241,86 +1265,374 @@ static int homotopy(riser_solver *s, riser_result *res, double t_end, int *damp,
 
 /* Natural-parameter continuation from an anchor case: the target with the
  * parameters that make cold starts hard clamped into the range where the
- * homotopy is measured to converge (docs/stability-map.md): e into [0.98, 1],
- * G_s into [100, 400] kg/m2/s, V_s into [8, 15] m/s, specularity into
- * [0.01, 0.3], e_w into [0.8, 1], d into [100, 200] um, the gas-source constant
- * into [0.5, 2], and the gas source and conduction on (terms switched off at the
- * target fade out along the path). The anchor is solved by
- * the homotopy, then the parameters move to the target in adaptive steps, each a
- * Newton solve (with its pseudo-transient fallback) from the previous one. */
+ * homotopy is measured to converge (docs/stability-map.md, docs/design-space.md):
+ * e into [0.98, 1], G_s into [100, 400] kg/m2/s, V_s into [8, 15] m/s,
+ * specularity into [0.01, 0.3], e_w into [0.8, 1], d into [100, 200] um, R into
+ * [20, 50] mm, rho_s into [2000, 3000] kg/m3, the gas density into [1, 1.5]
+ * kg/m3 and viscosity into [1.5e-5, 2.2e-5] Pa s, eps_max into [0.6, 0.65], the
+ * gas-source constant into [0.5, 2], and the gas source and conduction on
+ * (terms switched off at the target fade out along the path). The anchor is
+ * solved by the homotopy, then the parameters move to the target in adaptive
+ * steps (geometric in the dimensional ones, linear in the rest), each a Newton
+ * solve (with its pseudo-transient fallback) from the previous one; the grid
+ * follows R. */
 static double clampd(double x, double lo, double hi) { return x < lo ? lo : x > hi ? hi : x; }
+
+static double geo(double a, double b, double lam) { return a * pow(b / a, lam); }
+
+/* The case at lam of the path from a to b (lam may leave [0, 1] a little in an
+ * arclength step: the bounded parameters are clamped). */
+static void blend_raw(const riser_case *a, const riser_case *b, double lam, riser_case *out)
+{
+    *out = *b;
+    out->e = clampd(a->e + lam * (b->e - a->e), 1e-3, 1.0);
+    out->Gs = geo(a->Gs, b->Gs, lam);
+    out->Vs = geo(a->Vs, b->Vs, lam);
+    out->phi = clampd(a->phi + lam * (b->phi - a->phi), 0.0, 1.0);
+    out->e_w = clampd(a->e_w + lam * (b->e_w - a->e_w), 1e-3, 1.0);
+    out->d = geo(a->d, b->d, lam);
+    out->R = geo(a->R, b->R, lam);
+    out->rho_s = geo(a->rho_s, b->rho_s, lam);
+    out->rho_g = geo(a->rho_g, b->rho_g, lam);
+    out->mu = geo(a->mu, b->mu, lam);
+    out->eps_max = clampd(a->eps_max + lam * (b->eps_max - a->eps_max), 0.05, 0.99);
+    /* model terms switched off at the target fade out along the path */
+    out->gas_source = a->gas_source;
+    out->c_source = fmax(0.0, a->c_source + lam * ((b->gas_source ? b->c_source : 0.0) - a->c_source));
+    out->conduction = a->conduction;
+    out->cond_scale = fmax(0.0, a->cond_scale + lam * ((b->conduction ? b->cond_scale : 0.0) - a->cond_scale));
+}
 
 static void blend(const riser_case *a, const riser_case *b, double lam, riser_case *out)
 {
-    *out = *b;
-    out->e = a->e + lam * (b->e - a->e);
-    out->Gs = a->Gs * pow(b->Gs / a->Gs, lam);
-    out->Vs = a->Vs * pow(b->Vs / a->Vs, lam);
-    out->phi = a->phi + lam * (b->phi - a->phi);
-    out->e_w = a->e_w + lam * (b->e_w - a->e_w);
-    out->d = a->d * pow(b->d / a->d, lam);
-    /* model terms switched off at the target fade out along the path */
-    out->gas_source = a->gas_source;
-    out->c_source = a->c_source + lam * ((b->gas_source ? b->c_source : 0.0) - a->c_source);
-    out->conduction = a->conduction;
-    out->cond_scale = a->cond_scale + lam * ((b->conduction ? b->cond_scale : 0.0) - a->cond_scale);
+    blend_raw(a, b, lam, out);
     if (lam >= 1.0)
         *out = *b;
 }
 
-static int continuation(riser_solver *s, const riser_case *target, riser_result *res, double t_end,
-                        int *damp, int *ptc, char *what, size_t whatlen, double *lam_reached)
+/* number of continuation parameters, their names */
+#define NCONT 13
+static const char *const cont_names[NCONT] = {"e", "G_s", "V_s", "specularity", "e_w", "d", "cSource", "conduction",
+                                              "R", "rho_s", "rho_g", "mu", "eps_max"};
+
+static void cont_values(const riser_case *c, double *v)
 {
-    riser_case anchor = *target;
-    anchor.e = clampd(target->e, 0.98, 1.0);
-    anchor.Gs = clampd(target->Gs, 100.0, 400.0);
-    anchor.Vs = clampd(target->Vs, 8.0, 15.0);
-    anchor.phi = clampd(target->phi, 0.01, 0.3);
-    anchor.e_w = clampd(target->e_w, 0.8, 1.0);
-    anchor.d = clampd(target->d, 100e-6, 200e-6);
-    anchor.gas_source = 1;
-    anchor.c_source = target->gas_source ? clampd(target->c_source, 0.5, 2.0) : 1.0;
-    anchor.conduction = 1;
-    anchor.cond_scale = 1.0;
+    const double vv[NCONT] = {c->e, c->Gs, c->Vs, c->phi, c->e_w, c->d, c->gas_source ? c->c_source : 0.0,
+                              c->conduction ? c->cond_scale : 0.0, c->R, c->rho_s, c->rho_g, c->mu, c->eps_max};
+    memcpy(v, vv, sizeof vv);
+}
+
+/* The anchors of the continuation toward target. Anchor 0: the parameters
+ * clamped into the range where the homotopy is measured to converge; anchor 1
+ * (when the homotopy fails at anchor 0): the seed paper's case itself (Table 1,
+ * V_s = 10 m/s, G_s = 300 kg/m2/s). */
+static void anchor_case(const riser_case *target, int which, riser_case *anchor)
+{
+    *anchor = *target;
+    if (which == 0) {
+        anchor->e = clampd(target->e, 0.98, 1.0);
+        anchor->Gs = clampd(target->Gs, 100.0, 400.0);
+        anchor->Vs = clampd(target->Vs, 8.0, 15.0);
+        anchor->phi = clampd(target->phi, 0.01, 0.3);
+        anchor->e_w = clampd(target->e_w, 0.8, 1.0);
+        anchor->d = clampd(target->d, 100e-6, 200e-6);
+        anchor->R = clampd(target->R, 0.02, 0.035);
+        anchor->rho_s = clampd(target->rho_s, 2000.0, 3000.0);
+        anchor->rho_g = clampd(target->rho_g, 1.0, 1.5);
+        anchor->mu = clampd(target->mu, 1.5e-5, 2.2e-5);
+        anchor->eps_max = clampd(target->eps_max, 0.6, 0.65);
+        anchor->c_source = target->gas_source ? clampd(target->c_source, 0.5, 2.0) : 1.0;
+    } else {
+        anchor->e = 0.98;
+        anchor->Gs = 300.0;
+        anchor->Vs = 10.0;
+        anchor->phi = 0.3;
+        anchor->e_w = 0.9;
+        anchor->d = 129e-6;
+        anchor->R = 0.027;
+        anchor->rho_s = 2540.0;
+        anchor->rho_g = 1.2;
+        anchor->mu = 1.8e-5;
+        anchor->eps_max = 0.645;
+        anchor->c_source = 1.0;
+    }
+    anchor->gas_source = 1;
+    anchor->conduction = 1;
+    anchor->cond_scale = 1.0;
+}
+
+/* Set the solver's case to c (a point of a continuation path), with its grid. */
+static void set_case(riser_solver *s, const riser_case *c)
+{
+    const double R_old = s->c.R;
+    s->c = *c;
+    if (c->R != R_old)
+        set_grid(s, c->R);
+}
+
+/* arclength along the path: the case at lam with the solver controls kept */
+static void path_case(riser_solver *s, double lam)
+{
+    riser_case cb;
+    blend_raw(&s->arc_a, &s->arc_b, lam, &cb);
+    cb.tol = s->arc_ctl.tol;
+    cb.max_iter = s->arc_ctl.max_iter;
+    cb.newton_only = s->arc_ctl.newton_only;
+    cb.verbose = s->arc_ctl.verbose;
+    set_case(s, &cb);
+}
+
+/* tolerance of the intermediate points of a continuation path (the target
+ * itself is solved to solver.tolerance) */
+static double path_tol(const riser_case *c) { return c->tol > 1e-7 ? c->tol : 1e-7; }
+
+/* Pseudo-arclength continuation along the path anchor -> target in its
+ * parameter lam, from two converged states xa (at la) and xb (at lb): follows
+ * the branch around folds of the path. Returns 0 when lam = 1 is reached and
+ * the target solved (state in s->x); otherwise nonzero, with the folds met
+ * (*nfolds, the first at *lam_fold) and the largest lam reached. */
+static int path_arclength(riser_solver *s, const riser_case *anchor, const riser_case *target, const double *xa_in,
+                          double la, const double *xb_in, double lb, double t_end, riser_result *res, int *damp,
+                          int *ptc, double *lam_fold, int *nfolds, double *lam_max)
+{
+    const int n = s->n, nt = s->nt;
+    double *xa = malloc((size_t)nt * sizeof(double)), *xb = malloc((size_t)nt * sizeof(double));
+    memcpy(xa, xa_in, (size_t)nt * sizeof(double));
+    memcpy(xb, xb_in, (size_t)nt * sizeof(double));
+    xa[n + 3] = la;
+    xb[n + 3] = lb;
+    s->arc_a = *anchor;
+    s->arc_b = *target;
+    s->arc_ctl = *target;
+    s->arc_ctl.newton_only = 1;
+    s->arc_ctl.max_iter = 25;
+    s->arc_ctl.tol = path_tol(target);
+    s->p_ref = 1.0;
+    path_case(s, lb);
+    arc_weights(s);
+    s->arc_key = 3;
+    double ds = arc_norm(s, xb, xa), prev_dl = lb - la;
+    const double ds_min = 1e-3 * ds;
+    *lam_fold = -1.0;
+    *nfolds = 0;
+    *lam_max = lb;
+    int rc = 1;
+    for (int npts = 0; npts < 300 && now_s() < t_end; ++npts) {
+        const double len = arc_norm(s, xb, xa);
+        for (int k = 0; k < nt; ++k)
+            s->arc_t[k] = (xb[k] - xa[k]) / len;
+        memcpy(s->arc_x0, xb, (size_t)nt * sizeof(double));
+        s->arc_ds = ds;
+        for (int k = 0; k < nt; ++k)
+            s->x[k] = xb[k] + ds * s->arc_t[k];
+        const int it0 = res->newton_iterations;
+        int st = newton(s, res, t_end, damp, ptc, 0.0);
+        if (st) {
+            ds *= 0.5;
+            if (ds < ds_min)
+                break;
+            continue;
+        }
+        const double lnew = s->x[n + 3], dl = lnew - xb[n + 3];
+        if ((dl > 0) != (prev_dl > 0)) {
+            if (*nfolds == 0)
+                *lam_fold = xb[n + 3];
+            ++*nfolds;
+        }
+        prev_dl = dl;
+        memcpy(xa, xb, (size_t)nt * sizeof(double));
+        memcpy(xb, s->x, (size_t)nt * sizeof(double));
+        if (lnew > *lam_max)
+            *lam_max = lnew;
+        if (lnew >= 1.0) {
+            rc = 0;
+            break;
+        }
+        if (lnew < 0.0 || (*nfolds > 0 && lnew < 0.5 * *lam_fold))
+            break; /* the branch returns toward the anchor */
+        if (res->newton_iterations - it0 <= 4)
+            ds *= 1.5;
+    }
+    s->arc_key = 0;
+    if (rc == 0) {
+        /* the target: Newton from the state interpolated to lam = 1 */
+        const double w = (1.0 - xa[n + 3]) / (xb[n + 3] - xa[n + 3]);
+        for (int k = 0; k < nt; ++k)
+            s->x[k] = xa[k] + w * (xb[k] - xa[k]);
+        s->x[n + 3] = 1.0;
+        set_case(s, target);
+        rc = newton(s, res, t_end, damp, ptc, 0.0) ? 2 : 0;
+    }
+    s->x[n + 3] = 1.0;
+    free(xa);
+    free(xb);
+    return rc;
+}
+
+/* minimum of T over the cells of the last evaluation */
+static double min_T(const riser_solver *s)
+{
+    double m = s->T[0];
+    for (int i = 1; i < s->N; ++i)
+        m = fmin(m, s->T[i]);
+    return m;
+}
+
+/* Diagnosis of a continuation toward a target without the gas source that
+ * stalls near the end, where the source constant is small: from the last
+ * converged state, the source constant falls by decades; if the smallest
+ * granular temperature falls with it (by more than 30 over three decades),
+ * the granular temperature vanishes with the source: shear production alone
+ * does not sustain a T > 0 (no fully developed kinetic-theory solution). */
+static int diagnose_no_source(riser_solver *s, const riser_case *last, double t_end, riser_result *res, int *damp,
+                              int *ptc)
+{
+    riser_case c = *last;
+    const double c0 = last->c_source;
+    if (!(c0 > 0.0) || evaluate(s, s->x, s->F, s->absF, s->contrib))
+        return 0;
+    const double T0 = min_T(s);
+    double Tk = T0, ck = c0;
+    c.tol = path_tol(last);
+    for (int k = 1; k <= 3 && now_s() < t_end; ++k) {
+        c.c_source = c0 * pow(10.0, -k);
+        set_case(s, &c);
+        if (newton(s, res, t_end, damp, ptc, 0.0))
+            break;
+        Tk = min_T(s);
+        ck = c.c_source;
+    }
+    if (ck <= c0 * 1e-3 * 1.0001 && Tk < T0 / 30.0) {
+        snprintf(s->diag, sizeof s->diag,
+                 "no fully developed solution: without the gas source the granular temperature vanishes "
+                 "(continued to cSource = %.2g: min T falls from %.3g to %.3g m2/s2 as the source constant falls "
+                 "from %.3g to %.3g; shear production does not sustain T > 0 on its own)",
+                 ck, T0, Tk, c0, ck);
+        s->diag_kind = DIAG_NO_T;
+        return 1;
+    }
+    return 0;
+}
+
+/* describe the case at lam of the path anchor -> target (the moving keys) */
+static void describe_path_point(const riser_case *anchor, const riser_case *target, double lam, char *out,
+                                size_t len)
+{
+    riser_case c;
+    blend_raw(anchor, target, lam, &c);
+    snprintf(out, len, "V_s = %.4g m/s, G_s = %.4g kg/m2/s", c.Vs, c.Gs);
+    double va[NCONT], vt[NCONT], vc[NCONT];
+    cont_values(anchor, va);
+    cont_values(target, vt);
+    cont_values(&c, vc);
+    for (int k = 0; k < NCONT; ++k)
+        if (k != 1 && k != 2 && va[k] != vt[k])
+            snprintf(out + strlen(out), len - strlen(out), ", %s = %.4g", cont_names[k], vc[k]);
+}
+
+static int continuation(riser_solver *s, const riser_case *target, riser_result *res, double t_end,
+                        double t_diag, int *damp, int *ptc, char *what, size_t whatlen, double *lam_reached)
+{
+    riser_case anchor;
+    anchor_case(target, 0, &anchor);
     what[0] = 0;
-    const char *names[] = {"e", "G_s", "V_s", "specularity", "e_w", "d", "cSource", "conduction"};
-    const double da[] = {anchor.e, anchor.Gs, anchor.Vs, anchor.phi, anchor.e_w, anchor.d,
-                         anchor.c_source, anchor.cond_scale};
-    const double dt[] = {target->e, target->Gs, target->Vs, target->phi, target->e_w, target->d,
-                         target->gas_source ? target->c_source : 0.0, target->conduction ? 1.0 : 0.0};
-    for (int k = 0; k < 8; ++k)
+    double da[NCONT], dt[NCONT];
+    cont_values(&anchor, da);
+    cont_values(target, dt);
+    for (int k = 0; k < NCONT; ++k)
         if (da[k] != dt[k])
-            snprintf(what + strlen(what), whatlen - strlen(what), "%s%s", what[0] ? "," : "", names[k]);
+            snprintf(what + strlen(what), whatlen - strlen(what), "%s%s", what[0] ? "," : "", cont_names[k]);
     *lam_reached = -1.0;
     if (!what[0])
         return KTC_ENOCONV; /* nothing to continue in */
-    s->c = anchor;
-    riser_reset(s);
-    double th;
-    int st = homotopy(s, res, t_end, damp, ptc, &th);
-    if (st)
+    int st = KTC_ENOCONV;
+    for (int which = 0; which < 2 && st && now_s() < t_end; ++which) {
+        if (which == 1) {
+            anchor_case(target, 1, &anchor);
+            cont_values(&anchor, da);
+            what[0] = 0;
+            for (int k = 0; k < NCONT; ++k)
+                if (da[k] != dt[k])
+                    snprintf(what + strlen(what), whatlen - strlen(what), "%s%s", what[0] ? "," : "", cont_names[k]);
+        }
+        set_case(s, &anchor);
+        riser_reset(s);
+        double th;
+        st = homotopy(s, res, t_end, damp, ptc, &th);
+    }
+    if (st) {
+        set_case(s, target);
         return st;
+    }
     *lam_reached = 0.0;
-    double lam = 0.0, dl = 0.25;
-    double *xs = malloc((size_t)s->nt * sizeof(double));
+    double lam = 0.0, dl = 0.25, lam_prev = -1.0;
+    const size_t bytes = (size_t)s->nt * sizeof(double);
+    double *xs = malloc(bytes), *xp = malloc(bytes);
+    riser_case cb, last = anchor;
     while (lam < 1.0 && now_s() < t_end) {
         double next = lam + dl > 1.0 ? 1.0 : lam + dl;
-        blend(&anchor, target, next, &s->c);
-        memcpy(xs, s->x, (size_t)s->nt * sizeof(double));
+        blend(&anchor, target, next, &cb);
+        if (next < 1.0)
+            cb.tol = path_tol(target);
+        set_case(s, &cb);
+        memcpy(xs, s->x, bytes);
         st = newton(s, res, t_end, damp, ptc, 0.0);
         if (!st) {
+            memcpy(xp, xs, bytes);
+            lam_prev = lam;
             lam = next;
+            last = cb;
             *lam_reached = lam;
             dl *= 1.5;
         } else {
-            memcpy(s->x, xs, (size_t)s->nt * sizeof(double));
+            memcpy(s->x, xs, bytes);
             dl *= 0.25;
             if (dl < 1e-3)
                 break;
         }
     }
+    if (lam < 1.0 && lam_prev >= 0.0 && now_s() < t_diag) {
+        /* stalled: the diagnosis. Toward a target without the gas source,
+         * stalled near the end: does T vanish with the source? Otherwise the
+         * pseudo-arclength continuation along the path from the last two
+         * states, around folds; if the branch turns back, the path folds. */
+        if (!target->gas_source && lam > 0.9 && diagnose_no_source(s, &last, t_diag, res, damp, ptc)) {
+            st = KTC_ENOCONV;
+        } else {
+            memcpy(s->x, xs, bytes);
+            set_case(s, &last);
+            double lam_fold, lam_max;
+            int nfolds;
+            st = path_arclength(s, &anchor, target, xp, lam_prev, xs, lam, t_diag, res, damp, ptc, &lam_fold,
+                                &nfolds, &lam_max);
+            if (!st) {
+                snprintf(what + strlen(what), whatlen - strlen(what), "+arclength");
+                lam = 1.0;
+                *lam_reached = 1.0;
+            } else if (nfolds > 0 && !target->gas_source &&
+                       (1.0 - lam_fold) * anchor.c_source < 0.01 * anchor.c_source) {
+                /* the fold is where the source constant has almost vanished */
+                snprintf(s->diag, sizeof s->diag,
+                         "no fully developed solution: without the gas source the branch with T > 0 folds at "
+                         "cSource = %.2g (pseudo-arclength continuation along the path from the anchor case, %d "
+                         "turning point%s): shear production does not sustain T > 0 on its own",
+                         (1.0 - lam_fold) * anchor.c_source, nfolds, nfolds > 1 ? "s" : "");
+                s->diag_kind = DIAG_NO_T;
+            } else if (nfolds > 0) {
+                char at[300];
+                describe_path_point(&anchor, target, lam_fold, at, sizeof at);
+                snprintf(s->diag, sizeof s->diag,
+                         "choked: the solution branch on the path from the anchor case folds at %.3g of the way "
+                         "(%s); the target lies on the far side of the fold (pseudo-arclength continuation "
+                         "followed the branch around %d turning point%s, up to %.3g of the way)",
+                         lam_fold, at, nfolds, nfolds > 1 ? "s" : "", lam_max);
+                s->diag_kind = DIAG_FOLD;
+            }
+        }
+    }
     free(xs);
-    s->c = *target;
+    free(xp);
+    set_case(s, target);
     return lam >= 1.0 ? KTC_OK : KTC_ENOCONV;
 }
 
@@ -1328,9 +1640,15 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
 {
     const double t0 = now_s();
     memset(res, 0, sizeof *res);
-    s->c = *c;
+    set_case(s, c);
     s->theta = 1.0;
-    const double t_end = t0 + c->time_limit;
+    s->diag_kind = DIAG_NONE;
+    s->diag[0] = 0;
+    /* time: the continuation's natural steps until t_cont, its diagnosis
+     * (pseudo-arclength along the path, the source test) until t_diag, the
+     * homotopy at the target until t_end */
+    const double t_end = t0 + c->time_limit, t_cont = t0 + 0.55 * c->time_limit,
+                 t_diag = t0 + 0.85 * c->time_limit;
     int damp = 0, ptc = 0, hom = 0;
     double *x0 = malloc((size_t)s->nt * sizeof(double));
     memcpy(x0, s->x, (size_t)s->nt * sizeof(double));
@@ -1352,7 +1670,7 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
         const int use_cont = attempt == 0;
         if (use_cont) {
             double lam;
-            st = continuation(s, c, res, t_end, &damp, &ptc, cont, sizeof cont, &lam);
+            st = continuation(s, c, res, t_cont, t_diag, &damp, &ptc, cont, sizeof cont, &lam);
             if (!cont[0])
                 continue; /* inside the anchor range: nothing to continue in */
             hom = 1; /* the anchor is solved by the homotopy */
@@ -1361,6 +1679,8 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
                          "%scontinuation in %s from the anchor case reached %.3g of the way (%.300s)",
                          why[0] ? "; " : "", cont, lam < 0 ? 0.0 : lam, s->fail);
         } else {
+            if (s->diag_kind == DIAG_NO_T)
+                break; /* the target has no solution with T > 0: the homotopy cannot help */
             hom = 1;
             s->c = *c;
             if (s->have_state)
@@ -1405,7 +1725,13 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
                      s->eps[im] > 0.99 * c->eps_max ? " (packing reached: outside the model's validity)" : "",
                      s->T[it], s->T[iT]);
         }
-        snprintf(res->message, sizeof res->message, "%.300s%s%.600s%s", first_fail,
+        /* the diagnosis first: a physical limit the continuation found (a fold,
+         * T vanishing without the source), else a numerical failure */
+        const char *lead = s->diag_kind ? s->diag
+                                        : cont[0] ? "numerical failure: no physical limit found (no fold on the path "
+                                                    "from the anchor case, T stays positive)"
+                                                  : "numerical failure";
+        snprintf(res->message, sizeof res->message, "%.560s; tried: %.250s%s%.300s%s", lead, first_fail,
                  first_fail[0] && strcmp(first_fail, s->fail) ? "; then " : "",
                  strcmp(first_fail, s->fail) ? s->fail : "", diag);
         return st;
