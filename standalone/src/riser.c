@@ -1,6 +1,8 @@
 /* Fully developed riser flow: finite volumes on a radial grid, Newton's method
  * with a coloured finite-difference Jacobian, banded LU (GSL) with the global
- * unknowns bordered, damped Newton, pseudo-transient fallback, continuation in e.
+ * unknowns bordered, damped Newton, pseudo-transient fallback, homotopy in the
+ * energy equation, continuation in every physical parameter from an anchor case,
+ * pseudo-arclength along that path, and a diagnosis of the failures.
  * All closures come from closures-c (ktc_*). */
 #include "riser.h"
 
