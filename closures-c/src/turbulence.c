@@ -286,3 +286,45 @@ int ktc_eddy_viscosity_reichardt(double rho, double kappa, double u_tau, double 
     ktc_put(mu_t, v);
     return KTC_OK;
 }
+
+int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y, double R,
+                                 double kappa, const double *rho, const double *strain,
+                                 const double *u_tau, const double *eps_s, double *mu_t,
+                                 size_t *ibad)
+{
+    KTC_REQUIRE(model == KTC_EDDY_MIXING_LENGTH || model == KTC_EDDY_MIXING_LENGTH_FLOOR ||
+                    model == KTC_EDDY_REICHARDT,
+                KTC_EARG);
+    KTC_REQUIRE(n == 0 || (y && rho && strain && mu_t), KTC_EARG);
+    KTC_REQUIRE(n == 0 || model == KTC_EDDY_MIXING_LENGTH || u_tau, KTC_EARG);
+    KTC_FINITE(R);
+    KTC_FINITE(kappa);
+    KTC_REQUIRE(R > 0.0 && kappa > 0.0 && kappa < 1.0, KTC_EPARAM);
+    for (size_t i = 0; i < n; ++i) {
+        if (!isfinite(y[i]))
+            return ktc_array_fail(KTC_ENAN, i, ibad);
+        if (y[i] < 0.0)
+            return ktc_array_fail(KTC_EPARAM, i, ibad);
+        const double yc = y[i] < R ? y[i] : R;
+        double m = 0.0, psi = 1.0;
+        int st = 0;
+        if (model != KTC_EDDY_REICHARDT) {
+            double l;
+            st = ktc_mixing_length_nikuradse(yc, R, &l);
+            if (!st)
+                st = ktc_mixing_length_viscosity(rho[i], l, strain[i], &m);
+        }
+        if (!st && model != KTC_EDDY_MIXING_LENGTH) {
+            double mR;
+            st = ktc_eddy_viscosity_reichardt(rho[i], kappa, u_tau[i], R, yc, &mR);
+            if (!st)
+                st = model == KTC_EDDY_REICHARDT ? (m = mR, 0) : ktc_eddy_viscosity_floor(m, mR, &m);
+        }
+        if (!st && eps_s)
+            st = ktc_psi(eps_s[i], &psi, NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+        mu_t[i] = psi * m;
+    }
+    return KTC_OK;
+}

@@ -72,3 +72,25 @@ int ktc_jl_wall(const ktc_jl_params *p, double Ps, double T, double *tau_w, doub
     ktc_put(q_diss, qd);
     return KTC_OK;
 }
+
+int ktc_jl_wall_shear(const ktc_jl_params *p, double Ps, double T, double u, double u_small,
+                      double *tau, double *dtau_du)
+{
+    int st;
+    double tau_s;
+    KTC_FINITE(u);
+    KTC_FINITE(u_small);
+    KTC_REQUIRE(u_small >= 0.0, KTC_EPARAM);
+    if ((st = ktc_jl_wall(p, Ps, T, &tau_s, NULL, NULL)))
+        return st;
+    const double u0 = sqrt(3.0 * T) + u_small;
+    KTC_REQUIRE(u0 > 0.0, KTC_EPARAM);
+    const double r = sqrt(u * u + u0 * u0);
+    const double t = tau_s * u / r;
+    const double dt = tau_s * u0 * u0 / (r * r * r);
+    KTC_RESULT(t);
+    KTC_RESULT(dt);
+    ktc_put(tau, t);
+    ktc_put(dtau_du, dt);
+    return KTC_OK;
+}

@@ -353,15 +353,17 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
     } else if (c->wall_model == WALL_JENKINS_LOUGE) {
         /* sliding: the wall shear is mu_w P_s against the slip, with P_s = P0
          * (uniform across the pipe). The theory holds while the slip is large
-         * against mu_w sqrt(3 T) (all collisions slide); below that speed the
-         * direction is interpolated, tau = mu_w P_s u / sqrt(u^2 + u0^2) with
-         * u0 = mu_w sqrt(3 T) (u the wall-cell velocity), so the shear goes to
-         * zero with the slip and the residual stays differentiable. */
-        double tau, qg, qd;
-        if ((st = ktc_jl_wall(&(ktc_jl_params){c->mu_w, c->e_w}, P0, s->T[L], &tau, &qg, &qd)))
+         * against sqrt(3 T) (all collisions slide); below that speed the
+         * direction is interpolated (ktc_jl_wall_shear: tau = mu_w P_s u /
+         * sqrt(u^2 + u0^2), u0 = sqrt(3 T) + 1e-6 V_s, u the wall-cell
+         * velocity), so the shear goes to zero with the slip and the residual
+         * stays differentiable. */
+        const ktc_jl_params jlp = {c->mu_w, c->e_w};
+        double qg, qd;
+        const double UN = x[NV * L];
+        if ((st = ktc_jl_wall(&jlp, P0, s->T[L], NULL, &qg, &qd)) ||
+            (st = ktc_jl_wall_shear(&jlp, P0, s->T[L], UN, 1e-6 * Vs, &s->tauw_s, NULL)))
             return st;
-        const double UN = x[NV * L], u0 = sqrt(3.0 * s->T[L]) + 1e-6 * Vs;
-        s->tauw_s = tau * UN / sqrt(UN * UN + u0 * u0);
         s->Uw = s->mus[L] > 0.0 ? UN - s->tauw_s * dw / s->mus[L] : UN;
         s->cs_w = s->Uw != 0.0 ? s->tauw_s / s->Uw : 0.0;
         s->qgen_w = qg;

@@ -162,5 +162,65 @@ int main(void)
         p.L_free = -1.0;
         check_status("hs_err_L", ktc_pl_transport(&p, eps, T, g0, inv, 0.0, 0.0, &b), KTC_EPARAM);
     }
+    /* Jenkins-Louge shear with the interpolated direction (riser1d, ktcJenkinsLougeParticleSlip) */
+    {
+        ktc_jl_params jp;
+        ktc_jl_params_default(&jp);
+        const double Ps = 80.0, T = 0.25, us = 1e-5;
+        double tau, dt;
+        check_status("jls_status", ktc_jl_wall_shear(&jp, Ps, T, 2.0, us, &tau, &dt), KTC_OK);
+        const double u0 = sqrt(0.75) + us;
+        check_rel("jls_tau", tau, 0.092 * Ps * 2.0 / sqrt(4.0 + u0 * u0), 1e-15);
+        check_rel("jls_dtau", dt, 0.092 * Ps * u0 * u0 / pow(4.0 + u0 * u0, 1.5), 1e-14);
+        double tp, tm;
+        ktc_jl_wall_shear(&jp, Ps, T, 2.0 + 1e-6, us, &tp, NULL);
+        ktc_jl_wall_shear(&jp, Ps, T, 2.0 - 1e-6, us, &tm, NULL);
+        check_rel("jls_dtau_fd", dt, (tp - tm) / 2e-6, 1e-7);
+        ktc_jl_wall_shear(&jp, Ps, T, -2.0, us, &tm, NULL);
+        check_true("jls_odd", tm == -tau);
+        ktc_jl_wall_shear(&jp, Ps, T, 1e6, us, &tp, NULL);
+        check_rel("jls_sliding_limit", tp, 0.092 * Ps, 1e-12);
+        ktc_jl_wall_shear(&jp, Ps, T, 0.0, us, &tp, NULL);
+        check_true("jls_no_slip_no_shear", tp == 0.0);
+        check_status("jls_err_T0_no_reg", ktc_jl_wall_shear(&jp, Ps, 0.0, 1.0, 0.0, &tp, NULL), KTC_EPARAM);
+        check_status("jls_err_small", ktc_jl_wall_shear(&jp, Ps, T, 1.0, -1.0, &tp, NULL), KTC_EPARAM);
+        check_status("jls_err_nan", ktc_jl_wall_shear(&jp, Ps, T, NAN, us, &tp, NULL), KTC_ENAN);
+    }
+    /* per-cell gas eddy viscosity, composed as riser1d does at a face */
+    {
+        const double R = 0.027, kap = 0.41;
+        const double y[4] = {1e-4, 5e-3, 0.02, 0.03}, rho[4] = {1.2, 1.2, 1.2, 1.2};
+        const double S[4] = {3000.0, 200.0, 5.0, 0.0}, ut[4] = {0.5, 0.5, 0.5, 0.5};
+        const double es[4] = {0.01, 0.02, 0.03, 0.04};
+        double m[4];
+        check_status("gev_floor", ktc_gas_eddy_viscosity_array(KTC_EDDY_MIXING_LENGTH_FLOOR, 4, y, R, kap, rho, S, ut, es, m, NULL), KTC_OK);
+        int ok = 1;
+        for (int i = 0; i < 4; ++i) {
+            const double yc = y[i] < R ? y[i] : R;
+            double l, ml, mR, f, psi;
+            ktc_mixing_length_nikuradse(yc, R, &l);
+            ktc_mixing_length_viscosity(rho[i], l, S[i], &ml);
+            ktc_eddy_viscosity_reichardt(rho[i], kap, ut[i], R, yc, &mR);
+            ktc_eddy_viscosity_floor(ml, mR, &f);
+            ktc_psi(es[i], &psi, NULL);
+            ok = ok && m[i] == psi * f;
+        }
+        check_true("gev_floor_bitwise", ok);
+        check_true("gev_axis_finite", m[3] > 0.0);
+        double a[4], b[4];
+        ktc_gas_eddy_viscosity_array(KTC_EDDY_MIXING_LENGTH, 4, y, R, kap, rho, S, NULL, es, a, NULL);
+        ktc_mixing_length_psi_array(4, y, R, rho, S, es, b, NULL, NULL, NULL);
+        check_true("gev_ml_equals_psi_array", a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3]);
+        ktc_gas_eddy_viscosity_array(KTC_EDDY_REICHARDT, 4, y, R, kap, rho, S, ut, NULL, a, NULL);
+        double mR;
+        ktc_eddy_viscosity_reichardt(1.2, kap, 0.5, R, 0.02, &mR);
+        check_true("gev_reichardt", a[2] == mR);
+        size_t ib = 99;
+        const double yb[2] = {1e-3, -1.0};
+        check_status("gev_err_y", ktc_gas_eddy_viscosity_array(KTC_EDDY_REICHARDT, 2, yb, R, kap, rho, S, ut, NULL, a, &ib), KTC_EPARAM);
+        check_true("gev_err_index", ib == 1);
+        check_status("gev_err_utau_null", ktc_gas_eddy_viscosity_array(KTC_EDDY_REICHARDT, 2, y, R, kap, rho, S, NULL, NULL, a, NULL), KTC_EARG);
+        check_status("gev_err_kappa", ktc_gas_eddy_viscosity_array(KTC_EDDY_MIXING_LENGTH_FLOOR, 2, y, R, 1.2, rho, S, ut, NULL, a, NULL), KTC_EPARAM);
+    }
     return ktc_test_done();
 }

@@ -160,6 +160,30 @@ int ktc_kl_wall_k(const ktc_kl_params *p, double u_tau, double *k);
  */
 int ktc_eddy_viscosity_floor(double mu_ml, double mu_R, double *mu_t);
 
+/* ---- Added by foam-wrapper: the 1D solver's zero-equation models per cell -- */
+
+/** Zero-equation gas eddy viscosities (riser1d model.eddyViscosity). */
+typedef enum ktc_eddy_model {
+    KTC_EDDY_MIXING_LENGTH = 0,       /**< rho l^2 |S|, l Nikuradse's */
+    KTC_EDDY_MIXING_LENGTH_FLOOR = 1, /**< ktc_eddy_viscosity_floor(mixing length, Reichardt) */
+    KTC_EDDY_REICHARDT = 2            /**< Reichardt's distribution, scaled by u_tau */
+} ktc_eddy_model;
+
+/**
+ * Gas eddy viscosity per cell, as riser1d composes it at a face (with an
+ * undamped mixing length, i.e. a wall function):
+ *   mu_ml = rho l(y)^2 |S|                         (ktc_mixing_length_viscosity, l Nikuradse's)
+ *   mu_R  = rho kappa u_tau R (1 - xi^2)(1 + 2 xi^2)/6   (ktc_eddy_viscosity_reichardt)
+ *   mu_t  = psi(eps_s) * { mu_ml | ktc_eddy_viscosity_floor(mu_ml, mu_R) | mu_R }
+ * with y clipped to [0, R]. u_tau (m/s, >= 0) per cell (not read for
+ * KTC_EDDY_MIXING_LENGTH, may then be NULL); eps_s may be NULL (psi = 1).
+ * Domain: R > 0, 0 < kappa < 1, y >= 0, rho > 0, |S| finite, 0 <= eps_s <= 1.
+ */
+int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y, double R,
+                                 double kappa, const double *rho, const double *strain,
+                                 const double *u_tau, const double *eps_s, double *mu_t,
+                                 size_t *ibad);
+
 #ifdef __cplusplus
 }
 #endif

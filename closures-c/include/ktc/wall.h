@@ -62,6 +62,21 @@ void ktc_jl_params_default(ktc_jl_params *p);
 int ktc_jl_wall(const ktc_jl_params *p, double Ps, double T, double *tau_w, double *q_gen,
                 double *q_diss);
 
+/**
+ * Signed Jenkins-Louge wall shear on the solids, with the sliding direction
+ * interpolated below the fluctuation speed (used by riser1d and by
+ * foam-wrapper's ktcJenkinsLougeParticleSlip):
+ *   tau = mu_w P_s u / sqrt(u^2 + u0^2),   u0 = sqrt(3 T) + u_small,
+ * u the solids velocity next to the wall (m/s, signed: tau has its sign, and
+ * acts against it), u_small >= 0 a regularising speed (m/s) for T = 0. While
+ * |u| >> sqrt(3 T) all collisions slide and |tau| = mu_w P_s (ktc_jl_wall);
+ * below that speed the shear goes to zero with the slip, differentiably.
+ * Outputs tau (Pa) and dtau/du (Pa s/m); either may be NULL.
+ * Domain: as ktc_jl_wall, u finite, u_small >= 0, u0 > 0.
+ */
+int ktc_jl_wall_shear(const ktc_jl_params *p, double Ps, double T, double u, double u_small,
+                      double *tau, double *dtau_du);
+
 #ifdef __cplusplus
 }
 #endif
