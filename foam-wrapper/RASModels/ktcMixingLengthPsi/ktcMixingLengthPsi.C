@@ -5,6 +5,9 @@
 #include "ktcMixingLengthPsi.H"
 #include "twoPhaseSystem.H"
 #include "wallDist.H"
+#include "wallFvPatch.H"
+#include "patchDataWave.H"
+#include "wallPointData.H"
 #include "ktcFoamFields.H"
 #include "ktcCoeffs.H"
 #include "ktc/turbulence.h"
@@ -39,7 +42,9 @@ Foam::RASModels::ktcMixingLengthPsi::ktcMixingLengthPsi
     ),
     phase_(phase),
     R_("R", dimLength, 1),
-    psi_(true)
+    psi_(true),
+    model_(KTC_EDDY_MIXING_LENGTH),
+    kappa_(0.41)
 {
     readCoeffs();
 
@@ -56,6 +61,101 @@ void Foam::RASModels::ktcMixingLengthPsi::readCoeffs()
 {
     R_ = ktcFoam::readCoeff(coeffDict_, "R", dimLength, ktcFoam::positive());
     psi_ = ktcFoam::readSwitch(coeffDict_, "psi", true);
+
+    const word model
+    (
+        coeffDict_.lookupOrDefault<word>("eddyViscosity", "mixingLength")
+    );
+    if (model == "mixingLength")
+    {
+        model_ = KTC_EDDY_MIXING_LENGTH;
+    }
+    else if (model == "mixingLengthFloor")
+    {
+        model_ = KTC_EDDY_MIXING_LENGTH_FLOOR;
+    }
+    else if (model == "reichardt")
+    {
+        model_ = KTC_EDDY_REICHARDT;
+    }
+    else
+    {
+        FatalIOErrorInFunction(coeffDict_)
+            << "Coefficient 'eddyViscosity' = " << model
+            << " in dictionary " << coeffDict_.name()
+            << " is not one of the allowed values"
+            << " (mixingLength mixingLengthFloor reichardt)"
+            << exit(FatalIOError);
+    }
+    kappa_ = ktcFoam::readCoeffOrDefault
+    (
+        coeffDict_, "kappa", dimless, 0.41, ktcFoam::openUnit()
+    ).value();
+
+    if (model_ != KTC_EDDY_MIXING_LENGTH)
+    {
+        bool anyWall = false;
+        forAll(mesh_.boundary(), patchi)
+        {
+            anyWall = anyWall || isA<wallFvPatch>(mesh_.boundary()[patchi]);
+        }
+        if (!anyWall)
+        {
+            FatalIOErrorInFunction(coeffDict_)
+                << "Coefficient 'eddyViscosity' = " << model
+                << " in dictionary " << coeffDict_.name()
+                << " needs the friction velocity of a wall, and the mesh"
+                << " has no wall patch" << exit(FatalIOError);
+        }
+    }
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::ktcMixingLengthPsi::nearestWallUTau() const
+{
+    tmp<volScalarField> tuTau
+    (
+        ktcFoam::newField("uTau", rho_, dimVelocity)
+    );
+    volScalarField& uTau = tuTau.ref();
+
+    // u_tau on the wall faces: sqrt(tau_w/rho) = sqrt((nu + nut_w)|dU/dn|)
+    const tmp<volScalarField> tnu(this->nu());
+    labelHashSet wallIDs;
+    List<scalarField> wallData(mesh_.boundary().size());
+    UPtrList<scalarField> patchData(mesh_.boundary().size());
+    forAll(mesh_.boundary(), patchi)
+    {
+        const fvPatch& p = mesh_.boundary()[patchi];
+        wallData[patchi].setSize(p.size(), Zero);
+        if (isA<wallFvPatch>(p))
+        {
+            wallIDs.insert(patchi);
+            wallData[patchi] = sqrt
+            (
+                (tnu().boundaryField()[patchi] + nut_.boundaryField()[patchi])
+               *mag(U_.boundaryField()[patchi].snGrad())
+            );
+        }
+        patchData.set(patchi, &wallData[patchi]);
+    }
+
+    // Carry each wall face's value to the cells (and faces) nearest to it
+    patchDataWave<wallPointData<scalar>> wave
+    (
+        mesh_, wallIDs, patchData, true
+    );
+    uTau.primitiveFieldRef() = wave.cellData();
+    volScalarField::Boundary& ubf = uTau.boundaryFieldRef();
+    forAll(ubf, patchi)
+    {
+        if (ubf[patchi].size())
+        {
+            ubf[patchi] == wave.patchData()[patchi];
+        }
+    }
+    return tuTau;
 }
 
 
@@ -80,25 +180,53 @@ void Foam::RASModels::ktcMixingLengthPsi::correctNut()
     const double R = R_.value();
     const bool usePsi = psi_;
 
-    ktcFoam::evaluate
-    (
-        typeName + "::mixingLength",
-        {&y, &rho_, &strain, &alphaS},
-        {},
-        {&mut},
-        [R, usePsi]
+    if (model_ == KTC_EDDY_MIXING_LENGTH)
+    {
+        ktcFoam::evaluate
         (
-            std::size_t n, const double* const* in, const double*,
-            double* const* out, std::size_t* ibad
-        )
-        {
-            return ktc_mixing_length_psi_array
+            typeName + "::mixingLength",
+            {&y, &rho_, &strain, &alphaS},
+            {},
+            {&mut},
+            [R, usePsi]
             (
-                n, in[0], R, in[1], in[2], usePsi ? in[3] : nullptr,
-                out[0], nullptr, nullptr, ibad
-            );
-        }
-    );
+                std::size_t n, const double* const* in, const double*,
+                double* const* out, std::size_t* ibad
+            )
+            {
+                return ktc_mixing_length_psi_array
+                (
+                    n, in[0], R, in[1], in[2], usePsi ? in[3] : nullptr,
+                    out[0], nullptr, nullptr, ibad
+                );
+            }
+        );
+    }
+    else
+    {
+        const volScalarField uTau(nearestWallUTau());
+        const ktc_eddy_model model = ktc_eddy_model(model_);
+        const double kappa = kappa_;
+        ktcFoam::evaluate
+        (
+            typeName + "::eddyViscosity",
+            {&y, &rho_, &strain, &uTau, &alphaS},
+            {},
+            {&mut},
+            [R, usePsi, model, kappa]
+            (
+                std::size_t n, const double* const* in, const double*,
+                double* const* out, std::size_t* ibad
+            )
+            {
+                return ktc_gas_eddy_viscosity_array
+                (
+                    model, n, in[0], R, kappa, in[1], in[2], in[3],
+                    usePsi ? in[4] : nullptr, out[0], ibad
+                );
+            }
+        );
+    }
 
     // Kinematic eddy viscosity of the phase. Wall functions keep their own
     // patch values under assignment; evaluate them from the new field.

@@ -56,6 +56,8 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::ktcPeiranoLecknerKineticTheory
     ThetaSmall_("ThetaSmall", sqr(dimVelocity), 1e-6),
     gasSourceCoeff_(1),
     gasSourceFluctuations_(true),
+    sourceKoch_(false),
+    freePathLength_(0),
     radial_(KTC_RADIAL_LUN_SAVAGE),
     relaxationFromDrag_(true),
     conduction_(true),
@@ -249,6 +251,35 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::readCoeffs()
     gasSourceCoeff_ =
         readCoeffOrDefault(d, "gasSourceCoeff", dimless, 1, nonNegative()).value();
     gasSourceFluctuations_ = readSwitch(d, "gasSourceFluctuations", true);
+
+    const word form(d.lookupOrDefault<word>("sourceForm", "paper"));
+    if (form != "paper" && form != "koch")
+    {
+        FatalIOErrorInFunction(d)
+            << "Coefficient 'sourceForm' = " << form
+            << " in dictionary " << d.name()
+            << " is not one of the allowed values (paper koch)"
+            << exit(FatalIOError);
+    }
+    sourceKoch_ = (form == "koch");
+
+    const word freePath(d.lookupOrDefault<word>("freePath", "unbounded"));
+    if (freePath == "hrenyaSinclair")
+    {
+        freePathLength_ = readCoeff(d, "L", dimLength, positive()).value();
+    }
+    else if (freePath == "unbounded")
+    {
+        freePathLength_ = 0;
+    }
+    else
+    {
+        FatalIOErrorInFunction(d)
+            << "Coefficient 'freePath' = " << freePath
+            << " in dictionary " << d.name()
+            << " is not one of the allowed values (unbounded hrenyaSinclair)"
+            << exit(FatalIOError);
+    }
     thetaPressureGradient_ = readSwitch(d, "thetaPressureGradient", true);
 
     const word radialName(d.lookupOrDefault<word>("radialModel", "LunSavage"));
@@ -495,6 +526,7 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::gasSource
     ktc_gas_source_params_default(&gp);
     gp.c_source = gasSourceCoeff_;
     gp.fluctuations = gasSourceFluctuations_ ? 1 : 0;
+    gp.form = sourceKoch_ ? KTC_SOURCE_KOCH : KTC_SOURCE_PAPER;
     ktcFoam::evaluate
     (
         typeName + "::gasTurbulenceSource",
@@ -645,6 +677,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
     tmp<volScalarField> tda(phase_.d());
     const volScalarField& da = tda();
     const double ev = e_.value();
+    const double Lfree = freePathLength_;
     const double epsFloor = phase_.residualAlpha().value();
     const bool fromDrag = relaxationFromDrag_;
     const ktc_pl_foam_options opts(stressOptions());
@@ -655,13 +688,13 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
         {&alpha, &Theta_, &gs0_, &beta},
         {&rho, &da},
         {&nut_, &kappa_},
-        [ev, epsFloor, fromDrag, opts]
+        [ev, epsFloor, fromDrag, opts, Lfree]
         (
             std::size_t n, const double* const* in, const double* uni,
             double* const* out, std::size_t* ibad
         )
         {
-            ktc_pl_params p{uni[1], uni[0], ev, 0.0};
+            ktc_pl_params p{uni[1], uni[0], ev, Lfree};
             return ktc_pl_foam_opts_array
             (
                 &p, &opts, n, in[0], in[1], in[2], fromDrag ? in[3] : nullptr,
@@ -1107,6 +1140,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
     tmp<volScalarField> tda(phase_.d());
     const volScalarField& da = tda();
     const double ev = e_.value();
+    const double Lfree = freePathLength_;
     const double epsFloor = phase_.residualAlpha().value();
     const ktc_pl_foam_options opts(stressOptions());
 
@@ -1125,13 +1159,13 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
         {&alpha, &Theta_, &gs0_, &beta},
         {&rho, &da},
         {&invT12x, &nuT, &nuC, &invT2c},
-        [ev, epsFloor, opts]
+        [ev, epsFloor, opts, Lfree]
         (
             std::size_t n, const double* const* in, const double* uni,
             double* const* out, std::size_t* ibad
         )
         {
-            ktc_pl_params p{uni[1], uni[0], ev, 0.0};
+            ktc_pl_params p{uni[1], uni[0], ev, Lfree};
             return ktc_pl_foam_opts_array
             (
                 &p, &opts, n, in[0], in[1], in[2], in[3], epsFloor,

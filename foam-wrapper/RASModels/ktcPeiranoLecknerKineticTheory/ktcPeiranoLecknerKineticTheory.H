@@ -53,6 +53,14 @@ Description
         ThetaSmall          1e-6;      // [m2/s2] floor for the source S
         gasSourceCoeff      1;         // c_source, >= 0 (1 = the paper)
         gasSourceFluctuations on;      // include 8 Theta/pi in (11)
+        sourceForm          paper;     // paper | koch: the constant of (10)
+                                       // (riser1d model.sourceForm)
+        freePath            unbounded; // unbounded | hrenyaSinclair: kinetic
+                                       // parts of (A3), (A7) divided by
+                                       // 1 + d/(6 sqrt2 alpha L)
+                                       // (riser1d model.freePath)
+        L                   0.027;     // [m] > 0, the bound's length (the
+                                       // riser radius); hrenyaSinclair only
 
         // terms of eq. (5), all on by default
         conduction              on;
@@ -149,6 +157,10 @@ class ktcPeiranoLecknerKineticTheory
             dimensionedScalar ThetaSmall_;
             scalar gasSourceCoeff_;
             bool gasSourceFluctuations_;
+            //- sourceForm koch (else paper)
+            bool sourceKoch_;
+            //- L of the Hrenya-Sinclair mean-free-path bound [m]; 0: unbounded
+            scalar freePathLength_;
             bool thetaPressureGradient_;
             ktc_radial_model radial_;
             bool relaxationFromDrag_;

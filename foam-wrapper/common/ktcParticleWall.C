@@ -1,0 +1,113 @@
+/*---------------------------------------------------------------------------*\
+    foam-wrapper: OpenFOAM shim over closures-c (libktc)
+\*---------------------------------------------------------------------------*/
+
+#include "ktcParticleWall.H"
+#include "twoPhaseSystem.H"
+#include "volFields.H"
+#include "IOdictionary.H"
+#include "ktcFoamFields.H"
+
+#include "ktc/status.h"
+#include "ktc/pressure.h"
+
+// * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+template<class Type>
+const Foam::phaseModel& phaseOf(const Foam::fvPatchField<Type>& pf)
+{
+    const Foam::twoPhaseSystem& fluid =
+        pf.db().template lookupObject<Foam::twoPhaseSystem>("phaseProperties");
+    return
+        fluid.phase1().name() == pf.internalField().group()
+      ? fluid.phase1()
+      : fluid.phase2();
+}
+
+}
+
+
+const Foam::phaseModel& Foam::ktcFoam::patchPhase
+(
+    const fvPatchField<scalar>& pf
+)
+{
+    return phaseOf(pf);
+}
+
+
+const Foam::phaseModel& Foam::ktcFoam::patchPhase
+(
+    const fvPatchField<vector>& pf
+)
+{
+    return phaseOf(pf);
+}
+
+
+Foam::scalar Foam::ktcFoam::particleRestitution
+(
+    const objectRegistry& db,
+    const phaseModel& phase
+)
+{
+    const dictionary& ras =
+        db.lookupObject<IOdictionary>
+        (
+            IOobject::groupName("turbulenceProperties", phase.name())
+        ).subDict("RAS");
+    const word model(ras.get<word>("RASModel"));
+    return ras.subDict(model + "Coeffs").get<scalar>("e");
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::ktcFoam::wallParticlePressure
+(
+    const word& what,
+    const fvPatch& patch,
+    const phaseModel& phase,
+    const scalarField& Theta,
+    const scalar e
+)
+{
+    const fvPatchScalarField& alpha =
+        patch.lookupPatchField<volScalarField, scalar>
+        (
+            IOobject::groupName("alpha", phase.name())
+        );
+    const fvPatchScalarField& gs0 =
+        patch.lookupPatchField<volScalarField, scalar>
+        (
+            IOobject::groupName("gs0", phase.name())
+        );
+    const scalarField& rho = phase.rho().boundaryField()[patch.index()];
+
+    tmp<scalarField> tPs(new scalarField(Theta.size(), Zero));
+    scalarField& Ps = tPs.ref();
+    forAll(Ps, facei)
+    {
+        double coeff = 0;
+        const int st = ktc_pressure_coeff
+        (
+            KTC_PRESSURE_LUN, alpha[facei], gs0[facei], 0.0, rho[facei], e,
+            &coeff, nullptr
+        );
+        if (st != KTC_OK)
+        {
+            fatalStatus
+            (
+                st, what + "::particlePressure", patch.name(), facei,
+                {"alpha", "gs0", "rho", "e"},
+                {alpha[facei], gs0[facei], rho[facei], e}
+            );
+        }
+        Ps[facei] = coeff*Theta[facei];
+    }
+    return tPs;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,163 @@
+/*---------------------------------------------------------------------------*\
+    foam-wrapper: OpenFOAM shim over closures-c (libktc)
+
+Class
+    Foam::ktcJenkinsLougeParticleThetaFvPatchScalarField
+
+Description
+    Granular-temperature wall condition of Jenkins & Louge (1997): a flat,
+    frictional wall in the sliding limit, from closures-c (ktc_jl_wall,
+    wall.h, the same call as riser1d's wall.model jenkinsLouge). The energy
+    flux into the particles
+
+        kappa dTheta/dn = q_gen - q_diss,
+        q_gen  = (21/16) mu_w^2 (1 + e_w) P_s sqrt(3 Theta),
+        q_diss = (3/8) (1 - e_w) P_s sqrt(3 Theta),
+
+    with P_s the particle pressure (the paper's eq. 4, closures-c
+    ktc_pressure_coeff, Lun) at the face solids fraction and gs0.<phase>,
+    the wall cell's Theta and the particle-particle restitution e of the
+    phase's RAS model (RAS/<RASModel>Coeffs/e). Written as a mixed
+    condition with valueFraction D/(D + kappa deltaCoeffs), D = q_diss/Theta,
+    refValue q_gen/D (a fixed gradient q_gen/kappa when e_w = 1), as
+    ktcJohnsonJacksonParticleTheta; kappa is the phase's (dynamic)
+    conductivity field kappa.<phase>.
+
+    Before the kinetic-theory model has evaluated gs0 (gs0 = 0 on the patch
+    at start-up) a face is zero-gradient. A closure status other than
+    KTC_OK stops the run with the face and its inputs.
+
+    \verbatim
+    walls
+    {
+        type                    ktcJenkinsLougeParticleTheta;
+        restitutionCoefficient  0.9;    // e_w, (0, 1]
+        frictionCoefficient     0.092;  // mu_w, [0, 1]
+        value                   uniform 1e-2;
+    }
+    \endverbatim
+
+SourceFiles
+    ktcJenkinsLougeParticleThetaFvPatchScalarField.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ktcJenkinsLougeParticleThetaFvPatchScalarField_H
+#define ktcJenkinsLougeParticleThetaFvPatchScalarField_H
+
+#include "mixedFvPatchFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+         Class ktcJenkinsLougeParticleThetaFvPatchScalarField Declaration
+\*---------------------------------------------------------------------------*/
+
+class ktcJenkinsLougeParticleThetaFvPatchScalarField
+:
+    public mixedFvPatchScalarField
+{
+    // Private data
+
+        //- Particle-wall restitution coefficient e_w
+        scalar restitutionCoefficient_;
+
+        //- Particle-wall friction coefficient mu_w
+        scalar frictionCoefficient_;
+
+
+    // Private Member Functions
+
+        //- Read and check the coefficients
+        void readCoeffs(const dictionary& dict);
+
+
+public:
+
+    //- Runtime type information
+    TypeName("ktcJenkinsLougeParticleTheta");
+
+
+    // Constructors
+
+        //- Construct from patch and internal field
+        ktcJenkinsLougeParticleThetaFvPatchScalarField
+        (
+            const fvPatch&,
+            const DimensionedField<scalar, volMesh>&
+        );
+
+        //- Construct from patch, internal field and dictionary
+        ktcJenkinsLougeParticleThetaFvPatchScalarField
+        (
+            const fvPatch&,
+            const DimensionedField<scalar, volMesh>&,
+            const dictionary&
+        );
+
+        //- Construct by mapping onto a new patch
+        ktcJenkinsLougeParticleThetaFvPatchScalarField
+        (
+            const ktcJenkinsLougeParticleThetaFvPatchScalarField&,
+            const fvPatch&,
+            const DimensionedField<scalar, volMesh>&,
+            const fvPatchFieldMapper&
+        );
+
+        //- Construct as copy
+        ktcJenkinsLougeParticleThetaFvPatchScalarField
+        (
+            const ktcJenkinsLougeParticleThetaFvPatchScalarField&
+        );
+
+        //- Construct and return a clone
+        virtual tmp<fvPatchScalarField> clone() const
+        {
+            return tmp<fvPatchScalarField>
+            (
+                new ktcJenkinsLougeParticleThetaFvPatchScalarField(*this)
+            );
+        }
+
+        //- Construct as copy setting internal field reference
+        ktcJenkinsLougeParticleThetaFvPatchScalarField
+        (
+            const ktcJenkinsLougeParticleThetaFvPatchScalarField&,
+            const DimensionedField<scalar, volMesh>&
+        );
+
+        //- Construct and return a clone setting internal field reference
+        virtual tmp<fvPatchScalarField> clone
+        (
+            const DimensionedField<scalar, volMesh>& iF
+        ) const
+        {
+            return tmp<fvPatchScalarField>
+            (
+                new ktcJenkinsLougeParticleThetaFvPatchScalarField(*this, iF)
+            );
+        }
+
+
+    // Member functions
+
+        //- Update the coefficients associated with the patch field
+        virtual void updateCoeffs();
+
+        //- Write
+        virtual void write(Ostream&) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
