@@ -89,6 +89,11 @@ Foam::tmp<Foam::scalarField> Foam::ktcFoam::wallParticlePressure
     scalarField& Ps = tPs.ref();
     forAll(Ps, facei)
     {
+        if (gs0[facei] == 0)
+        {
+            // gs0 not evaluated yet (start-up): the caller skips the face
+            continue;
+        }
         double coeff = 0;
         const int st = ktc_pressure_coeff
         (

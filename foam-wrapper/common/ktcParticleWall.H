@@ -42,7 +42,8 @@ const phaseModel& patchPhase(const fvPatchField<vector>& pf);
 scalar particleRestitution(const objectRegistry& db, const phaseModel& phase);
 
 //- Particle pressure P_s [Pa] on the patch faces at the given Theta; a
-//  closure status other than KTC_OK stops with the face and its inputs
+//  closure status other than KTC_OK stops with the face and its inputs.
+//  0 on faces where gs0 is 0 (not evaluated yet, at start-up)
 tmp<scalarField> wallParticlePressure
 (
     const word& what,
