@@ -29,3 +29,24 @@ ktcExpectFatal foam-validate-relaxationTime "$vr" "'relaxationTime'" "(drag none
 ktcPrepareRiser "$vr" 2
 ktcSetEntry "$vr" constant/phaseProperties particles/constantCoeffs/d -1e-4
 ktcExpectFatal foam-validate-negative-diameter "$vr" "'d'" "(0, inf)"
+
+# the recommended set's switches (ktcPeiranoLecknerKineticTheory, ktcMixingLengthPsi)
+ktcPrepareRiser "$vr" 2
+ktcSetEntry "$vr" constant/turbulenceProperties.particles "$kt/freePath" hrenyaSinclair
+ktcExpectFatal foam-validate-freePath-L-missing "$vr" "Missing coefficient 'L'" "(0, inf)"
+
+ktcPrepareRiser "$vr" 2
+ktcSetEntry "$vr" constant/turbulenceProperties.particles "$kt/freePath" sometimes
+ktcExpectFatal foam-validate-freePath "$vr" "'freePath'" "(unbounded hrenyaSinclair)"
+
+ktcPrepareRiser "$vr" 2
+ktcSetEntry "$vr" constant/turbulenceProperties.particles "$kt/sourceForm" bogus
+ktcExpectFatal foam-validate-sourceForm "$vr" "'sourceForm'" "(paper koch)"
+
+ktcPrepareRiser "$vr" 2
+ktcSetEntry "$vr" constant/turbulenceProperties.air RAS/ktcMixingLengthPsiCoeffs/eddyViscosity bogus
+ktcExpectFatal foam-validate-eddyViscosity "$vr" "'eddyViscosity'" "(mixingLength mixingLengthFloor reichardt)"
+
+ktcPrepareRiser "$vr" 2
+ktcSetEntry "$vr" constant/turbulenceProperties.air RAS/ktcMixingLengthPsiCoeffs/kappa 1.5
+ktcExpectFatal foam-validate-kappa-range "$vr" "'kappa'" "(0, 1)"

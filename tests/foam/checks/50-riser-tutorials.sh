@@ -10,7 +10,9 @@
 #       velocity held, profiles and pressure gradient within a stated
 #       distance of the 1D twin; and without the Theta part of the particle
 #       pressure gradient the solids fraction profile is further from it;
-#     - ktcJohnsonJacksonParticleTheta: e_w = 1.5 stops with the key and range.
+#     - periodic: the recommended model set is selected by name;
+#     - ktcJenkinsLougeParticleTheta: e_w = 1.5 and ktcJenkinsLougeParticleSlip:
+#       mu_w = 1.5 stop with the key and range.
 #     Tolerances (measured values are printed with each PASS):
 #       mass balance |G_out - G_in|/G_in              < 1e-2
 #       periodic inventory variation in the window    < 1e-4 (measured 3e-7)
@@ -213,7 +215,42 @@ then
     fi
 fi
 
-#--- ktcJohnsonJacksonParticleTheta: a coefficient out of range stops the run --
+#--- the periodic case selects the recommended set by name ---------------------
+if [ -f "$p/log.twoPhaseEulerFoam" ]
+then
+    missing=""
+    for pat in "Selecting RAS turbulence model ktcMixingLengthPsi" "eddyViscosity   mixingLengthFloor" \
+               "psi             off" "Selecting RAS turbulence model ktcPeiranoLecknerKineticTheory" \
+               "freePath        hrenyaSinclair" "sourceForm      paper"
+    do
+        grep -qF -- "$pat" "$p/log.twoPhaseEulerFoam" || missing="$missing '$pat'"
+    done
+    for pat in "ktcJenkinsLougeParticleSlip:0/U.particles" "ktcJenkinsLougeParticleTheta:0/Theta.particles"
+    do
+        grep -q "type *${pat%%:*};" "$p/${pat#*:}" || missing="$missing '${pat%%:*}'"
+    done
+    if [ -z "$missing" ]
+    then
+        ktcPass foam-riser-periodic-recommended-set "ktcMixingLengthPsi mixingLengthFloor psi off, ktcPeiranoLecknerKineticTheory freePath hrenyaSinclair sourceForm paper, ktcJenkinsLouge walls"
+    else
+        ktcFail foam-riser-periodic-recommended-set "not found:$missing"
+    fi
+fi
+
+#--- ktcJenkinsLougeParticleSlip: a coefficient out of range stops the run -----
+q="$work/riser-badWallSlip"
+ktcRiserCopy periodic "$q"
+sed -i 's/^\( *frictionCoefficient\) 0.092;/\1 1.5;/' "$q/0.orig/U.particles"
+if grep -q "frictionCoefficient 1.5;" "$q/0.orig/U.particles"
+then
+    (cd "$q" && ./Allrun -small > log.Allrun 2>&1)
+    ktcExpectFatalLog foam-validate-wall-slip-mu_w "$q/log.twoPhaseEulerFoam" \
+        "'frictionCoefficient' = 1.5" "[0, 1]"
+else
+    ktcFail foam-validate-wall-slip-mu_w "could not set frictionCoefficient in the copy"
+fi
+
+#--- ktcJenkinsLougeParticleTheta: a coefficient out of range stops the run ----
 q="$work/riser-badWallTheta"
 ktcRiserCopy periodic "$q"
 sed -i 's/^\( *restitutionCoefficient\) 0.9;/\1 1.5;/' "$q/0.orig/Theta.particles"
