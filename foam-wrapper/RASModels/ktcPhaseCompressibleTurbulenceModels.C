@@ -48,4 +48,12 @@ makeTurbulenceModel
     ktcMixingLengthPsi
 );
 
+#include "ktcOneEquationKL.H"
+makeTurbulenceModel
+(
+    phaseModelPhaseCompressibleTurbulenceModel,
+    RAS,
+    ktcOneEquationKL
+);
+
 // ************************************************************************* //

@@ -1,0 +1,84 @@
+#------------------------------------------------------------------------------
+# tests/foam/checks/60-kl-model.sh: sourced by tests/foam/Alltest
+#     The one-equation k-l gas model ktcOneEquationKL on the periodic riser's
+#     small variant (the recommended set otherwise), with OpenFOAM's
+#     kqRWallFunction / nutkWallFunction on the walls, against its 1D twin
+#     (riser1d model.eddyViscosity kl) on the CFD's grid. Without the particle
+#     sink: riser1d's k-l solve with the sink does not converge on this case.
+#     Tolerances: those of the periodic check (50-riser-tutorials.sh):
+#     relative L2 of U < 0.03, V < 0.05, Theta < 0.06, eps < 0.35, -dP/dz
+#     within 5 % (measured 0.005, 0.002, 0.029, 0.011 and -0.02 %).
+#     Also: a bad Cmu stops with the key and range.
+#------------------------------------------------------------------------------
+
+# ktcKlVariant dest: the periodic slice with ktcOneEquationKL
+ktcKlVariant()
+{
+    ktcRiserCopy periodic "$1"
+    python3 - "$1" << 'EOF2'
+import re, sys
+d = sys.argv[1]
+nut = open(d + "/0.orig/nut.air").read()
+nut = re.sub(r"(walls\n    \{).*?(\n    \})",
+             r"\1\n        type            nutkWallFunction;\n        Cmu             0.09;\n"
+             r"        kappa           0.41;\n        E               8.4317;\n        value           uniform 0;\2",
+             nut, flags=re.S)
+open(d + "/0.orig/nut.air", "w").write(nut)
+k = nut.replace("object      nut.air;", "object      k.air;")
+k = k.replace("[0 2 -1 0 0 0 0]", "[0 2 -2 0 0 0 0]").replace("internalField   uniform 0;", "internalField   uniform 0.5;")
+k = re.sub(r"(walls\n    \{).*?(\n    \})", r"\1\n        type            kqRWallFunction;\n        value           uniform 0.5;\2",
+           k, flags=re.S)
+open(d + "/0.orig/k.air", "w").write(k)
+t = open(d + "/constant/turbulenceProperties.air").read()
+t = re.sub(r"RASModel +ktcMixingLengthPsi;", "RASModel        ktcOneEquationKL;", t)
+t = re.sub(r"ktcMixingLengthPsiCoeffs\n    \{.*?\n    \}",
+           "ktcOneEquationKLCoeffs\n    {\n        R               0.027;\n        psi             off;\n"
+           "        particleSink    off;\n        Cmu             0.09;\n    }", t, flags=re.S)
+open(d + "/constant/turbulenceProperties.air", "w").write(t)
+r = open(d + "/riserDict").read()
+r = r.replace("    dragFluctuations off;", "    dragFluctuations off;\n    eddyViscosity    kl;\n    klParticleSink   off;")
+open(d + "/riserDict", "w").write(r)
+EOF2
+    grep -q "ktcOneEquationKL;" "$1/constant/turbulenceProperties.air" \
+    && grep -q "kqRWallFunction" "$1/0.orig/k.air" \
+    && grep -q "eddyViscosity    kl;" "$1/riserDict"
+}
+
+kl="$work/riser-periodic-kl"
+if ! ktcKlVariant "$kl"
+then
+    ktcFail foam-kl-setup "could not make the k-l variant of the periodic case"
+elif ktcRiserRun "$kl" foam-kl-periodic
+then
+    if grep -q "Selecting RAS turbulence model ktcOneEquationKL" "$kl/log.twoPhaseEulerFoam"
+    then
+        ktcPass foam-kl-selected "ktcOneEquationKL selected by name"
+    else
+        ktcFail foam-kl-selected "ktcOneEquationKL not selected"
+    fi
+    "$KTC_TOP/scripts/compare-cfd-1d" --json "$kl/compare.json" "$kl" > "$kl/log.compare" 2>&1
+    if [ -f "$kl/compare.json" ]
+    then
+        c="$kl/compare.json"
+        for q in U:0.03 V:0.05 eps:0.35 T:0.06
+        do
+            k="${q%%:*}"; tol="${q##*:}"
+            ktcBelow "foam-kl-periodic-vs-1d-$k" \
+                "$(python3 -c "import json; print('%.4g' % json.load(open('$c'))['cases'][0]['l2']['$k'])")" \
+                "$tol" "relative L2 of $k against the 1D k-l twin"
+        done
+        ktcBelow foam-kl-periodic-vs-1d-dpdz \
+            "$(python3 -c "import json; r=json.load(open('$c'))['cases'][0]; print('%.4g' % ((r['dpdz_cfd'] - r['dpdz_1d'])/r['dpdz_1d']))")" \
+            0.05 "(dP/dz CFD - 1D)/1D"
+    else
+        ktcFail foam-kl-periodic-vs-1d "compare-cfd-1d failed: $(tail -3 "$kl/log.compare" | tr '\n' ' ')"
+    fi
+fi
+
+q="$work/riser-kl-badCmu"
+if ktcKlVariant "$q"
+then
+    sed -i 's/^\( *Cmu\) *0.09;/\1 1.5;/' "$q/constant/turbulenceProperties.air"
+    (cd "$q" && ./Allrun -small > log.Allrun 2>&1)
+    ktcExpectFatalLog foam-validate-kl-Cmu "$q/log.twoPhaseEulerFoam" "'Cmu' = 1.5" "(0, 1)"
+fi
