@@ -19,7 +19,8 @@
 #       periodic V_s                                  within 1 % of 10 m/s
 #       periodic against 1D (1.5 s of a 24-cell slice): relative L2 of U
 #       < 0.03, V < 0.05, Theta < 0.06, eps < 0.35; -dP/dz within 5 %
-#       (measured 0.007, 0.022, 0.023, 0.28 and -1.4 %)
+#       (measured with the recommended set 0.001, 0.002, 0.015, 0.008 and
+#       +1.4 %; with the paper's set before 0.007, 0.022, 0.023, 0.28, -1.4 %)
 #       serial against parallel profiles (fixed time step) relative L2 < 1e-2
 #       (measured 3.5e-3, in V; the time-averaged profiles of a developing
 #       transient amplify the decomposed pressure solve's differences; an
