@@ -10,14 +10,17 @@
 #       velocity held, profiles and pressure gradient within a stated
 #       distance of the 1D twin; and without the Theta part of the particle
 #       pressure gradient the solids fraction profile is further from it;
-#     - ktcJohnsonJacksonParticleTheta: e_w = 1.5 stops with the key and range.
+#     - periodic: the recommended model set is selected by name;
+#     - ktcJenkinsLougeParticleTheta: e_w = 1.5 and ktcJenkinsLougeParticleSlip:
+#       mu_w = 1.5 stop with the key and range.
 #     Tolerances (measured values are printed with each PASS):
 #       mass balance |G_out - G_in|/G_in              < 1e-2
 #       periodic inventory variation in the window    < 1e-4 (measured 3e-7)
 #       periodic V_s                                  within 1 % of 10 m/s
 #       periodic against 1D (1.5 s of a 24-cell slice): relative L2 of U
 #       < 0.03, V < 0.05, Theta < 0.06, eps < 0.35; -dP/dz within 5 %
-#       (measured 0.007, 0.022, 0.023, 0.28 and -1.4 %)
+#       (measured with the recommended set 0.001, 0.002, 0.015, 0.008 and
+#       +1.4 %; with the paper's set before 0.007, 0.022, 0.023, 0.28, -1.4 %)
 #       serial against parallel profiles (fixed time step) relative L2 < 1e-2
 #       (measured 3.5e-3, in V; the time-averaged profiles of a developing
 #       transient amplify the decomposed pressure solve's differences; an
@@ -213,7 +216,42 @@ then
     fi
 fi
 
-#--- ktcJohnsonJacksonParticleTheta: a coefficient out of range stops the run --
+#--- the periodic case selects the recommended set by name ---------------------
+if [ -f "$p/log.twoPhaseEulerFoam" ]
+then
+    missing=""
+    for pat in "Selecting RAS turbulence model ktcMixingLengthPsi" "eddyViscosity   mixingLengthFloor" \
+               "psi             off" "Selecting RAS turbulence model ktcPeiranoLecknerKineticTheory" \
+               "freePath        hrenyaSinclair" "sourceForm      paper"
+    do
+        grep -qF -- "$pat" "$p/log.twoPhaseEulerFoam" || missing="$missing '$pat'"
+    done
+    for pat in "ktcJenkinsLougeParticleSlip:0/U.particles" "ktcJenkinsLougeParticleTheta:0/Theta.particles"
+    do
+        grep -q "type *${pat%%:*};" "$p/${pat#*:}" || missing="$missing '${pat%%:*}'"
+    done
+    if [ -z "$missing" ]
+    then
+        ktcPass foam-riser-periodic-recommended-set "ktcMixingLengthPsi mixingLengthFloor psi off, ktcPeiranoLecknerKineticTheory freePath hrenyaSinclair sourceForm paper, ktcJenkinsLouge walls"
+    else
+        ktcFail foam-riser-periodic-recommended-set "not found:$missing"
+    fi
+fi
+
+#--- ktcJenkinsLougeParticleSlip: a coefficient out of range stops the run -----
+q="$work/riser-badWallSlip"
+ktcRiserCopy periodic "$q"
+sed -i 's/^\( *frictionCoefficient\) 0.092;/\1 1.5;/' "$q/0.orig/U.particles"
+if grep -q "frictionCoefficient 1.5;" "$q/0.orig/U.particles"
+then
+    (cd "$q" && ./Allrun -small > log.Allrun 2>&1)
+    ktcExpectFatalLog foam-validate-wall-slip-mu_w "$q/log.twoPhaseEulerFoam" \
+        "'frictionCoefficient' = 1.5" "[0, 1]"
+else
+    ktcFail foam-validate-wall-slip-mu_w "could not set frictionCoefficient in the copy"
+fi
+
+#--- ktcJenkinsLougeParticleTheta: a coefficient out of range stops the run ----
 q="$work/riser-badWallTheta"
 ktcRiserCopy periodic "$q"
 sed -i 's/^\( *restitutionCoefficient\) 0.9;/\1 1.5;/' "$q/0.orig/Theta.particles"
