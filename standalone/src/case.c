@@ -351,3 +351,25 @@ int case_key_info(size_t i, const char **key, const char **type, const char **de
     }
     return 0;
 }
+
+const char *case_word(const riser_case *c, const char *key, char *buf, size_t n)
+{
+    snprintf(buf, n, "?");
+    for (size_t j = 0; j < NSPEC; ++j) {
+        const key_spec *s = &SPEC[j];
+        if (strcmp(s->key, key) || s->type != K_WORD || !s->words || !strcmp(key, "model.radial"))
+            continue;
+        const int idx = *(const int *)((const char *)c + s->offset);
+        const char *w = s->words;
+        for (int i = 0; w; ++i) {
+            const char *bar = strchr(w, '|');
+            const int len = bar ? (int)(bar - w) : (int)strlen(w);
+            if (i == idx) {
+                snprintf(buf, n, "%.*s", len, w);
+                break;
+            }
+            w = bar ? bar + 1 : NULL;
+        }
+    }
+    return buf;
+}

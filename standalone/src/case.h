@@ -70,6 +70,12 @@ int case_set_number(riser_case *c, const char *key, double v, char *err, size_t 
  * range, rangelen bytes) and meaning. Any output may be NULL. 0, or -1 if i
  * is out of range. */
 size_t case_key_count(void);
+/* The word of a word-valued key (e.g. "model.eddyViscosity") that the case
+ * holds, from the schema's word list (the one place the names are written),
+ * copied into buf (n bytes) and returned; "?" if the key is not a word key
+ * or the value is outside the list. */
+const char *case_word(const riser_case *c, const char *key, char *buf, size_t n);
+
 int case_key_info(size_t i, const char **key, const char **type, const char **def, char *range, size_t rangelen,
                   const char **help);
 

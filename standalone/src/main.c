@@ -82,6 +82,7 @@ static int write_summary(FILE *f, void *v)
     const out_ctx *o = v;
     const riser_case *c = o->c;
     const riser_result *r = o->r;
+    char w_eddy[32], w_red[32], w_pre[32], w_wall[32], w_fp[32], w_src[32];
     fprintf(f, "{\n  \"converged\": %s,\n  \"message\": ", r->converged ? "true" : "false");
     json_str(f, r->message);
     fprintf(f, ",\n  \"strategy\": ");
@@ -129,12 +130,12 @@ static int write_summary(FILE *f, void *v)
             c->gas_wall == GASWALL_RESOLVED ? "resolved" : "wallFunction", c->gas_source, c->psi,
             c->collisional_stresses, c->collisional_dissipation, c->drag_dissipation,
             c->shear_production, c->conduction, c->drag_fluctuations, c->source_fluctuations, c->psi_in_source, !c->jr_limit,
-            (const char *[]){"mixingLength", "reichardt", "mixingLengthFloor", "kl"}[c->eddy_model],
-            (const char *[]){"full", "jenkinsRichman", "kineticStresses", "algebraicT", "noGasSource"}[c->reduced],
+            case_word(c, "model.eddyViscosity", w_eddy, sizeof w_eddy),
+            case_word(c, "model.reduced", w_red, sizeof w_red),
             c->c_source, ktc_radial_model_name((ktc_radial_model)c->radial), c->e, c->e_w, c->phi,
             c->d, c->rho_s, c->eps_max, c->R, c->clustering, c->tol,
-            c->preset ? "recommended" : "asWritten", c->wall_model ? "jenkinsLouge" : "johnsonJackson", c->mu_w,
-            c->free_path ? "hrenyaSinclair" : "unbounded", (const char *[]){"paper", "koch", "simonin"}[c->source_form], c->kl_sink,
+            case_word(c, "model.preset", w_pre, sizeof w_pre), case_word(c, "wall.model", w_wall, sizeof w_wall), c->mu_w,
+            case_word(c, "model.freePath", w_fp, sizeof w_fp), case_word(c, "model.sourceForm", w_src, sizeof w_src), c->kl_sink,
             c->particle_stresses, ktc_version());
     return ferror(f) ? -1 : 0;
 }
