@@ -21,6 +21,8 @@
 #define NV (s->nv)
 #define LB (s->lb)
 #define UB (s->ub)
+/* per-cell arrays written by the stages of one evaluation */
+#define NSTAGE_CELL 22
 
 struct riser_solver {
     riser_case c;
@@ -38,6 +40,17 @@ struct riser_solver {
     gsl_vector_uint *piv;
     gsl_permutation *perm;
     int have_state;
+    /* the stage arrays (evaluate_masked) hold the stages of x_stages when
+     * stages_valid; the local Jacobian saves them in stage_save and re-evaluates
+     * the cells of mask only */
+    int stages_valid;
+    double *x_stages, *stage_save;
+    riser_case c_stages;
+    double **stage_cell[NSTAGE_CELL];
+    unsigned char *mask;
+    /* the built-in guess of riser_reset is in x, for the case fresh_case */
+    int fresh;
+    riser_case fresh_case;
     int skip_factor; /* test aid: leave the band matrix unfactorised */
     /* homotopy: energy rows are theta F_energy + (1 - theta) wT (ln T - ln Tref) */
     double theta, *wT, *lnTref;
@@ -142,6 +155,13 @@ riser_solver *riser_create(const riser_case *c)
                        &p->cond, &p->k, &p->k_prod, &p->k_diss, &p->k_sink};
     for (size_t k = 0; k < sizeof parr / sizeof parr[0]; ++k)
         *parr[k] = dalloc(Nz);
+    double **stage[NSTAGE_CELL] = {&s->eps, &s->T,  &s->g0,  &s->beta, &s->kk,   &s->nus, &s->nut_s, &s->nuc_s,
+                                   &s->ur,  &s->kap, &s->mus, &s->Kt,   &s->gam,  &s->t12x, &s->t2c, &s->mutc,
+                                   &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk};
+    memcpy(s->stage_cell, stage, sizeof stage);
+    s->x_stages = dalloc(nt);
+    s->stage_save = dalloc((size_t)NSTAGE_CELL * Nz + 2 * (Nz + 1) + 6);
+    s->mask = calloc(Nz, 1);
     set_grid(s, c->R);
     riser_reset(s);
     return s;
@@ -161,6 +181,9 @@ void riser_free(riser_solver *s)
                      s->prof.re_p, s->prof.coll_ratio, s->prof.cond};
     for (size_t k = 0; k < sizeof all / sizeof all[0]; ++k)
         free(all[k]);
+    free(s->x_stages);
+    free(s->stage_save);
+    free(s->mask);
     gsl_matrix_free(s->AB);
     gsl_matrix_free(s->Bm);
     gsl_matrix_free(s->Cm);
@@ -261,146 +284,194 @@ static int eps_from_pressure(const riser_case *c, const ktc_radial_params *rp, d
 static void path_case(riser_solver *s, double lam);
 static void arc_weights(riser_solver *s);
 static double arc_norm(const riser_solver *s, const double *a, const double *b);
+/* Residual evaluation in stages. Each stage depends only on the state of the
+ * cells it is given (and the global unknowns), which is what lets the
+ * Jacobian (jacobian() below) re-evaluate the closures only where a
+ * perturbation reaches:
+ *   cell stage   cell i: eps, T, g0, drag, transport, dissipation, time scales
+ *                (x of cell i, P0)
+ *   face stage   face f: the gas eddy viscosity (V of cells f-1 and f, their
+ *                eps and k, u_tau)
+ *   source stage cell i: mu_t at the centre, the gas source (faces i, i+1 and
+ *                the cell stage of i); the k-l sinks of cell i
+ *   wall stage   the wall cell's shear and energy flux (cell N-1, P0, V_s)
+ *   assembly     residual rows, row scales and the contributions to the
+ *                global constraints (every cell, plain arithmetic). */
 
-/* Residuals F (length nt), absolute term sums absF (row scales), and the
- * per-cell contributions to the global constraints. Returns 0 or a ktc status. */
-static int evaluate(riser_solver *s, const double *x, double *F, double *absF, double *contrib)
+/* closure parameters of one evaluation, set once per call */
+typedef struct eval_ctx {
+    const riser_case *c;
+    double G, P0, ut, Gs, Vs, nu_g;
+    int kl;
+    ktc_radial_params rp;
+    ktc_pl_params pl;
+    ktc_gas_source_params gsp;
+    ktc_kl_params klp;
+    ktc_loglaw_params lp_w;
+} eval_ctx;
+
+/* the context of state x (sets the path case first along an arclength path) */
+static int eval_context(riser_solver *s, const double *x, eval_ctx *e)
 {
-    const riser_case *c = &s->c;
-    const int N = s->N;
-    const double G = x[s->n], P0 = exp(x[s->n + 1]), ut = x[s->n + 2];
     if (s->arc_key == 3)
         path_case(s, x[s->n + 3]);
-    const double Gs = s->arc_key == 1 ? x[s->n + 3] * s->p_ref : c->Gs;
-    const double Vs = s->arc_key == 2 ? x[s->n + 3] * s->p_ref : c->Vs;
-    if (!(Gs > 0.0 && Vs > 0.0))
+    const riser_case *c = &s->c;
+    e->c = c;
+    e->G = x[s->n];
+    e->P0 = exp(x[s->n + 1]);
+    e->ut = x[s->n + 2];
+    e->Gs = s->arc_key == 1 ? x[s->n + 3] * s->p_ref : c->Gs;
+    e->Vs = s->arc_key == 2 ? x[s->n + 3] * s->p_ref : c->Vs;
+    if (!(e->Gs > 0.0 && e->Vs > 0.0))
         return KTC_EPARAM;
-    const double nu_g = c->mu / c->rho_g;
-    ktc_radial_params rp;
-    radial_params(c, &rp);
-    ktc_pl_params pl = {c->d, c->rho_s, c->e, c->free_path ? c->R : 0.0};
-    ktc_gas_source_params gsp;
-    source_params(c, &gsp);
-    ktc_kl_params klp;
-    kl_params(c, &klp);
-    const int kl = c->eddy_model == EDDY_KL;
+    e->nu_g = c->mu / c->rho_g;
+    radial_params(c, &e->rp);
+    e->pl = (ktc_pl_params){c->d, c->rho_s, c->e, c->free_path ? c->R : 0.0};
+    source_params(c, &e->gsp);
+    kl_params(c, &e->klp);
+    e->kl = c->eddy_model == EDDY_KL;
+    ktc_loglaw_params_default(&e->lp_w);
+    return KTC_OK;
+}
+
+static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i)
+{
+    const riser_case *c = e->c;
     int st;
-    /* cell stage */
-    for (int i = 0; i < N; ++i) {
-        const double U = x[NV * i], V = x[NV * i + 1];
-        /* eps = eps_max / (1 + exp(-q)) stays in (0, eps_max); T from the
-         * constant particle pressure, T = P0 / coeff(eps) (eq. 4), is > 0 */
-        const double q = x[NV * i + 2];
-        const double eps = c->eps_max / (1.0 + exp(-q));
-        double g0, g0p, pc;
-        if (!(eps > 0.0))
-            return KTC_EEPS;
-        if ((st = ktc_radial_g0(&rp, eps, &g0, &g0p)) ||
-            (st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, g0p, c->rho_s, c->e, &pc, NULL)))
+    const double U = x[NV * i], V = x[NV * i + 1];
+    /* eps = eps_max / (1 + exp(-q)) stays in (0, eps_max); T from the
+     * constant particle pressure, T = P0 / coeff(eps) (eq. 4), is > 0 */
+    const double q = x[NV * i + 2];
+    const double eps = c->eps_max / (1.0 + exp(-q));
+    double g0, g0p, pc;
+    if (!(eps > 0.0))
+        return KTC_EEPS;
+    if ((st = ktc_radial_g0(&e->rp, eps, &g0, &g0p)) ||
+        (st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, g0p, c->rho_s, c->e, &pc, NULL)))
+        return st;
+    const double T = e->P0 / pc;
+    if (!isfinite(T) || T <= 0)
+        return KTC_ETEMP;
+    s->eps[i] = eps;
+    s->T[i] = T;
+    double ur, beta, bpe;
+    if ((st = ktc_slip_speed(U - V, T, c->drag_fluctuations, &ur)) ||
+        (st = ktc_drag_wenyu(eps, c->rho_g, c->mu, c->d, ur, &beta, &bpe)))
+        return st;
+    ktc_pl_result r;
+    if ((st = ktc_pl_transport(&e->pl, eps, T, g0, c->jr_limit ? 0.0 : bpe / c->rho_s, 0.0, 0.0, &r)))
+        return st;
+    double gam = 0.0;
+    if (c->collisional_dissipation &&
+        (st = ktc_collisional_dissipation(eps, T, g0, c->rho_s, c->d, c->e, &gam, NULL)))
+        return st;
+    s->g0[i] = g0;
+    s->beta[i] = beta;
+    s->kk[i] = e->kl ? exp(x[NV * i + 3]) : 0.0;
+    if (e->kl && !(s->kk[i] > 0.0 && isfinite(s->kk[i])))
+        return KTC_ERANGE;
+    s->nus[i] = c->particle_stresses ? r.nu_t + (c->collisional_stresses ? r.nu_c : 0.0) : 0.0;
+    s->nut_s[i] = r.nu_t;
+    s->nuc_s[i] = c->collisional_stresses ? r.nu_c : 0.0;
+    s->ur[i] = ur;
+    s->kap[i] = c->conduction ? c->cond_scale * (r.kappa_t + (c->collisional_stresses ? r.kappa_c : 0.0)) : 0.0;
+    s->mus[i] = eps * c->rho_s * s->nus[i];
+    s->Kt[i] = 1.5 * eps * c->rho_s * s->kap[i];
+    s->gam[i] = gam;
+    /* time scales (A4), (A5) (regime.h); no collisions (1/t2_c = 0): infinite */
+    if ((st = ktc_relaxation_time(c->rho_s, bpe, &s->t12x[i])))
+        return st;
+    if (ktc_time_scale(r.inv_t2c, 0.0, &s->t2c[i]) != KTC_OK)
+        s->t2c[i] = INFINITY;
+    return KTC_OK;
+}
+
+/* gas eddy viscosity at the interior face f (1 <= f < N) */
+static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f)
+{
+    const riser_case *c = e->c;
+    int st;
+    const double y = c->R - s->rf[f];
+    double l, fvd = 1.0, mut, psi = 1.0;
+    if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)))
+        return st;
+    if (c->gas_wall == GASWALL_RESOLVED && !e->kl &&
+        (st = ktc_van_driest(y * fabs(e->ut) / e->nu_g, c->A_plus, &fvd)))
+        return st;
+    l *= fvd;
+    const double dVdr = (x[NV * f + 1] - x[NV * (f - 1) + 1]) / (s->rc[f] - s->rc[f - 1]);
+    if (e->kl) {
+        /* k at the face: arithmetic mean of the cells */
+        if ((st = ktc_kl_viscosity(&e->klp, c->rho_g, e->nu_g, l, y, 0.5 * (s->kk[f - 1] + s->kk[f]), &mut,
+                                   NULL)))
             return st;
-        const double T = P0 / pc;
-        if (!isfinite(T) || T <= 0)
-            return KTC_ETEMP;
-        s->eps[i] = eps;
-        s->T[i] = T;
-        double ur, beta, bpe;
-        if (
-            (st = ktc_slip_speed(U - V, T, c->drag_fluctuations, &ur)) ||
-            (st = ktc_drag_wenyu(eps, c->rho_g, c->mu, c->d, ur, &beta, &bpe)))
+    } else if (c->eddy_model == EDDY_REICHARDT) {
+        if ((st = ktc_eddy_viscosity_reichardt(c->rho_g, e->lp_w.kappa, fabs(e->ut), c->R, y, &mut)))
             return st;
-        ktc_pl_result r;
-        if ((st = ktc_pl_transport(&pl, eps, T, g0, c->jr_limit ? 0.0 : bpe / c->rho_s, 0.0, 0.0, &r)))
+        mut *= fvd * fvd;
+    } else if ((st = ktc_mixing_length_viscosity(c->rho_g, l, dVdr, &mut))) {
+        return st;
+    } else if (c->eddy_model == EDDY_MIXING_LENGTH_FLOOR) {
+        double mR;
+        if ((st = ktc_eddy_viscosity_reichardt(c->rho_g, e->lp_w.kappa, fabs(e->ut), c->R, y, &mR)) ||
+            (st = ktc_eddy_viscosity_floor(mut, mR * fvd * fvd, &mut)))
             return st;
-        double gam = 0.0;
-        if (c->collisional_dissipation &&
-            (st = ktc_collisional_dissipation(eps, T, g0, c->rho_s, c->d, c->e, &gam, NULL)))
-            return st;
-        s->g0[i] = g0;
-        s->beta[i] = beta;
-        s->kk[i] = kl ? exp(x[NV * i + 3]) : 0.0;
-        if (kl && !(s->kk[i] > 0.0 && isfinite(s->kk[i])))
-            return KTC_ERANGE;
-        s->nus[i] = c->particle_stresses ? r.nu_t + (c->collisional_stresses ? r.nu_c : 0.0) : 0.0;
-        s->nut_s[i] = r.nu_t;
-        s->nuc_s[i] = c->collisional_stresses ? r.nu_c : 0.0;
-        s->ur[i] = ur;
-        s->kap[i] = c->conduction ? c->cond_scale * (r.kappa_t + (c->collisional_stresses ? r.kappa_c : 0.0)) : 0.0;
-        s->mus[i] = eps * c->rho_s * s->nus[i];
-        s->Kt[i] = 1.5 * eps * c->rho_s * s->kap[i];
-        s->gam[i] = gam;
-        /* time scales (A4), (A5) (regime.h); no collisions (1/t2_c = 0): infinite */
-        if ((st = ktc_relaxation_time(c->rho_s, bpe, &s->t12x[i])))
-            return st;
-        if (ktc_time_scale(r.inv_t2c, 0.0, &s->t2c[i]) != KTC_OK)
-            s->t2c[i] = INFINITY;
     }
-    /* gas eddy viscosity at faces */
-    ktc_loglaw_params lp_w;
-    ktc_loglaw_params_default(&lp_w);
-    for (int f = 1; f < N; ++f) {
-        const double y = c->R - s->rf[f];
-        double l, fvd = 1.0, mut, psi = 1.0;
-        if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)))
-            return st;
-        if (c->gas_wall == GASWALL_RESOLVED && !kl &&
-            (st = ktc_van_driest(y * fabs(ut) / nu_g, c->A_plus, &fvd)))
-            return st;
-        l *= fvd;
-        const double dVdr = (x[NV * f + 1] - x[NV * (f - 1) + 1]) / (s->rc[f] - s->rc[f - 1]);
-        if (kl) {
-            /* k at the face: arithmetic mean of the cells */
-            if ((st = ktc_kl_viscosity(&klp, c->rho_g, nu_g, l, y, 0.5 * (s->kk[f - 1] + s->kk[f]),
-                                       &mut, NULL)))
-                return st;
-        } else if (c->eddy_model == EDDY_REICHARDT) {
-            if ((st = ktc_eddy_viscosity_reichardt(c->rho_g, lp_w.kappa, fabs(ut), c->R, y, &mut)))
-                return st;
-            mut *= fvd * fvd;
-        } else if ((st = ktc_mixing_length_viscosity(c->rho_g, l, dVdr, &mut))) {
-            return st;
-        } else if (c->eddy_model == EDDY_MIXING_LENGTH_FLOOR) {
-            double mR;
-            if ((st = ktc_eddy_viscosity_reichardt(c->rho_g, lp_w.kappa, fabs(ut), c->R, y, &mR)) ||
-                (st = ktc_eddy_viscosity_floor(mut, mR * fvd * fvd, &mut)))
-                return st;
-        }
-        if (c->psi && (st = ktc_psi(0.5 * (s->eps[f - 1] + s->eps[f]), &psi, NULL)))
-            return st;
-        s->mutf[f] = psi * mut;
-        s->mutf_raw[f] = mut;
-    }
-    s->mutf[0] = N > 1 ? s->mutf[1] : 0.0; /* axis: extrapolated (dV/dr = 0 there) */
+    if (c->psi && (st = ktc_psi(0.5 * (s->eps[f - 1] + s->eps[f]), &psi, NULL)))
+        return st;
+    s->mutf[f] = psi * mut;
+    s->mutf_raw[f] = mut;
+    return KTC_OK;
+}
+
+/* the axis and wall faces: extrapolated on the axis (dV/dr = 0), zero at the wall */
+static void boundary_faces(riser_solver *s)
+{
+    const int N = s->N;
+    s->mutf[0] = N > 1 ? s->mutf[1] : 0.0;
     s->mutf[N] = 0.0;
     s->mutf_raw[0] = N > 1 ? s->mutf_raw[1] : 0.0;
     s->mutf_raw[N] = 0.0;
-    for (int i = 0; i < N; ++i) {
-        s->mutc[i] = 0.5 * (s->mutf[i] + s->mutf[i + 1]);
-        s->S[i] = 0.0;
-        if (c->gas_source) {
-            const double dU = x[NV * i] - x[NV * i + 1];
-            /* the source's eddy viscosity: psi-reduced (mu_t*) or not (model.psiInSource) */
-            const double mut_src = c->psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
-            if ((st = cell_gas_source(s, &gsp, i, mut_src, dU * dU, s->T[i], s->beta[i], s->t12x[i], &s->S[i])))
-                return st;
-        }
-    }
-    /* k-l model: dissipation and particle sink per cell (the production needs
-     * the face gradients: in the assembly below) */
-    for (int i = 0; i < N && kl; ++i) {
-        const double y = c->R - s->rc[i];
-        double l;
-        if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)) ||
-            (st = ktc_kl_dissipation(&klp, c->rho_g, nu_g, l, y, s->kk[i], &s->Dk[i], NULL)))
-            return st;
-        s->Dk[i] *= 1.0 - s->eps[i];
-        s->Sk[i] = 0.0;
-        if (c->kl_sink && (st = ktc_kl_particle_sink(&klp, s->beta[i], 1.0 / s->t12x[i], l, s->kk[i], &s->Sk[i])))
+}
+
+/* mu_t at the centre of cell i, its gas source, and the k-l dissipation and
+ * particle sink (the k production needs the face gradients: in the assembly) */
+static int source_stage(riser_solver *s, const eval_ctx *e, const double *x, int i)
+{
+    const riser_case *c = e->c;
+    int st;
+    s->mutc[i] = 0.5 * (s->mutf[i] + s->mutf[i + 1]);
+    s->S[i] = 0.0;
+    if (c->gas_source) {
+        const double dU = x[NV * i] - x[NV * i + 1];
+        /* the source's eddy viscosity: psi-reduced (mu_t*) or not (model.psiInSource) */
+        const double mut_src = c->psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
+        if ((st = cell_gas_source(s, &e->gsp, i, mut_src, dU * dU, s->T[i], s->beta[i], s->t12x[i], &s->S[i])))
             return st;
     }
-    /* wall: Johnson-Jackson or Jenkins-Louge for the solids, resolved or
-     * log-law for the gas */
-    const int L = N - 1;
+    if (!e->kl)
+        return KTC_OK;
+    const double y = c->R - s->rc[i];
+    double l;
+    if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)) ||
+        (st = ktc_kl_dissipation(&e->klp, c->rho_g, e->nu_g, l, y, s->kk[i], &s->Dk[i], NULL)))
+        return st;
+    s->Dk[i] *= 1.0 - s->eps[i];
+    s->Sk[i] = 0.0;
+    if (c->kl_sink &&
+        (st = ktc_kl_particle_sink(&e->klp, s->beta[i], 1.0 / s->t12x[i], l, s->kk[i], &s->Sk[i])))
+        return st;
+    return KTC_OK;
+}
+
+/* wall: Johnson-Jackson or Jenkins-Louge for the solids, resolved or log-law
+ * for the gas */
+static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
+{
+    const riser_case *c = e->c;
+    const int L = s->N - 1;
     const double dw = s->delta_w;
+    int st;
     if (!c->particle_stresses) {
         /* no solids stresses: no wall shear, the wall exchanges no energy */
         s->Uw = x[NV * L];
@@ -416,8 +487,8 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
         const ktc_jl_params jlp = {c->mu_w, c->e_w};
         double qg, qd;
         const double UN = x[NV * L];
-        if ((st = ktc_jl_wall(&jlp, P0, s->T[L], NULL, &qg, &qd)) ||
-            (st = ktc_jl_wall_shear(&jlp, P0, s->T[L], UN, 1e-6 * Vs, &s->tauw_s, NULL)))
+        if ((st = ktc_jl_wall(&jlp, e->P0, s->T[L], NULL, &qg, &qd)) ||
+            (st = ktc_jl_wall_shear(&jlp, e->P0, s->T[L], UN, 1e-6 * e->Vs, &s->tauw_s, NULL)))
             return st;
         s->Uw = s->mus[L] > 0.0 ? UN - s->tauw_s * dw / s->mus[L] : UN;
         s->cs_w = s->Uw != 0.0 ? s->tauw_s / s->Uw : 0.0;
@@ -425,120 +496,137 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
         s->qdiss_w = qd;
     } else {
         double cs, qg, qd;
-        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phi, c->e_w, c->eps_max}, s->eps[L], s->g0[L],
-                              c->rho_s, s->T[L], 0.0, &cs, NULL, NULL)))
+        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phi, c->e_w, c->eps_max}, s->eps[L], s->g0[L], c->rho_s,
+                              s->T[L], 0.0, &cs, NULL, NULL)))
             return st;
         const double k = s->mus[L];
         s->Uw = k * x[NV * L] / (k + cs * dw);
-        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phi, c->e_w, c->eps_max}, s->eps[L], s->g0[L],
-                              c->rho_s, s->T[L], s->Uw, &cs, &qg, &qd)))
+        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phi, c->e_w, c->eps_max}, s->eps[L], s->g0[L], c->rho_s,
+                              s->T[L], s->Uw, &cs, &qg, &qd)))
             return st;
         s->cs_w = cs;
         s->qgen_w = qg;
         s->qdiss_w = qd;
         s->tauw_s = cs * s->Uw;
     }
-    {
-        const double VN = x[NV * L + 1];
-        if (c->gas_wall == GASWALL_RESOLVED) {
-            s->tauw_g = (1.0 - s->eps[L]) * c->mu * VN / dw;
-        } else {
-            double us;
-            ktc_loglaw_params lp;
-            ktc_loglaw_params_default(&lp);
-            if ((st = ktc_loglaw_utau(&lp, fabs(VN), dw, nu_g, &us, NULL, NULL)))
+    const double VN = x[NV * L + 1];
+    if (c->gas_wall == GASWALL_RESOLVED) {
+        s->tauw_g = (1.0 - s->eps[L]) * c->mu * VN / dw;
+    } else {
+        double us;
+        ktc_loglaw_params lp;
+        ktc_loglaw_params_default(&lp);
+        if ((st = ktc_loglaw_utau(&lp, fabs(VN), dw, e->nu_g, &us, NULL, NULL)))
+            return st;
+        s->tauw_g = (1.0 - s->eps[L]) * c->rho_g * us * us * (VN >= 0 ? 1.0 : -1.0);
+    }
+    return KTC_OK;
+}
+
+/* residual rows of cell i from the stage arrays; *Fl carries the fluxes and
+ * gradients through the left face (U, V, T, k fluxes, dU/dr, dV/dr) */
+static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, int i, double *Fl, double *F,
+                         double *absF, double *contrib)
+{
+    const riser_case *c = e->c;
+    const int N = s->N, kl = e->kl;
+    const double dw = s->delta_w;
+    double FU_r, FV_r, FT_r, FK_r = 0, gU_r, gV_r;
+    const double FU_l = Fl[0], FV_l = Fl[1], FT_l = Fl[2], FK_l = Fl[3], gU_l = Fl[4], gV_l = Fl[5];
+    if (i < N - 1) {
+        const double dr = s->rc[i + 1] - s->rc[i], a = s->af[i + 1];
+        gU_r = (x[NV * (i + 1)] - x[NV * i]) / dr;
+        gV_r = (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
+        FU_r = a * 0.5 * (s->mus[i] + s->mus[i + 1]) * gU_r;
+        const double epsf = 0.5 * (s->eps[i] + s->eps[i + 1]);
+        FV_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1]) * (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
+        FT_r = a * 0.5 * (s->Kt[i] + s->Kt[i + 1]) * (s->T[i + 1] - s->T[i]) / dr;
+        if (kl)
+            FK_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1] / e->klp.sigma_k) * (s->kk[i + 1] - s->kk[i]) / dr;
+    } else {
+        const double a = s->af[N];
+        gU_r = (s->Uw - x[NV * i]) / dw;
+        gV_r = -x[NV * i + 1] / dw;
+        /* resolved wall: k = 0 on the wall (only the wall-function row is replaced below) */
+        if (kl)
+            FK_r = -a * (1.0 - s->eps[i]) * c->mu * s->kk[i] / dw;
+        FU_r = -a * s->tauw_s;
+        FV_r = -a * s->tauw_g;
+        FT_r = a * (s->qgen_w - s->qdiss_w);
+    }
+    const double U = x[NV * i], V = x[NV * i + 1], eps = s->eps[i], T = s->T[i];
+    const double vol = s->vol[i];
+    const double drag = s->beta[i] * (V - U);
+    const double wU = -eps * e->G, wg = eps * c->rho_s * c->g, wV = -(1.0 - eps) * e->G;
+    F[NV * i] = FU_r - FU_l + vol * (wU + drag - wg);
+    absF[NV * i] = fabs(FU_r) + fabs(FU_l) + vol * (fabs(wU) + fabs(drag) + fabs(wg));
+    F[NV * i + 1] = FV_r - FV_l + vol * (wV - drag);
+    absF[NV * i + 1] = fabs(FV_r) + fabs(FV_l) + vol * (fabs(wV) + fabs(drag));
+    const double prod = c->shear_production ? s->mus[i] * 0.5 * (gU_l * gU_l + gU_r * gU_r) : 0;
+    const double dcol = s->gam[i] * T, ddrag = c->drag_dissipation ? 3.0 * s->beta[i] * T : 0;
+    s->prod[i] = prod;
+    F[NV * i + 2] = FT_r - FT_l + vol * (prod + s->S[i] - dcol - ddrag);
+    s->cond[i] = (FT_r - FT_l) / vol;
+    absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * (prod + s->S[i] + dcol + ddrag);
+    if (s->theta < 1.0) {
+        const double hom = s->wT[i] * (log(T) - s->lnTref[i]);
+        F[NV * i + 2] = s->theta * F[NV * i + 2] + (1.0 - s->theta) * hom;
+        absF[NV * i + 2] = s->theta * absF[NV * i + 2] + (1.0 - s->theta) * s->wT[i];
+    }
+    if (kl) {
+        /* k equation: diffusion + eps_g mu_t* |dV/dr|^2 - eps_g rho_g eps_k - Pi_k */
+        const double Pk = (1.0 - eps) * s->mutc[i] * 0.5 * (gV_l * gV_l + gV_r * gV_r);
+        s->Pk[i] = Pk;
+        F[NV * i + 3] = FK_r - FK_l + vol * (Pk - s->Dk[i] - s->Sk[i]);
+        absF[NV * i + 3] = fabs(FK_r) + fabs(FK_l) + vol * (Pk + s->Dk[i] + s->Sk[i]);
+        if (i == N - 1 && c->gas_wall == GASWALL_FUNCTION) {
+            /* wall function: k of the first cell from u_tau */
+            double kw;
+            int st;
+            if ((st = ktc_kl_wall_k(&e->klp, fabs(e->ut), &kw)))
                 return st;
-            s->tauw_g = (1.0 - s->eps[L]) * c->rho_g * us * us * (VN >= 0 ? 1.0 : -1.0);
+            F[NV * i + 3] = x[NV * i + 3] - log(kw > 1e-300 ? kw : 1e-300);
+            absF[NV * i + 3] = 1.0;
         }
     }
-    /* assemble cell residuals */
-    double FU_l = 0, FV_l = 0, FT_l = 0, FK_l = 0; /* fluxes through the left face (axis: 0) */
-    double gU_l = 0, gV_l = 0;                    /* dU/dr, dV/dr at the left face */
-    for (int i = 0; i < N; ++i) {
-        double FU_r, FV_r, FT_r, FK_r = 0, gU_r, gV_r;
-        if (i < N - 1) {
-            const double dr = s->rc[i + 1] - s->rc[i], a = s->af[i + 1];
-            gU_r = (x[NV * (i + 1)] - x[NV * i]) / dr;
-            gV_r = (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
-            FU_r = a * 0.5 * (s->mus[i] + s->mus[i + 1]) * gU_r;
-            const double epsf = 0.5 * (s->eps[i] + s->eps[i + 1]);
-            FV_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1]) *
-                   (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
-            FT_r = a * 0.5 * (s->Kt[i] + s->Kt[i + 1]) * (s->T[i + 1] - s->T[i]) / dr;
-            if (kl)
-                FK_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1] / klp.sigma_k) * (s->kk[i + 1] - s->kk[i]) / dr;
-        } else {
-            const double a = s->af[N];
-            gU_r = (s->Uw - x[NV * i]) / dw;
-            gV_r = -x[NV * i + 1] / dw;
-            /* resolved wall: k = 0 on the wall (only the wall-function row is replaced below) */
-            if (kl)
-                FK_r = -a * (1.0 - s->eps[i]) * c->mu * s->kk[i] / dw;
-            FU_r = -a * s->tauw_s;
-            FV_r = -a * s->tauw_g;
-            FT_r = a * (s->qgen_w - s->qdiss_w);
-        }
-        const double U = x[NV * i], V = x[NV * i + 1], eps = s->eps[i], T = s->T[i];
-        const double vol = s->vol[i];
-        const double drag = s->beta[i] * (V - U);
-        const double wU = -eps * G, wg = eps * c->rho_s * c->g, wV = -(1.0 - eps) * G;
-        F[NV * i] = FU_r - FU_l + vol * (wU + drag - wg);
-        absF[NV * i] = fabs(FU_r) + fabs(FU_l) + vol * (fabs(wU) + fabs(drag) + fabs(wg));
-        F[NV * i + 1] = FV_r - FV_l + vol * (wV - drag);
-        absF[NV * i + 1] = fabs(FV_r) + fabs(FV_l) + vol * (fabs(wV) + fabs(drag));
-        const double prod = c->shear_production ? s->mus[i] * 0.5 * (gU_l * gU_l + gU_r * gU_r) : 0;
-        const double dcol = s->gam[i] * T, ddrag = c->drag_dissipation ? 3.0 * s->beta[i] * T : 0;
-        s->prod[i] = prod;
-        F[NV * i + 2] = FT_r - FT_l + vol * (prod + s->S[i] - dcol - ddrag);
-        s->cond[i] = (FT_r - FT_l) / vol;
-        absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * (prod + s->S[i] + dcol + ddrag);
-        if (s->theta < 1.0) {
-            const double hom = s->wT[i] * (log(T) - s->lnTref[i]);
-            F[NV * i + 2] = s->theta * F[NV * i + 2] + (1.0 - s->theta) * hom;
-            absF[NV * i + 2] = s->theta * absF[NV * i + 2] + (1.0 - s->theta) * s->wT[i];
-        }
-        if (kl) {
-            /* k equation: diffusion + eps_g mu_t* |dV/dr|^2 - eps_g rho_g eps_k - Pi_k */
-            const double Pk = (1.0 - eps) * s->mutc[i] * 0.5 * (gV_l * gV_l + gV_r * gV_r);
-            s->Pk[i] = Pk;
-            F[NV * i + 3] = FK_r - FK_l + vol * (Pk - s->Dk[i] - s->Sk[i]);
-            absF[NV * i + 3] = fabs(FK_r) + fabs(FK_l) + vol * (Pk + s->Dk[i] + s->Sk[i]);
-            if (i == N - 1 && c->gas_wall == GASWALL_FUNCTION) {
-                /* wall function: k of the first cell from u_tau */
-                double kw;
-                if ((st = ktc_kl_wall_k(&klp, fabs(ut), &kw)))
-                    return st;
-                F[NV * i + 3] = x[NV * i + 3] - log(kw > 1e-300 ? kw : 1e-300);
-                absF[NV * i + 3] = 1.0;
-            }
-        }
-        FU_l = FU_r;
-        FV_l = FV_r;
-        FT_l = FT_r;
-        FK_l = FK_r;
-        gU_l = gU_r;
-        gV_l = gV_r;
-        /* contributions to the global constraints */
-        contrib[RISER_NG * i + 0] = eps * c->rho_s * U * vol / (s->Vtot * Gs);
-        contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->Vtot * Vs);
-        contrib[RISER_NG * i + 2] = 0.0;
-        contrib[RISER_NG * i + 3] = 0.0;
-        if (s->arc_key)
-            for (int a = 0; a < NV; ++a)
-                contrib[RISER_NG * i + 3] += s->arc_w[NV * i + a] * s->arc_t[NV * i + a] * (x[NV * i + a] - s->arc_x0[NV * i + a]);
-    }
+    Fl[0] = FU_r;
+    Fl[1] = FV_r;
+    Fl[2] = FT_r;
+    Fl[3] = FK_r;
+    Fl[4] = gU_r;
+    Fl[5] = gV_r;
+    /* contributions to the global constraints */
+    contrib[RISER_NG * i + 0] = eps * c->rho_s * U * vol / (s->Vtot * e->Gs);
+    contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->Vtot * e->Vs);
+    contrib[RISER_NG * i + 2] = 0.0;
+    contrib[RISER_NG * i + 3] = 0.0;
+    if (s->arc_key)
+        for (int a = 0; a < NV; ++a)
+            contrib[RISER_NG * i + 3] += s->arc_w[NV * i + a] * s->arc_t[NV * i + a] * (x[NV * i + a] - s->arc_x0[NV * i + a]);
+    return KTC_OK;
+}
+
+/* every residual row from the stage arrays */
+static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double *F, double *absF, double *contrib)
+{
+    const int N = s->N, L = N - 1;
+    int st;
+    double Fl[6] = {0, 0, 0, 0, 0, 0}; /* axis: no flux, no gradient */
+    for (int i = 0; i < N; ++i)
+        if ((st = assemble_cell(s, e, x, i, Fl, F, absF, contrib)))
+            return st;
     {
         const double VN = x[NV * L + 1];
         double target;
-        if (c->gas_wall == GASWALL_RESOLVED) {
-            target = sqrt(fabs(nu_g * VN / dw));
+        if (e->c->gas_wall == GASWALL_RESOLVED) {
+            target = sqrt(fabs(e->nu_g * VN / s->delta_w));
         } else {
             ktc_loglaw_params lp;
             ktc_loglaw_params_default(&lp);
-            if ((st = ktc_loglaw_utau(&lp, fabs(VN), dw, nu_g, &target, NULL, NULL)))
+            if ((st = ktc_loglaw_utau(&lp, fabs(VN), s->delta_w, e->nu_g, &target, NULL, NULL)))
                 return st;
         }
-        contrib[RISER_NG * L + 2] = (ut - target) / s->u_ref;
+        contrib[RISER_NG * L + 2] = (e->ut - target) / s->u_ref;
     }
     for (int g = 0; g < RISER_NG; ++g) {
         double sum = 0;
@@ -572,8 +660,52 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
     return KTC_OK;
 }
 
+/* Residuals F (length nt), absolute term sums absF (row scales), and the
+ * per-cell contributions to the global constraints, with the stages
+ * re-evaluated for the cells with mask[i] != 0 only (and the faces and
+ * sources next to them); mask NULL: every cell. With a mask the stage arrays
+ * must hold the stages of a state that differs from x only in the masked
+ * cells' unknowns (the globals equal). Returns 0 or a ktc status. */
+static int evaluate_masked(riser_solver *s, const double *x, double *F, double *absF, double *contrib,
+                           const unsigned char *mask)
+{
+    const int N = s->N;
+    eval_ctx e;
+    int st;
+    s->stages_valid = 0;
+    if ((st = eval_context(s, x, &e)))
+        return st;
+    for (int i = 0; i < N; ++i)
+        if ((!mask || mask[i]) && (st = cell_stage(s, &e, x, i)))
+            return st;
+    for (int f = 1; f < N; ++f)
+        if ((!mask || mask[f - 1] || mask[f]) && (st = face_stage(s, &e, x, f)))
+            return st;
+    boundary_faces(s);
+    for (int i = 0; i < N; ++i) {
+        /* cell i sees faces i and i + 1: cells i - 1 .. i + 1 (face 0 copies face 1) */
+        const int near = !mask || mask[i] || (i > 0 && mask[i - 1]) || (i + 1 < N && mask[i + 1]);
+        if (near && (st = source_stage(s, &e, x, i)))
+            return st;
+    }
+    if ((!mask || mask[N - 1]) && (st = wall_stage(s, &e, x)))
+        return st;
+    if ((st = assemble(s, &e, x, F, absF, contrib)))
+        return st;
+    memcpy(s->x_stages, x, (size_t)s->nt * sizeof(double));
+    s->c_stages = s->c;
+    s->stages_valid = 1;
+    return KTC_OK;
+}
+
+static int evaluate(riser_solver *s, const double *x, double *F, double *absF, double *contrib)
+{
+    return evaluate_masked(s, x, F, absF, contrib, NULL);
+}
+
 void riser_reset(riser_solver *s)
 {
+    s->fresh = 0;
     s->x[s->n + 3] = 1.0;
     const riser_case *c = &s->c;
     const int N = s->N;
@@ -683,24 +815,61 @@ void riser_reset(riser_solver *s)
     }
     s->x[s->n + 3] = 1.0;
     s->have_state = 0;
+    s->fresh = 1;
+    s->fresh_case = s->c;
 }
 
-/* Jacobian by coloured finite differences, factorised; returns 0 or status. */
-static int jacobian(riser_solver *s, const double *x, const double *F, const double *contrib,
-                    double ptc_shift, const double *w)
+/* the built-in guess for the current case: riser_reset unless x holds it
+ * already (riser_create computes it; a cold solve would repeat it) */
+static void reset_if_needed(riser_solver *s)
 {
-    const int n = s->n, nt = s->nt, N = s->N;
-    gsl_matrix_set_zero(s->AB);
-    memcpy(s->xt, x, (size_t)nt * sizeof(double));
+    if (!(s->fresh && !memcmp(&s->fresh_case, &s->c, sizeof s->c)))
+        riser_reset(s);
+}
+
+/* finite-difference steps of every unknown at x */
+static void fd_steps(riser_solver *s, const double *x)
+{
+    const int n = s->n, nt = s->nt;
     for (int j = 0; j < nt; ++j)
         s->h[j] = 1e-7 * (fabs(x[j]) + (j < n ? (j % NV >= 2 ? 1.0 : s->c.Vs) : 1.0));
     s->h[n] = 1e-7 * (fabs(x[n]) + 10.0);
     s->h[n + 2] = 1e-7 * (fabs(x[n + 2]) + s->u_ref);
+}
+
+/* column j (a cell unknown) of the band block and of C from the perturbed
+ * residual Ft; rows are those of cells i-1 .. i+1 (the stencil) */
+static void set_cell_column(riser_solver *s, int j, const double *F, const double *contrib)
+{
+    const int n = s->n, cell = j / NV;
+    const int r0 = cell > 0 ? NV * (cell - 1) : 0, r1 = cell + 2 <= s->N ? NV * (cell + 2) - 1 : n - 1;
+    for (int i = r0; i <= r1; ++i)
+        gsl_matrix_set(s->AB, (size_t)j, (size_t)(UB + LB + i - j), (s->Ft[i] - F[i]) / s->h[j]);
+    for (int g = 0; g < RISER_NG; ++g)
+        gsl_matrix_set(s->Cm, (size_t)g, (size_t)j,
+                       (s->contribt[RISER_NG * cell + g] - contrib[RISER_NG * cell + g]) / s->h[j]);
+}
+
+/* column n + g (a global unknown) of B and D */
+static void set_global_column(riser_solver *s, int g, const double *F)
+{
+    const int n = s->n, j = n + g;
+    for (int i = 0; i < n; ++i)
+        gsl_matrix_set(s->Bm, (size_t)i, (size_t)g, (s->Ft[i] - F[i]) / s->h[j]);
+    for (int k = 0; k < RISER_NG; ++k)
+        gsl_matrix_set(s->Dm, (size_t)k, (size_t)g, (s->Ft[n + k] - F[n + k]) / s->h[j]);
+}
+
+/* The reference Jacobian (solver.jacobian full): a whole residual evaluation
+ * per colour of the band (columns LB + UB + 1 apart) and per global. */
+static int jacobian_full(riser_solver *s, const double *x, const double *F, const double *contrib)
+{
+    const int n = s->n;
     const int ncol = LB + UB + 1;
     for (int color = 0; color < ncol; ++color) {
         for (int j = color; j < n; j += ncol)
             s->xt[j] = x[j] + s->h[j];
-        int st = evaluate(s, s->xt, s->Ft, s->w + 0 /* unused scratch */, s->contribt);
+        int st = evaluate(s, s->xt, s->Ft, s->w /* scratch */, s->contribt);
         if (st) {
             /* try the other side */
             for (int j = color; j < n; j += ncol)
@@ -710,13 +879,7 @@ static int jacobian(riser_solver *s, const double *x, const double *F, const dou
                 return st;
         }
         for (int j = color; j < n; j += ncol) {
-            const int cell = j / NV;
-            const int i0 = j - UB < 0 ? 0 : j - UB, i1 = j + LB >= n ? n - 1 : j + LB;
-            for (int i = i0; i <= i1; ++i)
-                gsl_matrix_set(s->AB, (size_t)j, (size_t)(UB + LB + i - j), (s->Ft[i] - F[i]) / s->h[j]);
-            for (int g = 0; g < RISER_NG; ++g)
-                gsl_matrix_set(s->Cm, (size_t)g, (size_t)j,
-                               (s->contribt[RISER_NG * cell + g] - contrib[RISER_NG * cell + g]) / s->h[j]);
+            set_cell_column(s, j, F, contrib);
             s->xt[j] = x[j];
             if (s->h[j] < 0)
                 s->h[j] = -s->h[j];
@@ -729,12 +892,116 @@ static int jacobian(riser_solver *s, const double *x, const double *F, const dou
         s->xt[j] = x[j];
         if (st)
             return st;
-        for (int i = 0; i < n; ++i)
-            gsl_matrix_set(s->Bm, (size_t)i, (size_t)g, (s->Ft[i] - F[i]) / s->h[j]);
-        for (int k = 0; k < RISER_NG; ++k)
-            gsl_matrix_set(s->Dm, (size_t)k, (size_t)g, (s->Ft[n + k] - F[n + k]) / s->h[j]);
+        set_global_column(s, g, F);
     }
-    (void)N;
+    return KTC_OK;
+}
+
+/* the stage arrays of the base state, saved and restored around the perturbations */
+static void stages_copy(riser_solver *s, int save)
+{
+    const size_t N = (size_t)s->N;
+    for (int k = 0; k < NSTAGE_CELL; ++k) {
+        double *a = *s->stage_cell[k], *b = s->stage_save + (size_t)k * N;
+        memcpy(save ? b : a, save ? a : b, N * sizeof(double));
+    }
+    double *fb = s->stage_save + (size_t)NSTAGE_CELL * N;
+    memcpy(save ? fb : s->mutf, save ? s->mutf : fb, (N + 1) * sizeof(double));
+    memcpy(save ? fb + N + 1 : s->mutf_raw, save ? s->mutf_raw : fb + N + 1, (N + 1) * sizeof(double));
+    double *w = fb + 2 * (N + 1);
+    double *sc[] = {&s->Uw, &s->cs_w, &s->qgen_w, &s->qdiss_w, &s->tauw_g, &s->tauw_s};
+    for (int k = 0; k < 6; ++k) {
+        if (save)
+            w[k] = *sc[k];
+        else
+            *sc[k] = w[k];
+    }
+}
+
+/* The local Jacobian (solver.jacobian local, the default): the same
+ * finite differences as jacobian_full, column for column, but a perturbed
+ * residual re-evaluates the closures only of the cells whose unknowns moved
+ * (and the faces and sources next to them); the colours are one unknown of
+ * every third cell (3 NV colours). The dP/dz column and, without arclength,
+ * the continuation parameter's need only the assembly; ln P0 and u_tau reach
+ * every cell and are evaluated whole. */
+static int jacobian_local(riser_solver *s, const double *x, const double *F, const double *contrib)
+{
+    const int n = s->n, N = s->N;
+    unsigned char *mask = s->mask;
+    stages_copy(s, 1);
+    for (int v = 0; v < NV; ++v) {
+        for (int r = 0; r < 3; ++r) {
+            memset(mask, 0, (size_t)N);
+            for (int i = r; i < N; i += 3) {
+                mask[i] = 1;
+                s->xt[NV * i + v] = x[NV * i + v] + s->h[NV * i + v];
+            }
+            int st = evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, mask);
+            if (st) {
+                stages_copy(s, 0);
+                for (int i = r; i < N; i += 3) {
+                    const int j = NV * i + v;
+                    s->xt[j] = x[j] - s->h[j], s->h[j] = -s->h[j];
+                }
+                st = evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, mask);
+                if (st)
+                    return st;
+            }
+            for (int i = r; i < N; i += 3) {
+                const int j = NV * i + v;
+                set_cell_column(s, j, F, contrib);
+                s->xt[j] = x[j];
+                if (s->h[j] < 0)
+                    s->h[j] = -s->h[j];
+            }
+            stages_copy(s, 0);
+        }
+    }
+    memset(mask, 0, (size_t)N);
+    for (int g = 0; g < RISER_NG; ++g) {
+        const int j = n + g;
+        const int assembly_only = g == 0 || (g == 3 && s->arc_key == 0);
+        s->xt[j] = x[j] + s->h[j];
+        int st = assembly_only ? evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, mask)
+                               : evaluate(s, s->xt, s->Ft, s->w, s->contribt);
+        s->xt[j] = x[j];
+        if (st)
+            return st;
+        set_global_column(s, g, F);
+        if (!assembly_only)
+            stages_copy(s, 0);
+    }
+    /* the stages are x's again (the case as well: a masked evaluation sets
+     * the same path case as x's) */
+    memcpy(s->x_stages, x, (size_t)s->nt * sizeof(double));
+    s->c_stages = s->c;
+    s->stages_valid = 1;
+    return KTC_OK;
+}
+
+/* Jacobian by finite differences (local or full, solver.jacobian), shifted
+ * by the pseudo-time term and factorised; returns 0 or a status. */
+static int jacobian(riser_solver *s, const double *x, const double *F, const double *contrib,
+                    double ptc_shift, const double *w)
+{
+    const int n = s->n, nt = s->nt;
+    gsl_matrix_set_zero(s->AB);
+    memcpy(s->xt, x, (size_t)nt * sizeof(double));
+    fd_steps(s, x);
+    int st;
+    if (s->c.jac_full) {
+        st = jacobian_full(s, x, F, contrib);
+    } else {
+        /* the stage arrays must be those of x */
+        if (!s->stages_valid || memcmp(s->x_stages, x, (size_t)nt * sizeof(double)) ||
+            memcmp(&s->c_stages, &s->c, sizeof s->c))
+            if ((st = evaluate(s, x, s->Ft, s->w, s->contribt)))
+                return st;
+        st = jacobian_local(s, x, F, contrib);
+    }
+    if (st)
+        return st;
     if (ptc_shift > 0) {
         /* pseudo-transient continuation: J - M/dt, M the physical mass matrix */
         for (int i = 0; i < n; ++i)
@@ -846,6 +1113,7 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
                   double dt_start)
 {
     const riser_case *c = &s->c;
+    s->fresh = 0; /* x is about to move */
     int st = evaluate(s, s->x, s->F, s->absF, s->contrib);
     if (st) {
         snprintf(s->fail, sizeof s->fail, "closure error at the initial state: %s", ktc_strerror(st));
@@ -1192,6 +1460,7 @@ static void finish(riser_solver *s, riser_result *res)
 static int homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int *ptc,
                     double *theta_reached)
 {
+    s->fresh = 0; /* x is about to move */
     const int N = s->N;
     s->theta = 1.0;
     if (evaluate(s, s->x, s->F, s->absF, s->contrib))
@@ -1370,6 +1639,7 @@ static void set_case(riser_solver *s, const riser_case *c)
 {
     const double R_old = s->c.R;
     s->c = *c;
+    s->stages_valid = 0;
     if (c->R != R_old)
         set_grid(s, c->R);
 }
@@ -1560,7 +1830,7 @@ static int continuation(riser_solver *s, const riser_case *target, riser_result 
                     snprintf(what + strlen(what), whatlen - strlen(what), "%s%s", what[0] ? "," : "", cont_names[k]);
         }
         set_case(s, &anchor);
-        riser_reset(s);
+        reset_if_needed(s);
         double th;
         st = homotopy(s, res, t_end, damp, ptc, &th);
     }
@@ -1690,7 +1960,7 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
             if (s->have_state)
                 memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
             else
-                riser_reset(s);
+                reset_if_needed(s);
             double reached = -1;
             st = homotopy(s, res, t_end, &damp, &ptc, &reached);
             if (st)
@@ -1780,6 +2050,7 @@ static double arc_norm(const riser_solver *s, const double *a, const double *b)
 int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end, int max_points,
                     void (*cb)(const riser_branch_point *, void *), void *ctx, char *msg, size_t msglen)
 {
+    s->fresh = 0; /* x is about to move */
     riser_result res;
     snprintf(msg, msglen, "end of the range reached");
     s->arc_key = 0;
@@ -1935,4 +2206,41 @@ double riser_check_jacobian(riser_solver *s, unsigned seed)
     free(v);
     free(Jv);
     return err / (jmax + 1e-300);
+}
+
+/* The local and the full finite-difference Jacobians at the current state:
+ * the number of entries (band block, B, C, D) in which they differ (as
+ * values: +0 and -0 are equal); -1 on a closure error. The test of
+ * solver.jacobian local (tests/standalone/test_jacobian.c). */
+long riser_compare_jacobians(riser_solver *s)
+{
+    const int full0 = s->c.jac_full;
+    gsl_matrix *m[4] = {s->AB, s->Bm, s->Cm, s->Dm}, *copy[4];
+    long ndiff = -1;
+    if (evaluate(s, s->x, s->F, s->absF, s->contrib))
+        return -1;
+    s->skip_factor = 1;
+    s->c.jac_full = 0;
+    int st = jacobian(s, s->x, s->F, s->contrib, 0.0, s->absF);
+    for (int k = 0; k < 4; ++k) {
+        copy[k] = gsl_matrix_alloc(m[k]->size1, m[k]->size2);
+        gsl_matrix_memcpy(copy[k], m[k]);
+    }
+    s->c.jac_full = 1;
+    if (!st)
+        st = evaluate(s, s->x, s->F, s->absF, s->contrib);
+    if (!st)
+        st = jacobian(s, s->x, s->F, s->contrib, 0.0, s->absF);
+    if (!st) {
+        ndiff = 0;
+        for (int k = 0; k < 4; ++k)
+            for (size_t i = 0; i < m[k]->size1; ++i)
+                for (size_t j = 0; j < m[k]->size2; ++j)
+                    ndiff += gsl_matrix_get(m[k], i, j) != gsl_matrix_get(copy[k], i, j);
+    }
+    for (int k = 0; k < 4; ++k)
+        gsl_matrix_free(copy[k]);
+    s->skip_factor = 0;
+    s->c.jac_full = full0;
+    return ndiff;
 }

@@ -91,6 +91,11 @@ typedef struct riser_branch_point {
 int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end, int max_points,
                     void (*cb)(const riser_branch_point *, void *), void *ctx, char *msg, size_t msglen);
 
+/* Test aid: the number of entries in which the local Jacobian (solver.jacobian
+ * local) differs from the full one at the current state (0: the same matrix),
+ * -1 on a closure error. */
+long riser_compare_jacobians(riser_solver *s);
+
 /* Check of the assembled Jacobian J at the current state (test aid): for a
  * random direction v (seed), the finite difference (F(x + t v) - F(x)) / t,
  * t = 1e-6, against J v, each row scaled by its absolute residual terms;

@@ -16,7 +16,11 @@ int main(int argc, char **argv)
                              {"grid.cells=200", "", ""},
                              {"grid.cells=100", "wall.gas=wallFunction", "grid.clustering=0"},
                              {"grid.cells=60", "model.gasSource=off", "particles.e=1"},
-                             {"grid.cells=60", "geometry=channel", "model.psi=off"}};
+                             {"grid.cells=60", "geometry=channel", "model.psi=off"},
+                             {"grid.cells=40", "model.eddyViscosity=kl", ""},
+                             {"grid.cells=40", "model.eddyViscosity=kl", "wall.gas=wallFunction"},
+                             {"grid.cells=40", "wall.model=johnsonJackson", "model.preset=asWritten"},
+                             {"grid.cells=5", "", ""}};
     int nfail = 0;
     for (size_t k = 0; k < sizeof opts / sizeof opts[0]; ++k) {
         static dict d;
@@ -35,12 +39,18 @@ int main(int argc, char **argv)
         }
         riser_solver *s = riser_create(&c);
         double e = riser_check_jacobian(s, 7u + (unsigned)k);
+        /* solver.jacobian local re-evaluates the closures only where a
+         * perturbation reaches: the same finite differences, entry for entry */
+        long nd = riser_compare_jacobians(s);
         riser_free(s);
         /* FD noise with t = 1e-6 is O(1e-6); a wrong colouring gives O(1) */
         int ok = e < 1e-4;
         nfail += !ok;
         printf("%s standalone/jacobian_%s_%s_%s%s: relative error %.2e\n", ok ? "PASS" : "FAIL",
                opts[k][0], opts[k][1], opts[k][2], "", e);
+        nfail += nd != 0;
+        printf("%s standalone/jacobian_local_equals_full_%s_%s_%s: %ld entries differ\n", nd == 0 ? "PASS" : "FAIL",
+               opts[k][0], opts[k][1], opts[k][2], nd);
     }
     return nfail ? 1 : 0;
 }
