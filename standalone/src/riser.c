@@ -703,6 +703,77 @@ static int evaluate(riser_solver *s, const double *x, double *F, double *absF, d
     return evaluate_masked(s, x, F, absF, contrib, NULL);
 }
 
+/* the guess's local granular energy balance of one cell (riser_reset) */
+typedef struct guess_ctx {
+    riser_solver *s;
+    const ktc_radial_params *rp;
+    int i;
+    double dU;
+    ktc_gas_source_params gsp;
+} guess_ctx;
+
+/* gas source minus collisional and drag dissipation of cell g->i at T = e^lnT,
+ * without transport (W/m3) */
+static double local_balance(double lnT, void *ctx)
+{
+    const guess_ctx *g = ctx;
+    const riser_solver *s = g->s;
+    const riser_case *c = &s->c;
+    const int i = g->i;
+    const double T = exp(lnT);
+    double S = 0, gam = 0, beta, bpe, ur, g0;
+    ktc_radial_g0(g->rp, s->eps[i], &g0, NULL);
+    ktc_slip_speed(g->dU, T, c->drag_fluctuations, &ur);
+    ktc_drag_wenyu(s->eps[i], c->rho_g, c->mu, c->d, ur, &beta, &bpe);
+    double t12x = 1.0;
+    ktc_relaxation_time(c->rho_s, bpe, &t12x);
+    cell_gas_source(s, &g->gsp, i, s->mutc[i], g->dU * g->dU, T, beta, t12x, &S);
+    if (c->collisional_dissipation)
+        ktc_collisional_dissipation(s->eps[i], T, g0, c->rho_s, c->d, c->e, &gam, NULL);
+    return S - (gam + 3.0 * beta) * T;
+}
+
+/* The root of a decreasing f in [a, b] by the Illinois variant of regula
+ * falsi (the end kept has its value halved), until the bracket is shorter
+ * than tol (at most 100 steps). Without a sign change: b if f > 0 throughout,
+ * a if f < 0. Used by the built-in guess. */
+static void illinois(double (*f)(double, void *), void *ctx, double a, double b, double tol, double *root)
+{
+    double fa = f(a, ctx), fb = f(b, ctx);
+    if (!(fa > 0.0 && fb < 0.0)) {
+        *root = fa > 0.0 ? b : a;
+        return;
+    }
+    double x = 0.5 * (a + b);
+    for (int k = 0; k < 100 && fabs(b - a) > tol; ++k) {
+        x = b - fb * (b - a) / (fb - fa);
+        if (!(x > fmin(a, b) && x < fmax(a, b)))
+            x = 0.5 * (a + b);
+        const double fx = f(x, ctx);
+        if (fx == 0.0 || !isfinite(fx))
+            break;
+        if ((fx > 0.0) != (fb > 0.0)) {
+            a = b; /* the root lies between b and x */
+            fa = fb;
+        } else {
+            fa *= 0.5; /* a kept again: halve its value */
+        }
+        b = x;
+        fb = fx;
+    }
+    *root = x;
+}
+
+/* d eps / d ln P at fixed T along P = coeff(eps) T: coeff / coeff' */
+static double deps_dlnp(const riser_case *c, const ktc_radial_params *rp, double eps)
+{
+    double g0, g0p, co, dco;
+    if (ktc_radial_g0(rp, eps, &g0, &g0p) ||
+        ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, g0p, c->rho_s, c->e, &co, &dco) || !(dco > 0.0))
+        return 0.0;
+    return co / dco;
+}
+
 void riser_reset(riser_solver *s)
 {
     s->fresh = 0;
@@ -762,54 +833,62 @@ void riser_reset(riser_solver *s)
     for (int sweep = 0; sweep < 3; ++sweep) {
         if (evaluate(s, s->x, s->F, s->absF, s->contrib))
             break;
-        ktc_gas_source_params gsp;
-        source_params(c, &gsp);
+        guess_ctx g = {.s = s, .rp = &rp};
+        source_params(c, &g.gsp);
         for (int i = 0; i < N; ++i) {
-            const double dU = s->x[NV * i] - s->x[NV * i + 1];
-            double lo = 1e-8, hi = 1e3;
-            for (int k = 0; k < 60 && c->gas_source; ++k) {
-                double T = sqrt(lo * hi), S = 0, gam = 0, beta, bpe, ur, g0;
-                ktc_radial_g0(&rp, s->eps[i], &g0, NULL);
-                ktc_slip_speed(dU, T, c->drag_fluctuations, &ur);
-                ktc_drag_wenyu(s->eps[i], c->rho_g, c->mu, c->d, ur, &beta, &bpe);
-                double t12x = 1.0;
-                ktc_relaxation_time(c->rho_s, bpe, &t12x);
-                cell_gas_source(s, &gsp, i, s->mutc[i], dU * dU, T, beta, t12x, &S);
-                if (c->collisional_dissipation)
-                    ktc_collisional_dissipation(s->eps[i], T, g0, c->rho_s, c->d, c->e, &gam, NULL);
-                if (S > (gam + 3.0 * beta) * T)
-                    lo = T;
-                else
-                    hi = T;
+            double T = T0;
+            if (c->gas_source) {
+                g.i = i;
+                g.dU = s->x[NV * i] - s->x[NV * i + 1];
+                /* the local balance: root of S(T) - (gamma + 3 beta) T in ln T */
+                double lnT;
+                illinois(local_balance, &g, log(1e-8), log(1e3), 1e-10, &lnT);
+                T = exp(lnT);
             }
-            double T = c->gas_source ? sqrt(lo * hi) : T0;
             if (T < 1e-6)
                 T = 1e-6;
             s->T[i] = T;
         }
-        /* P0 from the solids flux, by bisection in ln P0 */
-        double lo = log(1e-12), hi = log(1e8);
-        for (int k = 0; k < 80; ++k) {
-            double mid = 0.5 * (lo + hi), flux = 0;
+        /* P0 from the solids flux: Newton in ln P0 inside a bracket (the flux
+         * grows with P0; d eps / d ln P0 = coeff / coeff' at fixed T) */
+        double lo = log(1e-12), hi = log(1e8), y = s->x[s->n + 1];
+        if (!(y > lo && y < hi))
+            y = 0.5 * (lo + hi);
+        for (int k = 0; k < 100; ++k) {
+            double flux = 0, dflux = 0;
             for (int i = 0; i < N; ++i) {
-                double e_i = 0.0;
-                if (eps_from_pressure(c, &rp, exp(mid), s->T[i], s->eps_guess[i], &e_i))
+                double e_i = 0.0, d_i = 0.0;
+                if (eps_from_pressure(c, &rp, exp(y), s->T[i], s->eps_guess[i], &e_i))
                     e_i = 0;
+                else
+                    d_i = deps_dlnp(c, &rp, e_i);
                 s->eps_guess[i] = e_i;
                 flux += e_i * c->rho_s * s->x[NV * i] * s->vol[i];
+                dflux += d_i * c->rho_s * s->x[NV * i] * s->vol[i];
             }
-            if (flux / s->Vtot > c->Gs)
-                hi = mid;
+            const double fl = flux / s->Vtot - c->Gs;
+            if (fl > 0)
+                hi = y;
             else
-                lo = mid;
+                lo = y;
+            double yn = dflux != 0.0 ? y - fl * s->Vtot / dflux : 0.5 * (lo + hi);
+            if (!(yn > lo && yn < hi))
+                yn = 0.5 * (lo + hi);
+            const int done = fabs(yn - y) <= 1e-13 * (1.0 + fabs(y)) || hi - lo <= 1e-13 * (1.0 + fabs(y));
+            y = yn;
+            if (done)
+                break;
         }
-        s->x[s->n + 1] = 0.5 * (lo + hi);
+        s->x[s->n + 1] = y;
         for (int i = 0; i < N; ++i) {
-            double e_i = s->eps_guess[i];
+            double e_i = 0.0;
+            if (eps_from_pressure(c, &rp, exp(y), s->T[i], s->eps_guess[i], &e_i))
+                e_i = 0;
             if (e_i < 1e-12)
                 e_i = 1e-12;
             if (e_i > 0.999 * c->eps_max)
                 e_i = 0.999 * c->eps_max;
+            s->eps_guess[i] = e_i;
             s->x[NV * i + 2] = log(e_i / (c->eps_max - e_i));
         }
     }
