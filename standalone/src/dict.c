@@ -130,7 +130,7 @@ static int add_entry(dict *d, const char *key, const char *value, int line, char
 int dict_read_text(dict *d, const char *name, const char *text, size_t len, char *err,
                    size_t errlen)
 {
-    memset(d, 0, sizeof *d);
+    d->n = 0; /* entries are cleared as they are added (the table is 400 kB) */
     snprintf(d->file, sizeof d->file, "%s", name);
     if (len > DICT_MAX_FILE) {
         snprintf(err, errlen, "%s: file larger than %u bytes", name, DICT_MAX_FILE);

@@ -49,7 +49,7 @@ struct riser_solver {
     double **stage_cell[NSTAGE_CELL];
     unsigned char *mask;
     /* the built-in guess of riser_reset is in x, for the case fresh_case */
-    int fresh;
+    int fresh, need_guess;
     riser_case fresh_case;
     int skip_factor; /* test aid: leave the band matrix unfactorised */
     /* homotopy: energy rows are theta F_energy + (1 - theta) wT (ln T - ln Tref) */
@@ -161,9 +161,9 @@ riser_solver *riser_create(const riser_case *c)
     memcpy(s->stage_cell, stage, sizeof stage);
     s->x_stages = dalloc(nt);
     s->stage_save = dalloc((size_t)NSTAGE_CELL * Nz + 2 * (Nz + 1) + 6);
-    s->mask = calloc(Nz, 1);
+    s->mask = calloc(4 * Nz + 4, 1); /* cells, faces, none, all */
     set_grid(s, c->R);
-    riser_reset(s);
+    s->need_guess = 1; /* computed by the first solve (inside its timing) */
     return s;
 }
 
@@ -661,13 +661,15 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
 }
 
 /* Residuals F (length nt), absolute term sums absF (row scales), and the
- * per-cell contributions to the global constraints, with the stages
- * re-evaluated for the cells with mask[i] != 0 only (and the faces and
- * sources next to them); mask NULL: every cell. With a mask the stage arrays
- * must hold the stages of a state that differs from x only in the masked
- * cells' unknowns (the globals equal). Returns 0 or a ktc status. */
+ * per-cell contributions to the global constraints, with the cell stage
+ * re-evaluated for the cells with cells[i] != 0 and the face stage for the
+ * faces with faces[f] != 0 only (the source stage where either reaches, the
+ * wall stage with the wall cell); NULL masks: every cell and face. With masks
+ * the stage arrays must hold the stages of a state from which x differs only
+ * in what the masks cover (and the unknowns no stage reads: dP/dz, the
+ * continuation parameter without arclength). Returns 0 or a ktc status. */
 static int evaluate_masked(riser_solver *s, const double *x, double *F, double *absF, double *contrib,
-                           const unsigned char *mask)
+                           const unsigned char *cells, const unsigned char *faces)
 {
     const int N = s->N;
     eval_ctx e;
@@ -676,19 +678,19 @@ static int evaluate_masked(riser_solver *s, const double *x, double *F, double *
     if ((st = eval_context(s, x, &e)))
         return st;
     for (int i = 0; i < N; ++i)
-        if ((!mask || mask[i]) && (st = cell_stage(s, &e, x, i)))
+        if ((!cells || cells[i]) && (st = cell_stage(s, &e, x, i)))
             return st;
     for (int f = 1; f < N; ++f)
-        if ((!mask || mask[f - 1] || mask[f]) && (st = face_stage(s, &e, x, f)))
+        if ((!faces || faces[f]) && (st = face_stage(s, &e, x, f)))
             return st;
     boundary_faces(s);
     for (int i = 0; i < N; ++i) {
-        /* cell i sees faces i and i + 1: cells i - 1 .. i + 1 (face 0 copies face 1) */
-        const int near = !mask || mask[i] || (i > 0 && mask[i - 1]) || (i + 1 < N && mask[i + 1]);
+        /* cell i sees its own stage and faces i and i + 1 (face 0 copies face 1) */
+        const int near = !cells || !faces || cells[i] || faces[i] || faces[i + 1] || (i == 0 && faces[1]);
         if (near && (st = source_stage(s, &e, x, i)))
             return st;
     }
-    if ((!mask || mask[N - 1]) && (st = wall_stage(s, &e, x)))
+    if ((!cells || cells[N - 1]) && (st = wall_stage(s, &e, x)))
         return st;
     if ((st = assemble(s, &e, x, F, absF, contrib)))
         return st;
@@ -700,7 +702,7 @@ static int evaluate_masked(riser_solver *s, const double *x, double *F, double *
 
 static int evaluate(riser_solver *s, const double *x, double *F, double *absF, double *contrib)
 {
-    return evaluate_masked(s, x, F, absF, contrib, NULL);
+    return evaluate_masked(s, x, F, absF, contrib, NULL, NULL);
 }
 
 /* the guess's local granular energy balance of one cell (riser_reset) */
@@ -777,6 +779,7 @@ static double deps_dlnp(const riser_case *c, const ktc_radial_params *rp, double
 void riser_reset(riser_solver *s)
 {
     s->fresh = 0;
+    s->need_guess = 0;
     s->x[s->n + 3] = 1.0;
     const riser_case *c = &s->c;
     const int N = s->N;
@@ -999,31 +1002,38 @@ static void stages_copy(riser_solver *s, int save)
 
 /* The local Jacobian (solver.jacobian local, the default): the same
  * finite differences as jacobian_full, column for column, but a perturbed
- * residual re-evaluates the closures only of the cells whose unknowns moved
- * (and the faces and sources next to them); the colours are one unknown of
- * every third cell (3 NV colours). The dP/dz column and, without arclength,
- * the continuation parameter's need only the assembly; ln P0 and u_tau reach
- * every cell and are evaluated whole. */
+ * residual re-evaluates only the stages the perturbation reaches: the
+ * colours are one unknown of every third cell (3 NV colours); U moves the
+ * cell stage, V the cell and its faces, q the cell (and its faces with psi),
+ * k the cell and its faces; ln P0 every cell stage, u_tau every face; dP/dz
+ * and, without arclength, the continuation parameter only the assembly. */
 static int jacobian_local(riser_solver *s, const double *x, const double *F, const double *contrib)
 {
     const int n = s->n, N = s->N;
-    unsigned char *mask = s->mask;
+    unsigned char *cells = s->mask, *faces = s->mask + N, *none = s->mask + 2 * N + 1,
+                  *all = s->mask + 3 * N + 2;
+    memset(none, 0, (size_t)N + 1);
+    memset(all, 1, (size_t)N + 1);
     stages_copy(s, 1);
     for (int v = 0; v < NV; ++v) {
+        const int moves_faces = v == 1 || v == 3 || (v == 2 && s->c.psi);
         for (int r = 0; r < 3; ++r) {
-            memset(mask, 0, (size_t)N);
+            memset(cells, 0, (size_t)N);
+            memset(faces, 0, (size_t)N + 1);
             for (int i = r; i < N; i += 3) {
-                mask[i] = 1;
+                cells[i] = 1;
+                if (moves_faces)
+                    faces[i] = faces[i + 1] = 1;
                 s->xt[NV * i + v] = x[NV * i + v] + s->h[NV * i + v];
             }
-            int st = evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, mask);
+            int st = evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, cells, faces);
             if (st) {
                 stages_copy(s, 0);
                 for (int i = r; i < N; i += 3) {
                     const int j = NV * i + v;
                     s->xt[j] = x[j] - s->h[j], s->h[j] = -s->h[j];
                 }
-                st = evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, mask);
+                st = evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, cells, faces);
                 if (st)
                     return st;
             }
@@ -1037,19 +1047,18 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
             stages_copy(s, 0);
         }
     }
-    memset(mask, 0, (size_t)N);
     for (int g = 0; g < RISER_NG; ++g) {
         const int j = n + g;
-        const int assembly_only = g == 0 || (g == 3 && s->arc_key == 0);
+        const int whole = g == 3 && s->arc_key != 0; /* the case itself moves */
+        const unsigned char *cm = g == 1 ? all : none, *fm = g == 2 ? all : none;
         s->xt[j] = x[j] + s->h[j];
-        int st = assembly_only ? evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, mask)
-                               : evaluate(s, s->xt, s->Ft, s->w, s->contribt);
+        int st = whole ? evaluate(s, s->xt, s->Ft, s->w, s->contribt)
+                       : evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, cm, fm);
         s->xt[j] = x[j];
         if (st)
             return st;
         set_global_column(s, g, F);
-        if (!assembly_only)
-            stages_copy(s, 0);
+        stages_copy(s, 0);
     }
     /* the stages are x's again (the case as well: a masked evaluation sets
      * the same path case as x's) */
@@ -1094,7 +1103,10 @@ static int jacobian(riser_solver *s, const double *x, const double *F, const dou
     return gst ? KTC_ESINGULAR : KTC_OK;
 }
 
-/* Solve J dx = -F with the factorised band block and the bordered globals. */
+/* Solve J dx = -F with the factorised band block and the bordered globals:
+ * y = A^-1 (-F_band), Z = A^-1 B (stored back into B; a zero column of B,
+ * the continuation parameter without arclength, is skipped), the Schur
+ * complement S = D - C Z solved for the globals, then dx = y - Z dx_g. */
 static int bordered_solve(riser_solver *s, const double *F, double *dx)
 {
     const int n = s->n;
@@ -1103,39 +1115,46 @@ static int bordered_solve(riser_solver *s, const double *F, double *dx)
     for (int i = 0; i < n; ++i)
         dx[i] = -F[i];
     st |= gsl_linalg_LU_band_svx(LB, UB, s->AB, s->piv, &y.vector);
-    /* Z = A^-1 B, column by column (stored back into B) */
-    double *col = s->Ft; /* scratch, length >= n */
     for (int g = 0; g < RISER_NG; ++g) {
-        for (int i = 0; i < n; ++i)
-            col[i] = gsl_matrix_get(s->Bm, (size_t)i, (size_t)g);
-        gsl_vector_view cv = gsl_vector_view_array(col, (size_t)n);
-        st |= gsl_linalg_LU_band_svx(LB, UB, s->AB, s->piv, &cv.vector);
-        for (int i = 0; i < n; ++i)
-            gsl_matrix_set(s->Bm, (size_t)i, (size_t)g, col[i]);
+        gsl_vector_view cv = gsl_matrix_column(s->Bm, (size_t)g);
+        int nonzero = 0;
+        for (int i = 0; i < n && !nonzero; ++i)
+            nonzero = gsl_vector_get(&cv.vector, (size_t)i) != 0.0;
+        if (nonzero)
+            st |= gsl_linalg_LU_band_svx(LB, UB, s->AB, s->piv, &cv.vector);
     }
     /* Schur complement S = D - C Z, rhs = -F_g - C y */
-    double rhs[RISER_NG];
+    const double *Bz = s->Bm->data, *Cz = s->Cm->data;
+    const size_t bt = s->Bm->tda, ct = s->Cm->tda;
+    double rhs[RISER_NG], S[RISER_NG][RISER_NG];
     for (int k = 0; k < RISER_NG; ++k) {
         double r = -F[n + k];
-        for (int i = 0; i < n; ++i)
-            r -= gsl_matrix_get(s->Cm, (size_t)k, (size_t)i) * dx[i];
-        rhs[k] = r;
-        for (int g = 0; g < RISER_NG; ++g) {
-            double v = gsl_matrix_get(s->Dm, (size_t)k, (size_t)g);
-            for (int i = 0; i < n; ++i)
-                v -= gsl_matrix_get(s->Cm, (size_t)k, (size_t)i) * gsl_matrix_get(s->Bm, (size_t)i, (size_t)g);
-            gsl_matrix_set(s->Sm, (size_t)k, (size_t)g, v);
+        for (int g = 0; g < RISER_NG; ++g)
+            S[k][g] = gsl_matrix_get(s->Dm, (size_t)k, (size_t)g);
+        const double *ck = Cz + (size_t)k * ct;
+        for (int i = 0; i < n; ++i) {
+            const double cki = ck[i];
+            r -= cki * dx[i];
+            const double *zi = Bz + (size_t)i * bt;
+            for (int g = 0; g < RISER_NG; ++g)
+                S[k][g] -= cki * zi[g];
         }
+        rhs[k] = r;
     }
+    for (int k = 0; k < RISER_NG; ++k)
+        for (int g = 0; g < RISER_NG; ++g)
+            gsl_matrix_set(s->Sm, (size_t)k, (size_t)g, S[k][g]);
     int sign;
     gsl_vector_view rv = gsl_vector_view_array(rhs, RISER_NG);
     st |= gsl_linalg_LU_decomp(s->Sm, s->perm, &sign);
     st |= gsl_linalg_LU_svx(s->Sm, s->perm, &rv.vector);
     for (int g = 0; g < RISER_NG; ++g)
         dx[n + g] = rhs[g];
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < n; ++i) {
+        const double *zi = Bz + (size_t)i * bt;
         for (int g = 0; g < RISER_NG; ++g)
-            dx[i] -= gsl_matrix_get(s->Bm, (size_t)i, (size_t)g) * rhs[g];
+            dx[i] -= zi[g] * rhs[g];
+    }
     for (int k = 0; k < s->nt; ++k)
         if (!isfinite(dx[k]))
             return KTC_ESINGULAR;
@@ -1994,6 +2013,8 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
     const double t0 = now_s();
     memset(res, 0, sizeof *res);
     set_case(s, c);
+    if (s->need_guess)
+        riser_reset(s);
     s->theta = 1.0;
     s->diag_kind = DIAG_NONE;
     s->diag[0] = 0;
@@ -2129,7 +2150,6 @@ static double arc_norm(const riser_solver *s, const double *a, const double *b)
 int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end, int max_points,
                     void (*cb)(const riser_branch_point *, void *), void *ctx, char *msg, size_t msglen)
 {
-    s->fresh = 0; /* x is about to move */
     riser_result res;
     snprintf(msg, msglen, "end of the range reached");
     s->arc_key = 0;
@@ -2242,6 +2262,8 @@ const riser_profiles *riser_get_profiles(const riser_solver *s, int *ncells)
 double riser_check_jacobian(riser_solver *s, unsigned seed)
 {
     const int n = s->n, nt = s->nt;
+    if (s->need_guess)
+        riser_reset(s);
     if (evaluate(s, s->x, s->F, s->absF, s->contrib))
         return INFINITY;
     memcpy(s->eps_guess, s->eps, (size_t)s->N * sizeof(double));
@@ -2296,6 +2318,8 @@ long riser_compare_jacobians(riser_solver *s)
     const int full0 = s->c.jac_full;
     gsl_matrix *m[4] = {s->AB, s->Bm, s->Cm, s->Dm}, *copy[4];
     long ndiff = -1;
+    if (s->need_guess)
+        riser_reset(s);
     if (evaluate(s, s->x, s->F, s->absF, s->contrib))
         return -1;
     s->skip_factor = 1;

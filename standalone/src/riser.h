@@ -57,7 +57,8 @@ typedef struct riser_result {
 
 typedef struct riser_solver riser_solver;
 
-/* Allocate for a case; NULL on bad grid. GSL's error handler must be off
+/* Allocate for a case; NULL on bad grid. The built-in guess is computed by
+ * the first riser_solve (inside its wall time) or by riser_reset. GSL's error handler must be off
  * (gsl_set_error_handler_off(), done once by ktc_riser_init()): the solver
  * handles GSL failures through return codes and never toggles the handler. */
 riser_solver *riser_create(const riser_case *c);

@@ -20,6 +20,9 @@ int main(int argc, char **argv)
                              {"grid.cells=40", "model.eddyViscosity=kl", ""},
                              {"grid.cells=40", "model.eddyViscosity=kl", "wall.gas=wallFunction"},
                              {"grid.cells=40", "wall.model=johnsonJackson", "model.preset=asWritten"},
+                             {"grid.cells=40", "model.psi=on", "model.eddyViscosity=kl"},
+                             {"grid.cells=30", "model.sourceForm=simonin", "model.psi=on"},
+                             {"grid.cells=30", "model.eddyViscosity=reichardt", "model.klParticleSink=on"},
                              {"grid.cells=5", "", ""}};
     int nfail = 0;
     for (size_t k = 0; k < sizeof opts / sizeof opts[0]; ++k) {
