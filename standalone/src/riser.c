@@ -22,7 +22,7 @@
 #define LB (s->lb)
 #define UB (s->ub)
 /* per-cell arrays written by the stages of one evaluation */
-#define NSTAGE_CELL 22
+#define NSTAGE_CELL 23
 
 struct riser_solver {
     riser_case c;
@@ -34,7 +34,7 @@ struct riser_solver {
     double *eps_guess;
     /* cell and face work arrays of the last evaluation */
     double *eps, *T, *g0, *beta, *mus, *Kt, *gam, *S, *mutc, *mutf, *prod, *nus, *kap, *t12x, *t2c;
-    double *nut_s, *nuc_s, *cond, *ur, *mutf_raw;
+    double *nut_s, *nuc_s, *cond, *ur, *mutf_raw, *pc;
     double Uw, cs_w, qgen_w, qdiss_w, tauw_g, tauw_s;
     gsl_matrix *AB, *Bm, *Cm, *Dm, *Sm;
     gsl_vector_uint *piv;
@@ -128,7 +128,7 @@ riser_solver *riser_create(const riser_case *c)
     s->contribt = dalloc(Nz * RISER_NG);
     double **carr[] = {&s->rc, &s->vol, &s->eps_guess, &s->eps, &s->T, &s->g0, &s->beta, &s->mus,
                        &s->Kt, &s->gam, &s->S, &s->mutc, &s->prod, &s->nus, &s->kap, &s->t12x,
-                       &s->t2c, &s->nut_s, &s->nuc_s, &s->cond, &s->ur, &s->kk, &s->Pk, &s->Dk, &s->Sk};
+                       &s->t2c, &s->nut_s, &s->nuc_s, &s->cond, &s->ur, &s->kk, &s->Pk, &s->Dk, &s->Sk, &s->pc};
     for (size_t k = 0; k < sizeof carr / sizeof carr[0]; ++k)
         *carr[k] = dalloc(Nz);
     s->rf = dalloc(Nz + 1);
@@ -157,7 +157,7 @@ riser_solver *riser_create(const riser_case *c)
         *parr[k] = dalloc(Nz);
     double **stage[NSTAGE_CELL] = {&s->eps, &s->T,  &s->g0,  &s->beta, &s->kk,   &s->nus, &s->nut_s, &s->nuc_s,
                                    &s->ur,  &s->kap, &s->mus, &s->Kt,   &s->gam,  &s->t12x, &s->t2c, &s->mutc,
-                                   &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk};
+                                   &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk,  &s->pc};
     memcpy(s->stage_cell, stage, sizeof stage);
     s->x_stages = dalloc(nt);
     s->stage_save = dalloc((size_t)NSTAGE_CELL * Nz + 2 * (Nz + 1) + 6);
@@ -183,6 +183,7 @@ void riser_free(riser_solver *s)
         free(all[k]);
     free(s->x_stages);
     free(s->stage_save);
+    free(s->pc);
     free(s->mask);
     gsl_matrix_free(s->AB);
     gsl_matrix_free(s->Bm);
@@ -334,13 +335,12 @@ static int eval_context(riser_solver *s, const double *x, eval_ctx *e)
     return KTC_OK;
 }
 
-static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i)
+/* eps, g0 and the pressure coefficient of cell i (from q alone) */
+static int cell_state(riser_solver *s, const eval_ctx *e, const double *x, int i)
 {
     const riser_case *c = e->c;
     int st;
-    const double U = x[NV * i], V = x[NV * i + 1];
-    /* eps = eps_max / (1 + exp(-q)) stays in (0, eps_max); T from the
-     * constant particle pressure, T = P0 / coeff(eps) (eq. 4), is > 0 */
+    /* eps = eps_max / (1 + exp(-q)) stays in (0, eps_max) */
     const double q = x[NV * i + 2];
     const double eps = c->eps_max / (1.0 + exp(-q));
     double g0, g0p, pc;
@@ -349,10 +349,23 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     if ((st = ktc_radial_g0(&e->rp, eps, &g0, &g0p)) ||
         (st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, g0p, c->rho_s, c->e, &pc, NULL)))
         return st;
-    const double T = e->P0 / pc;
+    s->eps[i] = eps;
+    s->g0[i] = g0;
+    s->pc[i] = pc;
+    return KTC_OK;
+}
+
+/* the closures of cell i at its eps, g0 (cell_state), its U, V and P0 */
+static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i)
+{
+    const riser_case *c = e->c;
+    int st;
+    const double U = x[NV * i], V = x[NV * i + 1];
+    const double eps = s->eps[i], g0 = s->g0[i];
+    /* T from the constant particle pressure, T = P0 / coeff(eps) (eq. 4), is > 0 */
+    const double T = e->P0 / s->pc[i];
     if (!isfinite(T) || T <= 0)
         return KTC_ETEMP;
-    s->eps[i] = eps;
     s->T[i] = T;
     double ur, beta, bpe;
     if ((st = ktc_slip_speed(U - V, T, c->drag_fluctuations, &ur)) ||
@@ -365,7 +378,6 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     if (c->collisional_dissipation &&
         (st = ktc_collisional_dissipation(eps, T, g0, c->rho_s, c->d, c->e, &gam, NULL)))
         return st;
-    s->g0[i] = g0;
     s->beta[i] = beta;
     s->kk[i] = e->kl ? exp(x[NV * i + 3]) : 0.0;
     if (e->kl && !(s->kk[i] > 0.0 && isfinite(s->kk[i])))
@@ -661,15 +673,17 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
 }
 
 /* Residuals F (length nt), absolute term sums absF (row scales), and the
- * per-cell contributions to the global constraints, with the cell stage
- * re-evaluated for the cells with cells[i] != 0 and the face stage for the
+ * per-cell contributions to the global constraints, with eps, g0 and the
+ * pressure coefficient re-evaluated for the cells with states[i] != 0 (masks
+ * covering states must cover cells too), the cell stage for the cells with
+ * cells[i] != 0 and the face stage for the
  * faces with faces[f] != 0 only (the source stage where either reaches, the
  * wall stage with the wall cell); NULL masks: every cell and face. With masks
  * the stage arrays must hold the stages of a state from which x differs only
  * in what the masks cover (and the unknowns no stage reads: dP/dz, the
  * continuation parameter without arclength). Returns 0 or a ktc status. */
 static int evaluate_masked(riser_solver *s, const double *x, double *F, double *absF, double *contrib,
-                           const unsigned char *cells, const unsigned char *faces)
+                           const unsigned char *states, const unsigned char *cells, const unsigned char *faces)
 {
     const int N = s->N;
     eval_ctx e;
@@ -677,6 +691,9 @@ static int evaluate_masked(riser_solver *s, const double *x, double *F, double *
     s->stages_valid = 0;
     if ((st = eval_context(s, x, &e)))
         return st;
+    for (int i = 0; i < N; ++i)
+        if ((!states || states[i]) && (st = cell_state(s, &e, x, i)))
+            return st;
     for (int i = 0; i < N; ++i)
         if ((!cells || cells[i]) && (st = cell_stage(s, &e, x, i)))
             return st;
@@ -702,7 +719,7 @@ static int evaluate_masked(riser_solver *s, const double *x, double *F, double *
 
 static int evaluate(riser_solver *s, const double *x, double *F, double *absF, double *contrib)
 {
-    return evaluate_masked(s, x, F, absF, contrib, NULL, NULL);
+    return evaluate_masked(s, x, F, absF, contrib, NULL, NULL, NULL);
 }
 
 /* the guess's local granular energy balance of one cell (riser_reset) */
@@ -776,7 +793,12 @@ static double deps_dlnp(const riser_case *c, const ktc_radial_params *rp, double
     return co / dco;
 }
 
-void riser_reset(riser_solver *s)
+/* The built-in guess: a turbulent single-phase gas profile (1/7 power law,
+ * Blasius wall shear), the solids at the terminal slip, uniform eps and T;
+ * refine: then the local algebraic energy balance for T and P0 from the
+ * solids flux (what a direct Newton solve starts from; the homotopy replaces
+ * T and eps by its own uniform-T start and does not need it). */
+static void guess(riser_solver *s, int refine)
 {
     s->fresh = 0;
     s->need_guess = 0;
@@ -833,7 +855,7 @@ void riser_reset(riser_solver *s)
      * (gas source = collisional + drag dissipation, no transport) on the
      * evaluated eddy viscosity, then P0 chosen so that the solids flux matches.
      * Three sweeps of this fixed point are enough for a start. */
-    for (int sweep = 0; sweep < 3; ++sweep) {
+    for (int sweep = 0; sweep < (refine ? 3 : 0); ++sweep) {
         if (evaluate(s, s->x, s->F, s->absF, s->contrib))
             break;
         guess_ctx g = {.s = s, .rp = &rp};
@@ -897,16 +919,18 @@ void riser_reset(riser_solver *s)
     }
     s->x[s->n + 3] = 1.0;
     s->have_state = 0;
-    s->fresh = 1;
+    s->fresh = refine ? 2 : 1;
     s->fresh_case = s->c;
 }
 
-/* the built-in guess for the current case: riser_reset unless x holds it
- * already (riser_create computes it; a cold solve would repeat it) */
-static void reset_if_needed(riser_solver *s)
+void riser_reset(riser_solver *s) { guess(s, 1); }
+
+/* the built-in guess (refined or not) for the current case, unless x holds it
+ * already */
+static void reset_if_needed(riser_solver *s, int refine)
 {
-    if (!(s->fresh && !memcmp(&s->fresh_case, &s->c, sizeof s->c)))
-        riser_reset(s);
+    if (!(s->fresh >= (refine ? 2 : 1) && !memcmp(&s->fresh_case, &s->c, sizeof s->c)))
+        guess(s, refine);
 }
 
 /* finite-difference steps of every unknown at x */
@@ -1011,12 +1035,13 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
 {
     const int n = s->n, N = s->N;
     unsigned char *cells = s->mask, *faces = s->mask + N, *none = s->mask + 2 * N + 1,
-                  *all = s->mask + 3 * N + 2;
+                  *all = s->mask + 3 * N + 2; /* length N + 1 each */
     memset(none, 0, (size_t)N + 1);
     memset(all, 1, (size_t)N + 1);
     stages_copy(s, 1);
     for (int v = 0; v < NV; ++v) {
         const int moves_faces = v == 1 || v == 3 || (v == 2 && s->c.psi);
+        const unsigned char *sm = v == 2 ? cells : none; /* q moves eps */
         for (int r = 0; r < 3; ++r) {
             memset(cells, 0, (size_t)N);
             memset(faces, 0, (size_t)N + 1);
@@ -1026,14 +1051,14 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
                     faces[i] = faces[i + 1] = 1;
                 s->xt[NV * i + v] = x[NV * i + v] + s->h[NV * i + v];
             }
-            int st = evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, cells, faces);
+            int st = evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, sm, cells, faces);
             if (st) {
                 stages_copy(s, 0);
                 for (int i = r; i < N; i += 3) {
                     const int j = NV * i + v;
                     s->xt[j] = x[j] - s->h[j], s->h[j] = -s->h[j];
                 }
-                st = evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, cells, faces);
+                st = evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, sm, cells, faces);
                 if (st)
                     return st;
             }
@@ -1053,7 +1078,7 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
         const unsigned char *cm = g == 1 ? all : none, *fm = g == 2 ? all : none;
         s->xt[j] = x[j] + s->h[j];
         int st = whole ? evaluate(s, s->xt, s->Ft, s->w, s->contribt)
-                       : evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, cm, fm);
+                       : evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, none, cm, fm);
         s->xt[j] = x[j];
         if (st)
             return st;
@@ -1928,7 +1953,7 @@ static int continuation(riser_solver *s, const riser_case *target, riser_result 
                     snprintf(what + strlen(what), whatlen - strlen(what), "%s%s", what[0] ? "," : "", cont_names[k]);
         }
         set_case(s, &anchor);
-        reset_if_needed(s);
+        reset_if_needed(s, 0);
         double th;
         st = homotopy(s, res, t_end, damp, ptc, &th);
     }
@@ -2014,7 +2039,7 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
     memset(res, 0, sizeof *res);
     set_case(s, c);
     if (s->need_guess)
-        riser_reset(s);
+        guess(s, c->newton_only); /* a direct Newton solve starts from the refined guess */
     s->theta = 1.0;
     s->diag_kind = DIAG_NONE;
     s->diag[0] = 0;
@@ -2060,7 +2085,7 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
             if (s->have_state)
                 memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
             else
-                reset_if_needed(s);
+                reset_if_needed(s, 0);
             double reached = -1;
             st = homotopy(s, res, t_end, &damp, &ptc, &reached);
             if (st)
