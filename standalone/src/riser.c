@@ -731,8 +731,9 @@ typedef struct guess_ctx {
     ktc_gas_source_params gsp;
 } guess_ctx;
 
-/* gas source minus collisional and drag dissipation of cell g->i at T = e^lnT,
- * without transport (W/m3) */
+/* the local balance of cell g->i at T = e^lnT, without transport:
+ * ln(gas source) - ln(collisional + drag dissipation), nearly linear in ln T
+ * (source and dissipation are near powers of T); -1e3 without a source */
 static double local_balance(double lnT, void *ctx)
 {
     const guess_ctx *g = ctx;
@@ -749,7 +750,8 @@ static double local_balance(double lnT, void *ctx)
     cell_gas_source(s, &g->gsp, i, s->mutc[i], g->dU * g->dU, T, beta, t12x, &S);
     if (c->collisional_dissipation)
         ktc_collisional_dissipation(s->eps[i], T, g0, c->rho_s, c->d, c->e, &gam, NULL);
-    return S - (gam + 3.0 * beta) * T;
+    const double D = (gam + 3.0 * beta) * T;
+    return S > 0.0 && D > 0.0 ? log(S) - log(D) : (S > 0.0 ? 1e3 : -1e3);
 }
 
 /* The root of a decreasing f in [a, b] by the Illinois variant of regula
@@ -794,11 +796,10 @@ static double deps_dlnp(const riser_case *c, const ktc_radial_params *rp, double
 }
 
 /* The built-in guess: a turbulent single-phase gas profile (1/7 power law,
- * Blasius wall shear), the solids at the terminal slip, uniform eps and T;
- * refine: then the local algebraic energy balance for T and P0 from the
- * solids flux (what a direct Newton solve starts from; the homotopy replaces
- * T and eps by its own uniform-T start and does not need it). */
-static void guess(riser_solver *s, int refine)
+ * Blasius wall shear), the solids at the terminal slip, then the local
+ * algebraic energy balance for T and P0 from the solids flux (the homotopy
+ * starts from this guess's mean T). */
+void riser_reset(riser_solver *s)
 {
     s->fresh = 0;
     s->need_guess = 0;
@@ -855,7 +856,7 @@ static void guess(riser_solver *s, int refine)
      * (gas source = collisional + drag dissipation, no transport) on the
      * evaluated eddy viscosity, then P0 chosen so that the solids flux matches.
      * Three sweeps of this fixed point are enough for a start. */
-    for (int sweep = 0; sweep < (refine ? 3 : 0); ++sweep) {
+    for (int sweep = 0; sweep < 3; ++sweep) {
         if (evaluate(s, s->x, s->F, s->absF, s->contrib))
             break;
         guess_ctx g = {.s = s, .rp = &rp};
@@ -865,7 +866,7 @@ static void guess(riser_solver *s, int refine)
             if (c->gas_source) {
                 g.i = i;
                 g.dU = s->x[NV * i] - s->x[NV * i + 1];
-                /* the local balance: root of S(T) - (gamma + 3 beta) T in ln T */
+                /* the local balance: S(T) = (gamma + 3 beta) T, in ln T */
                 double lnT;
                 illinois(local_balance, &g, log(1e-8), log(1e3), 1e-10, &lnT);
                 T = exp(lnT);
@@ -919,18 +920,15 @@ static void guess(riser_solver *s, int refine)
     }
     s->x[s->n + 3] = 1.0;
     s->have_state = 0;
-    s->fresh = refine ? 2 : 1;
+    s->fresh = 1;
     s->fresh_case = s->c;
 }
 
-void riser_reset(riser_solver *s) { guess(s, 1); }
-
-/* the built-in guess (refined or not) for the current case, unless x holds it
- * already */
-static void reset_if_needed(riser_solver *s, int refine)
+/* the built-in guess for the current case, unless x holds it already */
+static void reset_if_needed(riser_solver *s)
 {
-    if (!(s->fresh >= (refine ? 2 : 1) && !memcmp(&s->fresh_case, &s->c, sizeof s->c)))
-        guess(s, refine);
+    if (!(s->fresh && !memcmp(&s->fresh_case, &s->c, sizeof s->c)))
+        riser_reset(s);
 }
 
 /* finite-difference steps of every unknown at x */
@@ -1953,7 +1951,7 @@ static int continuation(riser_solver *s, const riser_case *target, riser_result 
                     snprintf(what + strlen(what), whatlen - strlen(what), "%s%s", what[0] ? "," : "", cont_names[k]);
         }
         set_case(s, &anchor);
-        reset_if_needed(s, 0);
+        reset_if_needed(s);
         double th;
         st = homotopy(s, res, t_end, damp, ptc, &th);
     }
@@ -2039,7 +2037,7 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
     memset(res, 0, sizeof *res);
     set_case(s, c);
     if (s->need_guess)
-        guess(s, c->newton_only); /* a direct Newton solve starts from the refined guess */
+        riser_reset(s);
     s->theta = 1.0;
     s->diag_kind = DIAG_NONE;
     s->diag[0] = 0;
@@ -2085,7 +2083,7 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
             if (s->have_state)
                 memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
             else
-                reset_if_needed(s, 0);
+                reset_if_needed(s);
             double reached = -1;
             st = homotopy(s, res, t_end, &damp, &ptc, &reached);
             if (st)
