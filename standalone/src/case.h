@@ -50,6 +50,7 @@ typedef struct riser_case {
     int guess;         /* GUESS_*: prescribed T profile the homotopy starts from (solver.guess) */
     int newton_only;   /* solver.globalisation newton: no pseudo-transient, no homotopy */
     int jac_full;      /* solver.jacobian full: every finite-difference colour a whole residual */
+    int jac_reuse;     /* solver.jacobianReuse: chord steps while the residual contracts */
     /* sweep (optional) */
     char sweep_key[DICT_MAX_KEY];
     double sweep_from, sweep_to;

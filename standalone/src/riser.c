@@ -50,6 +50,10 @@ struct riser_solver {
     unsigned char *mask;
     /* the built-in guess of riser_reset is in x, for the case fresh_case */
     int fresh, need_guess;
+    /* the factorised Jacobian can serve chord steps (solver.jacobianReuse): a
+     * Newton-mode one, or with a pseudo-time step of 1 s or more, from a solve
+     * that converged or is running */
+    int factor_ok;
     riser_case fresh_case;
     int skip_factor; /* test aid: leave the band matrix unfactorised */
     /* homotopy: energy rows are theta F_energy + (1 - theta) wT (ln T - ln Tref) */
@@ -931,6 +935,8 @@ static void reset_if_needed(riser_solver *s)
         riser_reset(s);
 }
 
+static int bordered_factor(riser_solver *s);
+
 /* finite-difference steps of every unknown at x */
 static void fd_steps(riser_solver *s, const double *x)
 {
@@ -1097,6 +1103,7 @@ static int jacobian(riser_solver *s, const double *x, const double *F, const dou
                     double ptc_shift, const double *w)
 {
     const int n = s->n, nt = s->nt;
+    s->factor_ok = 0;
     gsl_matrix_set_zero(s->AB);
     memcpy(s->xt, x, (size_t)nt * sizeof(double));
     fd_steps(s, x);
@@ -1123,21 +1130,22 @@ static int jacobian(riser_solver *s, const double *x, const double *F, const dou
     /* GSL's error handler is off process-wide (ktc_riser_init): toggling it
      * here would race with other threads */
     int gst = gsl_linalg_LU_band_decomp((size_t)n, LB, UB, s->AB, s->piv);
-    return gst ? KTC_ESINGULAR : KTC_OK;
+    if (gst || (gst = bordered_factor(s)))
+        return KTC_ESINGULAR;
+    /* a Newton-mode factorisation, or one of a pseudo-time step of 1 s or more
+     * (the end of a pseudo-transient solve), can serve chord steps */
+    s->factor_ok = ptc_shift <= 1.0;
+    return KTC_OK;
 }
 
-/* Solve J dx = -F with the factorised band block and the bordered globals:
- * y = A^-1 (-F_band), Z = A^-1 B (stored back into B; a zero column of B,
- * the continuation parameter without arclength, is skipped), the Schur
- * complement S = D - C Z solved for the globals, then dx = y - Z dx_g. */
-static int bordered_solve(riser_solver *s, const double *F, double *dx)
+/* The bordered part of the factorisation, after the band block's LU:
+ * Z = A^-1 B (stored back into B; a zero column of B, the continuation
+ * parameter without arclength, is skipped) and the LU of the Schur complement
+ * S = D - C Z. */
+static int bordered_factor(riser_solver *s)
 {
     const int n = s->n;
     int st = 0; /* GSL's error handler is off (ktc_riser_init): failures are statuses */
-    gsl_vector_view y = gsl_vector_view_array(dx, (size_t)n);
-    for (int i = 0; i < n; ++i)
-        dx[i] = -F[i];
-    st |= gsl_linalg_LU_band_svx(LB, UB, s->AB, s->piv, &y.vector);
     for (int g = 0; g < RISER_NG; ++g) {
         gsl_vector_view cv = gsl_matrix_column(s->Bm, (size_t)g);
         int nonzero = 0;
@@ -1146,30 +1154,50 @@ static int bordered_solve(riser_solver *s, const double *F, double *dx)
         if (nonzero)
             st |= gsl_linalg_LU_band_svx(LB, UB, s->AB, s->piv, &cv.vector);
     }
-    /* Schur complement S = D - C Z, rhs = -F_g - C y */
     const double *Bz = s->Bm->data, *Cz = s->Cm->data;
     const size_t bt = s->Bm->tda, ct = s->Cm->tda;
-    double rhs[RISER_NG], S[RISER_NG][RISER_NG];
+    double S[RISER_NG][RISER_NG];
     for (int k = 0; k < RISER_NG; ++k) {
-        double r = -F[n + k];
         for (int g = 0; g < RISER_NG; ++g)
             S[k][g] = gsl_matrix_get(s->Dm, (size_t)k, (size_t)g);
         const double *ck = Cz + (size_t)k * ct;
         for (int i = 0; i < n; ++i) {
             const double cki = ck[i];
-            r -= cki * dx[i];
             const double *zi = Bz + (size_t)i * bt;
             for (int g = 0; g < RISER_NG; ++g)
                 S[k][g] -= cki * zi[g];
         }
-        rhs[k] = r;
     }
     for (int k = 0; k < RISER_NG; ++k)
         for (int g = 0; g < RISER_NG; ++g)
             gsl_matrix_set(s->Sm, (size_t)k, (size_t)g, S[k][g]);
     int sign;
-    gsl_vector_view rv = gsl_vector_view_array(rhs, RISER_NG);
     st |= gsl_linalg_LU_decomp(s->Sm, s->perm, &sign);
+    return st ? KTC_ESINGULAR : KTC_OK;
+}
+
+/* Solve J dx = -F with the factorised band block and bordered part
+ * (bordered_factor): y = A^-1 (-F_band), the globals from S dx_g = -F_g - C y,
+ * then dx = y - Z dx_g. */
+static int bordered_solve(riser_solver *s, const double *F, double *dx)
+{
+    const int n = s->n;
+    int st = 0;
+    gsl_vector_view y = gsl_vector_view_array(dx, (size_t)n);
+    for (int i = 0; i < n; ++i)
+        dx[i] = -F[i];
+    st |= gsl_linalg_LU_band_svx(LB, UB, s->AB, s->piv, &y.vector);
+    const double *Bz = s->Bm->data, *Cz = s->Cm->data;
+    const size_t bt = s->Bm->tda, ct = s->Cm->tda;
+    double rhs[RISER_NG];
+    for (int k = 0; k < RISER_NG; ++k) {
+        double r = -F[n + k];
+        const double *ck = Cz + (size_t)k * ct;
+        for (int i = 0; i < n; ++i)
+            r -= ck[i] * dx[i];
+        rhs[k] = r;
+    }
+    gsl_vector_view rv = gsl_vector_view_array(rhs, RISER_NG);
     st |= gsl_linalg_LU_svx(s->Sm, s->perm, &rv.vector);
     for (int g = 0; g < RISER_NG; ++g)
         dx[n + g] = rhs[g];
@@ -1247,7 +1275,9 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
         *used_ptc = 1;
     double *w = malloc((size_t)s->nt * sizeof(double));
     double *M = malloc((size_t)s->nt * sizeof(double));
-    int nfail = 0, rc = KTC_ENOCONV;
+    /* the factorisation of the previous Newton solve, if it converged, is the
+     * first chord step's (continuation and sweep steps start next to it) */
+    int nfail = 0, rc = KTC_ENOCONV, reuse_ok = c->jac_reuse && s->factor_ok;
     for (int it = 0; it < c->max_iter; ++it) {
         double r = max_scaled(s, s->F, s->absF);
         res->max_scaled_residual = r;
@@ -1282,11 +1312,23 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
             break;
         }
         memcpy(w, s->absF, (size_t)s->nt * sizeof(double));
-        mass_matrix(s, M);
-        st = jacobian(s, s->x, s->F, s->contrib, dt > 0 ? 1.0 / dt : 0.0, M);
-        res->jacobians++;
+        /* Jacobian reuse (solver.jacobianReuse): in Newton mode, after a full
+         * step that cut the residual tenfold, the next step uses
+         * the same factorisation (a chord step) while each step cuts the
+         * residual tenfold; a chord step that does not at least halve it is
+         * refused and the Jacobian rebuilt */
+        const int chord = dt == 0.0 && reuse_ok;
+        if (!chord) {
+            mass_matrix(s, M);
+            st = jacobian(s, s->x, s->F, s->contrib, dt > 0 ? 1.0 / dt : 0.0, M);
+            res->jacobians++;
+        }
         if (!st)
             st = bordered_solve(s, s->F, s->dx);
+        if (st && chord) {
+            reuse_ok = 0;
+            continue;
+        }
         if (st) {
             if (dt == 0.0 && !c->newton_only) {
                 dt = dt0;
@@ -1324,13 +1366,15 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
         }
         const double m0 = merit(s, s->F, w);
         int accepted = 0;
-        for (int ls = 0; ls < (dt > 0 ? 4 : 12); ++ls) {
+        double m1 = m0;
+        const double lam0 = lam;
+        for (int ls = 0; ls < (dt > 0 ? 4 : chord ? 1 : 12); ++ls) {
             for (int k = 0; k < s->nt; ++k)
                 s->xt[k] = s->x[k] + lam * s->dx[k];
             st = evaluate(s, s->xt, s->Ft, s->absF, s->contribt);
             if (!st) {
-                double m1 = merit(s, s->Ft, w);
-                if (dt > 0 || m1 <= (1.0 - 1e-4 * lam) * m0) {
+                m1 = merit(s, s->Ft, w);
+                if (dt > 0 || (chord ? m1 <= 0.25 * m0 : m1 <= (1.0 - 1e-4 * lam) * m0)) {
                     accepted = 1;
                     if (dt > 0) {
                         /* pseudo-time step control by the size of the change:
@@ -1355,6 +1399,17 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
                 *used_damping = 1;
         }
         res->newton_iterations++;
+        if (chord && !accepted) {
+            /* the old factorisation no longer contracts: rebuild it at x */
+            reuse_ok = 0;
+            if ((st = evaluate(s, s->x, s->F, s->absF, s->contrib))) {
+                rc = st;
+                break;
+            }
+            continue;
+        }
+        /* a full step that reduced the residual tenfold keeps its Jacobian */
+        reuse_ok = c->jac_reuse && accepted && dt == 0.0 && lam == lam0 && lam0 == 1.0 && m1 <= 0.01 * m0;
         if (!accepted) {
             if (c->newton_only) {
                 snprintf(s->fail, sizeof s->fail, "damped Newton found no descent step at iteration %d", it);
@@ -1393,6 +1448,8 @@ static int newton(riser_solver *s, riser_result *res, double t_end, int *used_da
             fprintf(stderr, "  %4d %.4f %.4g %.4g %.4g %.4g %.3g %.3g %.3g\n", i, s->rc[i] / c->R, s->eps[i], s->T[i],
                     s->x[NV * i], s->x[NV * i + 1], s->mutc[i], s->S[i], s->prod[i]);
     }
+    if (rc)
+        s->factor_ok = 0;
     free(w);
     free(M);
     return rc;
