@@ -255,8 +255,18 @@ static void radial_params(const riser_case *c, ktc_radial_params *rp)
 
 /* eps from P_s(eps, T) = P0 (radial solids momentum: constant particle
  * pressure), by Newton's method safeguarded by bisection on [0, eps_max). */
+static int eps_from_pressure_d(const riser_case *c, const ktc_radial_params *rp, double P0, double T,
+                               double guess, double *eps_out, double *dlnp);
+
 static int eps_from_pressure(const riser_case *c, const ktc_radial_params *rp, double P0, double T,
                              double guess, double *eps_out)
+{
+    return eps_from_pressure_d(c, rp, P0, T, guess, eps_out, NULL);
+}
+
+/* the same, with d eps / d ln P0 = coeff / coeff' at the last iterate */
+static int eps_from_pressure_d(const riser_case *c, const ktc_radial_params *rp, double P0, double T,
+                               double guess, double *eps_out, double *dlnp)
 {
     double lo = 0.0, hi = c->eps_max, x = guess;
     if (!(x > lo && x < hi))
@@ -274,6 +284,8 @@ static int eps_from_pressure(const riser_case *c, const ktc_radial_params *rp, d
         else
             lo = x;
         double xn = x - f / (dco * T);
+        if (dlnp)
+            *dlnp = dco > 0.0 ? co / dco : 0.0;
         if (!(xn > lo && xn < hi))
             xn = 0.5 * (lo + hi);
         if (fabs(xn - x) <= 1e-15 * x + 1e-300 || hi - lo <= 4e-16 * hi) {
@@ -789,16 +801,6 @@ static void illinois(double (*f)(double, void *), void *ctx, double a, double b,
     *root = x;
 }
 
-/* d eps / d ln P at fixed T along P = coeff(eps) T: coeff / coeff' */
-static double deps_dlnp(const riser_case *c, const ktc_radial_params *rp, double eps)
-{
-    double g0, g0p, co, dco;
-    if (ktc_radial_g0(rp, eps, &g0, &g0p) ||
-        ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, g0p, c->rho_s, c->e, &co, &dco) || !(dco > 0.0))
-        return 0.0;
-    return co / dco;
-}
-
 /* The built-in guess: a turbulent single-phase gas profile (1/7 power law,
  * Blasius wall shear), the solids at the terminal slip, then the local
  * algebraic energy balance for T and P0 from the solids flux (the homotopy
@@ -886,13 +888,13 @@ void riser_reset(riser_solver *s)
             y = 0.5 * (lo + hi);
         for (int k = 0; k < 100; ++k) {
             double flux = 0, dflux = 0;
+            double *dl = s->Ft; /* scratch: d eps_i / d ln P0 */
             for (int i = 0; i < N; ++i) {
                 double e_i = 0.0, d_i = 0.0;
-                if (eps_from_pressure(c, &rp, exp(y), s->T[i], s->eps_guess[i], &e_i))
-                    e_i = 0;
-                else
-                    d_i = deps_dlnp(c, &rp, e_i);
+                if (eps_from_pressure_d(c, &rp, exp(y), s->T[i], s->eps_guess[i], &e_i, &d_i))
+                    e_i = 0, d_i = 0;
                 s->eps_guess[i] = e_i;
+                dl[i] = d_i;
                 flux += e_i * c->rho_s * s->x[NV * i] * s->vol[i];
                 dflux += d_i * c->rho_s * s->x[NV * i] * s->vol[i];
             }
@@ -905,6 +907,12 @@ void riser_reset(riser_solver *s)
             if (!(yn > lo && yn < hi))
                 yn = 0.5 * (lo + hi);
             const int done = fabs(yn - y) <= 1e-13 * (1.0 + fabs(y)) || hi - lo <= 1e-13 * (1.0 + fabs(y));
+            /* first-order prediction of each eps at the new P0: the start of its Newton solve */
+            for (int i = 0; i < N; ++i) {
+                const double ep = s->eps_guess[i] + dl[i] * (yn - y);
+                if (ep > 0.0 && ep < c->eps_max)
+                    s->eps_guess[i] = ep;
+            }
             y = yn;
             if (done)
                 break;
