@@ -23,12 +23,13 @@ GSL_CFLAGS := $(shell pkg-config --cflags gsl 2>/dev/null)
 GSL_LIBS   := $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas)
 
 KTC_SRCS  := $(wildcard $(TOP)/closures-c/src/*.c)
-KTC_HDRS  := $(wildcard $(TOP)/closures-c/include/ktc/*.h) $(TOP)/closures-c/src/internal.h
+KTC_HDRS  := $(wildcard $(TOP)/closures-c/include/ktc/*.h) $(wildcard $(TOP)/closures-c/src/*.h)
 DICT_SRCS := $(TOP)/standalone/src/dict.c $(TOP)/standalone/src/case.c
 DICT_HDRS := $(TOP)/standalone/src/dict.h $(TOP)/standalone/src/case.h
 
-RISER_SRCS := $(DICT_SRCS) $(TOP)/standalone/src/riser.c
-RISER_HDRS := $(DICT_HDRS) $(TOP)/standalone/src/riser.h
+RISER_SRCS := $(DICT_SRCS) $(addprefix $(TOP)/standalone/src/,riser.c grid.c residual.c guess.c jacobian.c newton.c \
+              diagnostics.c strategy.c arclength.c)
+RISER_HDRS := $(DICT_HDRS) $(TOP)/standalone/src/riser.h $(TOP)/standalone/src/riser_internal.h
 
 all: $(OUT)/fuzz_closures $(OUT)/fuzz_dict $(OUT)/fuzz_riser
 

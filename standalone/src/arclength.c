@@ -1,0 +1,215 @@
+/* Pseudo-arclength continuation: along the continuation path (around folds)
+ * and in G_s or V_s for riser_arclength (turning points of a sweep). */
+#include "riser_internal.h"
+
+static void arc_weights(riser_solver *s);
+static double arc_norm(const riser_solver *s, const double *a, const double *b);
+
+/* Pseudo-arclength continuation along the path anchor -> target in its
+ * parameter lam, from two converged states xa (at la) and xb (at lb): follows
+ * the branch around folds of the path. Returns 0 when lam = 1 is reached and
+ * the target solved (state in s->x); otherwise nonzero, with the folds met
+ * (*nfolds, the first at *lam_fold) and the largest lam reached. */
+int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_case *target, const double *xa_in,
+                   double la, const double *xb_in, double lb, double t_end, riser_result *res, int *damp,
+                   int *ptc, double *lam_fold, int *nfolds, double *lam_max)
+{
+    const int n = s->n, nt = s->nt;
+    double *xa = malloc((size_t)nt * sizeof(double)), *xb = malloc((size_t)nt * sizeof(double));
+    memcpy(xa, xa_in, (size_t)nt * sizeof(double));
+    memcpy(xb, xb_in, (size_t)nt * sizeof(double));
+    xa[n + 3] = la;
+    xb[n + 3] = lb;
+    s->arc_a = *anchor;
+    s->arc_b = *target;
+    s->arc_ctl = *target;
+    s->arc_ctl.newton_only = 1;
+    s->arc_ctl.max_iter = 25;
+    s->arc_ctl.tol = rs_path_tol(target);
+    s->p_ref = 1.0;
+    rs_path_case(s, lb);
+    arc_weights(s);
+    s->arc_key = 3;
+    double ds = arc_norm(s, xb, xa), prev_dl = lb - la;
+    const double ds_min = 1e-3 * ds;
+    *lam_fold = -1.0;
+    *nfolds = 0;
+    *lam_max = lb;
+    int rc = 1;
+    for (int npts = 0; npts < 300 && rs_now_s() < t_end; ++npts) {
+        const double len = arc_norm(s, xb, xa);
+        for (int k = 0; k < nt; ++k)
+            s->arc_t[k] = (xb[k] - xa[k]) / len;
+        memcpy(s->arc_x0, xb, (size_t)nt * sizeof(double));
+        s->arc_ds = ds;
+        for (int k = 0; k < nt; ++k)
+            s->x[k] = xb[k] + ds * s->arc_t[k];
+        const int it0 = res->newton_iterations;
+        int st = rs_newton(s, res, t_end, damp, ptc, 0.0);
+        if (st) {
+            ds *= 0.5;
+            if (ds < ds_min)
+                break;
+            continue;
+        }
+        const double lnew = s->x[n + 3], dl = lnew - xb[n + 3];
+        if ((dl > 0) != (prev_dl > 0)) {
+            if (*nfolds == 0)
+                *lam_fold = xb[n + 3];
+            ++*nfolds;
+        }
+        prev_dl = dl;
+        memcpy(xa, xb, (size_t)nt * sizeof(double));
+        memcpy(xb, s->x, (size_t)nt * sizeof(double));
+        if (lnew > *lam_max)
+            *lam_max = lnew;
+        if (lnew >= 1.0) {
+            rc = 0;
+            break;
+        }
+        if (lnew < 0.0 || (*nfolds > 0 && lnew < 0.5 * *lam_fold))
+            break; /* the branch returns toward the anchor */
+        if (res->newton_iterations - it0 <= 4)
+            ds *= 1.5;
+    }
+    s->arc_key = 0;
+    if (rc == 0) {
+        /* the target: Newton from the state interpolated to lam = 1 */
+        const double w = (1.0 - xa[n + 3]) / (xb[n + 3] - xa[n + 3]);
+        for (int k = 0; k < nt; ++k)
+            s->x[k] = xa[k] + w * (xb[k] - xa[k]);
+        s->x[n + 3] = 1.0;
+        rs_set_case(s, target);
+        rc = rs_newton(s, res, t_end, damp, ptc, 0.0) ? 2 : 0;
+    }
+    s->x[n + 3] = 1.0;
+    free(xa);
+    free(xb);
+    return rc;
+}
+
+/* Weights of the arclength norm: velocities by V_s, dP/dz by 1000 Pa/m,
+ * u_tau by its reference, the rest (q, ln P0, p/p_ref) as they are. */
+static void arc_weights(riser_solver *s)
+{
+    for (int k = 0; k < s->nt; ++k) {
+        double sc = 1.0;
+        if (k < s->n && k % NV < 2)
+            sc = s->c.Vs;
+        else if (k == s->n)
+            sc = 1000.0;
+        else if (k == s->n + 2)
+            sc = s->u_ref;
+        s->arc_w[k] = 1.0 / (sc * sc);
+    }
+}
+
+static double arc_norm(const riser_solver *s, const double *a, const double *b)
+{
+    double r = 0;
+    for (int k = 0; k < s->nt; ++k)
+        r += s->arc_w[k] * (a[k] - b[k]) * (a[k] - b[k]);
+    return sqrt(r);
+}
+
+int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end, int max_points,
+                    void (*cb)(const riser_branch_point *, void *), void *ctx, char *msg, size_t msglen)
+{
+    riser_result res;
+    snprintf(msg, msglen, "end of the range reached");
+    s->arc_key = 0;
+    if (riser_solve(s, c, &res)) {
+        snprintf(msg, msglen, "start point did not converge: %s", res.message);
+        return -1;
+    }
+    const double p0 = key == 1 ? c->Gs : c->Vs;
+    const int n = s->n, nt = s->nt;
+    double *xa = malloc((size_t)nt * sizeof(double)), *xb = malloc((size_t)nt * sizeof(double));
+    double *xs = malloc((size_t)nt * sizeof(double));
+    riser_branch_point bp = {p0, res.dpdz, res.mean_eps, 0.0, res.newton_iterations, 0};
+    memcpy(xa, s->x, (size_t)nt * sizeof(double));
+    /* second point by a natural-parameter step of 2 % */
+    riser_case c1 = *c;
+    const double dir = p_end > p0 ? 1.0 : -1.0;
+    if (key == 1)
+        c1.Gs = p0 * (1.0 + 0.02 * dir);
+    else
+        c1.Vs = p0 * (1.0 + 0.02 * dir);
+    if (riser_solve(s, &c1, &res)) {
+        snprintf(msg, msglen, "second point did not converge: %s", res.message);
+        free(xa);
+        free(xb);
+        free(xs);
+        return -1;
+    }
+    memcpy(xb, s->x, (size_t)nt * sizeof(double));
+    s->p_ref = p0;
+    xa[n + 3] = 1.0;
+    xb[n + 3] = 1.0 + 0.02 * dir;
+    s->c = *c;
+    arc_weights(s);
+    if (cb)
+        cb(&bp, ctx);
+    int npts = 1;
+    double ds = arc_norm(s, xb, xa), prev_dp = dir;
+    const double ds_min = 1e-6 * ds;
+    riser_case cn = *c;
+    cn.newton_only = 1;
+    cn.max_iter = 20;
+    s->c = cn;
+    s->arc_key = key;
+    while (npts < max_points) {
+        /* secant tangent, predictor, corrector */
+        const double len = arc_norm(s, xb, xa);
+        for (int k = 0; k < nt; ++k)
+            s->arc_t[k] = (xb[k] - xa[k]) / len;
+        memcpy(s->arc_x0, xb, (size_t)nt * sizeof(double));
+        s->arc_ds = ds;
+        for (int k = 0; k < nt; ++k)
+            s->x[k] = xb[k] + ds * s->arc_t[k];
+        memcpy(xs, s->x, (size_t)nt * sizeof(double));
+        riser_result r2;
+        memset(&r2, 0, sizeof r2);
+        int damp = 0, ptc = 0;
+        int st = rs_newton(s, &r2, rs_now_s() + c->time_limit, &damp, &ptc, 0.0);
+        if (st) {
+            ds *= 0.5;
+            if (ds < ds_min) {
+                snprintf(msg, msglen, "arclength step fell below %.2g at p = %.6g: %s", ds_min,
+                         xb[n + 3] * s->p_ref, s->fail);
+                break;
+            }
+            continue;
+        }
+        const double pnew = s->x[n + 3] * s->p_ref;
+        const double dp_ds = (s->x[n + 3] - xb[n + 3]) / ds;
+        memcpy(xa, xb, (size_t)nt * sizeof(double));
+        memcpy(xb, s->x, (size_t)nt * sizeof(double));
+        /* point summary */
+        double me = 0;
+        for (int i = 0; i < s->N; ++i)
+            me += s->eps[i] * s->vol[i];
+        bp.p = pnew;
+        bp.dpdz = -s->x[n];
+        bp.mean_eps = me / s->Vtot;
+        bp.dp_ds = dp_ds;
+        bp.newton_iterations = r2.newton_iterations;
+        bp.turning = (dp_ds > 0) != (prev_dp > 0);
+        prev_dp = dp_ds;
+        if (cb)
+            cb(&bp, ctx);
+        ++npts;
+        if ((dir > 0 && pnew >= p_end) || (dir < 0 && pnew <= p_end) || !(pnew > 0))
+            break;
+        if (r2.newton_iterations <= 4)
+            ds *= 1.5;
+    }
+    if (npts >= max_points)
+        snprintf(msg, msglen, "sweep.points = %d points reached at p = %.6g", max_points, xb[n + 3] * s->p_ref);
+    s->arc_key = 0;
+    s->c = *c;
+    free(xa);
+    free(xb);
+    free(xs);
+    return npts;
+}

@@ -1,0 +1,179 @@
+/* Post-processing of a converged state: profiles, integrated energy and k
+ * budgets, flux errors, regime diagnostics (riser_result, riser_profiles). */
+#include "riser_internal.h"
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* t2_c / t12_x, 0 where there are no collisions (t2_c infinite) */
+static double t2c_over_t12x(double t2c, double t12x)
+{
+    double r = 0.0;
+    if (isfinite(t2c) && ktc_collision_relaxation_ratio(t2c, t12x, &r) != KTC_OK)
+        r = NAN;
+    return r;
+}
+
+void rs_finish(riser_solver *s, riser_result *res)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    rs_evaluate(s, s->x, s->F, s->absF, s->contrib);
+    riser_profiles *p = &s->prof;
+    double me = 0, ms = 0, mg = 0, pr = 0, sr = 0, dc = 0, dd = 0;
+    ktc_radial_params rp;
+    rs_radial_params(c, &rp);
+    for (int i = 0; i < N; ++i) {
+        p->r[i] = s->rc[i];
+        p->eps[i] = s->eps[i];
+        p->U[i] = s->x[NV * i];
+        p->V[i] = s->x[NV * i + 1];
+        p->T[i] = s->T[i];
+        ktc_particle_pressure(&rp, s->eps[i], s->T[i], c->rho_s, c->e, &p->Ps[i], NULL, NULL);
+        p->nu_s[i] = s->nus[i];
+        p->kappa[i] = s->kap[i];
+        p->mu_t[i] = s->mutc[i];
+        p->beta[i] = s->beta[i];
+        p->Gr[i] = s->eps[i] * c->rho_s * p->U[i];
+        p->prod[i] = s->prod[i];
+        p->src[i] = s->S[i];
+        p->diss_coll[i] = s->gam[i] * s->T[i];
+        p->diss_drag[i] = c->drag_dissipation ? 3.0 * s->beta[i] * s->T[i] : 0.0;
+        p->t12x[i] = s->t12x[i];
+        p->t2c[i] = s->t2c[i];
+        p->k[i] = s->kk[i];
+        p->k_prod[i] = NV > 3 ? s->Pk[i] : 0.0;
+        p->k_diss[i] = NV > 3 ? s->Dk[i] : 0.0;
+        p->k_sink[i] = NV > 3 ? s->Sk[i] : 0.0;
+        /* regime diagnostics: eddy time 1/|dV/dr| (mixing-length turnover time),
+         * Stokes number t12_x / t_eddy, particle Reynolds number, ratio of
+         * collisional to kinetic viscosity, conduction (W/m3) */
+        {
+            const int a = i > 0 ? i - 1 : 0, b = i < N - 1 ? i + 1 : N - 1;
+            const double dV = fabs(s->x[NV * b + 1] - s->x[NV * a + 1]) / (s->rc[b] - s->rc[a]);
+            /* zero shear: infinite eddy time, Stokes number 0 */
+            if (ktc_eddy_time(dV, 0.0, &p->t_eddy[i]) != KTC_OK)
+                p->t_eddy[i] = INFINITY;
+            if (!isfinite(p->t_eddy[i]) ||
+                ktc_stokes_number(s->t12x[i], p->t_eddy[i], &p->stokes[i]) != KTC_OK)
+                p->stokes[i] = 0.0;
+            if (ktc_particle_reynolds(s->eps[i], c->rho_g, c->mu, c->d, s->ur[i], &p->re_p[i]) !=
+                KTC_OK)
+                p->re_p[i] = NAN;
+            if (ktc_collisional_ratio(s->nuc_s[i], s->nut_s[i], &p->coll_ratio[i]) != KTC_OK)
+                p->coll_ratio[i] = NAN;
+            p->cond[i] = s->cond[i];
+        }
+        me += s->eps[i] * s->vol[i];
+        ms += p->Gr[i] * s->vol[i];
+        mg += (1 - s->eps[i]) * p->V[i] * s->vol[i];
+        pr += p->prod[i] * s->vol[i];
+        sr += p->src[i] * s->vol[i];
+        dc += p->diss_coll[i] * s->vol[i];
+        dd += p->diss_drag[i] * s->vol[i];
+    }
+    const double Vt = s->Vtot;
+    res->mean_eps = me / Vt;
+    res->flux_error_solids = fabs(ms / Vt - c->Gs) / c->Gs;
+    res->flux_error_gas = fabs(mg / Vt - c->Vs) / c->Vs;
+    res->dpdz = -s->x[s->n];
+    res->P0 = exp(s->x[s->n + 1]);
+    res->u_tau = s->x[s->n + 2];
+    res->first_cell_yplus = fabs(res->u_tau) * s->delta_w * c->rho_g / c->mu;
+    res->wall_shear_gas = s->tauw_g;
+    res->wall_shear_solids = s->tauw_s;
+    /* integrated energy balance per unit length (pipe: per radian, x 2 pi below) */
+    const double geo = c->geometry == GEOM_PIPE ? 2.0 * M_PI : 2.0;
+    const double wall = s->af[N] * (s->qgen_w - s->qdiss_w);
+    res->energy_production = geo * pr;
+    res->energy_source = geo * sr;
+    res->energy_diss_coll = geo * dc;
+    res->energy_diss_drag = geo * dd;
+    res->energy_wall_flux = geo * wall;
+    const double in = pr + sr + (wall > 0 ? wall : 0), out = dc + dd + (wall < 0 ? -wall : 0);
+    res->energy_imbalance = fabs(in - out) / (in + out + 1e-300);
+    /* |sum_i F_i| <= tol sum_i absF_i for a converged state: the imbalance the
+     * residual tolerance allows (before the geometric factor) */
+    double asum = 0;
+    for (int i = 0; i < N; ++i)
+        asum += s->absF[NV * i + 2];
+    res->energy_imbalance_bound = c->tol * asum / (in + out + 1e-300);
+    /* k equation (k-l model): its integrated balance over the cells where the
+     * k row is the transport equation (every cell with a resolved wall; all but
+     * the first cell with the wall function, whose k is set by u_tau), with the
+     * diffusive flux through the last face of that region */
+    if (NV > 3) {
+        const int last = c->gas_wall == GASWALL_FUNCTION ? N - 2 : N - 1;
+        double kp = 0, kd = 0, ks = 0, kabs = 0;
+        for (int i = 0; i <= last; ++i) {
+            kp += s->Pk[i] * s->vol[i];
+            kd += s->Dk[i] * s->vol[i];
+            ks += s->Sk[i] * s->vol[i];
+            kabs += s->absF[NV * i + 3];
+        }
+        /* the diffusive flux through the region's outer face, from the face values */
+        ktc_kl_params klp;
+        rs_kl_params(c, &klp);
+        double kflux;
+        if (last == N - 2) {
+            const double dr = s->rc[N - 1] - s->rc[N - 2], epsf = 0.5 * (s->eps[N - 2] + s->eps[N - 1]);
+            kflux = s->af[N - 1] * (1.0 - epsf) * (c->mu + s->mutf[N - 1] / klp.sigma_k) *
+                    (s->kk[N - 1] - s->kk[N - 2]) / dr;
+        } else {
+            kflux = -s->af[N] * (1.0 - s->eps[N - 1]) * c->mu * s->kk[N - 1] / s->delta_w;
+        }
+        res->k_production = geo * kp;
+        res->k_dissipation = geo * kd;
+        res->k_particle_sink = geo * ks;
+        res->k_wall_flux = geo * kflux;
+        const double kin = kp + (kflux > 0 ? kflux : 0), kout = kd + ks + (kflux < 0 ? -kflux : 0);
+        res->k_imbalance = fabs(kin - kout) / (kin + kout + 1e-300);
+        res->k_imbalance_bound = c->tol * kabs / (kin + kout + 1e-300);
+    }
+    /* regime diagnostics */
+    {
+        double *tmp = malloc((size_t)N * sizeof(double));
+        double wsum = 0, wjr = 0, wkin = 0, acond = 0;
+        for (int i = 0; i < N; ++i) {
+            const double w = s->eps[i] * s->vol[i];
+            const double inv12 = 1.0 / s->t12x[i], inv2c = isfinite(s->t2c[i]) ? 1.0 / s->t2c[i] : 0.0;
+            double sh_gas = 0.0, sh_coll = 0.0;
+            if (!c->jr_limit)
+                ktc_gas_stress_share(c->e, inv12, inv2c, &sh_gas);
+            ktc_collisional_share(s->nuc_s[i], s->nut_s[i], &sh_coll);
+            wsum += w;
+            wjr += w * sh_gas;
+            wkin += w * sh_coll;
+            acond += fabs(s->cond[i]) * s->vol[i];
+        }
+        res->share_gas_in_stresses = wjr / wsum;
+        res->share_collisional_viscosity = wkin / wsum;
+        /* conduction: its share in the local balances (integrals of |term|);
+         * gas source: its share of the sources of the integrated balance, in
+         * which the conduction integrates to the wall flux */
+        ktc_energy_terms local = {pr, sr, acond, 0.0, -dc, -dd}, net = {pr, sr, wall, 0.0, -dc, -dd};
+        ktc_energy_terms sh_local, sh_gain;
+        ktc_energy_shares(&local, &sh_local, NULL);
+        ktc_energy_shares(&net, NULL, &sh_gain);
+        res->share_conduction = sh_local.conduction;
+        res->share_gas_source = sh_gain.source;
+        int k;
+#define KTC_MEDIAN(expr, out)                                                    \
+        for (k = 0; k < N; ++k)                                                  \
+            tmp[k] = (expr);                                                     \
+        qsort(tmp, (size_t)N, sizeof(double), cmp_double);                       \
+        out = tmp[N / 2];
+        KTC_MEDIAN(t2c_over_t12x(s->t2c[k], s->t12x[k]), res->t2c_over_t12x_median);
+        res->t2c_over_t12x_max = tmp[N - 1];
+        KTC_MEDIAN(p->stokes[k], res->stokes_median);
+        res->stokes_max = tmp[N - 1];
+        KTC_MEDIAN(p->re_p[k], res->re_p_max);
+        res->re_p_max = tmp[N - 1];
+        KTC_MEDIAN(p->coll_ratio[k], res->coll_ratio_median);
+#undef KTC_MEDIAN
+        free(tmp);
+    }
+}

@@ -1,0 +1,28 @@
+/* The radial grid. */
+#include "riser_internal.h"
+
+/* The radial grid for radius (half-width) R: faces r_f = R tanh(b xi)/tanh(b),
+ * clustered at the wall for b > 0, cell centres, volumes (per radian, or per m
+ * of depth) and face areas. The continuation in R calls it at every step; the
+ * unknowns are nondimensional in r/R, so a state carries over. */
+void rs_set_grid(riser_solver *s, double R)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    const double b = c->clustering;
+    for (int f = 0; f <= N; ++f) {
+        double xi = (double)f / N;
+        s->rf[f] = b > 1e-6 ? R * tanh(b * xi) / tanh(b) : R * xi;
+        s->af[f] = c->geometry == GEOM_PIPE ? s->rf[f] : 1.0;
+    }
+    s->rf[N] = R;
+    s->Vtot = 0;
+    for (int i = 0; i < N; ++i) {
+        s->rc[i] = 0.5 * (s->rf[i] + s->rf[i + 1]);
+        s->vol[i] = c->geometry == GEOM_PIPE
+                        ? 0.5 * (s->rf[i + 1] * s->rf[i + 1] - s->rf[i] * s->rf[i])
+                        : s->rf[i + 1] - s->rf[i];
+        s->Vtot += s->vol[i];
+    }
+    s->delta_w = R - s->rc[N - 1];
+}

@@ -1,0 +1,257 @@
+/* The built-in initial guess (riser_reset): single-phase gas profile, solids
+ * at the terminal slip, the local algebraic energy balance and P0 from the
+ * solids flux. */
+#include "riser_internal.h"
+
+static int eps_from_pressure_d(const riser_case *c, const ktc_radial_params *rp, double P0, double T,
+                               double guess, double *eps_out, double *dlnp);
+
+/* eps from P_s(eps, T) = P0 (radial solids momentum: constant particle
+ * pressure), by Newton's method safeguarded by bisection on [0, eps_max). */
+static int eps_from_pressure_d(const riser_case *c, const ktc_radial_params *rp, double P0, double T,
+                               double guess, double *eps_out, double *dlnp);
+
+static int eps_from_pressure(const riser_case *c, const ktc_radial_params *rp, double P0, double T,
+                             double guess, double *eps_out)
+{
+    return eps_from_pressure_d(c, rp, P0, T, guess, eps_out, NULL);
+}
+
+/* the same, with d eps / d ln P0 = coeff / coeff' at the last iterate */
+static int eps_from_pressure_d(const riser_case *c, const ktc_radial_params *rp, double P0, double T,
+                               double guess, double *eps_out, double *dlnp)
+{
+    double lo = 0.0, hi = c->eps_max, x = guess;
+    if (!(x > lo && x < hi))
+        x = 0.5 * (lo + hi);
+    for (int it = 0; it < 200; ++it) {
+        double g0, g0p, co, dco;
+        int st = ktc_radial_g0(rp, x, &g0, &g0p);
+        if (!st)
+            st = ktc_pressure_coeff(KTC_PRESSURE_LUN, x, g0, g0p, c->rho_s, c->e, &co, &dco);
+        if (st)
+            return st;
+        double f = co * T - P0;
+        if (f > 0)
+            hi = x;
+        else
+            lo = x;
+        double xn = x - f / (dco * T);
+        if (dlnp)
+            *dlnp = dco > 0.0 ? co / dco : 0.0;
+        if (!(xn > lo && xn < hi))
+            xn = 0.5 * (lo + hi);
+        if (fabs(xn - x) <= 1e-15 * x + 1e-300 || hi - lo <= 4e-16 * hi) {
+            *eps_out = xn;
+            return KTC_OK;
+        }
+        x = xn;
+    }
+    *eps_out = x;
+    return KTC_ENOCONV;
+}
+
+/* the guess's local granular energy balance of one cell (riser_reset) */
+typedef struct guess_ctx {
+    riser_solver *s;
+    const ktc_radial_params *rp;
+    int i;
+    double dU;
+    ktc_gas_source_params gsp;
+} guess_ctx;
+
+/* the local balance of cell g->i at T = e^lnT, without transport:
+ * ln(gas source) - ln(collisional + drag dissipation), nearly linear in ln T
+ * (source and dissipation are near powers of T); -1e3 without a source */
+static double local_balance(double lnT, void *ctx)
+{
+    const guess_ctx *g = ctx;
+    const riser_solver *s = g->s;
+    const riser_case *c = &s->c;
+    const int i = g->i;
+    const double T = exp(lnT);
+    double S = 0, gam = 0, beta, bpe, ur, g0;
+    ktc_radial_g0(g->rp, s->eps[i], &g0, NULL);
+    ktc_slip_speed(g->dU, T, c->drag_fluctuations, &ur);
+    ktc_drag_wenyu(s->eps[i], c->rho_g, c->mu, c->d, ur, &beta, &bpe);
+    double t12x = 1.0;
+    ktc_relaxation_time(c->rho_s, bpe, &t12x);
+    rs_cell_gas_source(s, &g->gsp, i, s->mutc[i], g->dU * g->dU, T, beta, t12x, &S);
+    if (c->collisional_dissipation)
+        ktc_collisional_dissipation(s->eps[i], T, g0, c->rho_s, c->d, c->e, &gam, NULL);
+    const double D = (gam + 3.0 * beta) * T;
+    return S > 0.0 && D > 0.0 ? log(S) - log(D) : (S > 0.0 ? 1e3 : -1e3);
+}
+
+/* The root of a decreasing f in [a, b] by the Illinois variant of regula
+ * falsi (the end kept has its value halved), until the bracket is shorter
+ * than tol (at most 100 steps). Without a sign change: b if f > 0 throughout,
+ * a if f < 0. Used by the built-in guess. */
+static void illinois(double (*f)(double, void *), void *ctx, double a, double b, double tol, double *root)
+{
+    double fa = f(a, ctx), fb = f(b, ctx);
+    if (!(fa > 0.0 && fb < 0.0)) {
+        *root = fa > 0.0 ? b : a;
+        return;
+    }
+    double x = 0.5 * (a + b);
+    for (int k = 0; k < 100 && fabs(b - a) > tol; ++k) {
+        x = b - fb * (b - a) / (fb - fa);
+        if (!(x > fmin(a, b) && x < fmax(a, b)))
+            x = 0.5 * (a + b);
+        const double fx = f(x, ctx);
+        if (fx == 0.0 || !isfinite(fx))
+            break;
+        if ((fx > 0.0) != (fb > 0.0)) {
+            a = b; /* the root lies between b and x */
+            fa = fb;
+        } else {
+            fa *= 0.5; /* a kept again: halve its value */
+        }
+        b = x;
+        fb = fx;
+    }
+    *root = x;
+}
+
+/* The built-in guess: a turbulent single-phase gas profile (1/7 power law,
+ * Blasius wall shear), the solids at the terminal slip, then the local
+ * algebraic energy balance for T and P0 from the solids flux (the homotopy
+ * starts from this guess's mean T). */
+void riser_reset(riser_solver *s)
+{
+    s->fresh = 0;
+    s->need_guess = 0;
+    s->x[s->n + 3] = 1.0;
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    const double nu = c->mu / c->rho_g, Dh = c->geometry == GEOM_PIPE ? 2 * c->R : 4 * c->R;
+    const double Re = c->Vs * Dh / nu, f = 0.316 * pow(Re, -0.25);
+    const double tauw = f * c->rho_g * c->Vs * c->Vs / 8.0;
+    s->u_ref = sqrt(tauw / c->rho_g);
+    /* terminal velocity from the drag law (fixed point) */
+    double vt = 0.5;
+    for (int k = 0; k < 100; ++k) {
+        double bpe;
+        if (ktc_drag_wenyu(0.0, c->rho_g, c->mu, c->d, vt, NULL, &bpe))
+            break;
+        vt = 0.5 * vt + 0.5 * (c->rho_s - c->rho_g) * c->g / bpe;
+    }
+    double Um = c->Vs - vt;
+    if (Um < 0.3 * c->Vs)
+        Um = 0.3 * c->Vs;
+    double eps0 = c->Gs / (c->rho_s * Um);
+    if (eps0 > 0.3)
+        eps0 = 0.3;
+    if (eps0 < 1e-10)
+        eps0 = 1e-10;
+    double shape_mean = 0;
+    for (int i = 0; i < N; ++i)
+        shape_mean += pow(1.0 - s->rc[i] / c->R, 1.0 / 7.0) * s->vol[i];
+    shape_mean /= s->Vtot;
+    const double T0 = 0.05;
+    s->x[s->n] = -(eps0 * c->rho_s * c->g + (c->geometry == GEOM_PIPE ? 2.0 : 1.0) * tauw / c->R);
+    for (int i = 0; i < N; ++i) {
+        double sh = pow(1.0 - s->rc[i] / c->R, 1.0 / 7.0) / shape_mean;
+        double V = c->Vs / (1 - eps0) * sh;
+        s->x[NV * i] = Um * (0.2 + 0.8 * sh);
+        s->x[NV * i + 1] = V;
+        s->x[NV * i + 2] = log(eps0 / (c->eps_max - eps0));
+        if (NV > 3) {
+            /* k: single-phase pipe shape, about 3.3 u_tau^2 near the wall and
+             * u_tau^2 on the axis (Laufer's measurements) */
+            const double yw = (c->R - s->rc[i]) / c->R;
+            s->x[NV * i + 3] = log(s->u_ref * s->u_ref * (1.0 + 2.3 * exp(-yw / 0.1)));
+        }
+        s->eps_guess[i] = eps0;
+    }
+    ktc_radial_params rp;
+    rs_radial_params(c, &rp);
+    double P0 = 1.0;
+    ktc_particle_pressure(&rp, eps0, T0, c->rho_s, c->e, &P0, NULL, NULL);
+    s->x[s->n + 1] = log(P0);
+    s->x[s->n + 2] = s->u_ref;
+    /* Better start: the local algebraic granular energy balance of each cell
+     * (gas source = collisional + drag dissipation, no transport) on the
+     * evaluated eddy viscosity, then P0 chosen so that the solids flux matches.
+     * Three sweeps of this fixed point are enough for a start. */
+    for (int sweep = 0; sweep < 3; ++sweep) {
+        if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
+            break;
+        guess_ctx g = {.s = s, .rp = &rp};
+        rs_source_params(c, &g.gsp);
+        for (int i = 0; i < N; ++i) {
+            double T = T0;
+            if (c->gas_source) {
+                g.i = i;
+                g.dU = s->x[NV * i] - s->x[NV * i + 1];
+                /* the local balance: S(T) = (gamma + 3 beta) T, in ln T */
+                double lnT;
+                illinois(local_balance, &g, log(1e-8), log(1e3), 1e-10, &lnT);
+                T = exp(lnT);
+            }
+            if (T < 1e-6)
+                T = 1e-6;
+            s->T[i] = T;
+        }
+        /* P0 from the solids flux: Newton in ln P0 inside a bracket (the flux
+         * grows with P0; d eps / d ln P0 = coeff / coeff' at fixed T) */
+        double lo = log(1e-12), hi = log(1e8), y = s->x[s->n + 1];
+        if (!(y > lo && y < hi))
+            y = 0.5 * (lo + hi);
+        for (int k = 0; k < 100; ++k) {
+            double flux = 0, dflux = 0;
+            double *dl = s->Ft; /* scratch: d eps_i / d ln P0 */
+            for (int i = 0; i < N; ++i) {
+                double e_i = 0.0, d_i = 0.0;
+                if (eps_from_pressure_d(c, &rp, exp(y), s->T[i], s->eps_guess[i], &e_i, &d_i))
+                    e_i = 0, d_i = 0;
+                s->eps_guess[i] = e_i;
+                dl[i] = d_i;
+                flux += e_i * c->rho_s * s->x[NV * i] * s->vol[i];
+                dflux += d_i * c->rho_s * s->x[NV * i] * s->vol[i];
+            }
+            const double fl = flux / s->Vtot - c->Gs;
+            if (fl > 0)
+                hi = y;
+            else
+                lo = y;
+            double yn = dflux != 0.0 ? y - fl * s->Vtot / dflux : 0.5 * (lo + hi);
+            if (!(yn > lo && yn < hi))
+                yn = 0.5 * (lo + hi);
+            const int done = fabs(yn - y) <= 1e-13 * (1.0 + fabs(y)) || hi - lo <= 1e-13 * (1.0 + fabs(y));
+            /* first-order prediction of each eps at the new P0: the start of its Newton solve */
+            for (int i = 0; i < N; ++i) {
+                const double ep = s->eps_guess[i] + dl[i] * (yn - y);
+                if (ep > 0.0 && ep < c->eps_max)
+                    s->eps_guess[i] = ep;
+            }
+            y = yn;
+            if (done)
+                break;
+        }
+        s->x[s->n + 1] = y;
+        for (int i = 0; i < N; ++i) {
+            double e_i = 0.0;
+            if (eps_from_pressure(c, &rp, exp(y), s->T[i], s->eps_guess[i], &e_i))
+                e_i = 0;
+            if (e_i < 1e-12)
+                e_i = 1e-12;
+            if (e_i > 0.999 * c->eps_max)
+                e_i = 0.999 * c->eps_max;
+            s->eps_guess[i] = e_i;
+            s->x[NV * i + 2] = log(e_i / (c->eps_max - e_i));
+        }
+    }
+    s->x[s->n + 3] = 1.0;
+    s->have_state = 0;
+    s->fresh = 1;
+    s->fresh_case = s->c;
+}
+
+/* the built-in guess for the current case, unless x holds it already */
+void rs_reset_if_needed(riser_solver *s)
+{
+    if (!(s->fresh && !memcmp(&s->fresh_case, &s->c, sizeof s->c)))
+        riser_reset(s);
+}

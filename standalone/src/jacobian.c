@@ -1,0 +1,373 @@
+/* The finite-difference Jacobian (local or full, solver.jacobian), its
+ * factorisation (GSL banded LU, the global unknowns bordered through a Schur
+ * complement) and the solve, and the tests of it. */
+#include "riser_internal.h"
+
+static int bordered_factor(riser_solver *s);
+
+/* finite-difference steps of every unknown at x */
+static void fd_steps(riser_solver *s, const double *x)
+{
+    const int n = s->n, nt = s->nt;
+    for (int j = 0; j < nt; ++j)
+        s->h[j] = 1e-7 * (fabs(x[j]) + (j < n ? (j % NV >= 2 ? 1.0 : s->c.Vs) : 1.0));
+    s->h[n] = 1e-7 * (fabs(x[n]) + 10.0);
+    s->h[n + 2] = 1e-7 * (fabs(x[n + 2]) + s->u_ref);
+}
+
+/* column j (a cell unknown) of the band block and of C from the perturbed
+ * residual Ft; rows are those of cells i-1 .. i+1 (the stencil) */
+static void set_cell_column(riser_solver *s, int j, const double *F, const double *contrib)
+{
+    const int n = s->n, cell = j / NV;
+    const int r0 = cell > 0 ? NV * (cell - 1) : 0, r1 = cell + 2 <= s->N ? NV * (cell + 2) - 1 : n - 1;
+    for (int i = r0; i <= r1; ++i)
+        gsl_matrix_set(s->AB, (size_t)j, (size_t)(UB + LB + i - j), (s->Ft[i] - F[i]) / s->h[j]);
+    for (int g = 0; g < RISER_NG; ++g)
+        gsl_matrix_set(s->Cm, (size_t)g, (size_t)j,
+                       (s->contribt[RISER_NG * cell + g] - contrib[RISER_NG * cell + g]) / s->h[j]);
+}
+
+/* column n + g (a global unknown) of B and D */
+static void set_global_column(riser_solver *s, int g, const double *F)
+{
+    const int n = s->n, j = n + g;
+    for (int i = 0; i < n; ++i)
+        gsl_matrix_set(s->Bm, (size_t)i, (size_t)g, (s->Ft[i] - F[i]) / s->h[j]);
+    for (int k = 0; k < RISER_NG; ++k)
+        gsl_matrix_set(s->Dm, (size_t)k, (size_t)g, (s->Ft[n + k] - F[n + k]) / s->h[j]);
+}
+
+/* The reference Jacobian (solver.jacobian full): a whole residual evaluation
+ * per colour of the band (columns LB + UB + 1 apart) and per global. */
+static int jacobian_full(riser_solver *s, const double *x, const double *F, const double *contrib)
+{
+    const int n = s->n;
+    const int ncol = LB + UB + 1;
+    for (int color = 0; color < ncol; ++color) {
+        for (int j = color; j < n; j += ncol)
+            s->xt[j] = x[j] + s->h[j];
+        int st = rs_evaluate(s, s->xt, s->Ft, s->w /* scratch */, s->contribt);
+        if (st) {
+            /* try the other side */
+            for (int j = color; j < n; j += ncol)
+                s->xt[j] = x[j] - s->h[j], s->h[j] = -s->h[j];
+            st = rs_evaluate(s, s->xt, s->Ft, s->w, s->contribt);
+            if (st)
+                return st;
+        }
+        for (int j = color; j < n; j += ncol) {
+            set_cell_column(s, j, F, contrib);
+            s->xt[j] = x[j];
+            if (s->h[j] < 0)
+                s->h[j] = -s->h[j];
+        }
+    }
+    for (int g = 0; g < RISER_NG; ++g) {
+        const int j = n + g;
+        s->xt[j] = x[j] + s->h[j];
+        int st = rs_evaluate(s, s->xt, s->Ft, s->w, s->contribt);
+        s->xt[j] = x[j];
+        if (st)
+            return st;
+        set_global_column(s, g, F);
+    }
+    return KTC_OK;
+}
+
+/* the stage arrays of the base state, saved and restored around the perturbations */
+static void stages_copy(riser_solver *s, int save)
+{
+    const size_t N = (size_t)s->N;
+    for (int k = 0; k < NSTAGE_CELL; ++k) {
+        double *a = *s->stage_cell[k], *b = s->stage_save + (size_t)k * N;
+        memcpy(save ? b : a, save ? a : b, N * sizeof(double));
+    }
+    double *fb = s->stage_save + (size_t)NSTAGE_CELL * N;
+    memcpy(save ? fb : s->mutf, save ? s->mutf : fb, (N + 1) * sizeof(double));
+    memcpy(save ? fb + N + 1 : s->mutf_raw, save ? s->mutf_raw : fb + N + 1, (N + 1) * sizeof(double));
+    double *w = fb + 2 * (N + 1);
+    double *sc[] = {&s->Uw, &s->cs_w, &s->qgen_w, &s->qdiss_w, &s->tauw_g, &s->tauw_s};
+    for (int k = 0; k < 6; ++k) {
+        if (save)
+            w[k] = *sc[k];
+        else
+            *sc[k] = w[k];
+    }
+}
+
+/* The local Jacobian (solver.jacobian local, the default): the same
+ * finite differences as jacobian_full, column for column, but a perturbed
+ * residual re-evaluates only the stages the perturbation reaches: the
+ * colours are one unknown of every third cell (3 NV colours); U moves the
+ * cell stage, V the cell and its faces, q the cell (and its faces with psi),
+ * k the cell and its faces; ln P0 every cell stage, u_tau every face; dP/dz
+ * and, without arclength, the continuation parameter only the assembly. */
+static int jacobian_local(riser_solver *s, const double *x, const double *F, const double *contrib)
+{
+    const int n = s->n, N = s->N;
+    unsigned char *cells = s->mask, *faces = s->mask + N, *none = s->mask + 2 * N + 1,
+                  *all = s->mask + 3 * N + 2; /* length N + 1 each */
+    memset(none, 0, (size_t)N + 1);
+    memset(all, 1, (size_t)N + 1);
+    stages_copy(s, 1);
+    for (int v = 0; v < NV; ++v) {
+        const int moves_faces = v == 1 || v == 3 || (v == 2 && s->c.psi);
+        const unsigned char *sm = v == 2 ? cells : none; /* q moves eps */
+        for (int r = 0; r < 3; ++r) {
+            memset(cells, 0, (size_t)N);
+            memset(faces, 0, (size_t)N + 1);
+            for (int i = r; i < N; i += 3) {
+                cells[i] = 1;
+                if (moves_faces)
+                    faces[i] = faces[i + 1] = 1;
+                s->xt[NV * i + v] = x[NV * i + v] + s->h[NV * i + v];
+            }
+            int st = rs_evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, sm, cells, faces);
+            if (st) {
+                stages_copy(s, 0);
+                for (int i = r; i < N; i += 3) {
+                    const int j = NV * i + v;
+                    s->xt[j] = x[j] - s->h[j], s->h[j] = -s->h[j];
+                }
+                st = rs_evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, sm, cells, faces);
+                if (st)
+                    return st;
+            }
+            for (int i = r; i < N; i += 3) {
+                const int j = NV * i + v;
+                set_cell_column(s, j, F, contrib);
+                s->xt[j] = x[j];
+                if (s->h[j] < 0)
+                    s->h[j] = -s->h[j];
+            }
+            stages_copy(s, 0);
+        }
+    }
+    for (int g = 0; g < RISER_NG; ++g) {
+        const int j = n + g;
+        const int whole = g == 3 && s->arc_key != 0; /* the case itself moves */
+        const unsigned char *cm = g == 1 ? all : none, *fm = g == 2 ? all : none;
+        s->xt[j] = x[j] + s->h[j];
+        int st = whole ? rs_evaluate(s, s->xt, s->Ft, s->w, s->contribt)
+                       : rs_evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, none, cm, fm);
+        s->xt[j] = x[j];
+        if (st)
+            return st;
+        set_global_column(s, g, F);
+        stages_copy(s, 0);
+    }
+    /* the stages are x's again (the case as well: a masked evaluation sets
+     * the same path case as x's) */
+    memcpy(s->x_stages, x, (size_t)s->nt * sizeof(double));
+    s->c_stages = s->c;
+    s->stages_valid = 1;
+    return KTC_OK;
+}
+
+/* Jacobian by finite differences (local or full, solver.jacobian), shifted
+ * by the pseudo-time term and factorised; returns 0 or a status. */
+int rs_jacobian(riser_solver *s, const double *x, const double *F, const double *contrib,
+             double ptc_shift, const double *w)
+{
+    const int n = s->n, nt = s->nt;
+    s->factor_ok = 0;
+    gsl_matrix_set_zero(s->AB);
+    memcpy(s->xt, x, (size_t)nt * sizeof(double));
+    fd_steps(s, x);
+    int st;
+    if (s->c.jac_full) {
+        st = jacobian_full(s, x, F, contrib);
+    } else {
+        /* the stage arrays must be those of x */
+        if (!s->stages_valid || memcmp(s->x_stages, x, (size_t)nt * sizeof(double)) ||
+            memcmp(&s->c_stages, &s->c, sizeof s->c))
+            if ((st = rs_evaluate(s, x, s->Ft, s->w, s->contribt)))
+                return st;
+        st = jacobian_local(s, x, F, contrib);
+    }
+    if (st)
+        return st;
+    if (ptc_shift > 0) {
+        /* pseudo-transient continuation: J - M/dt, M the physical mass matrix */
+        for (int i = 0; i < n; ++i)
+            *gsl_matrix_ptr(s->AB, (size_t)i, UB + LB) -= ptc_shift * w[i];
+    }
+    if (s->skip_factor)
+        return KTC_OK;
+    /* GSL's error handler is off process-wide (ktc_riser_init): toggling it
+     * here would race with other threads */
+    int gst = gsl_linalg_LU_band_decomp((size_t)n, LB, UB, s->AB, s->piv);
+    if (gst || (gst = bordered_factor(s)))
+        return KTC_ESINGULAR;
+    /* a Newton-mode factorisation, or one of a pseudo-time step of 1 s or more
+     * (the end of a pseudo-transient solve), can serve chord steps */
+    s->factor_ok = ptc_shift <= 1.0;
+    return KTC_OK;
+}
+
+/* The bordered part of the factorisation, after the band block's LU:
+ * Z = A^-1 B (stored back into B; a zero column of B, the continuation
+ * parameter without arclength, is skipped) and the LU of the Schur complement
+ * S = D - C Z. */
+static int bordered_factor(riser_solver *s)
+{
+    const int n = s->n;
+    int st = 0; /* GSL's error handler is off (ktc_riser_init): failures are statuses */
+    for (int g = 0; g < RISER_NG; ++g) {
+        gsl_vector_view cv = gsl_matrix_column(s->Bm, (size_t)g);
+        int nonzero = 0;
+        for (int i = 0; i < n && !nonzero; ++i)
+            nonzero = gsl_vector_get(&cv.vector, (size_t)i) != 0.0;
+        if (nonzero)
+            st |= gsl_linalg_LU_band_svx(LB, UB, s->AB, s->piv, &cv.vector);
+    }
+    const double *Bz = s->Bm->data, *Cz = s->Cm->data;
+    const size_t bt = s->Bm->tda, ct = s->Cm->tda;
+    double S[RISER_NG][RISER_NG];
+    for (int k = 0; k < RISER_NG; ++k) {
+        for (int g = 0; g < RISER_NG; ++g)
+            S[k][g] = gsl_matrix_get(s->Dm, (size_t)k, (size_t)g);
+        const double *ck = Cz + (size_t)k * ct;
+        for (int i = 0; i < n; ++i) {
+            const double cki = ck[i];
+            const double *zi = Bz + (size_t)i * bt;
+            for (int g = 0; g < RISER_NG; ++g)
+                S[k][g] -= cki * zi[g];
+        }
+    }
+    for (int k = 0; k < RISER_NG; ++k)
+        for (int g = 0; g < RISER_NG; ++g)
+            gsl_matrix_set(s->Sm, (size_t)k, (size_t)g, S[k][g]);
+    int sign;
+    st |= gsl_linalg_LU_decomp(s->Sm, s->perm, &sign);
+    return st ? KTC_ESINGULAR : KTC_OK;
+}
+
+/* Solve J dx = -F with the factorised band block and bordered part
+ * (bordered_factor): y = A^-1 (-F_band), the globals from S dx_g = -F_g - C y,
+ * then dx = y - Z dx_g. */
+int rs_bordered_solve(riser_solver *s, const double *F, double *dx)
+{
+    const int n = s->n;
+    int st = 0;
+    gsl_vector_view y = gsl_vector_view_array(dx, (size_t)n);
+    for (int i = 0; i < n; ++i)
+        dx[i] = -F[i];
+    st |= gsl_linalg_LU_band_svx(LB, UB, s->AB, s->piv, &y.vector);
+    const double *Bz = s->Bm->data, *Cz = s->Cm->data;
+    const size_t bt = s->Bm->tda, ct = s->Cm->tda;
+    double rhs[RISER_NG];
+    for (int k = 0; k < RISER_NG; ++k) {
+        double r = -F[n + k];
+        const double *ck = Cz + (size_t)k * ct;
+        for (int i = 0; i < n; ++i)
+            r -= ck[i] * dx[i];
+        rhs[k] = r;
+    }
+    gsl_vector_view rv = gsl_vector_view_array(rhs, RISER_NG);
+    st |= gsl_linalg_LU_svx(s->Sm, s->perm, &rv.vector);
+    for (int g = 0; g < RISER_NG; ++g)
+        dx[n + g] = rhs[g];
+    for (int i = 0; i < n; ++i) {
+        const double *zi = Bz + (size_t)i * bt;
+        for (int g = 0; g < RISER_NG; ++g)
+            dx[i] -= zi[g] * rhs[g];
+    }
+    for (int k = 0; k < s->nt; ++k)
+        if (!isfinite(dx[k]))
+            return KTC_ESINGULAR;
+    return st ? KTC_ESINGULAR : KTC_OK;
+}
+
+/* Directional-derivative check of the coloured Jacobian at the current state:
+ * returns max_k |(J v)_k - (F(x + t v) - F(x))_k / t| / max_k |(J v)_k|.
+ * Used by the tests to prove the coloured Jacobian is the true one. */
+double riser_check_jacobian(riser_solver *s, unsigned seed)
+{
+    const int n = s->n, nt = s->nt;
+    if (s->need_guess)
+        riser_reset(s);
+    if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
+        return INFINITY;
+    memcpy(s->eps_guess, s->eps, (size_t)s->N * sizeof(double));
+    s->skip_factor = 1;
+    int st = rs_jacobian(s, s->x, s->F, s->contrib, 0.0, s->absF);
+    s->skip_factor = 0;
+    if (st)
+        return INFINITY;
+    double *v = malloc((size_t)nt * sizeof(double)), *Jv = calloc((size_t)nt, sizeof(double));
+    srand(seed);
+    for (int k = 0; k < nt; ++k)
+        v[k] = ((double)rand() / RAND_MAX - 0.5) * (k < n ? 0.1 : (k == n ? 10.0 : 0.01));
+    for (int i = 0; i < n; ++i) {
+        for (int j = i - LB; j <= i + UB; ++j)
+            if (j >= 0 && j < n)
+                Jv[i] += gsl_matrix_get(s->AB, (size_t)j, (size_t)(UB + LB + i - j)) * v[j];
+        for (int g = 0; g < RISER_NG; ++g)
+            Jv[i] += gsl_matrix_get(s->Bm, (size_t)i, (size_t)g) * v[n + g];
+    }
+    for (int k = 0; k < RISER_NG; ++k) {
+        for (int j = 0; j < n; ++j)
+            Jv[n + k] += gsl_matrix_get(s->Cm, (size_t)k, (size_t)j) * v[j];
+        for (int g = 0; g < RISER_NG; ++g)
+            Jv[n + k] += gsl_matrix_get(s->Dm, (size_t)k, (size_t)g) * v[n + g];
+    }
+    const double t = 1e-6;
+    for (int k = 0; k < nt; ++k)
+        s->xt[k] = s->x[k] + t * v[k];
+    double err = 0;
+    if (rs_evaluate(s, s->xt, s->Ft, s->w, s->contribt))
+        err = INFINITY;
+    double jmax = 0;
+    for (int k = 0; k < nt; ++k) {
+        double fd = (s->Ft[k] - s->F[k]) / t;
+        double e = fabs(fd - Jv[k]) / (s->absF[k] + 1e-300);
+        if (e > err)
+            err = e;
+        if (fabs(Jv[k]) / (s->absF[k] + 1e-300) > jmax)
+            jmax = fabs(Jv[k]) / (s->absF[k] + 1e-300);
+    }
+    free(v);
+    free(Jv);
+    return err / (jmax + 1e-300);
+}
+
+/* The local and the full finite-difference Jacobians at the current state:
+ * the number of entries (band block, B, C, D) in which they differ (as
+ * values: +0 and -0 are equal); -1 on a closure error. The test of
+ * solver.jacobian local (tests/standalone/test_jacobian.c). */
+long riser_compare_jacobians(riser_solver *s)
+{
+    const int full0 = s->c.jac_full;
+    gsl_matrix *m[4] = {s->AB, s->Bm, s->Cm, s->Dm}, *copy[4];
+    long ndiff = -1;
+    if (s->need_guess)
+        riser_reset(s);
+    if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
+        return -1;
+    s->skip_factor = 1;
+    s->c.jac_full = 0;
+    int st = rs_jacobian(s, s->x, s->F, s->contrib, 0.0, s->absF);
+    for (int k = 0; k < 4; ++k) {
+        copy[k] = gsl_matrix_alloc(m[k]->size1, m[k]->size2);
+        gsl_matrix_memcpy(copy[k], m[k]);
+    }
+    s->c.jac_full = 1;
+    if (!st)
+        st = rs_evaluate(s, s->x, s->F, s->absF, s->contrib);
+    if (!st)
+        st = rs_jacobian(s, s->x, s->F, s->contrib, 0.0, s->absF);
+    if (!st) {
+        ndiff = 0;
+        for (int k = 0; k < 4; ++k)
+            for (size_t i = 0; i < m[k]->size1; ++i)
+                for (size_t j = 0; j < m[k]->size2; ++j)
+                    ndiff += gsl_matrix_get(m[k], i, j) != gsl_matrix_get(copy[k], i, j);
+    }
+    for (int k = 0; k < 4; ++k)
+        gsl_matrix_free(copy[k]);
+    s->skip_factor = 0;
+    s->c.jac_full = full0;
+    return ndiff;
+}

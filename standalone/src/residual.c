@@ -1,0 +1,495 @@
+/* The residual of the discretised equations (1)-(7) in stages: the cell
+ * state, the cell closures, the face eddy viscosity, the sources, the wall and
+ * the assembly of the rows, each re-evaluated only where a perturbation of the
+ * local Jacobian reaches. All closures come from closures-c (ktc_*). */
+#include "riser_internal.h"
+
+/* gas-source options of the case (the constant's form: ktc_source_form) */
+void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp)
+{
+    ktc_gas_source_params_default(gsp);
+    gsp->c_source = c->c_source;
+    gsp->fluctuations = c->source_fluctuations;
+    gsp->form = c->source_form == SOURCE_KOCH ? KTC_SOURCE_KOCH : KTC_SOURCE_PAPER;
+}
+
+/* The gas source beta <u'.v'> of cell i (W/m3) at temperature T, with the
+ * eddy viscosity mut (Pa s) the source sees, the drag coefficient beta and
+ * t12x of that state: eq. (10)-(11) (paper or Koch constant), or Simonin's
+ * beta k12 with k the k-l unknown or, for an algebraic gas model, the k its
+ * eddy viscosity implies. */
+int rs_cell_gas_source(const riser_solver *s, const ktc_gas_source_params *gsp, int i, double mut, double slip2,
+                    double T, double beta, double t12x, double *S)
+{
+    const riser_case *c = &s->c;
+    if (c->source_form != SOURCE_SIMONIN)
+        return ktc_gas_source(gsp, s->eps[i], c->mu + mut, c->rho_s, c->d, slip2, T, S, NULL);
+    ktc_kl_params kp;
+    ktc_kl_params_default(&kp);
+    double l, k, tL;
+    int st;
+    if ((st = ktc_mixing_length_nikuradse(c->R - s->rc[i], c->R, &l)))
+        return st;
+    if (c->eddy_model == EDDY_KL)
+        k = s->kk[i];
+    else if ((st = ktc_kl_k_from_viscosity(&kp, c->rho_g, l, mut, &k)))
+        return st;
+    if (!(k > 0.0)) {
+        *S = 0.0;
+        return KTC_OK;
+    }
+    if ((st = ktc_kl_lagrangian_time(&kp, l, k, &tL)))
+        return st;
+    return ktc_gas_source_simonin(beta, k, tL, t12x, S);
+}
+
+/* k-l constants; the near-wall damping only when the wall is resolved */
+void rs_kl_params(const riser_case *c, ktc_kl_params *kp)
+{
+    ktc_kl_params_default(kp);
+    if (c->gas_wall == GASWALL_FUNCTION)
+        kp->A_mu = kp->A_eps = 0.0;
+}
+
+void rs_radial_params(const riser_case *c, ktc_radial_params *rp)
+{
+    ktc_radial_params_default(rp);
+    rp->model = (ktc_radial_model)c->radial;
+    rp->eps_max = c->eps_max;
+}
+/* Residual evaluation in stages. Each stage depends only on the state of the
+ * cells it is given (and the global unknowns), which is what lets the
+ * Jacobian (rs_jacobian() below) re-evaluate the closures only where a
+ * perturbation reaches:
+ *   cell stage   cell i: eps, T, g0, drag, transport, dissipation, time scales
+ *                (x of cell i, P0)
+ *   face stage   face f: the gas eddy viscosity (V of cells f-1 and f, their
+ *                eps and k, u_tau)
+ *   source stage cell i: mu_t at the centre, the gas source (faces i, i+1 and
+ *                the cell stage of i); the k-l sinks of cell i
+ *   wall stage   the wall cell's shear and energy flux (cell N-1, P0, V_s)
+ *   assembly     residual rows, row scales and the contributions to the
+ *                global constraints (every cell, plain arithmetic). */
+
+/* closure parameters of one evaluation, set once per call */
+typedef struct eval_ctx {
+    const riser_case *c;
+    double G, P0, ut, Gs, Vs, nu_g;
+    int kl;
+    ktc_radial_params rp;
+    ktc_pl_params pl;
+    ktc_gas_source_params gsp;
+    ktc_kl_params klp;
+    ktc_loglaw_params lp_w;
+} eval_ctx;
+
+/* the context of state x (sets the path case first along an arclength path) */
+static int eval_context(riser_solver *s, const double *x, eval_ctx *e)
+{
+    if (s->arc_key == 3)
+        rs_path_case(s, x[s->n + 3]);
+    const riser_case *c = &s->c;
+    e->c = c;
+    e->G = x[s->n];
+    e->P0 = exp(x[s->n + 1]);
+    e->ut = x[s->n + 2];
+    e->Gs = s->arc_key == 1 ? x[s->n + 3] * s->p_ref : c->Gs;
+    e->Vs = s->arc_key == 2 ? x[s->n + 3] * s->p_ref : c->Vs;
+    if (!(e->Gs > 0.0 && e->Vs > 0.0))
+        return KTC_EPARAM;
+    e->nu_g = c->mu / c->rho_g;
+    rs_radial_params(c, &e->rp);
+    e->pl = (ktc_pl_params){c->d, c->rho_s, c->e, c->free_path ? c->R : 0.0};
+    rs_source_params(c, &e->gsp);
+    rs_kl_params(c, &e->klp);
+    e->kl = c->eddy_model == EDDY_KL;
+    ktc_loglaw_params_default(&e->lp_w);
+    return KTC_OK;
+}
+
+/* eps, g0 and the pressure coefficient of cell i (from q alone) */
+static int cell_state(riser_solver *s, const eval_ctx *e, const double *x, int i)
+{
+    const riser_case *c = e->c;
+    int st;
+    /* eps = eps_max / (1 + exp(-q)) stays in (0, eps_max) */
+    const double q = x[NV * i + 2];
+    const double eps = c->eps_max / (1.0 + exp(-q));
+    double g0, g0p, pc;
+    if (!(eps > 0.0))
+        return KTC_EEPS;
+    if ((st = ktc_radial_g0(&e->rp, eps, &g0, &g0p)) ||
+        (st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, g0p, c->rho_s, c->e, &pc, NULL)))
+        return st;
+    s->eps[i] = eps;
+    s->g0[i] = g0;
+    s->pc[i] = pc;
+    return KTC_OK;
+}
+
+/* the closures of cell i at its eps, g0 (cell_state), its U, V and P0 */
+static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i)
+{
+    const riser_case *c = e->c;
+    int st;
+    const double U = x[NV * i], V = x[NV * i + 1];
+    const double eps = s->eps[i], g0 = s->g0[i];
+    /* T from the constant particle pressure, T = P0 / coeff(eps) (eq. 4), is > 0 */
+    const double T = e->P0 / s->pc[i];
+    if (!isfinite(T) || T <= 0)
+        return KTC_ETEMP;
+    s->T[i] = T;
+    double ur, beta, bpe;
+    if ((st = ktc_slip_speed(U - V, T, c->drag_fluctuations, &ur)) ||
+        (st = ktc_drag_wenyu(eps, c->rho_g, c->mu, c->d, ur, &beta, &bpe)))
+        return st;
+    ktc_pl_result r;
+    if ((st = ktc_pl_transport(&e->pl, eps, T, g0, c->jr_limit ? 0.0 : bpe / c->rho_s, 0.0, 0.0, &r)))
+        return st;
+    double gam = 0.0;
+    if (c->collisional_dissipation &&
+        (st = ktc_collisional_dissipation(eps, T, g0, c->rho_s, c->d, c->e, &gam, NULL)))
+        return st;
+    s->beta[i] = beta;
+    s->kk[i] = e->kl ? exp(x[NV * i + 3]) : 0.0;
+    if (e->kl && !(s->kk[i] > 0.0 && isfinite(s->kk[i])))
+        return KTC_ERANGE;
+    s->nus[i] = c->particle_stresses ? r.nu_t + (c->collisional_stresses ? r.nu_c : 0.0) : 0.0;
+    s->nut_s[i] = r.nu_t;
+    s->nuc_s[i] = c->collisional_stresses ? r.nu_c : 0.0;
+    s->ur[i] = ur;
+    s->kap[i] = c->conduction ? c->cond_scale * (r.kappa_t + (c->collisional_stresses ? r.kappa_c : 0.0)) : 0.0;
+    s->mus[i] = eps * c->rho_s * s->nus[i];
+    s->Kt[i] = 1.5 * eps * c->rho_s * s->kap[i];
+    s->gam[i] = gam;
+    /* time scales (A4), (A5) (regime.h); no collisions (1/t2_c = 0): infinite */
+    if ((st = ktc_relaxation_time(c->rho_s, bpe, &s->t12x[i])))
+        return st;
+    if (ktc_time_scale(r.inv_t2c, 0.0, &s->t2c[i]) != KTC_OK)
+        s->t2c[i] = INFINITY;
+    return KTC_OK;
+}
+
+/* gas eddy viscosity at the interior face f (1 <= f < N) */
+static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f)
+{
+    const riser_case *c = e->c;
+    int st;
+    const double y = c->R - s->rf[f];
+    double l, fvd = 1.0, mut, psi = 1.0;
+    if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)))
+        return st;
+    if (c->gas_wall == GASWALL_RESOLVED && !e->kl &&
+        (st = ktc_van_driest(y * fabs(e->ut) / e->nu_g, c->A_plus, &fvd)))
+        return st;
+    l *= fvd;
+    const double dVdr = (x[NV * f + 1] - x[NV * (f - 1) + 1]) / (s->rc[f] - s->rc[f - 1]);
+    if (e->kl) {
+        /* k at the face: arithmetic mean of the cells */
+        if ((st = ktc_kl_viscosity(&e->klp, c->rho_g, e->nu_g, l, y, 0.5 * (s->kk[f - 1] + s->kk[f]), &mut,
+                                   NULL)))
+            return st;
+    } else if (c->eddy_model == EDDY_REICHARDT) {
+        if ((st = ktc_eddy_viscosity_reichardt(c->rho_g, e->lp_w.kappa, fabs(e->ut), c->R, y, &mut)))
+            return st;
+        mut *= fvd * fvd;
+    } else if ((st = ktc_mixing_length_viscosity(c->rho_g, l, dVdr, &mut))) {
+        return st;
+    } else if (c->eddy_model == EDDY_MIXING_LENGTH_FLOOR) {
+        double mR;
+        if ((st = ktc_eddy_viscosity_reichardt(c->rho_g, e->lp_w.kappa, fabs(e->ut), c->R, y, &mR)) ||
+            (st = ktc_eddy_viscosity_floor(mut, mR * fvd * fvd, &mut)))
+            return st;
+    }
+    if (c->psi && (st = ktc_psi(0.5 * (s->eps[f - 1] + s->eps[f]), &psi, NULL)))
+        return st;
+    s->mutf[f] = psi * mut;
+    s->mutf_raw[f] = mut;
+    return KTC_OK;
+}
+
+/* the axis and wall faces: extrapolated on the axis (dV/dr = 0), zero at the wall */
+static void boundary_faces(riser_solver *s)
+{
+    const int N = s->N;
+    s->mutf[0] = N > 1 ? s->mutf[1] : 0.0;
+    s->mutf[N] = 0.0;
+    s->mutf_raw[0] = N > 1 ? s->mutf_raw[1] : 0.0;
+    s->mutf_raw[N] = 0.0;
+}
+
+/* mu_t at the centre of cell i, its gas source, and the k-l dissipation and
+ * particle sink (the k production needs the face gradients: in the assembly) */
+static int source_stage(riser_solver *s, const eval_ctx *e, const double *x, int i)
+{
+    const riser_case *c = e->c;
+    int st;
+    s->mutc[i] = 0.5 * (s->mutf[i] + s->mutf[i + 1]);
+    s->S[i] = 0.0;
+    if (c->gas_source) {
+        const double dU = x[NV * i] - x[NV * i + 1];
+        /* the source's eddy viscosity: psi-reduced (mu_t*) or not (model.psiInSource) */
+        const double mut_src = c->psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
+        if ((st = rs_cell_gas_source(s, &e->gsp, i, mut_src, dU * dU, s->T[i], s->beta[i], s->t12x[i], &s->S[i])))
+            return st;
+    }
+    if (!e->kl)
+        return KTC_OK;
+    const double y = c->R - s->rc[i];
+    double l;
+    if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)) ||
+        (st = ktc_kl_dissipation(&e->klp, c->rho_g, e->nu_g, l, y, s->kk[i], &s->Dk[i], NULL)))
+        return st;
+    s->Dk[i] *= 1.0 - s->eps[i];
+    s->Sk[i] = 0.0;
+    if (c->kl_sink &&
+        (st = ktc_kl_particle_sink(&e->klp, s->beta[i], 1.0 / s->t12x[i], l, s->kk[i], &s->Sk[i])))
+        return st;
+    return KTC_OK;
+}
+
+/* wall: Johnson-Jackson or Jenkins-Louge for the solids, resolved or log-law
+ * for the gas */
+static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
+{
+    const riser_case *c = e->c;
+    const int L = s->N - 1;
+    const double dw = s->delta_w;
+    int st;
+    if (!c->particle_stresses) {
+        /* no solids stresses: no wall shear, the wall exchanges no energy */
+        s->Uw = x[NV * L];
+        s->cs_w = s->qgen_w = s->qdiss_w = s->tauw_s = 0.0;
+    } else if (c->wall_model == WALL_JENKINS_LOUGE) {
+        /* sliding: the wall shear is mu_w P_s against the slip, with P_s = P0
+         * (uniform across the pipe). The theory holds while the slip is large
+         * against sqrt(3 T) (all collisions slide); below that speed the
+         * direction is interpolated (ktc_jl_wall_shear: tau = mu_w P_s u /
+         * sqrt(u^2 + u0^2), u0 = sqrt(3 T) + 1e-6 V_s, u the wall-cell
+         * velocity), so the shear goes to zero with the slip and the residual
+         * stays differentiable. */
+        const ktc_jl_params jlp = {c->mu_w, c->e_w};
+        double qg, qd;
+        const double UN = x[NV * L];
+        if ((st = ktc_jl_wall(&jlp, e->P0, s->T[L], NULL, &qg, &qd)) ||
+            (st = ktc_jl_wall_shear(&jlp, e->P0, s->T[L], UN, 1e-6 * e->Vs, &s->tauw_s, NULL)))
+            return st;
+        s->Uw = s->mus[L] > 0.0 ? UN - s->tauw_s * dw / s->mus[L] : UN;
+        s->cs_w = s->Uw != 0.0 ? s->tauw_s / s->Uw : 0.0;
+        s->qgen_w = qg;
+        s->qdiss_w = qd;
+    } else {
+        double cs, qg, qd;
+        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phi, c->e_w, c->eps_max}, s->eps[L], s->g0[L], c->rho_s,
+                              s->T[L], 0.0, &cs, NULL, NULL)))
+            return st;
+        const double k = s->mus[L];
+        s->Uw = k * x[NV * L] / (k + cs * dw);
+        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phi, c->e_w, c->eps_max}, s->eps[L], s->g0[L], c->rho_s,
+                              s->T[L], s->Uw, &cs, &qg, &qd)))
+            return st;
+        s->cs_w = cs;
+        s->qgen_w = qg;
+        s->qdiss_w = qd;
+        s->tauw_s = cs * s->Uw;
+    }
+    const double VN = x[NV * L + 1];
+    if (c->gas_wall == GASWALL_RESOLVED) {
+        s->tauw_g = (1.0 - s->eps[L]) * c->mu * VN / dw;
+    } else {
+        double us;
+        ktc_loglaw_params lp;
+        ktc_loglaw_params_default(&lp);
+        if ((st = ktc_loglaw_utau(&lp, fabs(VN), dw, e->nu_g, &us, NULL, NULL)))
+            return st;
+        s->tauw_g = (1.0 - s->eps[L]) * c->rho_g * us * us * (VN >= 0 ? 1.0 : -1.0);
+    }
+    return KTC_OK;
+}
+
+/* residual rows of cell i from the stage arrays; *Fl carries the fluxes and
+ * gradients through the left face (U, V, T, k fluxes, dU/dr, dV/dr) */
+static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, int i, double *Fl, double *F,
+                         double *absF, double *contrib)
+{
+    const riser_case *c = e->c;
+    const int N = s->N, kl = e->kl;
+    const double dw = s->delta_w;
+    double FU_r, FV_r, FT_r, FK_r = 0, gU_r, gV_r;
+    const double FU_l = Fl[0], FV_l = Fl[1], FT_l = Fl[2], FK_l = Fl[3], gU_l = Fl[4], gV_l = Fl[5];
+    if (i < N - 1) {
+        const double dr = s->rc[i + 1] - s->rc[i], a = s->af[i + 1];
+        gU_r = (x[NV * (i + 1)] - x[NV * i]) / dr;
+        gV_r = (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
+        FU_r = a * 0.5 * (s->mus[i] + s->mus[i + 1]) * gU_r;
+        const double epsf = 0.5 * (s->eps[i] + s->eps[i + 1]);
+        FV_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1]) * (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
+        FT_r = a * 0.5 * (s->Kt[i] + s->Kt[i + 1]) * (s->T[i + 1] - s->T[i]) / dr;
+        if (kl)
+            FK_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1] / e->klp.sigma_k) * (s->kk[i + 1] - s->kk[i]) / dr;
+    } else {
+        const double a = s->af[N];
+        gU_r = (s->Uw - x[NV * i]) / dw;
+        gV_r = -x[NV * i + 1] / dw;
+        /* resolved wall: k = 0 on the wall (only the wall-function row is replaced below) */
+        if (kl)
+            FK_r = -a * (1.0 - s->eps[i]) * c->mu * s->kk[i] / dw;
+        FU_r = -a * s->tauw_s;
+        FV_r = -a * s->tauw_g;
+        FT_r = a * (s->qgen_w - s->qdiss_w);
+    }
+    const double U = x[NV * i], V = x[NV * i + 1], eps = s->eps[i], T = s->T[i];
+    const double vol = s->vol[i];
+    const double drag = s->beta[i] * (V - U);
+    const double wU = -eps * e->G, wg = eps * c->rho_s * c->g, wV = -(1.0 - eps) * e->G;
+    F[NV * i] = FU_r - FU_l + vol * (wU + drag - wg);
+    absF[NV * i] = fabs(FU_r) + fabs(FU_l) + vol * (fabs(wU) + fabs(drag) + fabs(wg));
+    F[NV * i + 1] = FV_r - FV_l + vol * (wV - drag);
+    absF[NV * i + 1] = fabs(FV_r) + fabs(FV_l) + vol * (fabs(wV) + fabs(drag));
+    const double prod = c->shear_production ? s->mus[i] * 0.5 * (gU_l * gU_l + gU_r * gU_r) : 0;
+    const double dcol = s->gam[i] * T, ddrag = c->drag_dissipation ? 3.0 * s->beta[i] * T : 0;
+    s->prod[i] = prod;
+    F[NV * i + 2] = FT_r - FT_l + vol * (prod + s->S[i] - dcol - ddrag);
+    s->cond[i] = (FT_r - FT_l) / vol;
+    absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * (prod + s->S[i] + dcol + ddrag);
+    if (s->theta < 1.0) {
+        const double hom = s->wT[i] * (log(T) - s->lnTref[i]);
+        F[NV * i + 2] = s->theta * F[NV * i + 2] + (1.0 - s->theta) * hom;
+        absF[NV * i + 2] = s->theta * absF[NV * i + 2] + (1.0 - s->theta) * s->wT[i];
+    }
+    if (kl) {
+        /* k equation: diffusion + eps_g mu_t* |dV/dr|^2 - eps_g rho_g eps_k - Pi_k */
+        const double Pk = (1.0 - eps) * s->mutc[i] * 0.5 * (gV_l * gV_l + gV_r * gV_r);
+        s->Pk[i] = Pk;
+        F[NV * i + 3] = FK_r - FK_l + vol * (Pk - s->Dk[i] - s->Sk[i]);
+        absF[NV * i + 3] = fabs(FK_r) + fabs(FK_l) + vol * (Pk + s->Dk[i] + s->Sk[i]);
+        if (i == N - 1 && c->gas_wall == GASWALL_FUNCTION) {
+            /* wall function: k of the first cell from u_tau */
+            double kw;
+            int st;
+            if ((st = ktc_kl_wall_k(&e->klp, fabs(e->ut), &kw)))
+                return st;
+            F[NV * i + 3] = x[NV * i + 3] - log(kw > 1e-300 ? kw : 1e-300);
+            absF[NV * i + 3] = 1.0;
+        }
+    }
+    Fl[0] = FU_r;
+    Fl[1] = FV_r;
+    Fl[2] = FT_r;
+    Fl[3] = FK_r;
+    Fl[4] = gU_r;
+    Fl[5] = gV_r;
+    /* contributions to the global constraints */
+    contrib[RISER_NG * i + 0] = eps * c->rho_s * U * vol / (s->Vtot * e->Gs);
+    contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->Vtot * e->Vs);
+    contrib[RISER_NG * i + 2] = 0.0;
+    contrib[RISER_NG * i + 3] = 0.0;
+    if (s->arc_key)
+        for (int a = 0; a < NV; ++a)
+            contrib[RISER_NG * i + 3] += s->arc_w[NV * i + a] * s->arc_t[NV * i + a] * (x[NV * i + a] - s->arc_x0[NV * i + a]);
+    return KTC_OK;
+}
+
+/* every residual row from the stage arrays */
+static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double *F, double *absF, double *contrib)
+{
+    const int N = s->N, L = N - 1;
+    int st;
+    double Fl[6] = {0, 0, 0, 0, 0, 0}; /* axis: no flux, no gradient */
+    for (int i = 0; i < N; ++i)
+        if ((st = assemble_cell(s, e, x, i, Fl, F, absF, contrib)))
+            return st;
+    {
+        const double VN = x[NV * L + 1];
+        double target;
+        if (e->c->gas_wall == GASWALL_RESOLVED) {
+            target = sqrt(fabs(e->nu_g * VN / s->delta_w));
+        } else {
+            ktc_loglaw_params lp;
+            ktc_loglaw_params_default(&lp);
+            if ((st = ktc_loglaw_utau(&lp, fabs(VN), s->delta_w, e->nu_g, &target, NULL, NULL)))
+                return st;
+        }
+        contrib[RISER_NG * L + 2] = (e->ut - target) / s->u_ref;
+    }
+    for (int g = 0; g < RISER_NG; ++g) {
+        double sum = 0;
+        for (int i = 0; i < N; ++i)
+            sum += contrib[RISER_NG * i + g];
+        F[s->n + g] = g < 2 ? sum - 1.0 : sum;
+        absF[s->n + g] = 1.0;
+    }
+    if (s->arc_key) {
+        for (int k = s->n; k < s->nt; ++k)
+            F[s->n + 3] += s->arc_w[k] * s->arc_t[k] * (x[k] - s->arc_x0[k]);
+        F[s->n + 3] -= s->arc_ds;
+    } else {
+        F[s->n + 3] = x[s->n + 3] - 1.0;
+    }
+    /* row scales: the sum of term magnitudes, floored at 1% of the mean over
+     * the same equation's cells, so that rows whose terms all vanish (axis)
+     * do not dominate the norm */
+    for (int a = 0; a < NV; ++a) {
+        double mean = 0;
+        for (int i = 0; i < N; ++i)
+            mean += absF[NV * i + a];
+        mean /= N;
+        for (int i = 0; i < N; ++i)
+            if (absF[NV * i + a] < 1e-2 * mean)
+                absF[NV * i + a] = 1e-2 * mean;
+    }
+    for (int k = 0; k < s->nt; ++k)
+        if (!isfinite(F[k]) || !isfinite(absF[k]))
+            return KTC_ERANGE;
+    return KTC_OK;
+}
+
+/* Residuals F (length nt), absolute term sums absF (row scales), and the
+ * per-cell contributions to the global constraints, with eps, g0 and the
+ * pressure coefficient re-evaluated for the cells with states[i] != 0 (masks
+ * covering states must cover cells too), the cell stage for the cells with
+ * cells[i] != 0 and the face stage for the
+ * faces with faces[f] != 0 only (the source stage where either reaches, the
+ * wall stage with the wall cell); NULL masks: every cell and face. With masks
+ * the stage arrays must hold the stages of a state from which x differs only
+ * in what the masks cover (and the unknowns no stage reads: dP/dz, the
+ * continuation parameter without arclength). Returns 0 or a ktc status. */
+int rs_evaluate_masked(riser_solver *s, const double *x, double *F, double *absF, double *contrib,
+                    const unsigned char *states, const unsigned char *cells, const unsigned char *faces)
+{
+    const int N = s->N;
+    eval_ctx e;
+    int st;
+    s->stages_valid = 0;
+    if ((st = eval_context(s, x, &e)))
+        return st;
+    for (int i = 0; i < N; ++i)
+        if ((!states || states[i]) && (st = cell_state(s, &e, x, i)))
+            return st;
+    for (int i = 0; i < N; ++i)
+        if ((!cells || cells[i]) && (st = cell_stage(s, &e, x, i)))
+            return st;
+    for (int f = 1; f < N; ++f)
+        if ((!faces || faces[f]) && (st = face_stage(s, &e, x, f)))
+            return st;
+    boundary_faces(s);
+    for (int i = 0; i < N; ++i) {
+        /* cell i sees its own stage and faces i and i + 1 (face 0 copies face 1) */
+        const int near = !cells || !faces || cells[i] || faces[i] || faces[i + 1] || (i == 0 && faces[1]);
+        if (near && (st = source_stage(s, &e, x, i)))
+            return st;
+    }
+    if ((!cells || cells[N - 1]) && (st = wall_stage(s, &e, x)))
+        return st;
+    if ((st = assemble(s, &e, x, F, absF, contrib)))
+        return st;
+    memcpy(s->x_stages, x, (size_t)s->nt * sizeof(double));
+    s->c_stages = s->c;
+    s->stages_valid = 1;
+    return KTC_OK;
+}
+
+int rs_evaluate(riser_solver *s, const double *x, double *F, double *absF, double *contrib)
+{
+    return rs_evaluate_masked(s, x, F, absF, contrib, NULL, NULL, NULL);
+}

@@ -1,0 +1,137 @@
+/* Internal interface of the riser solver (the files of standalone/src listed below): the
+ * solver state and the functions the files share. Not installed; the public
+ * interface is riser.h (and ktc/riser1d.h above it). The files:
+ *   riser.c        create, free, riser_solve (the strategy) and the result message
+ *   grid.c         the radial grid
+ *   residual.c     the residual in stages (cell state, cell closures, faces,
+ *                  sources, wall, assembly)
+ *   guess.c        the built-in initial guess
+ *   jacobian.c     the finite-difference Jacobian, its factorisation and solve
+ *   newton.c       Newton's method with its globalisation by damping, chord
+ *                  steps and pseudo-transient continuation
+ *   strategy.c     homotopy and continuation from the anchor case
+ *   arclength.c    pseudo-arclength continuation
+ *   diagnostics.c  profiles, budgets and regime diagnostics of a solution */
+#ifndef RISER_RISER_INTERNAL_H
+#define RISER_RISER_INTERNAL_H
+
+#include "riser.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "ktc/ktc.h"
+
+/* unknowns per cell: U, V, q = logit(eps/eps_max), and z = ln k with the k-l
+ * gas model; band widths: cells i-1..i+1 */
+#define NV (s->nv)
+#define LB (s->lb)
+#define UB (s->ub)
+/* per-cell arrays written by the stages of one evaluation */
+#define NSTAGE_CELL 23
+
+struct riser_solver {
+    riser_case c;
+    int N, n, nt; /* cells, band unknowns (NV N), total (n + NG) */
+    int nv, lb, ub; /* unknowns per cell (3, or 4 with k), band widths (2 nv - 1) */
+    double *kk, *Pk, *Dk, *Sk; /* k-l model: k, its production, dissipation, particle sink */
+    double *rf, *rc, *vol, *af, Vtot, delta_w;
+    double *x, *xt, *F, *Ft, *absF, *w, *contrib, *contribt, *dx, *h;
+    double *eps_guess;
+    /* cell and face work arrays of the last evaluation */
+    double *eps, *T, *g0, *beta, *mus, *Kt, *gam, *S, *mutc, *mutf, *prod, *nus, *kap, *t12x, *t2c;
+    double *nut_s, *nuc_s, *cond, *ur, *mutf_raw, *pc;
+    double Uw, cs_w, qgen_w, qdiss_w, tauw_g, tauw_s;
+    gsl_matrix *AB, *Bm, *Cm, *Dm, *Sm;
+    gsl_vector_uint *piv;
+    gsl_permutation *perm;
+    int have_state;
+    /* the stage arrays (evaluate_masked) hold the stages of x_stages when
+     * stages_valid; the local Jacobian saves them in stage_save and re-evaluates
+     * the cells of mask only */
+    int stages_valid;
+    double *x_stages, *stage_save;
+    riser_case c_stages;
+    double **stage_cell[NSTAGE_CELL];
+    unsigned char *mask;
+    /* the built-in guess of riser_reset is in x, for the case fresh_case */
+    int fresh, need_guess;
+    /* the factorised Jacobian can serve chord steps (solver.jacobianReuse): a
+     * Newton-mode one, or with a pseudo-time step of 1 s or more, from a solve
+     * that converged or is running */
+    int factor_ok;
+    riser_case fresh_case;
+    int skip_factor; /* test aid: leave the band matrix unfactorised */
+    /* homotopy: energy rows are theta F_energy + (1 - theta) wT (ln T - ln Tref) */
+    double theta, *wT, *lnTref;
+    /* pseudo-arclength continuation: parameter x[n+3] = p / p_ref (key 1: G_s, 2: V_s);
+     * row n+3 is sum_k wk tk (x_k - x0_k) - ds, or x[n+3] - 1 when inactive */
+    int arc_key;
+    double p_ref, arc_ds, *arc_t, *arc_x0, *arc_w;
+    double u_ref;
+    /* arclength along the continuation path (arc_key 3): the case is
+     * blend(arc_a, arc_b, x[n+3]) with the solver controls of arc_ctl */
+    riser_case arc_a, arc_b, arc_ctl;
+    /* diagnosis of the last failed continuation: kind (DIAG_*) and text */
+    int diag_kind;
+    char diag[600];
+    riser_profiles prof;
+    char fail[1024];
+};
+
+enum { DIAG_NONE = 0, DIAG_FOLD = 1, DIAG_NO_T = 2, DIAG_PACKING = 3 };
+
+/* riser.c */
+double rs_now_s(void);
+void rs_set_case(riser_solver *s, const riser_case *c);
+
+/* grid.c */
+void rs_set_grid(riser_solver *s, double R);
+
+/* residual.c */
+int rs_cell_gas_source(const riser_solver *s, const ktc_gas_source_params *gsp, int i, double mut, double slip2,
+    double T, double beta, double t12x, double *S);
+int rs_evaluate(riser_solver *s, const double *x, double *F, double *absF, double *contrib);
+int rs_evaluate_masked(riser_solver *s, const double *x, double *F, double *absF, double *contrib,
+    const unsigned char *states, const unsigned char *cells, const unsigned char *faces);
+void rs_kl_params(const riser_case *c, ktc_kl_params *kp);
+void rs_radial_params(const riser_case *c, ktc_radial_params *rp);
+void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp);
+
+/* guess.c */
+void rs_reset_if_needed(riser_solver *s);
+
+/* jacobian.c */
+int rs_bordered_solve(riser_solver *s, const double *F, double *dx);
+int rs_jacobian(riser_solver *s, const double *x, const double *F, const double *contrib,
+    double ptc_shift, const double *w);
+
+/* newton.c */
+int rs_newton(riser_solver *s, riser_result *res, double t_end, int *used_damping, int *used_ptc,
+                  double dt_start);
+
+/* diagnostics.c */
+void rs_finish(riser_solver *s, riser_result *res);
+
+/* strategy.c */
+int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res, double t_end,
+    double t_diag, int *damp, int *ptc, char *what, size_t whatlen, double *lam_reached);
+int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int *ptc,
+    double *theta_reached);
+void rs_path_case(riser_solver *s, double lam);
+
+/* arclength.c */
+int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_case *target, const double *xa_in,
+    double la, const double *xb_in, double lb, double t_end, riser_result *res, int *damp,
+    int *ptc, double *lam_fold, int *nfolds, double *lam_max);
+
+/* tolerance of the intermediate points of a continuation path (the target
+ * itself is solved to solver.tolerance) */
+static inline double rs_path_tol(const riser_case *c) { return c->tol > 1e-7 ? c->tol : 1e-7; }
+
+#endif

@@ -1,0 +1,364 @@
+/* Globalisation: the homotopy in the energy equation, the natural-parameter
+ * continuation from the anchor case with its blend of cases, and the diagnosis
+ * of a failed continuation (folds, T vanishing without the gas source). */
+#include "riser_internal.h"
+
+/* Homotopy from a problem with a prescribed uniform granular temperature
+ * (theta = 0: the energy rows are wT (ln T - ln T_h), so eps is uniform and the
+ * rest is an ordinary two-fluid pipe flow) to the full model (theta = 1), with
+ * adaptive steps in theta. Returns 0 when theta = 1 is reached. */
+int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int *ptc,
+             double *theta_reached)
+{
+    s->fresh = 0; /* x is about to move */
+    const int N = s->N;
+    s->theta = 1.0;
+    if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
+        return KTC_ENOCONV;
+    double Tmean = 0;
+    for (int i = 0; i < N; ++i) {
+        s->wT[i] = s->absF[NV * i + 2];
+        Tmean += s->T[i] * s->vol[i];
+    }
+    Tmean /= s->Vtot;
+    const double Th = Tmean < 0.01 ? 0.01 : Tmean > 10 ? 10 : Tmean;
+    /* prescribed T of the theta = 0 problem: uniform, or (solver.guess
+     * coreAnnulus) falling from the axis to a tenth at the wall, with the same
+     * volume mean, so that the homotopy starts on a core-annulus profile */
+    double shape_mean = 0.0;
+    for (int i = 0; i < N; ++i) {
+        const double xi = s->rc[i] / s->c.R;
+        s->lnTref[i] = s->c.guess == GUESS_CORE_ANNULUS ? log(0.1 + 0.9 * (1.0 - xi * xi)) : 0.0;
+        shape_mean += exp(s->lnTref[i]) * s->vol[i];
+    }
+    shape_mean /= s->Vtot;
+    for (int i = 0; i < N; ++i)
+        s->lnTref[i] += log(Th / shape_mean);
+    /* start the theta = 0 problem from its own consistent state: uniform T = Th,
+     * eps uniform with the particle pressure that gives the solids flux */
+    {
+        const riser_case *c = &s->c;
+        double Uq = 0;
+        for (int i = 0; i < N; ++i)
+            Uq += s->x[NV * i] * s->vol[i];
+        Uq /= s->Vtot;
+        double eps0 = Uq > 0 ? c->Gs / (c->rho_s * Uq) : 1e-3;
+        if (eps0 > 0.5 * c->eps_max)
+            eps0 = 0.5 * c->eps_max;
+        ktc_radial_params rp;
+        rs_radial_params(c, &rp);
+        double P0;
+        if (!ktc_particle_pressure(&rp, eps0, Th, c->rho_s, c->e, &P0, NULL, NULL)) {
+            s->x[s->n + 1] = log(P0);
+            for (int i = 0; i < N; ++i)
+                s->x[NV * i + 2] = log(eps0 / (c->eps_max - eps0));
+        }
+    }
+    double *xs = malloc((size_t)s->nt * sizeof(double));
+    /* first try the whole way at once (theta 0 -> 1, pseudo-transient from the
+     * uniform-T solution), then smaller steps in theta */
+    double theta = 0.0, dth = 1.0;
+    double done = -1.0;
+    int st = KTC_ENOCONV;
+    while (rs_now_s() < t_end) {
+        s->theta = theta;
+        memcpy(xs, s->x, (size_t)s->nt * sizeof(double));
+        st = rs_newton(s, res, t_end, damp, ptc, theta > 0 ? 1e-4 : 0.0);
+        if (!st) {
+            done = theta;
+            if (theta >= 1.0)
+                break;
+            dth *= 1.5;
+            theta = done + dth > 1.0 ? 1.0 : done + dth;
+        } else {
+            memcpy(s->x, xs, (size_t)s->nt * sizeof(double));
+            if (done < 0.0)
+                break; /* the prescribed-T problem itself failed */
+            dth *= 0.25;
+            if (dth < 1e-4)
+                break;
+            theta = done + dth > 1.0 ? 1.0 : done + dth;
+        }
+    }
+    free(xs);
+    s->theta = 1.0;
+    *theta_reached = done;
+    return done >= 1.0 ? KTC_OK : (st ? st : KTC_ENOCONV);
+}
+
+/* Natural-parameter continuation from an anchor case: the target with the
+ * parameters that make cold starts hard clamped into the range where the
+ * homotopy is measured to converge (docs/stability-map.md, docs/design-space.md):
+ * e into [0.98, 1], G_s into [100, 400] kg/m2/s, V_s into [8, 15] m/s,
+ * specularity into [0.01, 0.3], e_w into [0.8, 1], d into [100, 200] um, R into
+ * [20, 50] mm, rho_s into [2000, 3000] kg/m3, the gas density into [1, 1.5]
+ * kg/m3 and viscosity into [1.5e-5, 2.2e-5] Pa s, eps_max into [0.6, 0.65], the
+ * gas-source constant into [0.5, 2], and the gas source and conduction on
+ * (terms switched off at the target fade out along the path). The anchor is
+ * solved by the homotopy, then the parameters move to the target in adaptive
+ * steps (geometric in the dimensional ones, linear in the rest), each a Newton
+ * solve (with its pseudo-transient fallback) from the previous one; the grid
+ * follows R. */
+static double clampd(double x, double lo, double hi) { return x < lo ? lo : x > hi ? hi : x; }
+
+static double geo(double a, double b, double lam) { return a * pow(b / a, lam); }
+
+/* The case at lam of the path from a to b (lam may leave [0, 1] a little in an
+ * arclength step: the bounded parameters are clamped). */
+static void blend_raw(const riser_case *a, const riser_case *b, double lam, riser_case *out)
+{
+    *out = *b;
+    out->e = clampd(a->e + lam * (b->e - a->e), 1e-3, 1.0);
+    out->Gs = geo(a->Gs, b->Gs, lam);
+    out->Vs = geo(a->Vs, b->Vs, lam);
+    out->phi = clampd(a->phi + lam * (b->phi - a->phi), 0.0, 1.0);
+    out->e_w = clampd(a->e_w + lam * (b->e_w - a->e_w), 1e-3, 1.0);
+    out->d = geo(a->d, b->d, lam);
+    out->R = geo(a->R, b->R, lam);
+    out->rho_s = geo(a->rho_s, b->rho_s, lam);
+    out->rho_g = geo(a->rho_g, b->rho_g, lam);
+    out->mu = geo(a->mu, b->mu, lam);
+    out->eps_max = clampd(a->eps_max + lam * (b->eps_max - a->eps_max), 0.05, 0.99);
+    /* model terms switched off at the target fade out along the path */
+    out->gas_source = a->gas_source;
+    out->c_source = fmax(0.0, a->c_source + lam * ((b->gas_source ? b->c_source : 0.0) - a->c_source));
+    out->conduction = a->conduction;
+    out->cond_scale = fmax(0.0, a->cond_scale + lam * ((b->conduction ? b->cond_scale : 0.0) - a->cond_scale));
+}
+
+static void blend(const riser_case *a, const riser_case *b, double lam, riser_case *out)
+{
+    blend_raw(a, b, lam, out);
+    if (lam >= 1.0)
+        *out = *b;
+}
+
+/* number of continuation parameters, their names */
+#define NCONT 13
+static const char *const cont_names[NCONT] = {"e", "G_s", "V_s", "specularity", "e_w", "d", "cSource", "conduction",
+                                              "R", "rho_s", "rho_g", "mu", "eps_max"};
+
+static void cont_values(const riser_case *c, double *v)
+{
+    const double vv[NCONT] = {c->e, c->Gs, c->Vs, c->phi, c->e_w, c->d, c->gas_source ? c->c_source : 0.0,
+                              c->conduction ? c->cond_scale : 0.0, c->R, c->rho_s, c->rho_g, c->mu, c->eps_max};
+    memcpy(v, vv, sizeof vv);
+}
+
+/* The anchors of the continuation toward target. Anchor 0: the parameters
+ * clamped into the range where the homotopy is measured to converge; anchor 1
+ * (when the homotopy fails at anchor 0): the seed paper's case itself (Table 1,
+ * V_s = 10 m/s, G_s = 300 kg/m2/s). */
+static void anchor_case(const riser_case *target, int which, riser_case *anchor)
+{
+    *anchor = *target;
+    if (which == 0) {
+        anchor->e = clampd(target->e, 0.98, 1.0);
+        anchor->Gs = clampd(target->Gs, 100.0, 400.0);
+        anchor->Vs = clampd(target->Vs, 8.0, 15.0);
+        anchor->phi = clampd(target->phi, 0.01, 0.3);
+        anchor->e_w = clampd(target->e_w, 0.8, 1.0);
+        anchor->d = clampd(target->d, 100e-6, 200e-6);
+        anchor->R = clampd(target->R, 0.02, 0.035);
+        anchor->rho_s = clampd(target->rho_s, 2000.0, 3000.0);
+        anchor->rho_g = clampd(target->rho_g, 1.0, 1.5);
+        anchor->mu = clampd(target->mu, 1.5e-5, 2.2e-5);
+        anchor->eps_max = clampd(target->eps_max, 0.6, 0.65);
+        anchor->c_source = target->gas_source ? clampd(target->c_source, 0.5, 2.0) : 1.0;
+    } else {
+        anchor->e = 0.98;
+        anchor->Gs = 300.0;
+        anchor->Vs = 10.0;
+        anchor->phi = 0.3;
+        anchor->e_w = 0.9;
+        anchor->d = 129e-6;
+        anchor->R = 0.027;
+        anchor->rho_s = 2540.0;
+        anchor->rho_g = 1.2;
+        anchor->mu = 1.8e-5;
+        anchor->eps_max = 0.645;
+        anchor->c_source = 1.0;
+    }
+    anchor->gas_source = 1;
+    anchor->conduction = 1;
+    anchor->cond_scale = 1.0;
+}
+
+/* arclength along the path: the case at lam with the solver controls kept */
+void rs_path_case(riser_solver *s, double lam)
+{
+    riser_case cb;
+    blend_raw(&s->arc_a, &s->arc_b, lam, &cb);
+    cb.tol = s->arc_ctl.tol;
+    cb.max_iter = s->arc_ctl.max_iter;
+    cb.newton_only = s->arc_ctl.newton_only;
+    cb.verbose = s->arc_ctl.verbose;
+    rs_set_case(s, &cb);
+}
+
+/* minimum of T over the cells of the last evaluation */
+static double min_T(const riser_solver *s)
+{
+    double m = s->T[0];
+    for (int i = 1; i < s->N; ++i)
+        m = fmin(m, s->T[i]);
+    return m;
+}
+
+/* Diagnosis of a continuation toward a target without the gas source that
+ * stalls near the end, where the source constant is small: from the last
+ * converged state, the source constant falls by decades; if the smallest
+ * granular temperature falls with it (by more than 30 over three decades),
+ * the granular temperature vanishes with the source: shear production alone
+ * does not sustain a T > 0 (no fully developed kinetic-theory solution). */
+static int diagnose_no_source(riser_solver *s, const riser_case *last, double t_end, riser_result *res, int *damp,
+                              int *ptc)
+{
+    riser_case c = *last;
+    const double c0 = last->c_source;
+    if (!(c0 > 0.0) || rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
+        return 0;
+    const double T0 = min_T(s);
+    double Tk = T0, ck = c0;
+    c.tol = rs_path_tol(last);
+    for (int k = 1; k <= 3 && rs_now_s() < t_end; ++k) {
+        c.c_source = c0 * pow(10.0, -k);
+        rs_set_case(s, &c);
+        if (rs_newton(s, res, t_end, damp, ptc, 0.0))
+            break;
+        Tk = min_T(s);
+        ck = c.c_source;
+    }
+    if (ck <= c0 * 1e-3 * 1.0001 && Tk < T0 / 30.0) {
+        snprintf(s->diag, sizeof s->diag,
+                 "no fully developed solution: without the gas source the granular temperature vanishes "
+                 "(continued to cSource = %.2g: min T falls from %.3g to %.3g m2/s2 as the source constant falls "
+                 "from %.3g to %.3g; shear production does not sustain T > 0 on its own)",
+                 ck, T0, Tk, c0, ck);
+        s->diag_kind = DIAG_NO_T;
+        return 1;
+    }
+    return 0;
+}
+
+/* describe the case at lam of the path anchor -> target (the moving keys) */
+static void describe_path_point(const riser_case *anchor, const riser_case *target, double lam, char *out,
+                                size_t len)
+{
+    riser_case c;
+    blend_raw(anchor, target, lam, &c);
+    snprintf(out, len, "V_s = %.4g m/s, G_s = %.4g kg/m2/s", c.Vs, c.Gs);
+    double va[NCONT], vt[NCONT], vc[NCONT];
+    cont_values(anchor, va);
+    cont_values(target, vt);
+    cont_values(&c, vc);
+    for (int k = 0; k < NCONT; ++k)
+        if (k != 1 && k != 2 && va[k] != vt[k])
+            snprintf(out + strlen(out), len - strlen(out), ", %s = %.4g", cont_names[k], vc[k]);
+}
+
+int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res, double t_end,
+                 double t_diag, int *damp, int *ptc, char *what, size_t whatlen, double *lam_reached)
+{
+    riser_case anchor;
+    anchor_case(target, 0, &anchor);
+    what[0] = 0;
+    double da[NCONT], dt[NCONT];
+    cont_values(&anchor, da);
+    cont_values(target, dt);
+    for (int k = 0; k < NCONT; ++k)
+        if (da[k] != dt[k])
+            snprintf(what + strlen(what), whatlen - strlen(what), "%s%s", what[0] ? "," : "", cont_names[k]);
+    *lam_reached = -1.0;
+    if (!what[0])
+        return KTC_ENOCONV; /* nothing to continue in */
+    int st = KTC_ENOCONV;
+    for (int which = 0; which < 2 && st && rs_now_s() < t_end; ++which) {
+        if (which == 1) {
+            anchor_case(target, 1, &anchor);
+            cont_values(&anchor, da);
+            what[0] = 0;
+            for (int k = 0; k < NCONT; ++k)
+                if (da[k] != dt[k])
+                    snprintf(what + strlen(what), whatlen - strlen(what), "%s%s", what[0] ? "," : "", cont_names[k]);
+        }
+        rs_set_case(s, &anchor);
+        rs_reset_if_needed(s);
+        double th;
+        st = rs_homotopy(s, res, t_end, damp, ptc, &th);
+    }
+    if (st) {
+        rs_set_case(s, target);
+        return st;
+    }
+    *lam_reached = 0.0;
+    double lam = 0.0, dl = 0.25, lam_prev = -1.0;
+    const size_t bytes = (size_t)s->nt * sizeof(double);
+    double *xs = malloc(bytes), *xp = malloc(bytes);
+    riser_case cb, last = anchor;
+    while (lam < 1.0 && rs_now_s() < t_end) {
+        double next = lam + dl > 1.0 ? 1.0 : lam + dl;
+        blend(&anchor, target, next, &cb);
+        if (next < 1.0)
+            cb.tol = rs_path_tol(target);
+        rs_set_case(s, &cb);
+        memcpy(xs, s->x, bytes);
+        st = rs_newton(s, res, t_end, damp, ptc, 0.0);
+        if (!st) {
+            memcpy(xp, xs, bytes);
+            lam_prev = lam;
+            lam = next;
+            last = cb;
+            *lam_reached = lam;
+            dl *= 1.5;
+        } else {
+            memcpy(s->x, xs, bytes);
+            dl *= 0.25;
+            if (dl < 1e-3)
+                break;
+        }
+    }
+    if (lam < 1.0 && lam_prev >= 0.0 && rs_now_s() < t_diag) {
+        /* stalled: the diagnosis. Toward a target without the gas source,
+         * stalled near the end: does T vanish with the source? Otherwise the
+         * pseudo-arclength continuation along the path from the last two
+         * states, around folds; if the branch turns back, the path folds. */
+        if (!target->gas_source && lam > 0.9 && diagnose_no_source(s, &last, t_diag, res, damp, ptc)) {
+            st = KTC_ENOCONV;
+        } else {
+            memcpy(s->x, xs, bytes);
+            rs_set_case(s, &last);
+            double lam_fold, lam_max;
+            int nfolds;
+            st = rs_path_arclength(s, &anchor, target, xp, lam_prev, xs, lam, t_diag, res, damp, ptc, &lam_fold,
+                                &nfolds, &lam_max);
+            if (!st) {
+                snprintf(what + strlen(what), whatlen - strlen(what), "+arclength");
+                lam = 1.0;
+                *lam_reached = 1.0;
+            } else if (nfolds > 0 && !target->gas_source &&
+                       (1.0 - lam_fold) * anchor.c_source < 0.01 * anchor.c_source) {
+                /* the fold is where the source constant has almost vanished */
+                snprintf(s->diag, sizeof s->diag,
+                         "no fully developed solution: without the gas source the branch with T > 0 folds at "
+                         "cSource = %.2g (pseudo-arclength continuation along the path from the anchor case, %d "
+                         "turning point%s): shear production does not sustain T > 0 on its own",
+                         (1.0 - lam_fold) * anchor.c_source, nfolds, nfolds > 1 ? "s" : "");
+                s->diag_kind = DIAG_NO_T;
+            } else if (nfolds > 0) {
+                char at[300];
+                describe_path_point(&anchor, target, lam_fold, at, sizeof at);
+                snprintf(s->diag, sizeof s->diag,
+                         "choked: the solution branch on the path from the anchor case folds at %.3g of the way "
+                         "(%s); the target lies on the far side of the fold (pseudo-arclength continuation "
+                         "followed the branch around %d turning point%s, up to %.3g of the way)",
+                         lam_fold, at, nfolds, nfolds > 1 ? "s" : "", lam_max);
+                s->diag_kind = DIAG_FOLD;
+            }
+        }
+    }
+    free(xs);
+    free(xp);
+    rs_set_case(s, target);
+    return lam >= 1.0 ? KTC_OK : KTC_ENOCONV;
+}
