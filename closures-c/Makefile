@@ -9,6 +9,11 @@ OPT    ?= -O2
 SAN    ?= 0
 CFLAGS_BASE := -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion \
                -Werror=implicit-function-declaration -fPIC -ffp-contract=off $(OPT) -g
+# Array kernels: -fno-math-errno lets sqrt be one instruction (closures-c
+# reads no errno; results are unchanged), and the dynamic cost model lets
+# -O2 vectorise loops of unknown length. Neither changes any floating-point
+# result (no reassociation, no contraction).
+CFLAGS_BASE += -fno-math-errno $(shell $(CC) -fvect-cost-model=dynamic -E -x c /dev/null >/dev/null 2>&1 && echo -fvect-cost-model=dynamic)
 ifeq ($(SAN),1)
 CFLAGS_BASE += -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 endif
@@ -29,7 +34,7 @@ $(BUILD)/bin/ktc_demo: examples/ktc_demo.c $(LIBA) headers
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_BASE) -I$(BUILD)/include $< -o $@ $(LIBA) $(GSL_LIBS) -lm
 
-$(BUILD)/obj/ktc/%.o: src/%.c $(HDRS) src/internal.h
+$(BUILD)/obj/ktc/%.o: src/%.c $(HDRS) $(wildcard src/*.h)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_BASE) $(GSL_CFLAGS) -Iinclude -c $< -o $@
 

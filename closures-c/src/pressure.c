@@ -2,6 +2,7 @@
 #include <string.h>
 #include "ktc/pressure.h"
 #include "internal.h"
+#include "kernels.h"
 
 static int pressure_params(ktc_pressure_model m, double rho, double e)
 {
@@ -10,6 +11,28 @@ static int pressure_params(ktc_pressure_model m, double rho, double e)
         return st;
     KTC_REQUIRE((int)m >= 0 && (int)m <= 1, KTC_EMODEL);
     return KTC_OK;
+}
+
+/* The formulas, shared by the scalar and the array forms (bit-identical
+ * results); operation order as OpenFOAM v1912. */
+static inline double lun_c(double eps, double g0, double rho, double e)
+{
+    return rho * eps * (1.0 + 2.0 * (1.0 + e) * eps * g0);
+}
+
+static inline double lun_dc(double eps, double g0, double g0p, double rho, double e)
+{
+    return rho * (1.0 + eps * (1.0 + e) * (4.0 * g0 + 2.0 * g0p * eps));
+}
+
+static inline double sro_c(double eps, double g0, double rho, double e)
+{
+    return 2.0 * rho * (1.0 + e) * (eps * eps) * g0;
+}
+
+static inline double sro_dc(double eps, double g0, double g0p, double rho, double e)
+{
+    return rho * eps * (1.0 + e) * (4.0 * g0 + 2.0 * g0p * eps);
 }
 
 /* per-cell part; the scalar parameters are checked by the caller */
@@ -28,14 +51,14 @@ static int pressure_eval(ktc_pressure_model m, double eps, double g0, double g0p
     double c, dc = 0.0;
     switch (m) {
     case KTC_PRESSURE_LUN:
-        c = rho * eps * (1.0 + 2.0 * (1.0 + e) * eps * g0);
+        c = lun_c(eps, g0, rho, e);
         if (dcoeff)
-            dc = rho * (1.0 + eps * (1.0 + e) * (4.0 * g0 + 2.0 * g0p * eps));
+            dc = lun_dc(eps, g0, g0p, rho, e);
         break;
     case KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN:
-        c = 2.0 * rho * (1.0 + e) * (eps * eps) * g0;
+        c = sro_c(eps, g0, rho, e);
         if (dcoeff)
-            dc = rho * eps * (1.0 + e) * (4.0 * g0 + 2.0 * g0p * eps);
+            dc = sro_dc(eps, g0, g0p, rho, e);
         break;
     default:
         return KTC_EMODEL;
@@ -55,6 +78,28 @@ int ktc_pressure_coeff(ktc_pressure_model m, double eps, double g0, double g0p, 
     return st ? st : pressure_eval(m, eps, g0, g0p, rho_s, e, coeff, dcoeff);
 }
 
+/* arithmetic loops of the array form (inputs already in the domain) */
+static void pressure_loops(ktc_pressure_model m, size_t n, const double *eps,
+                           const double *g0, const double *g0p, double rho,
+                           double e, double *coeff, double *dcoeff)
+{
+    if (m == KTC_PRESSURE_LUN) {
+        if (coeff)
+            for (size_t i = 0; i < n; ++i)
+                coeff[i] = lun_c(eps[i], g0[i], rho, e);
+        if (dcoeff)
+            for (size_t i = 0; i < n; ++i)
+                dcoeff[i] = lun_dc(eps[i], g0[i], g0p[i], rho, e);
+    } else {
+        if (coeff)
+            for (size_t i = 0; i < n; ++i)
+                coeff[i] = sro_c(eps[i], g0[i], rho, e);
+        if (dcoeff)
+            for (size_t i = 0; i < n; ++i)
+                dcoeff[i] = sro_dc(eps[i], g0[i], g0p[i], rho, e);
+    }
+}
+
 int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
                              const double *g0p, double rho_s, double e, double *coeff,
                              double *dcoeff, size_t *ibad)
@@ -63,60 +108,13 @@ int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, 
     if (st0)
         return ktc_array_fail(st0, 0, ibad);
     KTC_REQUIRE(n == 0 || (eps && g0 && (g0p || !dcoeff)), KTC_EARG);
-    /* fast path: the same expressions as pressure_eval without per-cell
-     * branches; any invalid input or non-finite result sends the call to the
-     * checked loop below, which finds the status and the first bad index.
-     * Invalid cells are evaluated at safe stand-in values and the comparisons
-     * are the quiet ones, so no floating-point exception is raised. */
-    if (m == KTC_PRESSURE_LUN && coeff && !dcoeff) {
-        int ok = 1;
-        for (size_t i = 0; i < n; ++i) {
-            const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], 1.0) &&
-                              isgreaterequal(g0[i], 1.0) && isless(g0[i], INFINITY);
-            const double a = valid ? eps[i] : 0.0, g = valid ? g0[i] : 1.0;
-            const double c = rho_s * a * (1.0 + 2.0 * (1.0 + e) * a * g);
-            coeff[i] = c;
-            ok &= valid & isless(c, INFINITY);
-        }
-        if (ok)
-            return KTC_OK;
-    } else if (m == KTC_PRESSURE_LUN && dcoeff && !coeff) {
-        int ok = 1;
-        for (size_t i = 0; i < n; ++i) {
-            const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], 1.0) &&
-                              isgreaterequal(g0[i], 1.0) && isless(g0[i], INFINITY) &&
-                              isgreaterequal(g0p[i], 0.0) && isless(g0p[i], INFINITY);
-            const double a = valid ? eps[i] : 0.0, g = valid ? g0[i] : 1.0, gp = valid ? g0p[i] : 0.0;
-            const double dc = rho_s * (1.0 + a * (1.0 + e) * (4.0 * g + 2.0 * gp * a));
-            dcoeff[i] = dc;
-            ok &= valid & isless(dc, INFINITY);
-        }
-        if (ok)
-            return KTC_OK;
-    } else if (m == KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN && coeff && !dcoeff) {
-        int ok = 1;
-        for (size_t i = 0; i < n; ++i) {
-            const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], 1.0) &&
-                              isgreaterequal(g0[i], 1.0) && isless(g0[i], INFINITY);
-            const double a = valid ? eps[i] : 0.0, g = valid ? g0[i] : 1.0;
-            const double c = 2.0 * rho_s * (1.0 + e) * (a * a) * g;
-            coeff[i] = c;
-            ok &= valid & isless(c, INFINITY);
-        }
-        if (ok)
-            return KTC_OK;
-    } else if (m == KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN && dcoeff && !coeff) {
-        int ok = 1;
-        for (size_t i = 0; i < n; ++i) {
-            const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], 1.0) &&
-                              isgreaterequal(g0[i], 1.0) && isless(g0[i], INFINITY) &&
-                              isgreaterequal(g0p[i], 0.0) && isless(g0p[i], INFINITY);
-            const double a = valid ? eps[i] : 0.0, g = valid ? g0[i] : 1.0, gp = valid ? g0p[i] : 0.0;
-            const double dc = rho_s * a * (1.0 + e) * (4.0 * g + 2.0 * gp * a);
-            dcoeff[i] = dc;
-            ok &= valid & isless(dc, INFINITY);
-        }
-        if (ok)
+    /* pass 1: the domain, branch-free (kernels.h); pass 2: the formulas and the
+     * results' finiteness; pass 3, only if either found something: the
+     * checked loop, which finds the status and the first bad index */
+    if (!ktc_any_outside(eps, n, 0.0, 1.0) && !ktc_any_outside(g0, n, 1.0, INFINITY) &&
+        !(dcoeff && ktc_any_outside(g0p, n, 0.0, INFINITY))) {
+        pressure_loops(m, n, eps, g0, g0p, rho_s, e, coeff, dcoeff);
+        if (!(coeff && ktc_any_nonfinite(coeff, n)) && !(dcoeff && ktc_any_nonfinite(dcoeff, n)))
             return KTC_OK;
     }
     for (size_t i = 0; i < n; ++i) {

@@ -2,6 +2,7 @@
 #include <string.h>
 #include "ktc/radial.h"
 #include "internal.h"
+#include "kernels.h"
 
 void ktc_radial_params_default(ktc_radial_params *p)
 {
@@ -31,45 +32,75 @@ int ktc_radial_params_check(const ktc_radial_params *p)
     return KTC_EMODEL;
 }
 
+/* The formulas, shared by the scalar and the array forms (bit-identical
+ * results). Operation order as OpenFOAM v1912 writes them; min and max as
+ * OpenFOAM's scalar min/max ((a < b) ? a : b), which equal fmin/fmax for the
+ * non-NaN inputs they get. */
+static inline double ls_g0(double eps, double am)
+{
+    return pow(1.0 - eps / am, -2.5 * am);
+}
+
+static inline double ls_dg0(double eps, double am)
+{
+    return 2.5 * pow(1.0 - eps / am, -2.5 * am - 1);
+}
+
+static inline double cs_g0(double eps)
+{
+    const double s = 1.0 - eps;
+    return 1.0 / s + 3.0 * eps / (2.0 * (s * s)) + (eps * eps) / (2.0 * (s * s * s));
+}
+
+static inline double cs_dg0(double eps)
+{
+    const double s = 1.0 - eps;
+    return 2.5 / (s * s) + 4.0 * eps / (s * s * s) + 1.5 * (eps * eps) / ((s * s) * (s * s));
+}
+
+static inline double sj_g0(double eps, double amf, double am)
+{
+    return 1.0 / (1.0 - cbrt((eps < amf ? eps : amf) / am));
+}
+
+static inline double sj_dg0(double eps, double amf, double am)
+{
+    const double lo = eps > 1e-3 ? eps : 1e-3;
+    const double x = cbrt((lo < amf ? lo : amf) / am);
+    const double t = x - x * x;
+    return (1.0 / (3 * am)) / (t * t);
+}
+
 static int radial_eval(const ktc_radial_params *p, double eps, double *g0, double *dg0)
 {
     KTC_FINITE(eps);
     KTC_REQUIRE(eps >= 0.0, KTC_EEPS);
-    const double am = p->eps_max;
+    const double am = p->eps_max, amf = p->eps_min_friction;
     double g = 0.0, gp = 0.0;
     switch (p->model) {
     /* each output is computed only when it is asked for (array calls for g0
      * alone are the common case in the OpenFOAM shim) */
     case KTC_RADIAL_LUN_SAVAGE:
-    case KTC_RADIAL_FOAM_LUN_SAVAGE: {
+    case KTC_RADIAL_FOAM_LUN_SAVAGE:
         KTC_REQUIRE(eps < am, KTC_EEPS);
-        const double base = 1.0 - eps / am;
         if (g0)
-            g = pow(base, -2.5 * am);
+            g = ls_g0(eps, am);
         if (dg0)
-            gp = 2.5 * pow(base, -2.5 * am - 1);
+            gp = ls_dg0(eps, am);
         break;
-    }
-    case KTC_RADIAL_FOAM_CARNAHAN_STARLING: {
+    case KTC_RADIAL_FOAM_CARNAHAN_STARLING:
         KTC_REQUIRE(eps < 1.0, KTC_EEPS);
-        const double s = 1.0 - eps;
         if (g0)
-            g = 1.0 / s + 3.0 * eps / (2.0 * (s * s)) + (eps * eps) / (2.0 * (s * s * s));
+            g = cs_g0(eps);
         if (dg0)
-            gp = 2.5 / (s * s) + 4.0 * eps / (s * s * s) + 1.5 * (eps * eps) / ((s * s) * (s * s));
+            gp = cs_dg0(eps);
         break;
-    }
-    case KTC_RADIAL_FOAM_SINCLAIR_JACKSON: {
-        const double amf = p->eps_min_friction;
+    case KTC_RADIAL_FOAM_SINCLAIR_JACKSON:
         if (g0)
-            g = 1.0 / (1.0 - cbrt(fmin(eps, amf) / am));
-        if (dg0) {
-            const double x = cbrt(fmin(fmax(eps, 1e-3), amf) / am);
-            const double t = x - x * x;
-            gp = (1.0 / (3 * am)) / (t * t);
-        }
+            g = sj_g0(eps, amf, am);
+        if (dg0)
+            gp = sj_dg0(eps, amf, am);
         break;
-    }
     default:
         return KTC_EMODEL;
     }
@@ -88,6 +119,48 @@ int ktc_radial_g0(const ktc_radial_params *p, double eps, double *g0, double *dg
     return radial_eval(p, eps, g0, dg0);
 }
 
+/* Arithmetic loops of the array form (inputs already in the domain). One
+ * loop per output and model, so that each is a plain vectorisable loop. */
+static void radial_loops(const ktc_radial_params *p, size_t n, const double *eps,
+                         double *g0, double *dg0)
+{
+    const double am = p->eps_max, amf = p->eps_min_friction;
+    switch (p->model) {
+    case KTC_RADIAL_LUN_SAVAGE:
+    case KTC_RADIAL_FOAM_LUN_SAVAGE:
+        if (g0)
+            for (size_t i = 0; i < n; ++i)
+                g0[i] = ls_g0(eps[i], am);
+        if (dg0)
+            for (size_t i = 0; i < n; ++i)
+                dg0[i] = ls_dg0(eps[i], am);
+        break;
+    case KTC_RADIAL_FOAM_CARNAHAN_STARLING:
+        if (g0)
+            for (size_t i = 0; i < n; ++i)
+                g0[i] = cs_g0(eps[i]);
+        if (dg0)
+            for (size_t i = 0; i < n; ++i)
+                dg0[i] = cs_dg0(eps[i]);
+        break;
+    case KTC_RADIAL_FOAM_SINCLAIR_JACKSON: {
+        /* above eps_min_friction (g0, g0') and below 1e-3 (g0') the value is
+         * frozen: computed once, the same expression, so the same bits */
+        if (g0) {
+            const double gf = sj_g0(amf, amf, am);
+            for (size_t i = 0; i < n; ++i)
+                g0[i] = eps[i] < amf ? sj_g0(eps[i], amf, am) : gf;
+        }
+        if (dg0) {
+            const double gpf = sj_dg0(amf, amf, am), gpl = sj_dg0(1e-3, amf, am);
+            for (size_t i = 0; i < n; ++i)
+                dg0[i] = eps[i] >= amf ? gpf : eps[i] <= 1e-3 ? gpl : sj_dg0(eps[i], amf, am);
+        }
+        break;
+    }
+    }
+}
+
 int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
                         double *g0, double *dg0, size_t *ibad)
 {
@@ -95,61 +168,17 @@ int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
     if (st)
         return ktc_array_fail(st, 0, ibad);
     KTC_REQUIRE(n == 0 || eps != NULL, KTC_EARG);
-    /* fast path for one output (the OpenFOAM shim's calls): the same
-     * expressions as radial_eval without per-cell branches; any invalid input
-     * or non-finite result falls back to the checked loop, which reports the
-     * status and the first bad index */
-    if ((g0 == NULL) != (dg0 == NULL)) {
-        /* Invalid cells are evaluated at a safe stand-in value and flagged, and
-         * all comparisons are the quiet ones: no floating-point exception is
-         * raised (OpenFOAM traps FE_INVALID). */
-        const double am = p->eps_max, amf = p->eps_min_friction;
-        double *out = g0 ? g0 : dg0;
-        int ok = 1;
-        switch (p->model) {
-        case KTC_RADIAL_LUN_SAVAGE:
-        case KTC_RADIAL_FOAM_LUN_SAVAGE:
-            for (size_t i = 0; i < n; ++i) {
-                const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], am);
-                const double base = valid ? 1.0 - eps[i] / am : 1.0;
-                const double v = g0 ? pow(base, -2.5 * am) : 2.5 * pow(base, -2.5 * am - 1);
-                out[i] = v;
-                ok &= valid & isless(v, INFINITY);
-            }
-            break;
-        case KTC_RADIAL_FOAM_CARNAHAN_STARLING:
-            for (size_t i = 0; i < n; ++i) {
-                const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], 1.0);
-                const double a = valid ? eps[i] : 0.0, sm = 1.0 - a;
-                const double v = g0 ? 1.0 / sm + 3.0 * a / (2.0 * (sm * sm)) + (a * a) / (2.0 * (sm * sm * sm))
-                                    : 2.5 / (sm * sm) + 4.0 * a / (sm * sm * sm) +
-                                          1.5 * (a * a) / ((sm * sm) * (sm * sm));
-                out[i] = v;
-                ok &= valid & isless(v, INFINITY);
-            }
-            break;
-        case KTC_RADIAL_FOAM_SINCLAIR_JACKSON:
-            for (size_t i = 0; i < n; ++i) {
-                const int valid = isgreaterequal(eps[i], 0.0) && isless(eps[i], INFINITY);
-                const double a = valid ? eps[i] : 0.0;
-                double v;
-                if (g0) {
-                    v = 1.0 / (1.0 - cbrt(fmin(a, amf) / am));
-                } else {
-                    const double x = cbrt(fmin(fmax(a, 1e-3), amf) / am);
-                    const double t = x - x * x;
-                    v = (1.0 / (3 * am)) / (t * t);
-                }
-                out[i] = v;
-                ok &= valid & isless(v, INFINITY);
-            }
-            break;
-        default:
-            ok = 0;
-        }
-        if (ok)
+    /* pass 1: the domain of eps, one branch-free pass (see kernels.h) */
+    const double hi = p->model == KTC_RADIAL_FOAM_CARNAHAN_STARLING ? 1.0
+                      : p->model == KTC_RADIAL_FOAM_SINCLAIR_JACKSON ? INFINITY
+                                                                      : p->eps_max;
+    if (!ktc_any_outside(eps, n, 0.0, hi)) {
+        /* pass 2: the formulas, then the results' finiteness */
+        radial_loops(p, n, eps, g0, dg0);
+        if (!(g0 && ktc_any_nonfinite(g0, n)) && !(dg0 && ktc_any_nonfinite(dg0, n)))
             return KTC_OK;
     }
+    /* pass 3: the checked loop finds the status and the first bad cell */
     for (size_t i = 0; i < n; ++i) {
         st = radial_eval(p, eps[i], g0 ? g0 + i : NULL, dg0 ? dg0 + i : NULL);
         if (st)

@@ -4,6 +4,7 @@
 #include <string.h>
 #include "ktc/transport.h"
 #include "internal.h"
+#include "kernels.h"
 
 void ktc_pl_params_default(ktc_pl_params *p)
 {
@@ -175,48 +176,121 @@ static inline int foam_cell(double eps, double T, double g0)
     return KTC_OK;
 }
 
-static double hs_lamda(double d, double a, double L)
+/* The formulas, shared by the scalar and the array forms (bit-identical
+ * results); operation order as OpenFOAM v1912. */
+#define KTC_FOAM_SQRT_PI sqrt(KTC_PI)
+
+static inline double hs_lamda(double d, double a, double L)
 {
     return 1.0 + d / (6.0 * sqrt(2.0) * (a + 1.0e-5)) / L;
 }
 
+static inline double nu_gidaspow(double a, double T, double g0, double d, double e)
+{
+    const double sqrtPi = KTC_FOAM_SQRT_PI;
+    return d * sqrt(T) *
+           ((4.0 / 5.0) * (a * a) * g0 * (1.0 + e) / sqrtPi +
+            (1.0 / 15.0) * sqrtPi * g0 * (1.0 + e) * (a * a) + (1.0 / 6.0) * sqrtPi * a +
+            (10.0 / 96.0) * sqrtPi / ((1.0 + e) * g0));
+}
+
+static inline double nu_syamlal(double a, double T, double g0, double d, double e)
+{
+    const double sqrtPi = KTC_FOAM_SQRT_PI;
+    return d * sqrt(T) *
+           ((4.0 / 5.0) * (a * a) * g0 * (1.0 + e) / sqrtPi +
+            (1.0 / 15.0) * sqrtPi * g0 * (1.0 + e) * (3.0 * e - 1.0) * (a * a) / (3.0 - e) +
+            (1.0 / 6.0) * a * sqrtPi / (3.0 - e));
+}
+
+static inline double nu_hrenya_sinclair(double L, double a, double T, double g0, double d,
+                                        double e)
+{
+    const double sqrtPi = KTC_FOAM_SQRT_PI;
+    const double lamda = hs_lamda(d, a, L);
+    return d * sqrt(T) *
+           ((4.0 / 5.0) * (a * a) * g0 * (1.0 + e) / sqrtPi +
+            (1.0 / 15.0) * sqrtPi * g0 * (1.0 + e) * (3.0 * e - 1) * (a * a) / (3.0 - e) +
+            (1.0 / 6.0) * sqrtPi * a * (0.5 * lamda + 0.25 * (3.0 * e - 1.0)) /
+                (0.5 * (3.0 - e) * lamda) +
+            (10 / 96.0) * sqrtPi / ((1.0 + e) * 0.5 * (3.0 - e) * g0 * lamda));
+}
+
+static inline double kappa_gidaspow(double a, double T, double g0, double rho, double d,
+                                    double e)
+{
+    const double sqrtPi = KTC_FOAM_SQRT_PI;
+    return rho * d * sqrt(T) *
+           (2.0 * (a * a) * g0 * (1.0 + e) / sqrtPi +
+            (9.0 / 8.0) * sqrtPi * g0 * 0.5 * (1.0 + e) * (a * a) + (15.0 / 16.0) * sqrtPi * a +
+            (25.0 / 64.0) * sqrtPi / ((1.0 + e) * g0));
+}
+
+static inline double kappa_syamlal(double a, double T, double g0, double rho, double d,
+                                   double e)
+{
+    const double sqrtPi = KTC_FOAM_SQRT_PI;
+    const double E = (49.0 / 16.0 - 33.0 * e / 16.0);
+    return rho * d * sqrt(T) *
+           (2.0 * (a * a) * g0 * (1.0 + e) / sqrtPi +
+            (9.0 / 8.0) * sqrtPi * g0 * 0.25 * ((1.0 + e) * (1.0 + e)) * (2.0 * e - 1.0) *
+                (a * a) / E +
+            (15.0 / 32.0) * sqrtPi * a / E);
+}
+
+static inline double kappa_hrenya_sinclair(double L, double a, double T, double g0, double rho,
+                                           double d, double e)
+{
+    const double sqrtPi = KTC_FOAM_SQRT_PI;
+    const double E = (49.0 / 16.0 - 33.0 * e / 16.0);
+    const double lamda = hs_lamda(d, a, L);
+    return rho * d * sqrt(T) *
+           (2.0 * (a * a) * g0 * (1.0 + e) / sqrtPi +
+            (9.0 / 8.0) * sqrtPi * g0 * 0.25 * ((1.0 + e) * (1.0 + e)) * (2.0 * e - 1.0) *
+                (a * a) / E +
+            (15.0 / 16.0) * sqrtPi * a * (0.5 * (e * e) + 0.25 * e - 0.75 + lamda) /
+                (E * lamda) +
+            (25.0 / 64.0) * sqrtPi / ((1.0 + e) * E * lamda * g0));
+}
+
+static inline double foam_nu(ktc_foam_transport_model m, double L, double a, double T,
+                             double g0, double d, double e)
+{
+    switch (m) {
+    case KTC_FOAM_TRANSPORT_GIDASPOW:
+        return nu_gidaspow(a, T, g0, d, e);
+    case KTC_FOAM_TRANSPORT_SYAMLAL:
+        return nu_syamlal(a, T, g0, d, e);
+    case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR:
+        return nu_hrenya_sinclair(L, a, T, g0, d, e);
+    default: /* KTC_FOAM_TRANSPORT_NONE */
+        return 0.0;
+    }
+}
+
+static inline double foam_kappa(ktc_foam_transport_model m, double L, double a, double T,
+                                double g0, double rho, double d, double e)
+{
+    switch (m) {
+    case KTC_FOAM_TRANSPORT_GIDASPOW:
+        return kappa_gidaspow(a, T, g0, rho, d, e);
+    case KTC_FOAM_TRANSPORT_SYAMLAL:
+        return kappa_syamlal(a, T, g0, rho, d, e);
+    case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR:
+        return kappa_hrenya_sinclair(L, a, T, g0, rho, d, e);
+    default: /* KTC_FOAM_TRANSPORT_NONE */
+        return 0.0;
+    }
+}
+
+/* the model is checked by foam_params before either is called */
 static int foam_nu_eval(ktc_foam_transport_model m, double L, double a, double T, double g0,
                         double d, double e, double *nu)
 {
     int st = foam_cell(a, T, g0);
     if (st)
         return st;
-    const double sqrtPi = sqrt(KTC_PI);
-    double v;
-    switch (m) {
-    case KTC_FOAM_TRANSPORT_NONE:
-        v = 0.0;
-        break;
-    case KTC_FOAM_TRANSPORT_GIDASPOW:
-        v = d * sqrt(T) *
-            ((4.0 / 5.0) * (a * a) * g0 * (1.0 + e) / sqrtPi +
-             (1.0 / 15.0) * sqrtPi * g0 * (1.0 + e) * (a * a) + (1.0 / 6.0) * sqrtPi * a +
-             (10.0 / 96.0) * sqrtPi / ((1.0 + e) * g0));
-        break;
-    case KTC_FOAM_TRANSPORT_SYAMLAL:
-        v = d * sqrt(T) *
-            ((4.0 / 5.0) * (a * a) * g0 * (1.0 + e) / sqrtPi +
-             (1.0 / 15.0) * sqrtPi * g0 * (1.0 + e) * (3.0 * e - 1.0) * (a * a) / (3.0 - e) +
-             (1.0 / 6.0) * a * sqrtPi / (3.0 - e));
-        break;
-    case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR: {
-        const double lamda = hs_lamda(d, a, L);
-        v = d * sqrt(T) *
-            ((4.0 / 5.0) * (a * a) * g0 * (1.0 + e) / sqrtPi +
-             (1.0 / 15.0) * sqrtPi * g0 * (1.0 + e) * (3.0 * e - 1) * (a * a) / (3.0 - e) +
-             (1.0 / 6.0) * sqrtPi * a * (0.5 * lamda + 0.25 * (3.0 * e - 1.0)) /
-                 (0.5 * (3.0 - e) * lamda) +
-             (10 / 96.0) * sqrtPi / ((1.0 + e) * 0.5 * (3.0 - e) * g0 * lamda));
-        break;
-    }
-    default:
-        return KTC_EMODEL;
-    }
+    const double v = foam_nu(m, L, a, T, g0, d, e);
     KTC_RESULT(v);
     ktc_put(nu, v);
     return KTC_OK;
@@ -228,43 +302,17 @@ static int foam_kappa_eval(ktc_foam_transport_model m, double L, double a, doubl
     int st = foam_cell(a, T, g0);
     if (st)
         return st;
-    const double sqrtPi = sqrt(KTC_PI);
-    const double E = (49.0 / 16.0 - 33.0 * e / 16.0);
-    double v;
-    switch (m) {
-    case KTC_FOAM_TRANSPORT_NONE:
-        v = 0.0;
-        break;
-    case KTC_FOAM_TRANSPORT_GIDASPOW:
-        v = rho * d * sqrt(T) *
-            (2.0 * (a * a) * g0 * (1.0 + e) / sqrtPi +
-             (9.0 / 8.0) * sqrtPi * g0 * 0.5 * (1.0 + e) * (a * a) + (15.0 / 16.0) * sqrtPi * a +
-             (25.0 / 64.0) * sqrtPi / ((1.0 + e) * g0));
-        break;
-    case KTC_FOAM_TRANSPORT_SYAMLAL:
-        v = rho * d * sqrt(T) *
-            (2.0 * (a * a) * g0 * (1.0 + e) / sqrtPi +
-             (9.0 / 8.0) * sqrtPi * g0 * 0.25 * ((1.0 + e) * (1.0 + e)) * (2.0 * e - 1.0) *
-                 (a * a) / E +
-             (15.0 / 32.0) * sqrtPi * a / E);
-        break;
-    case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR: {
-        const double lamda = hs_lamda(d, a, L);
-        v = rho * d * sqrt(T) *
-            (2.0 * (a * a) * g0 * (1.0 + e) / sqrtPi +
-             (9.0 / 8.0) * sqrtPi * g0 * 0.25 * ((1.0 + e) * (1.0 + e)) * (2.0 * e - 1.0) *
-                 (a * a) / E +
-             (15.0 / 16.0) * sqrtPi * a * (0.5 * (e * e) + 0.25 * e - 0.75 + lamda) /
-                 (E * lamda) +
-             (25.0 / 64.0) * sqrtPi / ((1.0 + e) * E * lamda * g0));
-        break;
-    }
-    default:
-        return KTC_EMODEL;
-    }
+    const double v = foam_kappa(m, L, a, T, g0, rho, d, e);
     KTC_RESULT(v);
     ktc_put(kappa, v);
     return KTC_OK;
+}
+
+/* pass 1 of the array forms (kernels.h): every cell in the domain of foam_cell */
+static int foam_cells_ok(size_t n, const double *eps, const double *T, const double *g0)
+{
+    return !ktc_any_outside(eps, n, 0.0, 1.0) && !ktc_any_outside(T, n, 0.0, INFINITY) &&
+           !ktc_any_outside(g0, n, 1.0, INFINITY);
 }
 
 int ktc_foam_viscosity(ktc_foam_transport_model m, double L, double eps, double T, double g0,
@@ -282,6 +330,29 @@ int ktc_foam_viscosity_array(ktc_foam_transport_model m, double L, size_t n, con
     if (st0)
         return ktc_array_fail(st0, 0, ibad);
     KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    /* pass 1: domain; pass 2: one loop per model (the switch outside the
+     * loop) and the results' finiteness; pass 3: the checked loop */
+    if (nu && foam_cells_ok(n, eps, T, g0)) {
+        switch (m) {
+        case KTC_FOAM_TRANSPORT_GIDASPOW:
+            for (size_t i = 0; i < n; ++i)
+                nu[i] = nu_gidaspow(eps[i], T[i], g0[i], d, e);
+            break;
+        case KTC_FOAM_TRANSPORT_SYAMLAL:
+            for (size_t i = 0; i < n; ++i)
+                nu[i] = nu_syamlal(eps[i], T[i], g0[i], d, e);
+            break;
+        case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR:
+            for (size_t i = 0; i < n; ++i)
+                nu[i] = nu_hrenya_sinclair(L, eps[i], T[i], g0[i], d, e);
+            break;
+        default:
+            for (size_t i = 0; i < n; ++i)
+                nu[i] = 0.0;
+        }
+        if (!ktc_any_nonfinite(nu, n))
+            return KTC_OK;
+    }
     for (size_t i = 0; i < n; ++i) {
         int st = foam_nu_eval(m, L, eps[i], T[i], g0[i], d, e, nu ? nu + i : NULL);
         if (st)
@@ -309,6 +380,27 @@ int ktc_foam_conductivity_array(ktc_foam_transport_model m, double L, size_t n, 
     if (st0)
         return ktc_array_fail(st0, 0, ibad);
     KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    if (kappa && foam_cells_ok(n, eps, T, g0)) {
+        switch (m) {
+        case KTC_FOAM_TRANSPORT_GIDASPOW:
+            for (size_t i = 0; i < n; ++i)
+                kappa[i] = kappa_gidaspow(eps[i], T[i], g0[i], rho, d, e);
+            break;
+        case KTC_FOAM_TRANSPORT_SYAMLAL:
+            for (size_t i = 0; i < n; ++i)
+                kappa[i] = kappa_syamlal(eps[i], T[i], g0[i], rho, d, e);
+            break;
+        case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR:
+            for (size_t i = 0; i < n; ++i)
+                kappa[i] = kappa_hrenya_sinclair(L, eps[i], T[i], g0[i], rho, d, e);
+            break;
+        default:
+            for (size_t i = 0; i < n; ++i)
+                kappa[i] = 0.0;
+        }
+        if (!ktc_any_nonfinite(kappa, n))
+            return KTC_OK;
+    }
     for (size_t i = 0; i < n; ++i) {
         int st = foam_kappa_eval(m, L, eps[i], T[i], g0[i], rho, d, e, kappa ? kappa + i : NULL);
         if (st)
