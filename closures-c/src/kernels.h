@@ -21,6 +21,10 @@
 #include <stdint.h>
 #include <string.h>
 
+/* The loops below are written so that GCC vectorises them at -O2 with
+ * -fvect-cost-model=dynamic (closures-c/Makefile): 64-bit integer lanes
+ * beside the double lanes, no early exit. */
+
 /* bit pattern of a double */
 static inline uint64_t ktc_bits(double x)
 {
@@ -29,33 +33,61 @@ static inline uint64_t ktc_bits(double x)
     return u;
 }
 
-/* Nonzero if some x[i] may lie outside [lo, hi); 0 means every x[i] is in it
- * (so none is NaN, and none is inf unless hi is). Requires 0 <= lo < hi <= inf.
- * For non-negative doubles the order of the bit patterns is the order of the
- * values (NaNs with the sign bit clear sort above +inf; everything with the
- * sign bit set sorts above them). With a = bits(x) - bits(lo) and
- * D = bits(hi) - bits(lo) < 2^63, x is in [lo, hi) exactly when a < D, i.e.
- * when a - D has the top bit set and a has it clear. (-0.0 is rejected here:
- * the checked loop accepts it.) */
-static inline int ktc_any_outside(const double *restrict x, size_t n, double lo, double hi)
+/* Domain check of one value against [lo, hi), 0 <= lo < hi <= inf, in the
+ * bit patterns: for non-negative doubles the order of the bit patterns is the
+ * order of the values (NaNs with the sign bit clear sort above +inf,
+ * everything with the sign bit set sorts above them). With
+ * a = bits(x) - bits(lo) and D = bits(hi) - bits(lo) < 2^63, x is in
+ * [lo, hi) exactly when a < D, i.e. when a - D has the top bit set and a has
+ * it clear: the top bit of the returned word is set when x is outside (or
+ * is -0.0, which the checked loop accepts). No floating-point operation, so
+ * no exception whatever x is. */
+typedef struct ktc_range {
+    uint64_t L, D;
+} ktc_range;
+
+static inline ktc_range ktc_range_of(double lo, double hi)
 {
-    const uint64_t L = ktc_bits(lo), D = ktc_bits(hi) - L;
-    uint64_t bad = 0;
-    for (size_t i = 0; i < n; ++i) {
-        const uint64_t a = ktc_bits(x[i]) - L;
-        bad |= ~(a - D) | a;
-    }
-    return (int)(bad >> 63);
+    const ktc_range r = {ktc_bits(lo), ktc_bits(hi) - ktc_bits(lo)};
+    return r;
 }
 
-/* Nonzero if some x[i] is NaN or +-inf: the exponent field is all ones
- * exactly when adding one to it carries into the sign bit. */
-static inline int ktc_any_nonfinite(const double *restrict x, size_t n)
+static inline uint64_t ktc_outside(double x, ktc_range r)
+{
+    const uint64_t a = ktc_bits(x) - r.L;
+    return ~(a - r.D) | a;
+}
+
+/* Top bit set when v is NaN or +-inf: the exponent field is all ones exactly
+ * when adding one to it carries into the sign bit. */
+static inline uint64_t ktc_nonfinite(double v)
+{
+    return (ktc_bits(v) & 0x7FF0000000000000u) + 0x0010000000000000u;
+}
+
+/* whether an accumulated word (OR of the above) flags anything */
+static inline int ktc_flagged(uint64_t acc)
+{
+    return (int)(acc >> 63);
+}
+
+/* Nonzero if some x[i] may lie outside [lo, hi); 0 means every x[i] is in it. */
+static inline int ktc_any_outside(const double *x, size_t n, double lo, double hi)
+{
+    const ktc_range r = ktc_range_of(lo, hi);
+    uint64_t bad = 0;
+    for (size_t i = 0; i < n; ++i)
+        bad |= ktc_outside(x[i], r);
+    return ktc_flagged(bad);
+}
+
+/* Nonzero if some x[i] is NaN or +-inf. */
+static inline int ktc_any_nonfinite(const double *x, size_t n)
 {
     uint64_t bad = 0;
     for (size_t i = 0; i < n; ++i)
-        bad |= (ktc_bits(x[i]) & 0x7FF0000000000000u) + 0x0010000000000000u;
-    return (int)(bad >> 63);
+        bad |= ktc_nonfinite(x[i]);
+    return ktc_flagged(bad);
 }
 
 #endif

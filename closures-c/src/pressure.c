@@ -78,26 +78,56 @@ int ktc_pressure_coeff(ktc_pressure_model m, double eps, double g0, double g0p, 
     return st ? st : pressure_eval(m, eps, g0, g0p, rho_s, e, coeff, dcoeff);
 }
 
-/* arithmetic loops of the array form (inputs already in the domain) */
-static void pressure_loops(ktc_pressure_model m, size_t n, const double *eps,
-                           const double *g0, const double *g0p, double rho,
-                           double e, double *coeff, double *dcoeff)
+/* Arithmetic loops of the array form (inputs already in the domain); each
+ * also accumulates the finiteness check of its results (kernels.h). Returns
+ * nonzero if some result is not finite. */
+static int pressure_loops(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
+                          const double *g0p, double rho, double e, double *coeff, double *dcoeff)
 {
+    uint64_t bad = 0;
     if (m == KTC_PRESSURE_LUN) {
         if (coeff)
-            for (size_t i = 0; i < n; ++i)
-                coeff[i] = lun_c(eps[i], g0[i], rho, e);
+            for (size_t i = 0; i < n; ++i) {
+                const double v = lun_c(eps[i], g0[i], rho, e);
+                coeff[i] = v;
+                bad |= ktc_nonfinite(v);
+            }
         if (dcoeff)
-            for (size_t i = 0; i < n; ++i)
-                dcoeff[i] = lun_dc(eps[i], g0[i], g0p[i], rho, e);
+            for (size_t i = 0; i < n; ++i) {
+                const double v = lun_dc(eps[i], g0[i], g0p[i], rho, e);
+                dcoeff[i] = v;
+                bad |= ktc_nonfinite(v);
+            }
     } else {
         if (coeff)
-            for (size_t i = 0; i < n; ++i)
-                coeff[i] = sro_c(eps[i], g0[i], rho, e);
+            for (size_t i = 0; i < n; ++i) {
+                const double v = sro_c(eps[i], g0[i], rho, e);
+                coeff[i] = v;
+                bad |= ktc_nonfinite(v);
+            }
         if (dcoeff)
-            for (size_t i = 0; i < n; ++i)
-                dcoeff[i] = sro_dc(eps[i], g0[i], g0p[i], rho, e);
+            for (size_t i = 0; i < n; ++i) {
+                const double v = sro_dc(eps[i], g0[i], g0p[i], rho, e);
+                dcoeff[i] = v;
+                bad |= ktc_nonfinite(v);
+            }
     }
+    return ktc_flagged(bad);
+}
+
+/* pass 1: the domain of every input cell, in one pass */
+static int pressure_inputs_bad(size_t n, const double *eps, const double *g0, const double *g0p)
+{
+    const ktc_range re = ktc_range_of(0.0, 1.0), rg = ktc_range_of(1.0, INFINITY),
+                    rp = ktc_range_of(0.0, INFINITY);
+    uint64_t bad = 0;
+    if (g0p)
+        for (size_t i = 0; i < n; ++i)
+            bad |= ktc_outside(eps[i], re) | ktc_outside(g0[i], rg) | ktc_outside(g0p[i], rp);
+    else
+        for (size_t i = 0; i < n; ++i)
+            bad |= ktc_outside(eps[i], re) | ktc_outside(g0[i], rg);
+    return ktc_flagged(bad);
 }
 
 int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
@@ -111,12 +141,9 @@ int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, 
     /* pass 1: the domain, branch-free (kernels.h); pass 2: the formulas and the
      * results' finiteness; pass 3, only if either found something: the
      * checked loop, which finds the status and the first bad index */
-    if (!ktc_any_outside(eps, n, 0.0, 1.0) && !ktc_any_outside(g0, n, 1.0, INFINITY) &&
-        !(dcoeff && ktc_any_outside(g0p, n, 0.0, INFINITY))) {
-        pressure_loops(m, n, eps, g0, g0p, rho_s, e, coeff, dcoeff);
-        if (!(coeff && ktc_any_nonfinite(coeff, n)) && !(dcoeff && ktc_any_nonfinite(dcoeff, n)))
-            return KTC_OK;
-    }
+    if (!pressure_inputs_bad(n, eps, g0, dcoeff ? g0p : NULL) &&
+        !pressure_loops(m, n, eps, g0, g0p, rho_s, e, coeff, dcoeff))
+        return KTC_OK;
     for (size_t i = 0; i < n; ++i) {
         int st = pressure_eval(m, eps[i], g0[i], g0p ? g0p[i] : 0.0, rho_s, e,
                                coeff ? coeff + i : NULL, dcoeff ? dcoeff + i : NULL);

@@ -120,45 +120,50 @@ int ktc_radial_g0(const ktc_radial_params *p, double eps, double *g0, double *dg
 }
 
 /* Arithmetic loops of the array form (inputs already in the domain). One
- * loop per output and model, so that each is a plain vectorisable loop. */
-static void radial_loops(const ktc_radial_params *p, size_t n, const double *eps,
+ * loop per output and model, so that each is a plain vectorisable loop; each
+ * accumulates the finiteness check of its results (kernels.h). Returns
+ * nonzero if some result is not finite. */
+#define KTC_LOOP(out, expr)                         \
+    for (size_t i = 0; i < n; ++i) {                \
+        const double v_ = (expr);                   \
+        (out)[i] = v_;                              \
+        bad |= ktc_nonfinite(v_);                   \
+    }
+
+static int radial_loops(const ktc_radial_params *p, size_t n, const double *eps,
                          double *g0, double *dg0)
 {
     const double am = p->eps_max, amf = p->eps_min_friction;
+    uint64_t bad = 0;
     switch (p->model) {
     case KTC_RADIAL_LUN_SAVAGE:
     case KTC_RADIAL_FOAM_LUN_SAVAGE:
         if (g0)
-            for (size_t i = 0; i < n; ++i)
-                g0[i] = ls_g0(eps[i], am);
+            KTC_LOOP(g0, ls_g0(eps[i], am));
         if (dg0)
-            for (size_t i = 0; i < n; ++i)
-                dg0[i] = ls_dg0(eps[i], am);
+            KTC_LOOP(dg0, ls_dg0(eps[i], am));
         break;
     case KTC_RADIAL_FOAM_CARNAHAN_STARLING:
         if (g0)
-            for (size_t i = 0; i < n; ++i)
-                g0[i] = cs_g0(eps[i]);
+            KTC_LOOP(g0, cs_g0(eps[i]));
         if (dg0)
-            for (size_t i = 0; i < n; ++i)
-                dg0[i] = cs_dg0(eps[i]);
+            KTC_LOOP(dg0, cs_dg0(eps[i]));
         break;
     case KTC_RADIAL_FOAM_SINCLAIR_JACKSON: {
         /* above eps_min_friction (g0, g0') and below 1e-3 (g0') the value is
          * frozen: computed once, the same expression, so the same bits */
         if (g0) {
             const double gf = sj_g0(amf, amf, am);
-            for (size_t i = 0; i < n; ++i)
-                g0[i] = eps[i] < amf ? sj_g0(eps[i], amf, am) : gf;
+            KTC_LOOP(g0, eps[i] < amf ? sj_g0(eps[i], amf, am) : gf);
         }
         if (dg0) {
             const double gpf = sj_dg0(amf, amf, am), gpl = sj_dg0(1e-3, amf, am);
-            for (size_t i = 0; i < n; ++i)
-                dg0[i] = eps[i] >= amf ? gpf : eps[i] <= 1e-3 ? gpl : sj_dg0(eps[i], amf, am);
+            KTC_LOOP(dg0, eps[i] >= amf ? gpf : eps[i] <= 1e-3 ? gpl : sj_dg0(eps[i], amf, am));
         }
         break;
     }
     }
+    return ktc_flagged(bad);
 }
 
 int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
@@ -174,8 +179,7 @@ int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
                                                                       : p->eps_max;
     if (!ktc_any_outside(eps, n, 0.0, hi)) {
         /* pass 2: the formulas, then the results' finiteness */
-        radial_loops(p, n, eps, g0, dg0);
-        if (!(g0 && ktc_any_nonfinite(g0, n)) && !(dg0 && ktc_any_nonfinite(dg0, n)))
+        if (!radial_loops(p, n, eps, g0, dg0))
             return KTC_OK;
     }
     /* pass 3: the checked loop finds the status and the first bad cell */

@@ -311,9 +311,21 @@ static int foam_kappa_eval(ktc_foam_transport_model m, double L, double a, doubl
 /* pass 1 of the array forms (kernels.h): every cell in the domain of foam_cell */
 static int foam_cells_ok(size_t n, const double *eps, const double *T, const double *g0)
 {
-    return !ktc_any_outside(eps, n, 0.0, 1.0) && !ktc_any_outside(T, n, 0.0, INFINITY) &&
-           !ktc_any_outside(g0, n, 1.0, INFINITY);
+    const ktc_range re = ktc_range_of(0.0, 1.0), rT = ktc_range_of(0.0, INFINITY),
+                    rg = ktc_range_of(1.0, INFINITY);
+    uint64_t bad = 0;
+    for (size_t i = 0; i < n; ++i)
+        bad |= ktc_outside(eps[i], re) | ktc_outside(T[i], rT) | ktc_outside(g0[i], rg);
+    return !ktc_flagged(bad);
 }
+
+/* the arithmetic loops with the finiteness check of the results (kernels.h) */
+#define KTC_LOOP(out, expr)                         \
+    for (size_t i = 0; i < n; ++i) {                \
+        const double v_ = (expr);                   \
+        (out)[i] = v_;                              \
+        bad |= ktc_nonfinite(v_);                   \
+    }
 
 int ktc_foam_viscosity(ktc_foam_transport_model m, double L, double eps, double T, double g0,
                        double d, double e, double *nu)
@@ -333,24 +345,21 @@ int ktc_foam_viscosity_array(ktc_foam_transport_model m, double L, size_t n, con
     /* pass 1: domain; pass 2: one loop per model (the switch outside the
      * loop) and the results' finiteness; pass 3: the checked loop */
     if (nu && foam_cells_ok(n, eps, T, g0)) {
+        uint64_t bad = 0;
         switch (m) {
         case KTC_FOAM_TRANSPORT_GIDASPOW:
-            for (size_t i = 0; i < n; ++i)
-                nu[i] = nu_gidaspow(eps[i], T[i], g0[i], d, e);
+            KTC_LOOP(nu, nu_gidaspow(eps[i], T[i], g0[i], d, e));
             break;
         case KTC_FOAM_TRANSPORT_SYAMLAL:
-            for (size_t i = 0; i < n; ++i)
-                nu[i] = nu_syamlal(eps[i], T[i], g0[i], d, e);
+            KTC_LOOP(nu, nu_syamlal(eps[i], T[i], g0[i], d, e));
             break;
         case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR:
-            for (size_t i = 0; i < n; ++i)
-                nu[i] = nu_hrenya_sinclair(L, eps[i], T[i], g0[i], d, e);
+            KTC_LOOP(nu, nu_hrenya_sinclair(L, eps[i], T[i], g0[i], d, e));
             break;
         default:
-            for (size_t i = 0; i < n; ++i)
-                nu[i] = 0.0;
+            KTC_LOOP(nu, 0.0);
         }
-        if (!ktc_any_nonfinite(nu, n))
+        if (!ktc_flagged(bad))
             return KTC_OK;
     }
     for (size_t i = 0; i < n; ++i) {
@@ -381,24 +390,21 @@ int ktc_foam_conductivity_array(ktc_foam_transport_model m, double L, size_t n, 
         return ktc_array_fail(st0, 0, ibad);
     KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
     if (kappa && foam_cells_ok(n, eps, T, g0)) {
+        uint64_t bad = 0;
         switch (m) {
         case KTC_FOAM_TRANSPORT_GIDASPOW:
-            for (size_t i = 0; i < n; ++i)
-                kappa[i] = kappa_gidaspow(eps[i], T[i], g0[i], rho, d, e);
+            KTC_LOOP(kappa, kappa_gidaspow(eps[i], T[i], g0[i], rho, d, e));
             break;
         case KTC_FOAM_TRANSPORT_SYAMLAL:
-            for (size_t i = 0; i < n; ++i)
-                kappa[i] = kappa_syamlal(eps[i], T[i], g0[i], rho, d, e);
+            KTC_LOOP(kappa, kappa_syamlal(eps[i], T[i], g0[i], rho, d, e));
             break;
         case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR:
-            for (size_t i = 0; i < n; ++i)
-                kappa[i] = kappa_hrenya_sinclair(L, eps[i], T[i], g0[i], rho, d, e);
+            KTC_LOOP(kappa, kappa_hrenya_sinclair(L, eps[i], T[i], g0[i], rho, d, e));
             break;
         default:
-            for (size_t i = 0; i < n; ++i)
-                kappa[i] = 0.0;
+            KTC_LOOP(kappa, 0.0);
         }
-        if (!ktc_any_nonfinite(kappa, n))
+        if (!ktc_flagged(bad))
             return KTC_OK;
     }
     for (size_t i = 0; i < n; ++i) {

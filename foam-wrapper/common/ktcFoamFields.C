@@ -13,18 +13,37 @@ namespace
 
 using namespace Foam;
 
+//- Names of the inputs, built only when a status has to be reported
+typedef std::function<void(wordList& names)> nameFunction;
+
+//- True if every x[i] equals x[0] (one pass without an early exit, which
+//  the compiler vectorises; == is a quiet comparison)
+bool allEqual(const scalar* x, const label n)
+{
+    const scalar x0 = x[0];
+    bool same = true;
+    for (label i = 1; i < n; ++i)
+    {
+        same &= (x[i] == x0);
+    }
+    return same;
+}
+
+
 // One part (internal field or one patch) with raw pointers
 void evaluatePart
 (
     const word& what,
-    const word& part,
+    const std::function<word()>& part,
     const std::vector<const scalar*>& in,
-    const wordList& inNames,
     const std::vector<const scalar*>& uni,
-    const wordList& uniNames,
+    const nameFunction& names,
     const std::vector<scalar*>& out,
     const label n,
-    const ktcFoam::kernel& k
+    const ktcFoam::kernel& k,
+    std::vector<const double*>& pin,
+    std::vector<double*>& pout,
+    std::vector<double>& vuni
 )
 {
     if (n == 0) return;
@@ -33,16 +52,27 @@ void evaluatePart
     const std::size_t nUni = uni.size();
     const std::size_t nOut = out.size();
 
-    std::vector<const double*> pin(nIn);
-    std::vector<double*> pout(nOut);
-    std::vector<double> vuni(nUni);
+    pin.resize(nIn);
+    pout.resize(nOut);
+    vuni.resize(nUni);
+
+    // The usual case, every "uniform" field constant over the part: one call
+    bool allUniform = true;
+    for (std::size_t u = 0; u < nUni && allUniform; ++u)
+    {
+        allUniform = allEqual(uni[u], n);
+    }
 
     label start = 0;
     while (start < n)
     {
-        // Run over which every "uniform" field is constant
+        // Run [start, end) over which every "uniform" field is constant
         label end = start + 1;
-        if (nUni)
+        if (allUniform)
+        {
+            end = n;
+        }
+        else
         {
             while (end < n)
             {
@@ -54,10 +84,6 @@ void evaluatePart
                 if (!same) break;
                 ++end;
             }
-        }
-        else
-        {
-            end = n;
         }
 
         for (std::size_t i = 0; i < nIn; ++i) pin[i] = in[i] + start;
@@ -71,19 +97,18 @@ void evaluatePart
         if (status != KTC_OK)
         {
             const label cell = start + label(ibad);
-            wordList names(nIn + nUni);
+            wordList nm;
+            names(nm);
             scalarList values(nIn + nUni);
             for (std::size_t i = 0; i < nIn; ++i)
             {
-                names[i] = inNames[i];
                 values[i] = in[i][cell];
             }
             for (std::size_t u = 0; u < nUni; ++u)
             {
-                names[nIn + u] = uniNames[u];
                 values[nIn + u] = uni[u][cell];
             }
-            ktcFoam::fatalStatus(status, what, part, cell, names, values);
+            ktcFoam::fatalStatus(status, what, part(), cell, nm, values);
         }
 
         start = end;
@@ -163,51 +188,63 @@ void Foam::ktcFoam::evaluate
     const kernel& k
 )
 {
-    wordList inNames;
-    for (const volScalarField* f : in) inNames.append(f->name());
-    wordList uniNames;
-    for (const volScalarField* f : uniform) uniNames.append(f->name());
-
-    // Internal field: the fields' own memory
+    // Names of the inputs, only for an error message
+    const nameFunction names = [&in, &uniform](wordList& nm)
     {
-        std::vector<const scalar*> pin;
+        for (const volScalarField* f : in) nm.append(f->name());
+        for (const volScalarField* f : uniform) nm.append(f->name());
+    };
+
+    // Buffers reused by every part
+    std::vector<const scalar*> pin, puni;
+    std::vector<scalar*> pout;
+    std::vector<const double*> bin;
+    std::vector<double*> bout;
+    std::vector<double> buni;
+    pin.reserve(in.size());
+    puni.reserve(uniform.size());
+    pout.reserve(out.size());
+
+    // Internal field
+    {
         for (const volScalarField* f : in) pin.push_back(f->primitiveField().cdata());
-        std::vector<const scalar*> puni;
         for (const volScalarField* f : uniform) puni.push_back(f->primitiveField().cdata());
-        std::vector<scalar*> pout;
         label n = -1;
         for (volScalarField* f : out)
         {
             pout.push_back(f->primitiveFieldRef().data());
             n = f->primitiveField().size();
         }
-        evaluatePart(what, "cell", pin, inNames, puni, uniNames, pout, n, k);
+        evaluatePart
+        (
+            what, []{ return word("cell"); }, pin, puni, names, pout, n, k,
+            bin, bout, buni
+        );
     }
 
-    // Non-coupled patches from the inputs' patch values; coupled patches
-    // (processor, cyclic) take the neighbour cells' values afterwards, as an
-    // internal face does in a serial run
-    const label nPatches = (*out.begin())->boundaryField().size();
+    // Every non-coupled patch, with the patch values of the inputs; coupled
+    // patches get their values from the internal field below
+    const volScalarField& out0 = **out.begin();
+    const label nPatches = out0.boundaryField().size();
     bool anyCoupled = false;
     for (label patchi = 0; patchi < nPatches; ++patchi)
     {
-        if ((*out.begin())->boundaryField()[patchi].coupled())
+        if (out0.boundaryField()[patchi].coupled())
         {
             anyCoupled = true;
             continue;
         }
-
-        std::vector<const scalar*> pin;
+        pin.clear();
+        puni.clear();
+        pout.clear();
         for (const volScalarField* f : in)
         {
             pin.push_back(f->boundaryField()[patchi].cdata());
         }
-        std::vector<const scalar*> puni;
         for (const volScalarField* f : uniform)
         {
             puni.push_back(f->boundaryField()[patchi].cdata());
         }
-        std::vector<scalar*> pout;
         label n = 0;
         for (volScalarField* f : out)
         {
@@ -215,11 +252,15 @@ void Foam::ktcFoam::evaluate
             pout.push_back(pf.data());
             n = pf.size();
         }
-        const word part
+        evaluatePart
         (
-            "patch " + (*out.begin())->mesh().boundary()[patchi].name() + " face"
+            what,
+            [&out0, patchi]
+            {
+                return word("patch " + out0.mesh().boundary()[patchi].name() + " face");
+            },
+            pin, puni, names, pout, n, k, bin, bout, buni
         );
-        evaluatePart(what, part, pin, inNames, puni, uniNames, pout, n, k);
     }
 
     if (anyCoupled)
@@ -241,18 +282,12 @@ void Foam::ktcFoam::evaluateInternal
     const kernel& k
 )
 {
-    wordList inNames;
-    label i = 0;
-    for (auto it = in.begin(); it != in.end(); ++it, ++i)
+    const std::size_t nIn = in.size(), nUni = uniform.size();
+    const nameFunction names = [nIn, nUni](wordList& nm)
     {
-        inNames.append("in" + Foam::name(i));
-    }
-    wordList uniNames;
-    i = 0;
-    for (auto it = uniform.begin(); it != uniform.end(); ++it, ++i)
-    {
-        uniNames.append("param" + Foam::name(i));
-    }
+        for (std::size_t i = 0; i < nIn; ++i) nm.append("in" + Foam::name(label(i)));
+        for (std::size_t i = 0; i < nUni; ++i) nm.append("param" + Foam::name(label(i)));
+    };
 
     std::vector<const scalar*> pin;
     for (const scalarField* f : in) pin.push_back(f->cdata());
@@ -265,7 +300,13 @@ void Foam::ktcFoam::evaluateInternal
         pout.push_back(f->data());
         n = f->size();
     }
-    evaluatePart(what, "cell", pin, inNames, puni, uniNames, pout, n, k);
+    std::vector<const double*> bin;
+    std::vector<double*> bout;
+    std::vector<double> buni;
+    evaluatePart
+    (
+        what, []{ return word("cell"); }, pin, puni, names, pout, n, k, bin, bout, buni
+    );
 }
 
 
