@@ -179,6 +179,34 @@ Foam::tmp<Foam::volScalarField> Foam::ktcFoam::newField
 }
 
 
+Foam::tmp<Foam::volScalarField> Foam::ktcFoam::newResultField
+(
+    const word& name,
+    const volScalarField& ref,
+    const dimensionSet& dims
+)
+{
+    return tmp<volScalarField>
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                name,
+                ref.mesh().time().timeName(),
+                ref.mesh(),
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            ref.mesh(),
+            dims,
+            calculatedFvPatchScalarField::typeName
+        )
+    );
+}
+
+
 void Foam::ktcFoam::evaluate
 (
     const word& what,

@@ -87,6 +87,17 @@ tmp<volScalarField> newField
 );
 
 
+//- As newField, but with the values left unset (no zero fill): only for a
+//  field that ktcFoam::evaluate then fills completely (every cell, every
+//  patch face, coupled patches evaluated)
+tmp<volScalarField> newResultField
+(
+    const word& name,
+    const volScalarField& ref,
+    const dimensionSet& dims
+);
+
+
 //- FatalError for a non-OK status
 void fatalStatus
 (

@@ -44,7 +44,7 @@ Foam::kineticTheoryModels::conductivityModels::ktcFoamConductivityModel::kappa
 {
     tmp<volScalarField> tkappa
     (
-        ktcFoam::newField
+        ktcFoam::newResultField
         (
             "kappa",
             alpha1,

@@ -35,7 +35,7 @@ granularPressureCoeff
 {
     tmp<volScalarField> tc
     (
-        ktcFoam::newField("granularPressureCoeff", alpha1, rho1.dimensions())
+        ktcFoam::newResultField("granularPressureCoeff", alpha1, rho1.dimensions())
     );
 
     const ktc_pressure_model m = model_;
@@ -77,7 +77,7 @@ granularPressureCoeffPrime
 {
     tmp<volScalarField> tc
     (
-        ktcFoam::newField("granularPressureCoeffPrime", alpha1, rho1.dimensions())
+        ktcFoam::newResultField("granularPressureCoeffPrime", alpha1, rho1.dimensions())
     );
 
     const ktc_pressure_model m = model_;

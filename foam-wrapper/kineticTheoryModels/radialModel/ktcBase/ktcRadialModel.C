@@ -62,7 +62,7 @@ Foam::kineticTheoryModels::radialModels::ktcRadialModel::eval
 
     tmp<volScalarField> tres
     (
-        ktcFoam::newField(derivative ? "g0prime" : "g0", alpha, dimless)
+        ktcFoam::newResultField(derivative ? "g0prime" : "g0", alpha, dimless)
     );
 
     ktcFoam::evaluate

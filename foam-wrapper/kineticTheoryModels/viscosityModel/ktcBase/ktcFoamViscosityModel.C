@@ -44,7 +44,7 @@ Foam::kineticTheoryModels::viscosityModels::ktcFoamViscosityModel::nu
 {
     tmp<volScalarField> tnu
     (
-        ktcFoam::newField
+        ktcFoam::newResultField
         (
             "nu",
             alpha1,
