@@ -2,10 +2,42 @@
  * budgets, flux errors, regime diagnostics (riser_result, riser_profiles). */
 #include "riser_internal.h"
 
-static int cmp_double(const void *a, const void *b)
+/* the k-th smallest of a[0..n-1] (0-based; a is reordered), by quickselect:
+ * the value a sorted array would hold at k */
+static double kth_smallest(double *a, int n, int k)
 {
-    const double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
+    int lo = 0, hi = n - 1;
+    while (lo < hi) {
+        const double pivot = a[lo + (hi - lo) / 2];
+        int i = lo, j = hi;
+        while (i <= j) {
+            while (a[i] < pivot)
+                ++i;
+            while (a[j] > pivot)
+                --j;
+            if (i <= j) {
+                const double t = a[i];
+                a[i++] = a[j];
+                a[j--] = t;
+            }
+        }
+        if (k <= j)
+            hi = j;
+        else if (k >= i)
+            lo = i;
+        else
+            break;
+    }
+    return a[k];
+}
+
+static double max_of(const double *a, int n)
+{
+    double m = a[0];
+    for (int i = 1; i < n; ++i)
+        if (a[i] > m)
+            m = a[i];
+    return m;
 }
 
 /* t2_c / t12_x, 0 where there are no collisions (t2_c infinite) */
@@ -161,17 +193,18 @@ void rs_finish(riser_solver *s, riser_result *res)
         res->share_conduction = sh_local.conduction;
         res->share_gas_source = sh_gain.source;
         int k;
+        /* medians (the value at N / 2 of the sorted cells) and maxima */
 #define KTC_MEDIAN(expr, out)                                                    \
         for (k = 0; k < N; ++k)                                                  \
             tmp[k] = (expr);                                                     \
-        qsort(tmp, (size_t)N, sizeof(double), cmp_double);                       \
-        out = tmp[N / 2];
+        out = kth_smallest(tmp, N, N / 2);
         KTC_MEDIAN(t2c_over_t12x(s->t2c[k], s->t12x[k]), res->t2c_over_t12x_median);
-        res->t2c_over_t12x_max = tmp[N - 1];
+        res->t2c_over_t12x_max = max_of(tmp, N);
         KTC_MEDIAN(p->stokes[k], res->stokes_median);
-        res->stokes_max = tmp[N - 1];
-        KTC_MEDIAN(p->re_p[k], res->re_p_max);
-        res->re_p_max = tmp[N - 1];
+        res->stokes_max = max_of(tmp, N);
+        for (k = 0; k < N; ++k)
+            tmp[k] = p->re_p[k];
+        res->re_p_max = max_of(tmp, N);
         KTC_MEDIAN(p->coll_ratio[k], res->coll_ratio_median);
 #undef KTC_MEDIAN
         free(tmp);

@@ -31,6 +31,12 @@ struct ktc_riser {
     riser_case grid; /* the case rs was created for */
     riser_result res;
     int have_result, have_profiles, warm;
+    /* secant predictor along a one-key sweep: the keys set since the last
+     * solve (one numeric key, chg_key, from chg_old to chg_new, or chg_n > 1),
+     * and the solution before the current one (prev_x at prev_val of prev_key;
+     * the current one is at cur_val) */
+    int chg_n, chg_key, prev_key, have_prev;
+    double chg_old, chg_new, prev_val, cur_val, *prev_x, *before;
     char msg[MSG_LEN];
 };
 
@@ -347,6 +353,10 @@ static int recreate(ktc_riser *s)
     riser_free(s->rs);
     s->rs = riser_create(&s->kc->c);
     s->warm = 0;
+    s->have_prev = 0;
+    free(s->prev_x);
+    free(s->before);
+    s->prev_x = s->before = NULL; /* the state length may change */
     s->have_profiles = 0;
     if (!s->rs) {
         snprintf(s->msg, sizeof s->msg, "cannot allocate the solver for %d cells", s->kc->c.cells);
@@ -389,18 +399,41 @@ void ktc_riser_free(ktc_riser *s)
         return;
     riser_free(s->rs);
     ktc_riser_case_free(s->kc);
+    free(s->prev_x);
+    free(s->before);
     free(s);
 }
 
 const ktc_riser_case *ktc_riser_get_case(const ktc_riser *s) { return s->kc; }
 
+/* the numeric value of key in the case, NAN if it has none */
+static double number_of(const ktc_riser_case *kc, const char *key)
+{
+    char buf[DICT_MAX_VALUE], *end;
+    if (ktc_riser_case_get(kc, key, buf, sizeof buf))
+        return NAN;
+    const double v = strtod(buf, &end);
+    return end != buf && *end == 0 ? v : NAN;
+}
+
 int ktc_riser_set(ktc_riser *s, const char *key, const char *value)
 {
     s->msg[0] = 0;
+    const double old = key ? number_of(s->kc, key) : NAN;
     int st = ktc_riser_case_set(s->kc, key, value);
     if (st) {
         snprintf(s->msg, sizeof s->msg, "%s", s->kc->msg);
         return st;
+    }
+    /* the history of the secant predictor: one numeric key changed, or more */
+    const int ki = key_index(key);
+    const double v = number_of(s->kc, key);
+    if (s->chg_n == 0 && isfinite(old) && isfinite(v)) {
+        s->chg_n = 1, s->chg_key = ki, s->chg_old = old, s->chg_new = v;
+    } else if (s->chg_n == 1 && ki == s->chg_key && isfinite(v)) {
+        s->chg_new = v;
+    } else if (old != v) {
+        s->chg_n = 2;
     }
     if (!same_grid(&s->kc->c, &s->grid))
         s->warm = 0; /* a new grid: the next solve starts cold on it */
@@ -423,8 +456,27 @@ static int solve(ktc_riser *s, int fresh)
         if (st)
             return st;
     }
+    /* along a one-key sweep, the secant through the last two solutions predicts the next */
+    const int one_key = s->warm && s->chg_n == 1 && s->chg_new != s->chg_old;
+    int n = 0;
+    const double *x = riser_state(s->rs, &n);
+    if (one_key && s->have_prev && s->chg_key == s->prev_key && s->chg_old == s->cur_val &&
+        s->cur_val != s->prev_val)
+        riser_set_predictor(s->rs, s->prev_x, (s->chg_new - s->cur_val) / (s->cur_val - s->prev_val));
+    const int keep = one_key && x && (s->before || (s->before = malloc((size_t)n * sizeof(double)))) &&
+                     (s->prev_x || (s->prev_x = malloc((size_t)n * sizeof(double))));
+    if (keep)
+        memcpy(s->before, x, (size_t)n * sizeof(double));
+    s->have_prev = 0;
     int st = riser_solve(s->rs, &s->kc->c, &s->res);
     s->have_result = 1;
+    if (!st && keep) {
+        double *t = s->prev_x;
+        s->prev_x = s->before, s->before = t;
+        s->prev_key = s->chg_key, s->prev_val = s->chg_old, s->cur_val = s->chg_new;
+        s->have_prev = 1;
+    }
+    s->chg_n = 0;
     if (st) {
         s->have_profiles = 0;
         s->warm = 0;
@@ -455,6 +507,7 @@ int ktc_riser_continue(ktc_riser *s, const char *key, double value)
 void ktc_riser_reset(ktc_riser *s)
 {
     s->warm = 0;
+    s->have_prev = 0;
     if (s->rs)
         riser_reset(s->rs);
 }

@@ -66,6 +66,7 @@ riser_solver *riser_create(const riser_case *c)
                                    &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk,  &s->pc};
     memcpy(s->stage_cell, stage, sizeof stage);
     s->x_stages = dalloc(nt);
+    s->pred_x = dalloc(nt);
     s->stage_save = dalloc((size_t)NSTAGE_CELL * Nz + 2 * (Nz + 1) + 6);
     s->mask = calloc(4 * Nz + 4, 1); /* cells, faces, none, all */
     rs_set_grid(s, c->R);
@@ -88,6 +89,7 @@ void riser_free(riser_solver *s)
     for (size_t k = 0; k < sizeof all / sizeof all[0]; ++k)
         free(all[k]);
     free(s->x_stages);
+    free(s->pred_x);
     free(s->stage_save);
     free(s->pc);
     free(s->mask);
@@ -109,6 +111,32 @@ void rs_set_case(riser_solver *s, const riser_case *c)
     s->stages_valid = 0;
     if (c->R != R_old)
         rs_set_grid(s, c->R);
+}
+
+/* The secant predictor of riser_set_predictor: x + w (x - x_prev); the state
+ * before it is kept in x_unpredicted for the fallback. */
+static void predict(riser_solver *s, double *x_unpredicted)
+{
+    memcpy(x_unpredicted, s->x, (size_t)s->nt * sizeof(double));
+    for (int k = 0; k < s->nt; ++k)
+        if (k != s->n + 3) /* the continuation parameter is not extrapolated */
+            s->x[k] += s->pred_w * (s->x[k] - s->pred_x[k]);
+}
+
+void riser_set_predictor(riser_solver *s, const double *x_prev, double w)
+{
+    s->pred_w = 0.0;
+    if (!s->have_state || !x_prev || !(fabs(w) <= 2.0) || w == 0.0)
+        return;
+    memcpy(s->pred_x, x_prev, (size_t)s->nt * sizeof(double));
+    s->pred_w = w;
+}
+
+const double *riser_state(const riser_solver *s, int *n)
+{
+    if (n)
+        *n = s->nt;
+    return s->have_state ? s->x : NULL;
 }
 
 int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
@@ -135,8 +163,17 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
      * on the paper's cases). */
     int st = KTC_ENOCONV;
     char first_fail[1024] = "";
+    const int predicted = s->have_state && s->pred_w != 0.0;
+    if (predicted)
+        predict(s, x0); /* x0: the previous solution, for the fallbacks below */
+    s->pred_w = 0.0;
     if (s->have_state || c->newton_only) {
         st = rs_newton(s, res, t_end, &damp, &ptc, 0.0);
+        if (st && predicted) {
+            /* the secant prediction failed: Newton from the previous solution itself */
+            memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
+            st = rs_newton(s, res, t_end, &damp, &ptc, 0.0);
+        }
         snprintf(first_fail, sizeof first_fail, "%s", s->fail);
     }
     /* Cold start: if the case lies outside the range where the homotopy is

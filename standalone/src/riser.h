@@ -71,6 +71,16 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res);
 /* Profiles of the current state (valid after riser_solve). */
 const riser_profiles *riser_get_profiles(const riser_solver *s, int *ncells);
 
+/* The current solution's state vector (length *n), NULL before a converged solve. */
+const double *riser_state(const riser_solver *s, int *n);
+
+/* A secant predictor for the next riser_solve from the current solution:
+ * x + w (x - x_prev), x_prev the solution before it on the same grid, w the
+ * ratio of the parameter's next step to its last (|w| <= 2, else ignored). The
+ * next solve starts Newton from the prediction, and from the current solution
+ * itself if that fails. */
+void riser_set_predictor(riser_solver *s, const double *x_prev, double w);
+
 /* Reset to the built-in initial guess. */
 void riser_reset(riser_solver *s);
 
