@@ -9,6 +9,8 @@
 
 #include "ktc/radial.h"
 
+_Static_assert(RISER_MAX_KEY == DICT_MAX_KEY, "riser_case.sweep_key holds a dictionary key");
+
 typedef enum { K_NUM, K_INT, K_BOOL, K_WORD } kind;
 
 typedef struct key_spec {

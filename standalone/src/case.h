@@ -1,63 +1,10 @@
-/* Case parameters of the fully developed riser solver, read from a
- * dictionary with a schema (type, default, allowed range) per key. */
+/* The riser case (riser_case.h) read from a dictionary with a schema (type,
+ * default, allowed range) per key. */
 #ifndef RISER_CASE_H
 #define RISER_CASE_H
 
 #include "dict.h"
-
-typedef enum { GEOM_PIPE = 0, GEOM_CHANNEL = 1 } geometry_kind;
-typedef enum { GASWALL_RESOLVED = 0, GASWALL_FUNCTION = 1 } gas_wall_kind;
-typedef enum { EDDY_MIXING_LENGTH = 0, EDDY_REICHARDT = 1, EDDY_MIXING_LENGTH_FLOOR = 2, EDDY_KL = 3 } eddy_kind;
-typedef enum { WALL_JOHNSON_JACKSON = 0, WALL_JENKINS_LOUGE = 1 } wall_kind;
-typedef enum { SOURCE_PAPER = 0, SOURCE_KOCH = 1, SOURCE_SIMONIN = 2 } source_kind;
-typedef enum { GUESS_UNIFORM_T = 0, GUESS_CORE_ANNULUS = 1 } guess_kind;
-typedef enum { PRESET_AS_WRITTEN = 0, PRESET_RECOMMENDED = 1 } preset_kind;
-
-typedef struct riser_case {
-    geometry_kind geometry;
-    double R;          /* pipe radius or channel half-width, m */
-    double g;          /* gravity, m/s2 */
-    double rho_g, mu;  /* gas density kg/m3, viscosity Pa s */
-    double d, rho_s, e, eps_max; /* particles */
-    double phi, e_w;   /* Johnson-Jackson wall */
-    gas_wall_kind gas_wall;
-    double A_plus;     /* van Driest constant */
-    double Vs, Gs;     /* superficial gas velocity m/s, solids mass flux kg/m2/s */
-    /* model switches (1 = on) */
-    int gas_source, psi, collisional_stresses, collisional_dissipation, drag_dissipation,
-        shear_production, conduction, drag_fluctuations, source_fluctuations;
-    double c_source;
-    int jr_limit;      /* 1: 1/t12_x = 0 in (A3), (A7): Jenkins-Richman / Lun limit of the stresses */
-    int reduced;       /* named reduced model (model.reduced), informational */
-    double cond_scale; /* internal (continuation): multiplies the conductivity; 1 */
-    int psi_in_source; /* 1: the source (10) uses mu_t* = psi mu_t; 0: mu_t */
-    int eddy_model;    /* EDDY_*: gas eddy viscosity (model.eddyViscosity) */
-    int wall_model;    /* WALL_*: particle-wall condition (wall.model) */
-    double mu_w;       /* particle-wall friction coefficient (wall.friction) */
-    int free_path;     /* 1: kinetic stresses bounded by the mean free path over R (Hrenya-Sinclair) */
-    int source_form;   /* SOURCE_*: constant of the gas source (model.sourceForm) */
-    int kl_sink;       /* 1: particle sink in the k equation (model.klParticleSink) */
-    int particle_stresses; /* 0: no solids viscosity and no solids wall shear (test aid) */
-    int preset;        /* PRESET_*: the preset the defaults came from (model.preset) */
-    int radial;        /* ktc_radial_model */
-    /* grid and solver */
-    int cells;
-    double clustering;
-    double tol;
-    int max_iter;
-    double time_limit;
-    int verbose;
-    int guess;         /* GUESS_*: prescribed T profile the homotopy starts from (solver.guess) */
-    int newton_only;   /* solver.globalisation newton: no pseudo-transient, no homotopy */
-    int jac_full;      /* solver.jacobian full: every finite-difference colour a whole residual */
-    int jac_reuse;     /* solver.jacobianReuse: chord steps while the residual contracts */
-    /* sweep (optional) */
-    char sweep_key[DICT_MAX_KEY];
-    double sweep_from, sweep_to;
-    int sweep_points;
-    int sweep_log;     /* 1: logarithmic spacing */
-    int sweep_arc;     /* 1: pseudo-arclength continuation (G_s or V_s) */
-} riser_case;
+#include "riser_case.h"
 
 /* Fill c from d (and defaults). Returns 0 or -1 with a one-line message
  * naming file:line, the key, the value and the allowed range. Unknown keys

@@ -3,7 +3,7 @@
 #define RISER_RISER_H
 
 #include <stddef.h>
-#include "case.h"
+#include "riser_case.h"
 
 #define RISER_NG 4 /* global unknowns: dP/dz, ln P0, u_tau, continuation parameter */
 

@@ -25,11 +25,11 @@ GSL_LIBS   := $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas
 KTC_SRCS  := $(wildcard $(TOP)/closures-c/src/*.c)
 KTC_HDRS  := $(wildcard $(TOP)/closures-c/include/ktc/*.h) $(wildcard $(TOP)/closures-c/src/*.h)
 DICT_SRCS := $(TOP)/standalone/src/dict.c $(TOP)/standalone/src/case.c
-DICT_HDRS := $(TOP)/standalone/src/dict.h $(TOP)/standalone/src/case.h
+DICT_HDRS := $(TOP)/standalone/src/dict.h $(TOP)/standalone/src/case.h $(TOP)/standalone/src/riser_case.h
 
 RISER_SRCS := $(DICT_SRCS) $(addprefix $(TOP)/standalone/src/,riser.c grid.c residual.c guess.c jacobian.c newton.c \
               diagnostics.c strategy.c arclength.c)
-RISER_HDRS := $(DICT_HDRS) $(TOP)/standalone/src/riser.h $(TOP)/standalone/src/riser_internal.h
+RISER_HDRS := $(DICT_HDRS) $(TOP)/standalone/src/riser.h $(TOP)/standalone/src/riser_internal.h $(TOP)/standalone/src/riser_case.h
 
 all: $(OUT)/fuzz_closures $(OUT)/fuzz_dict $(OUT)/fuzz_riser
 
