@@ -21,6 +21,20 @@
 #include <stdint.h>
 #include <string.h>
 
+/* The kernels (the loops of passes 1 and 2) are compiled twice, for AVX2 and
+ * for the x86-64 baseline, and the dynamic loader picks the one the CPU runs
+ * (GCC function multiversioning, an ifunc). Both do the same IEEE operations
+ * in the same order (AVX2 has no fused multiply-add, and -ffp-contract=off
+ * forbids contraction anyway), so their results are the same bits; only the
+ * vector width differs. Elsewhere (other compilers, targets, or
+ * -DKTC_NO_MULTIVERSION) one baseline version is built. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(KTC_NO_MULTIVERSION)
+#define KTC_KERNEL __attribute__((target_clones("avx2", "default")))
+#else
+#define KTC_KERNEL
+#endif
+
 /* The loops below are written so that GCC vectorises them at -O2 with
  * -fvect-cost-model=dynamic (closures-c/Makefile): 64-bit integer lanes
  * beside the double lanes, no early exit. */

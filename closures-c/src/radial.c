@@ -130,7 +130,7 @@ int ktc_radial_g0(const ktc_radial_params *p, double eps, double *g0, double *dg
         bad |= ktc_nonfinite(v_);                   \
     }
 
-static int radial_loops(const ktc_radial_params *p, size_t n, const double *eps,
+KTC_KERNEL static int radial_loops(const ktc_radial_params *p, size_t n, const double *eps,
                          double *g0, double *dg0)
 {
     const double am = p->eps_max, amf = p->eps_min_friction;
@@ -166,7 +166,7 @@ static int radial_loops(const ktc_radial_params *p, size_t n, const double *eps,
     return ktc_flagged(bad);
 }
 
-int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
+KTC_KERNEL int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
                         double *g0, double *dg0, size_t *ibad)
 {
     int st = ktc_radial_params_check(p);

@@ -334,7 +334,7 @@ int ktc_foam_viscosity(ktc_foam_transport_model m, double L, double eps, double 
     return st ? st : foam_nu_eval(m, L, eps, T, g0, d, e, nu);
 }
 
-int ktc_foam_viscosity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
+KTC_KERNEL int ktc_foam_viscosity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
                              const double *T, const double *g0, double d, double e, double *nu,
                              size_t *ibad)
 {
@@ -379,7 +379,7 @@ int ktc_foam_conductivity(ktc_foam_transport_model m, double L, double eps, doub
     return st ? st : foam_kappa_eval(m, L, eps, T, g0, rho, d, e, kappa);
 }
 
-int ktc_foam_conductivity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
+KTC_KERNEL int ktc_foam_conductivity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
                                 const double *T, const double *g0, double rho, double d, double e,
                                 double *kappa, size_t *ibad)
 {
