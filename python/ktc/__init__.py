@@ -101,6 +101,10 @@ def _load():
         f = getattr(lib, name)
         f.restype = res
         f.argtypes = args
+    # newer than the rest: every profile in one call (absent from older libraries)
+    if hasattr(lib, "ktc_riser_profiles_all"):
+        lib.ktc_riser_profiles_all.restype = c_int
+        lib.ktc_riser_profiles_all.argtypes = [c_void_p, P(c_double), c_size_t]
     lib.ktc_riser_init()
     return lib
 
@@ -523,10 +527,17 @@ class Solver:
         prof = {}
         if profiles and summary.get("converged"):
             nc = self.cells
-            for i, (full, _s2, _u, _h) in enumerate(PROFILE_COLUMNS):
-                a, ptr = _array(nc)
-                if _lib.ktc_riser_profile(self._h, i, ptr, nc) == 0:
-                    prof[full] = _finish(a)
+            if _np is not None and hasattr(_lib, "ktc_riser_profiles_all"):
+                # one call; each column a view of one (columns, cells) array
+                block = _np.empty((len(PROFILE_COLUMNS), nc))
+                if _lib.ktc_riser_profiles_all(self._h, block.ctypes.data_as(ctypes.POINTER(ctypes.c_double)),
+                                               block.size) == 0:
+                    prof = {full: block[i] for i, (full, _s2, _u, _h) in enumerate(PROFILE_COLUMNS)}
+            else:
+                for i, (full, _s2, _u, _h) in enumerate(PROFILE_COLUMNS):
+                    a, ptr = _array(nc)
+                    if _lib.ktc_riser_profile(self._h, i, ptr, nc) == 0:
+                        prof[full] = _finish(a)
         return Result(summary, prof, _s(_lib.ktc_riser_message(self._h)), _s(_lib.ktc_riser_strategy(self._h)),
                       value, index)
 

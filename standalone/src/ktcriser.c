@@ -730,6 +730,22 @@ int ktc_riser_profile(const ktc_riser *s, int i, double *out, size_t n)
     return KTC_RISER_OK;
 }
 
+int ktc_riser_profiles_all(const ktc_riser *s, double *out, size_t n)
+{
+    if (!out)
+        return KTC_RISER_EINVAL;
+    if (!s->have_profiles)
+        return KTC_RISER_ENORESULT;
+    int N;
+    const riser_profiles *p = riser_get_profiles(s->rs, &N);
+    if (n < (size_t)NCOLS * (size_t)N)
+        return KTC_RISER_ESIZE;
+    for (int i = 0; i < NCOLS; ++i)
+        for (int k = 0; k < N; ++k)
+            out[(size_t)i * (size_t)N + (size_t)k] = COLS[i].f(p, &s->kc->c, k);
+    return KTC_RISER_OK;
+}
+
 int ktc_riser_profile_by_name(const ktc_riser *s, const char *name, double *out, size_t n)
 {
     return ktc_riser_profile(s, ktc_riser_profile_index(name), out, n);

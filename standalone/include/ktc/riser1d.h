@@ -261,6 +261,12 @@ KTC_RISER_API int ktc_riser_profile_index(const char *name);
  * KTC_RISER_ENORESULT (no converged solve). */
 KTC_RISER_API int ktc_riser_profile(const ktc_riser *s, int i, double *out, size_t n);
 
+/** Every profile column of the last converged solve into out, column i at
+ * out[i ncells .. (i + 1) ncells - 1] (n >= ktc_riser_profile_count() ncells
+ * doubles); one call instead of one per column. Statuses as
+ * ktc_riser_profile(). */
+KTC_RISER_API int ktc_riser_profiles_all(const ktc_riser *s, double *out, size_t n);
+
 /** ktc_riser_profile() by column name. */
 KTC_RISER_API int ktc_riser_profile_by_name(const ktc_riser *s, const char *name, double *out, size_t n);
 
