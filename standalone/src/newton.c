@@ -189,6 +189,10 @@ int rs_newton(riser_solver *s, riser_result *res, double t_end, int *used_dampin
                 *used_damping = 1;
         }
         res->newton_iterations++;
+        if (c->verbose)
+            fprintf(stderr, "        %s, step %.3g of the bounded step%s; merit ratio %.3g\n",
+                    accepted ? "accepted" : "refused", accepted ? lam / lam0 : 0.0, chord ? " (chord)" : "",
+                    m0 > 0 ? m1 / m0 : 0.0);
         if (chord && !accepted) {
             /* the old factorisation no longer contracts: rebuild it at x */
             reuse_ok = 0;

@@ -155,6 +155,29 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
                 snprintf(why + strlen(why), sizeof why - strlen(why),
                          "%scontinuation in %s from the anchor case reached %.3g of the way (%.300s)",
                          why[0] ? "; " : "", cont, lam < 0 ? 0.0 : lam, s->fail);
+            if (st && s->diag_kind == DIAG_NO_T && !c->gas_source && rs_now_s() < t_diag) {
+                /* T vanished as the source faded out at the target's parameters:
+                 * that branch has no T > 0 without the source, but another may
+                 * (shear production and the wall holding T up): the path that
+                 * fades the source along the way from the anchor case */
+                char diag1[sizeof s->diag], cont2[96];
+                snprintf(diag1, sizeof diag1, "%s", s->diag);
+                s->diag_kind = DIAG_NONE;
+                s->diag[0] = 0;
+                s->fade_on_path = 1;
+                double lam2;
+                st = rs_continuation(s, c, res, t_diag, t_end, &damp, &ptc, cont2, sizeof cont2, &lam2);
+                s->fade_on_path = 0;
+                if (!st) {
+                    snprintf(cont, sizeof cont, "%s", cont2);
+                } else {
+                    snprintf(why + strlen(why), sizeof why - strlen(why),
+                             "; continuation with the source faded along the path reached %.3g of the way (%.200s)",
+                             lam2 < 0 ? 0.0 : lam2, s->fail);
+                    snprintf(s->diag, sizeof s->diag, "%s", diag1);
+                    s->diag_kind = DIAG_NO_T;
+                }
+            }
         } else {
             if (s->diag_kind == DIAG_NO_T)
                 break; /* the target has no solution with T > 0: the homotopy cannot help */

@@ -77,6 +77,13 @@ struct riser_solver {
     /* arclength along the continuation path (arc_key 3): the case is
      * blend(arc_a, arc_b, x[n+3]) with the solver controls of arc_ctl */
     riser_case arc_a, arc_b, arc_ctl;
+    /* the source constant of that path is geometric in lam (the fade-out of
+     * the gas source at the target) instead of linear */
+    int arc_geo_src;
+    /* the continuation toward a target without the gas source fades the
+     * source along the path from the anchor case (the second attempt) instead
+     * of at the target's parameters */
+    int fade_on_path;
     /* diagnosis of the last failed continuation: kind (DIAG_*) and text */
     int diag_kind;
     char diag[600];

@@ -94,18 +94,20 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
  * [20, 50] mm, rho_s into [2000, 3000] kg/m3, the gas density into [1, 1.5]
  * kg/m3 and viscosity into [1.5e-5, 2.2e-5] Pa s, eps_max into [0.6, 0.65], the
  * gas-source constant into [0.5, 2], and the gas source and conduction on
- * (terms switched off at the target fade out along the path). The anchor is
- * solved by the homotopy, then the parameters move to the target in adaptive
- * steps (geometric in the dimensional ones, linear in the rest), each a Newton
- * solve (with its pseudo-transient fallback) from the previous one; the grid
- * follows R. */
+ * (conduction switched off at the target fades out along the path; the gas
+ * source switched off at the target fades out at the target's parameters
+ * after the path, fade_source, or along the path in a second attempt). The
+ * anchor is solved by the homotopy, then the parameters move to the target in
+ * adaptive steps (geometric in the dimensional ones, linear in the rest), each
+ * a Newton solve (with its pseudo-transient fallback) from the previous one;
+ * the grid follows R. */
 static double clampd(double x, double lo, double hi) { return x < lo ? lo : x > hi ? hi : x; }
 
 static double geo(double a, double b, double lam) { return a * pow(b / a, lam); }
 
 /* The case at lam of the path from a to b (lam may leave [0, 1] a little in an
  * arclength step: the bounded parameters are clamped). */
-static void blend_raw(const riser_case *a, const riser_case *b, double lam, riser_case *out)
+static void blend_raw(const riser_case *a, const riser_case *b, double lam, int geo_src, riser_case *out)
 {
     *out = *b;
     out->e = clampd(a->e + lam * (b->e - a->e), 1e-3, 1.0);
@@ -121,14 +123,17 @@ static void blend_raw(const riser_case *a, const riser_case *b, double lam, rise
     out->eps_max = clampd(a->eps_max + lam * (b->eps_max - a->eps_max), 0.05, 0.99);
     /* model terms switched off at the target fade out along the path */
     out->gas_source = a->gas_source;
-    out->c_source = fmax(0.0, a->c_source + lam * ((b->gas_source ? b->c_source : 0.0) - a->c_source));
+    if (geo_src && a->c_source > 0.0 && b->gas_source && b->c_source > 0.0)
+        out->c_source = geo(a->c_source, b->c_source, lam);
+    else
+        out->c_source = fmax(0.0, a->c_source + lam * ((b->gas_source ? b->c_source : 0.0) - a->c_source));
     out->conduction = a->conduction;
     out->cond_scale = fmax(0.0, a->cond_scale + lam * ((b->conduction ? b->cond_scale : 0.0) - a->cond_scale));
 }
 
 static void blend(const riser_case *a, const riser_case *b, double lam, riser_case *out)
 {
-    blend_raw(a, b, lam, out);
+    blend_raw(a, b, lam, 0, out);
     if (lam >= 1.0)
         *out = *b;
 }
@@ -188,7 +193,7 @@ static void anchor_case(const riser_case *target, int which, riser_case *anchor)
 void rs_path_case(riser_solver *s, double lam)
 {
     riser_case cb;
-    blend_raw(&s->arc_a, &s->arc_b, lam, &cb);
+    blend_raw(&s->arc_a, &s->arc_b, lam, s->arc_geo_src, &cb);
     cb.tol = s->arc_ctl.tol;
     cb.max_iter = s->arc_ctl.max_iter;
     cb.newton_only = s->arc_ctl.newton_only;
@@ -205,40 +210,209 @@ static double min_T(const riser_solver *s)
     return m;
 }
 
-/* Diagnosis of a continuation toward a target without the gas source that
- * stalls near the end, where the source constant is small: from the last
- * converged state, the source constant falls by decades; if the smallest
- * granular temperature falls with it (by more than 30 over three decades),
- * the granular temperature vanishes with the source: shear production alone
- * does not sustain a T > 0 (no fully developed kinetic-theory solution). */
-static int diagnose_no_source(riser_solver *s, const riser_case *last, double t_end, riser_result *res, int *damp,
-                              int *ptc)
+/* The fade-out of the gas source at the target (a target without the source):
+ * from the state at `goal` (the target with the source on, its constant c0),
+ * the constant falls geometrically, cSource = c0 10^-m, in adaptive steps of m
+ * (a decade first), each a Newton solve from the previous state; once the
+ * smallest granular temperature no longer changes with the constant (shear
+ * production and the sliding wall hold T up), Newton at the target itself
+ * (the source off). A stall is followed by the pseudo-arclength continuation
+ * in m. The diagnosis, when the target is not reached: if min T falls as a
+ * power of the constant (exponent above 0.35 over the last three decades or
+ * more of the fade), T vanishes with the source (no fully developed
+ * solution with T > 0 without it, on this branch); a fold of the branch in m
+ * says the same. Returns 0 with the target solved. */
+#define FADE_DECADES 10.0
+static int fade_source(riser_solver *s, const riser_case *goal, const riser_case *target, riser_result *res,
+                       double t_end, int *damp, int *ptc, double *c_reached)
 {
-    riser_case c = *last;
-    const double c0 = last->c_source;
-    if (!(c0 > 0.0) || rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
-        return 0;
-    const double T0 = min_T(s);
-    double Tk = T0, ck = c0;
-    c.tol = rs_path_tol(last);
-    for (int k = 1; k <= 3 && rs_now_s() < t_end; ++k) {
-        c.c_source = c0 * pow(10.0, -k);
+    const double c0 = goal->c_source;
+    const size_t bytes = (size_t)s->nt * sizeof(double);
+    double *xs = malloc(bytes), *xp = malloc(bytes), *xl = malloc(bytes);
+    enum { NH = 64 };
+    double hm[NH], hT[NH];
+    int nh = 0, rc = KTC_ENOCONV, tried_off_at = -1;
+    riser_case c = *goal, end = *goal;
+    c.tol = rs_path_tol(target);
+    end.c_source = c0 * pow(10.0, -FADE_DECADES);
+    end.tol = c.tol;
+    double m = 0.0, dm = 1.0, m_prev = -1.0;
+    char why[300] = "";
+    if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib)) {
+        free(xs);
+        free(xp);
+        free(xl);
+        return KTC_ENOCONV;
+    }
+    memcpy(xl, s->x, bytes); /* the last converged state of the fade, at cSource = c_last */
+    double c_last = c0;
+    hm[0] = 0.0;
+    hT[0] = min_T(s);
+    nh = 1;
+    memcpy(xp, s->x, bytes);
+    *c_reached = c0;
+    while (rs_now_s() < t_end) {
+        /* T saturated over the last decade (or the fade at its end): the target */
+        int sat = 0;
+        for (int j = nh - 2; j >= 0; --j)
+            if (hm[nh - 1] - hm[j] >= 1.0 - 1e-9) {
+                sat = hT[j] / hT[nh - 1] < 1.25;
+                break;
+            }
+        if ((sat || m >= FADE_DECADES) && tried_off_at != nh - 1) {
+            tried_off_at = nh - 1;
+            memcpy(xs, s->x, bytes);
+            /* the state at this cSource to the target's tolerance first: the
+             * switch-off then moves the residual by the source's share alone
+             * (measured: a Newton solve from the path tolerance to the
+             * target's can stall in this regime) */
+            riser_case tight = c;
+            tight.c_source = c0 * pow(10.0, -m);
+            tight.tol = target->tol;
+            rs_set_case(s, &tight);
+            const int st_tight = rs_newton(s, res, t_end, damp, ptc, 0.0);
+            if (!st_tight) {
+                memcpy(xl, s->x, bytes);
+                c_last = tight.c_source;
+            } else {
+                memcpy(s->x, xs, bytes);
+            }
+            rs_set_case(s, target);
+            if (!rs_newton(s, res, t_end, damp, ptc, 0.0)) {
+                rc = KTC_OK;
+                break;
+            }
+            snprintf(why, sizeof why, "the source switched off from cSource = %.2g: %.200s", c0 * pow(10.0, -m),
+                     s->fail);
+            memcpy(s->x, xs, bytes);
+            if (m >= FADE_DECADES)
+                break;
+        }
+        const double next = m + dm > FADE_DECADES ? FADE_DECADES : m + dm;
+        c.c_source = c0 * pow(10.0, -next);
         rs_set_case(s, &c);
-        if (rs_newton(s, res, t_end, damp, ptc, 0.0))
+        memcpy(xs, s->x, bytes);
+        if (!rs_newton(s, res, t_end, damp, ptc, 0.0)) {
+            memcpy(xp, xs, bytes);
+            memcpy(xl, s->x, bytes);
+            c_last = c.c_source;
+            m_prev = m;
+            m = next;
+            *c_reached = c.c_source;
+            if (nh < NH) {
+                hm[nh] = m;
+                hT[nh] = min_T(s);
+                ++nh;
+            }
+            dm = fmin(2.0 * dm, 3.0);
+            continue;
+        }
+        memcpy(s->x, xs, bytes);
+        snprintf(why, sizeof why, "stalled at cSource = %.2g: %.200s", c0 * pow(10.0, -m), s->fail);
+        dm *= 0.25;
+        if (dm >= 0.02)
+            continue;
+        /* stalled: pseudo-arclength continuation in m from the last two states */
+        if (m_prev < 0.0)
             break;
-        Tk = min_T(s);
-        ck = c.c_source;
+        riser_case a = *goal;
+        double lam_fold, lam_max;
+        int nfolds;
+        c.c_source = c0 * pow(10.0, -m);
+        rs_set_case(s, &c);
+        s->arc_geo_src = 1;
+        const int st = rs_path_arclength(s, &a, &end, xp, m_prev / FADE_DECADES, s->x, m / FADE_DECADES, t_end, res,
+                                         damp, ptc, &lam_fold, &nfolds, &lam_max);
+        s->arc_geo_src = 0;
+        if (!st) {
+            /* the end of the fade (cSource = c0 1e-10) solved: the target next */
+            m = FADE_DECADES;
+            *c_reached = end.c_source;
+            if (nh < NH) {
+                hm[nh] = m;
+                hT[nh] = min_T(s);
+                ++nh;
+            }
+            rs_set_case(s, &end);
+            continue;
+        }
+        if (nfolds > 0) {
+            snprintf(s->diag, sizeof s->diag,
+                     "no fully developed solution: without the gas source the branch with T > 0 folds at cSource = "
+                     "%.2g (pseudo-arclength continuation of the source fade-out at the target's parameters, %d "
+                     "turning point%s): shear production and the wall do not sustain T > 0 on their own, on the "
+                     "branch followed from the anchor case",
+                     c0 * pow(10.0, -FADE_DECADES * lam_fold), nfolds, nfolds > 1 ? "s" : "");
+            s->diag_kind = DIAG_NO_T;
+        } else {
+            snprintf(why, sizeof why, "stalled at cSource = %.2g, and the pseudo-arclength continuation in the "
+                     "source constant found no turning point (up to cSource = %.2g)", c0 * pow(10.0, -m),
+                     c0 * pow(10.0, -FADE_DECADES * lam_max));
+        }
+        break;
     }
-    if (ck <= c0 * 1e-3 * 1.0001 && Tk < T0 / 30.0) {
-        snprintf(s->diag, sizeof s->diag,
-                 "no fully developed solution: without the gas source the granular temperature vanishes "
-                 "(continued to cSource = %.2g: min T falls from %.3g to %.3g m2/s2 as the source constant falls "
-                 "from %.3g to %.3g; shear production does not sustain T > 0 on its own)",
-                 ck, T0, Tk, c0, ck);
-        s->diag_kind = DIAG_NO_T;
-        return 1;
+    if (rc && !s->diag_kind && c_last <= 1e-6 * c0) {
+        /* does the source still hold T up somewhere, a millionth of its
+         * strength or less? its share of the energy terms of each cell at the
+         * last converged state: above 1 %, T there lives on the source alone
+         * (it vanishes with it) */
+        riser_case cl = *goal;
+        cl.c_source = c_last;
+        rs_set_case(s, &cl);
+        memcpy(s->x, xl, bytes);
+        if (!rs_evaluate(s, s->x, s->F, s->absF, s->contrib)) {
+            int im = 0;
+            double sh = 0.0;
+            for (int i = 0; i < s->N; ++i) {
+                const double v = s->vol[i] * s->S[i] / (s->absF[NV * i + 2] + 1e-300);
+                if (v > sh) {
+                    sh = v;
+                    im = i;
+                }
+            }
+            if (sh > 0.01) {
+                snprintf(s->diag, sizeof s->diag,
+                         "no fully developed solution: without the gas source the granular temperature vanishes "
+                         "near r/R = %.2f (the source faded out at the target's parameters to cSource = %.2g, %.0f "
+                         "decades down, still supplies %.0f %% of the energy terms there, where T = %.3g m2/s2 "
+                         "against %.3g at the wall): shear production and the wall do not sustain T > 0 there on "
+                         "the branch followed from the anchor case",
+                         s->rc[im] / s->c.R, c_last, log10(c0 / c_last), 100.0 * sh, s->T[im], s->T[s->N - 1]);
+                s->diag_kind = DIAG_NO_T;
+            }
+        }
     }
-    return 0;
+    if (rc && !s->diag_kind && nh >= 2) {
+        /* does T vanish with the source? min T against cSource over the last
+         * three decades or more of the fade: T ~ cSource^a with a > 0.35
+         * (where T is held up by shear production and the wall, a falls to
+         * zero well before: measured below 0.1 over the last decade) */
+        int j = -1;
+        for (int k = nh - 2; k >= 0; --k)
+            if (hm[nh - 1] - hm[k] >= 3.0 - 1e-9) {
+                j = k; /* the last state at least three decades up */
+                break;
+            }
+        const double span = j >= 0 ? hm[nh - 1] - hm[j] : 0.0;
+        const double a = span >= 3.0 - 1e-9 ? log10(hT[j] / hT[nh - 1]) / span : 0.0;
+        if (a > 0.35) {
+            snprintf(s->diag, sizeof s->diag,
+                     "no fully developed solution: without the gas source the granular temperature vanishes "
+                     "(the source faded out at the target's parameters to cSource = %.2g: min T falls as "
+                     "cSource^%.2f, from %.3g to %.3g m2/s2 as the source constant falls from %.3g to %.3g; shear "
+                     "production and the wall do not sustain T > 0 on their own, on the branch followed from the "
+                     "anchor case)",
+                     *c_reached, a, hT[j], hT[nh - 1], c0 * pow(10.0, -hm[j]), *c_reached);
+            s->diag_kind = DIAG_NO_T;
+        }
+    }
+    if (rc)
+        snprintf(s->fail, sizeof s->fail, "the source fade-out at the target reached cSource = %.2g (%s)", *c_reached,
+                 why[0] ? why : "time limit");
+    free(xs);
+    free(xp);
+    free(xl);
+    return rc;
 }
 
 /* describe the case at lam of the path anchor -> target (the moving keys) */
@@ -246,7 +420,7 @@ static void describe_path_point(const riser_case *anchor, const riser_case *targ
                                 size_t len)
 {
     riser_case c;
-    blend_raw(anchor, target, lam, &c);
+    blend_raw(anchor, target, lam, 0, &c);
     snprintf(out, len, "V_s = %.4g m/s, G_s = %.4g kg/m2/s", c.Vs, c.Gs);
     double va[NCONT], vt[NCONT], vc[NCONT];
     cont_values(anchor, va);
@@ -291,6 +465,18 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
         rs_set_case(s, target);
         return st;
     }
+    /* Toward a target without the gas source, the path first moves every other
+     * key with the source on at the anchor's constant (the goal), then fades
+     * the source out at the target's parameters (fade_source), where shear
+     * production and the wall are as strong as they will be: fading it along
+     * the path leaves T without a source where the operating point still
+     * differs from the target's (measured: the natural steps stall there). */
+    riser_case goal = *target;
+    const int fade = !target->gas_source && anchor.gas_source && anchor.c_source > 0.0 && !s->fade_on_path;
+    if (fade) {
+        goal.gas_source = 1;
+        goal.c_source = anchor.c_source;
+    }
     *lam_reached = 0.0;
     double lam = 0.0, dl = 0.25, lam_prev = -1.0;
     const size_t bytes = (size_t)s->nt * sizeof(double);
@@ -298,8 +484,8 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
     riser_case cb, last = anchor;
     while (lam < 1.0 && rs_now_s() < t_end) {
         double next = lam + dl > 1.0 ? 1.0 : lam + dl;
-        blend(&anchor, target, next, &cb);
-        if (next < 1.0)
+        blend(&anchor, &goal, next, &cb);
+        if (next < 1.0 || fade)
             cb.tol = rs_path_tol(target);
         rs_set_case(s, &cb);
         memcpy(xs, s->x, bytes);
@@ -319,46 +505,49 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
         }
     }
     if (lam < 1.0 && lam_prev >= 0.0 && rs_now_s() < t_diag) {
-        /* stalled: the diagnosis. Toward a target without the gas source,
-         * stalled near the end: does T vanish with the source? Otherwise the
-         * pseudo-arclength continuation along the path from the last two
-         * states, around folds; if the branch turns back, the path folds. */
-        if (!target->gas_source && lam > 0.9 && diagnose_no_source(s, &last, t_diag, res, damp, ptc)) {
-            st = KTC_ENOCONV;
-        } else {
-            memcpy(s->x, xs, bytes);
-            rs_set_case(s, &last);
-            double lam_fold, lam_max;
-            int nfolds;
-            st = rs_path_arclength(s, &anchor, target, xp, lam_prev, xs, lam, t_diag, res, damp, ptc, &lam_fold,
-                                &nfolds, &lam_max);
-            if (!st) {
-                snprintf(what + strlen(what), whatlen - strlen(what), "+arclength");
-                lam = 1.0;
-                *lam_reached = 1.0;
-            } else if (nfolds > 0 && !target->gas_source &&
-                       (1.0 - lam_fold) * anchor.c_source < 0.01 * anchor.c_source) {
-                /* the fold is where the source constant has almost vanished */
-                snprintf(s->diag, sizeof s->diag,
-                         "no fully developed solution: without the gas source the branch with T > 0 folds at "
-                         "cSource = %.2g (pseudo-arclength continuation along the path from the anchor case, %d "
-                         "turning point%s): shear production does not sustain T > 0 on its own",
-                         (1.0 - lam_fold) * anchor.c_source, nfolds, nfolds > 1 ? "s" : "");
-                s->diag_kind = DIAG_NO_T;
-            } else if (nfolds > 0) {
-                char at[300];
-                describe_path_point(&anchor, target, lam_fold, at, sizeof at);
-                snprintf(s->diag, sizeof s->diag,
-                         "choked: the solution branch on the path from the anchor case folds at %.3g of the way "
-                         "(%s); the target lies on the far side of the fold (pseudo-arclength continuation "
-                         "followed the branch around %d turning point%s, up to %.3g of the way)",
-                         lam_fold, at, nfolds, nfolds > 1 ? "s" : "", lam_max);
-                s->diag_kind = DIAG_FOLD;
-            }
+        /* stalled: the diagnosis, by the pseudo-arclength continuation along
+         * the path from the last two states, around folds; if the branch turns
+         * back, the path folds. */
+        memcpy(s->x, xs, bytes);
+        rs_set_case(s, &last);
+        double lam_fold, lam_max;
+        int nfolds;
+        riser_case goal_ctl = goal;
+        goal_ctl.tol = fade ? rs_path_tol(target) : target->tol;
+        st = rs_path_arclength(s, &anchor, &goal_ctl, xp, lam_prev, xs, lam, t_diag, res, damp, ptc, &lam_fold,
+                               &nfolds, &lam_max);
+        if (!st) {
+            snprintf(what + strlen(what), whatlen - strlen(what), "+arclength");
+            lam = 1.0;
+            *lam_reached = 1.0;
+        } else if (nfolds > 0 && !goal.gas_source && (1.0 - lam_fold) * anchor.c_source < 0.01 * anchor.c_source) {
+            /* the source faded along the path: the fold is where its constant has almost vanished */
+            snprintf(s->diag, sizeof s->diag,
+                     "no fully developed solution: without the gas source the branch with T > 0 folds at "
+                     "cSource = %.2g (pseudo-arclength continuation along the path from the anchor case, %d "
+                     "turning point%s): shear production does not sustain T > 0 on its own",
+                     (1.0 - lam_fold) * anchor.c_source, nfolds, nfolds > 1 ? "s" : "");
+            s->diag_kind = DIAG_NO_T;
+        } else if (nfolds > 0) {
+            char at[300];
+            describe_path_point(&anchor, &goal, lam_fold, at, sizeof at);
+            snprintf(s->diag, sizeof s->diag,
+                     "choked: the solution branch on the path from the anchor case folds at %.3g of the way "
+                     "(%s%s); the target lies on the far side of the fold (pseudo-arclength continuation "
+                     "followed the branch around %d turning point%s, up to %.3g of the way)",
+                     lam_fold, at, fade ? ", the gas source on" : "", nfolds, nfolds > 1 ? "s" : "", lam_max);
+            s->diag_kind = DIAG_FOLD;
         }
     }
     free(xs);
     free(xp);
+    if (lam >= 1.0 && fade) {
+        /* the goal is solved: fade the source out at the target's parameters */
+        double c_reached;
+        snprintf(what + strlen(what), whatlen - strlen(what), "+fade-out");
+        if (fade_source(s, &goal, target, res, t_diag, damp, ptc, &c_reached))
+            lam = 0.999; /* the path's parameters reached, the source not */
+    }
     rs_set_case(s, target);
     return lam >= 1.0 ? KTC_OK : KTC_ENOCONV;
 }
