@@ -124,7 +124,9 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
     /* time: the continuation's natural steps until t_cont, its diagnosis
      * (pseudo-arclength along the path, the source test) until t_diag, the
      * homotopy at the target until t_end */
-    const double t_end = t0 + c->time_limit, t_cont = t0 + 0.55 * c->time_limit,
+    /* (the stages stop 2 % of the limit, at most 0.2 s, before it: the time
+     * to assemble the result and its message stays inside the limit) */
+    const double t_end = t0 + c->time_limit - fmin(0.02 * c->time_limit, 0.2), t_cont = t0 + 0.55 * c->time_limit,
                  t_diag = t0 + 0.85 * c->time_limit;
     int damp = 0, ptc = 0, hom = 0;
     double *x0 = malloc((size_t)s->nt * sizeof(double));
