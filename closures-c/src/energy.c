@@ -193,8 +193,6 @@ int ktc_gas_source_array(const ktc_gas_source_params *p, size_t n, const double 
     return KTC_OK;
 }
 
-/* ---- Added by foam-wrapper ------------------------------------------------ */
-
 int ktc_drag_dissipation_array(size_t n, const double *beta, const double *T, double *J1,
                                double *rate, size_t *ibad)
 {
@@ -237,5 +235,110 @@ int ktc_gas_source_simonin(double beta, double k, double t_L, double t12x, doubl
     const double v = beta * 2.0 * k * eta / (1.0 + eta);
     KTC_RESULT(v);
     ktc_put(S, v);
+    return KTC_OK;
+}
+
+void ktc_energy_options_default(ktc_energy_options *o)
+{
+    if (!o)
+        return;
+    *o = (ktc_energy_options){1, 1, 1, 1, 1, 1, 0};
+}
+
+/* a caller-given term: 0 when switched off (not read), else checked finite */
+static int given_term(int on, double v, double *out)
+{
+    if (!on) {
+        *out = 0.0;
+        return KTC_OK;
+    }
+    KTC_FINITE(v);
+    *out = v;
+    return KTC_OK;
+}
+
+int ktc_energy_balance_cell(const ktc_energy_options *o, const ktc_particle *p,
+                            const ktc_energy_state *s, ktc_energy_balance *b)
+{
+    KTC_REQUIRE(o && p && s && b, KTC_EARG);
+    int st;
+    if ((st = ktc_check_T(s->T)))
+        return st;
+    ktc_energy_balance r = {0};
+    ktc_energy_terms *t = &r.terms, *dt = &r.dterms_dT;
+    if ((st = given_term(o->shear_production, s->shear_work, &t->production)) ||
+        (st = given_term(o->gas_source, s->source, &t->source)) ||
+        (st = given_term(o->gas_source, s->dsource_dT, &dt->source)) ||
+        (st = given_term(o->conduction, s->conduction, &t->conduction)) ||
+        (st = given_term(o->pressure_work, s->pressure_work, &t->pressure_work)))
+        return st;
+    if (o->clip_production && t->production < 0.0) {
+        t->production = 0.0;
+        r.production_clipped = 1;
+    }
+    if (o->collisional_dissipation) {
+        double I;
+        if ((st = ktc_collisional_dissipation(s->eps, s->T, s->g0, p->rho_s, p->d, p->e, &r.gamma,
+                                              &I)))
+            return st;
+        t->diss_coll = I;
+        dt->diss_coll = -1.5 * r.gamma;
+    }
+    if (o->drag_dissipation) {
+        if ((st = ktc_drag_dissipation(s->beta, s->T, &r.J1, &t->diss_drag)))
+            return st;
+        dt->diss_drag = -r.J1;
+    }
+    /* member order (ktc_energy_terms) */
+    r.sum = t->production + t->source + t->conduction + t->pressure_work + t->diss_coll +
+            t->diss_drag;
+    r.dsum_dT = dt->production + dt->source + dt->conduction + dt->pressure_work + dt->diss_coll +
+                dt->diss_drag;
+    r.magnitude = fabs(t->production) + fabs(t->source) + fabs(t->conduction) +
+                  fabs(t->pressure_work) + fabs(t->diss_coll) + fabs(t->diss_drag);
+    KTC_RESULT(r.sum);
+    KTC_RESULT(r.dsum_dT);
+    KTC_RESULT(r.magnitude);
+    *b = r;
+    return KTC_OK;
+}
+
+static double at(const double *a, size_t i)
+{
+    return a ? a[i] : 0.0;
+}
+
+int ktc_energy_balance_array(const ktc_energy_options *o, const ktc_particle *p, size_t n,
+                             const ktc_energy_cells *in, const ktc_energy_fields *out,
+                             size_t *nclipped, size_t *ibad)
+{
+    KTC_REQUIRE(o && p && in && out, KTC_EARG);
+    KTC_REQUIRE(n == 0 || in->T, KTC_EARG);
+    KTC_REQUIRE(n == 0 || !o->collisional_dissipation || (in->eps && in->g0), KTC_EARG);
+    KTC_REQUIRE(n == 0 || !o->drag_dissipation || in->beta, KTC_EARG);
+    size_t nc = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const ktc_energy_state s = {at(in->eps, i),        at(in->T, i),
+                                    at(in->g0, i),         at(in->beta, i),
+                                    at(in->shear_work, i), at(in->source, i),
+                                    at(in->dsource_dT, i), at(in->conduction, i),
+                                    at(in->pressure_work, i)};
+        ktc_energy_balance b;
+        int st = ktc_energy_balance_cell(o, p, &s, &b);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+        nc += (size_t)b.production_clipped;
+        ktc_put(out->production ? out->production + i : NULL, b.terms.production);
+        ktc_put(out->source ? out->source + i : NULL, b.terms.source);
+        ktc_put(out->conduction ? out->conduction + i : NULL, b.terms.conduction);
+        ktc_put(out->pressure_work ? out->pressure_work + i : NULL, b.terms.pressure_work);
+        ktc_put(out->diss_coll ? out->diss_coll + i : NULL, b.terms.diss_coll);
+        ktc_put(out->diss_drag ? out->diss_drag + i : NULL, b.terms.diss_drag);
+        ktc_put(out->sum ? out->sum + i : NULL, b.sum);
+        ktc_put(out->gamma ? out->gamma + i : NULL, b.gamma);
+        ktc_put(out->J1 ? out->J1 + i : NULL, b.J1);
+    }
+    if (nclipped)
+        *nclipped = nc;
     return KTC_OK;
 }

@@ -490,8 +490,8 @@ int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_pl_foam_options *o,
         if (st)
             return ktc_array_fail(st, i, ibad);
         const double nu_c = o->collisional ? r.nu_c : 0.0;
-        const double k = o->collisional ? 1.5 * eps[i] * p->rho_s * (r.kappa_t + r.kappa_c)
-                                        : 1.5 * eps[i] * p->rho_s * r.kappa_t;
+        const double k = ktc_pl_conductivity(eps[i], p->rho_s,
+                                             o->collisional ? r.kappa_t + r.kappa_c : r.kappa_t);
         if (!isfinite(k))
             return ktc_array_fail(KTC_ERANGE, i, ibad);
         ktc_put(nu ? nu + i : NULL, o->collisional ? eps[i] * (r.nu_t + r.nu_c) : eps[i] * r.nu_t);

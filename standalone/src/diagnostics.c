@@ -26,6 +26,10 @@ void rs_finish(riser_solver *s, riser_result *res)
     double me = 0, ms = 0, mg = 0, pr = 0, sr = 0, dc = 0, dd = 0;
     ktc_radial_params rp;
     rs_radial_params(c, &rp);
+    ktc_energy_options eo;
+    rs_energy_options(c, &eo);
+    ktc_particle part;
+    rs_particle(c, &part);
     for (int i = 0; i < N; ++i) {
         p->r[i] = s->rc[i];
         p->eps[i] = s->eps[i];
@@ -38,10 +42,19 @@ void rs_finish(riser_solver *s, riser_result *res)
         p->mu_t[i] = s->mutc[i];
         p->beta[i] = s->beta[i];
         p->Gr[i] = s->eps[i] * c->rho_s * p->U[i];
-        p->prod[i] = s->prod[i];
-        p->src[i] = s->S[i];
-        p->diss_coll[i] = s->gam[i] * s->T[i];
-        p->diss_drag[i] = c->drag_dissipation ? 3.0 * s->beta[i] * s->T[i] : 0.0;
+        {
+            /* the terms of eq. (5) as the residual has them (its production) */
+            const ktc_energy_state es = {s->eps[i], s->T[i], s->g0[i], s->beta[i], s->prod[i],
+                                         s->S[i], 0.0, 0.0, 0.0};
+            ktc_energy_balance eb;
+            if (ktc_energy_balance_cell(&eo, &part, &es, &eb) != KTC_OK)
+                eb.terms.production = eb.terms.source = eb.gamma = eb.J1 = NAN;
+            p->prod[i] = eb.terms.production;
+            p->src[i] = eb.terms.source;
+            /* the sinks as positive rates (gamma T, 3 beta T; +0 when off) */
+            p->diss_coll[i] = eb.gamma * s->T[i];
+            p->diss_drag[i] = eb.J1 * s->T[i];
+        }
         p->t12x[i] = s->t12x[i];
         p->t2c[i] = s->t2c[i];
         p->k[i] = s->kk[i];

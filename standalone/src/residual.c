@@ -51,6 +51,24 @@ void rs_kl_params(const riser_case *c, ktc_kl_params *kp)
         kp->A_mu = kp->A_eps = 0.0;
 }
 
+/* the terms of eq. (5) in the balance (closures-c): the conduction enters the
+ * residual as the flux difference, there is no pressure work (div U = 0) */
+void rs_energy_options(const riser_case *c, ktc_energy_options *o)
+{
+    ktc_energy_options_default(o);
+    o->shear_production = c->shear_production;
+    o->gas_source = c->gas_source;
+    o->conduction = c->conduction;
+    o->pressure_work = 0;
+    o->collisional_dissipation = c->collisional_dissipation;
+    o->drag_dissipation = c->drag_dissipation;
+}
+
+void rs_particle(const riser_case *c, ktc_particle *p)
+{
+    *p = (ktc_particle){c->d, c->rho_s, c->e, c->eps_max};
+}
+
 void rs_radial_params(const riser_case *c, ktc_radial_params *rp)
 {
     ktc_radial_params_default(rp);
@@ -81,6 +99,8 @@ typedef struct eval_ctx {
     ktc_gas_source_params gsp;
     ktc_kl_params klp;
     ktc_loglaw_params lp_w;
+    ktc_energy_options eo;
+    ktc_particle part;
 } eval_ctx;
 
 /* the context of state x (sets the path case first along an arclength path) */
@@ -104,6 +124,8 @@ static int eval_context(riser_solver *s, const double *x, eval_ctx *e)
     rs_kl_params(c, &e->klp);
     e->kl = c->eddy_model == EDDY_KL;
     ktc_loglaw_params_default(&e->lp_w);
+    rs_energy_options(c, &e->eo);
+    rs_particle(c, &e->part);
     return KTC_OK;
 }
 
@@ -146,10 +168,6 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     ktc_pl_result r;
     if ((st = ktc_pl_transport(&e->pl, eps, T, g0, c->jr_limit ? 0.0 : bpe / c->rho_s, 0.0, 0.0, &r)))
         return st;
-    double gam = 0.0;
-    if (c->collisional_dissipation &&
-        (st = ktc_collisional_dissipation(eps, T, g0, c->rho_s, c->d, c->e, &gam, NULL)))
-        return st;
     s->beta[i] = beta;
     s->kk[i] = e->kl ? exp(x[NV * i + 3]) : 0.0;
     if (e->kl && !(s->kk[i] > 0.0 && isfinite(s->kk[i])))
@@ -160,8 +178,7 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     s->ur[i] = ur;
     s->kap[i] = c->conduction ? c->cond_scale * (r.kappa_t + (c->collisional_stresses ? r.kappa_c : 0.0)) : 0.0;
     s->mus[i] = eps * c->rho_s * s->nus[i];
-    s->Kt[i] = 1.5 * eps * c->rho_s * s->kap[i];
-    s->gam[i] = gam;
+    s->Kt[i] = ktc_pl_conductivity(eps, c->rho_s, s->kap[i]);
     /* time scales (A4), (A5) (regime.h); no collisions (1/t2_c = 0): infinite */
     if ((st = ktc_relaxation_time(c->rho_s, bpe, &s->t12x[i])))
         return st;
@@ -346,12 +363,21 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     absF[NV * i] = fabs(FU_r) + fabs(FU_l) + vol * (fabs(wU) + fabs(drag) + fabs(wg));
     F[NV * i + 1] = FV_r - FV_l + vol * (wV - drag);
     absF[NV * i + 1] = fabs(FV_r) + fabs(FV_l) + vol * (fabs(wV) + fabs(drag));
-    const double prod = c->shear_production ? s->mus[i] * 0.5 * (gU_l * gU_l + gU_r * gU_r) : 0;
-    const double dcol = s->gam[i] * T, ddrag = c->drag_dissipation ? 3.0 * s->beta[i] * T : 0;
-    s->prod[i] = prod;
-    F[NV * i + 2] = FT_r - FT_l + vol * (prod + s->S[i] - dcol - ddrag);
+    /* eq. (5): the local terms (closures-c), the conduction as the flux difference */
+    ktc_energy_balance eb;
+    {
+        const ktc_energy_state es = {eps, T, s->g0[i], s->beta[i],
+                                     s->mus[i] * 0.5 * (gU_l * gU_l + gU_r * gU_r), s->S[i], 0.0,
+                                     0.0, 0.0};
+        int st;
+        if ((st = ktc_energy_balance_cell(&e->eo, &e->part, &es, &eb)))
+            return st;
+    }
+    s->prod[i] = eb.terms.production;
+    s->gam[i] = eb.gamma;
+    F[NV * i + 2] = FT_r - FT_l + vol * eb.sum;
     s->cond[i] = (FT_r - FT_l) / vol;
-    absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * (prod + s->S[i] + dcol + ddrag);
+    absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * eb.magnitude;
     if (s->theta < 1.0) {
         const double hom = s->wT[i] * (log(T) - s->lnTref[i]);
         F[NV * i + 2] = s->theta * F[NV * i + 2] + (1.0 - s->theta) * hom;

@@ -101,6 +101,8 @@ int rs_evaluate_masked(riser_solver *s, const double *x, double *F, double *absF
     const unsigned char *states, const unsigned char *cells, const unsigned char *faces);
 void rs_kl_params(const riser_case *c, ktc_kl_params *kp);
 void rs_radial_params(const riser_case *c, ktc_radial_params *rp);
+void rs_energy_options(const riser_case *c, ktc_energy_options *o);
+void rs_particle(const riser_case *c, ktc_particle *p);
 void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp);
 
 /* guess.c */

@@ -452,6 +452,37 @@ static int kc_eshares_a(const double *a, double c[][KC_N], int m, double *o, siz
     return st;
 }
 
+
+/* eq. (5) of one cell, every term on; m = 1: production clipped (a flag) */
+static int kc_ebal(const double *a, int m, double *o)
+{
+    ktc_energy_options eo;
+    ktc_energy_options_default(&eo);
+    eo.clip_production = m;
+    const ktc_particle p = {a[0], a[1], a[2], 0.645};
+    const ktc_energy_state s = {a[3], a[4], a[5], a[6], a[7], a[8], 0.0, a[9], 0.0};
+    ktc_energy_balance b;
+    int st = ktc_energy_balance_cell(&eo, &p, &s, &b);
+    if (!st) {
+        o[0] = b.terms.production;
+        o[1] = b.sum;
+        o[2] = b.gamma;
+        o[3] = b.J1;
+    }
+    return st;
+}
+static int kc_ebal_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
+{
+    ktc_energy_options eo;
+    ktc_energy_options_default(&eo);
+    eo.clip_production = m;
+    const ktc_particle p = {a[0], a[1], a[2], 0.645};
+    const ktc_energy_cells in = {c[3], c[4], c[5], c[6], c[7], c[8], NULL, c[9], NULL};
+    const ktc_energy_fields out = {o, NULL, NULL, NULL, NULL, NULL, o + KC_N, o + 2 * KC_N,
+                                   o + 3 * KC_N};
+    return ktc_energy_balance_array(&eo, &p, KC_N, &in, &out, NULL, ib);
+}
+
 #define B(k) (1u << (k))
 
 /* Nominal points: the seed paper's Table 1 (d 129 um, rho_s 2540, e 0.98,
@@ -548,6 +579,10 @@ static const kc_case kc_cases[] = {
      {"production", "source", "conduction", "pressure_work", "diss_coll", "diss_drag"},
      {100.0, 20.0, -10.0, 5.0, -80.0, -35.0}, 2, 6, {0}, kc_eshares, kc_eshares_a,
      B(0) | B(1) | B(2) | B(3) | B(4) | B(5), 1},
+    {"energy_balance", 10,
+     {"d", "rho_s", "e", "eps", "T", "g0", "beta", "shear_work", "source", "conduction"},
+     {129e-6, 2540, 0.98, 0.05, 0.1, 1.2, 5000, 100.0, 20.0, -10.0}, 2, 4, {0}, kc_ebal, kc_ebal_a,
+     B(3) | B(4) | B(5) | B(6) | B(7) | B(8) | B(9), 1},
 };
 #undef B
 #define KC_NCASES ((int)(sizeof kc_cases / sizeof kc_cases[0]))

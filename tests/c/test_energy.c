@@ -11,6 +11,160 @@ static double S_of(double T, void *v)
     return S;
 }
 
+/* eq. (5) terms of one cell: the balance's sum at T (production, source and
+ * the state otherwise fixed), for the T-derivative check */
+static double balance_sum_of(double T, void *v)
+{
+    const ktc_energy_state *s0 = v;
+    ktc_energy_state s = *s0;
+    s.T = T;
+    ktc_energy_options o;
+    ktc_energy_options_default(&o);
+    o.gas_source = 0; /* its derivative is the caller's dsource_dT */
+    ktc_particle p;
+    ktc_particle_default(&p);
+    ktc_energy_balance b;
+    ktc_energy_balance_cell(&o, &p, &s, &b);
+    return b.sum;
+}
+
+/* ktc_energy_balance_cell against the terms written out by hand */
+static void test_energy_balance(void)
+{
+    ktc_particle p;
+    ktc_particle_default(&p);
+    check_true("balance_particle_default",
+               p.d == 129e-6 && p.rho_s == 2540 && p.e == 0.98 && p.eps_max == 0.645);
+    ktc_radial_params rp;
+    ktc_radial_params_default(&rp);
+    double g0, gam, I, J1, Rd, S, dS;
+    const double eps = 0.05, T = 0.02, beta = 400.0, W = 12.5, cond = -3.25, pw = 0.75;
+    ktc_radial_g0(&rp, eps, &g0, NULL);
+    ktc_collisional_dissipation(eps, T, g0, p.rho_s, p.d, p.e, &gam, &I);
+    ktc_drag_dissipation(beta, T, &J1, &Rd);
+    ktc_gas_source_params sp;
+    ktc_gas_source_params_default(&sp);
+    ktc_gas_source(&sp, eps, 1.8e-5 + 1e-3, p.rho_s, p.d, 0.64, T, &S, &dS);
+    const ktc_energy_state st = {eps, T, g0, beta, W, S, dS, cond, pw};
+    ktc_energy_options o;
+    ktc_energy_options_default(&o);
+    check_true("balance_options_default",
+               o.shear_production && o.gas_source && o.conduction && o.pressure_work &&
+                   o.collisional_dissipation && o.drag_dissipation && !o.clip_production);
+    ktc_energy_balance b;
+    check_status("balance_status", ktc_energy_balance_cell(&o, &p, &st, &b), KTC_OK);
+    /* the hand-written sums, in the order riser1d and foam-wrapper wrote them */
+    check_true("balance_production", b.terms.production == W);
+    check_true("balance_source", b.terms.source == S);
+    check_true("balance_conduction", b.terms.conduction == cond && b.terms.pressure_work == pw);
+    check_true("balance_coll", b.terms.diss_coll == -gam * T && b.gamma == gam);
+    check_true("balance_drag", b.terms.diss_drag == -3.0 * beta * T && b.J1 == 3.0 * beta);
+    check_true("balance_sum", b.sum == W + S + cond + pw - gam * T - 3.0 * beta * T);
+    check_true("balance_magnitude",
+               b.magnitude == W + S + fabs(cond) + pw + gam * T + 3.0 * beta * T);
+    check_true("balance_dsum", b.dsum_dT == dS - 1.5 * gam - 3.0 * beta);
+    check_rel("balance_rate_eq7", b.terms.diss_coll, I, 0.0);
+    check_true("balance_rate_drag", b.terms.diss_drag == Rd);
+    check_true("balance_not_clipped", !b.production_clipped);
+    /* the T-derivative of the local sinks against a finite difference */
+    {
+        ktc_energy_state s0 = st;
+        o.gas_source = 0;
+        ktc_energy_balance_cell(&o, &p, &s0, &b);
+        check_fd("balance_dsum_fd", balance_sum_of, &s0, T, b.dsum_dT, 1e-6);
+        o.gas_source = 1;
+    }
+    /* riser1d's switches: no conduction, no pressure work in the balance, and
+     * each term off in turn gives exactly the sum without it */
+    ktc_energy_options r = o;
+    r.conduction = r.pressure_work = 0;
+    ktc_energy_balance_cell(&r, &p, &st, &b);
+    check_true("balance_riser_sum", b.sum == W + S - gam * T - 3.0 * beta * T);
+    r.collisional_dissipation = 0;
+    ktc_energy_balance_cell(&r, &p, &st, &b);
+    check_true("balance_coll_off", b.sum == W + S - 3.0 * beta * T && b.gamma == 0.0 &&
+                                       b.terms.diss_coll == 0.0 && b.dterms_dT.diss_coll == 0.0);
+    r.drag_dissipation = 0;
+    ktc_energy_balance_cell(&r, &p, &st, &b);
+    check_true("balance_drag_off", b.sum == W + S && b.J1 == 0.0);
+    r.gas_source = 0;
+    r.shear_production = 0;
+    ktc_energy_balance_cell(&r, &p, &st, &b);
+    check_true("balance_all_off", b.sum == 0.0 && b.magnitude == 0.0 && b.dsum_dT == 0.0);
+    /* a term switched off is not read: a NaN there is no error */
+    {
+        ktc_energy_state sn = st;
+        sn.source = NAN;
+        sn.beta = -1.0;
+        check_status("balance_off_not_read", ktc_energy_balance_cell(&r, &p, &sn, &b), KTC_OK);
+    }
+    /* clipping: foam-wrapper's negative discrete production */
+    {
+        ktc_energy_options oc = o;
+        oc.clip_production = 1;
+        ktc_energy_state sn = st;
+        sn.shear_work = -1.0;
+        ktc_energy_balance_cell(&oc, &p, &sn, &b);
+        check_true("balance_clip", b.terms.production == 0.0 && b.production_clipped);
+        ktc_energy_balance_cell(&o, &p, &sn, &b);
+        check_true("balance_no_clip", b.terms.production == -1.0 && !b.production_clipped);
+    }
+    /* errors */
+    {
+        ktc_energy_state sn = st;
+        sn.T = -1.0;
+        check_status("err_balance_T", ktc_energy_balance_cell(&o, &p, &sn, &b), KTC_ETEMP);
+        sn = st;
+        sn.beta = -1.0;
+        check_status("err_balance_beta", ktc_energy_balance_cell(&o, &p, &sn, &b), KTC_EPARAM);
+        sn = st;
+        sn.shear_work = INFINITY;
+        check_status("err_balance_work", ktc_energy_balance_cell(&o, &p, &sn, &b), KTC_ENAN);
+        ktc_particle pb = p;
+        pb.d = 0.0;
+        check_status("err_balance_d", ktc_energy_balance_cell(&o, &pb, &st, &b), KTC_EDIAM);
+        check_status("err_balance_null", ktc_energy_balance_cell(NULL, &p, &st, &b), KTC_EARG);
+    }
+    /* the array form is the scalar form cell by cell */
+    {
+        enum { M = 5 };
+        double e5[M], T5[M], g5[M], b5[M], W5[M], S5[M];
+        double prod[M], src[M], dc[M], dd[M], sum[M], ga[M], j1[M];
+        for (int i = 0; i < M; ++i) {
+            e5[i] = 0.01 + 0.1 * i;
+            T5[i] = 0.001 * (i + 1);
+            ktc_radial_g0(&rp, e5[i], g5 + i, NULL);
+            b5[i] = 100.0 * (i + 1);
+            W5[i] = i == 2 ? -0.5 : 3.0 * i;
+            S5[i] = 0.25 * i;
+        }
+        ktc_energy_options oc = o;
+        oc.clip_production = 1;
+        const ktc_energy_cells in = {e5, T5, g5, b5, W5, S5, NULL, NULL, NULL};
+        const ktc_energy_fields out = {prod, src, NULL, NULL, dc, dd, sum, ga, j1};
+        size_t nclip = 0, ib = 99;
+        check_status("balance_array", ktc_energy_balance_array(&oc, &p, M, &in, &out, &nclip, &ib),
+                     KTC_OK);
+        check_true("balance_array_clipped", nclip == 1);
+        int same = 1;
+        for (int i = 0; i < M; ++i) {
+            const ktc_energy_state si = {e5[i], T5[i], g5[i], b5[i], W5[i], S5[i], 0, 0, 0};
+            ktc_energy_balance_cell(&oc, &p, &si, &b);
+            same &= prod[i] == b.terms.production && src[i] == b.terms.source &&
+                    dc[i] == b.terms.diss_coll && dd[i] == b.terms.diss_drag && sum[i] == b.sum &&
+                    ga[i] == b.gamma && j1[i] == b.J1;
+        }
+        check_true("balance_array_equals_scalar", same);
+        T5[3] = -1.0;
+        check_status("err_balance_array", ktc_energy_balance_array(&oc, &p, M, &in, &out, NULL, &ib),
+                     KTC_ETEMP);
+        check_true("err_balance_array_index", ib == 3);
+        const ktc_energy_cells nobeta = {e5, T5, g5, NULL, W5, S5, NULL, NULL, NULL};
+        check_status("err_balance_array_beta",
+                     ktc_energy_balance_array(&oc, &p, M, &nobeta, &out, NULL, &ib), KTC_EARG);
+    }
+}
+
 int main(void)
 {
     ktc_test_suite = "energy";
@@ -136,5 +290,6 @@ int main(void)
     T[7] = -1;
     check_status("err_array", ktc_gas_source_array(&sp, N, eps, mu, 2540, 129e-6, sl, T, A, NULL, &ib), KTC_ETEMP);
     check_true("err_array_index", ib == 7);
+    test_energy_balance();
     return ktc_test_done();
 }

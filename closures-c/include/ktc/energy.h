@@ -1,7 +1,8 @@
 /**
  * @file energy.h
- * @brief Sources and sinks of the granular energy equation (5) of the seed paper,
- *        and OpenFOAM v1912's twins (gammaCoeff, J1, J2).
+ * @brief The granular energy equation (5) of the seed paper: its sources and
+ *        sinks, OpenFOAM v1912's twins (gammaCoeff, J1, J2), and the terms of
+ *        one cell assembled with the term switches (ktc_energy_balance).
  *
  * Conventions: a source is > 0, a sink < 0; all rates per unit volume of
  * mixture (W/m3) unless stated. T is the granular temperature (m2/s2).
@@ -25,6 +26,7 @@
 
 #include <stddef.h>
 #include "ktc/status.h"
+#include "ktc/particle.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -58,6 +60,12 @@ int ktc_foam_gamma_coeff_array(size_t n, const double *eps, const double *T, con
  * (W/m3). Domain beta >= 0, T >= 0. J1 or rate may be NULL.
  */
 int ktc_drag_dissipation(double beta, double T, double *J1, double *rate);
+/**
+ * Array form of ktc_drag_dissipation: J1 = 3 beta and rate = -3 beta T per cell.
+ * T may be NULL when rate is NULL. Any output may be NULL.
+ */
+int ktc_drag_dissipation_array(size_t n, const double *beta, const double *T, double *J1,
+                               double *rate, size_t *ibad);
 
 /**
  * OpenFOAM v1912 J2 (Gidaspow's drag production, W/m3 when multiplied by
@@ -114,6 +122,13 @@ void ktc_gas_source_params_default(ktc_gas_source_params *p);
  */
 int ktc_gas_source_coeff(const ktc_gas_source_params *p, double eps, double mu_eff,
                          double rho_s, double d, double *a);
+/**
+ * Array form of ktc_gas_source_coeff (coefficient a of the gas-turbulence
+ * source (10)-(11), kg/(m2 s2)): a = c_source 162 eps mu_eff^2 / (rho_s d^3).
+ */
+int ktc_gas_source_coeff_array(const ktc_gas_source_params *p, size_t n, const double *eps,
+                               const double *mu_eff, double rho_s, double d, double *a,
+                               size_t *ibad);
 
 /**
  * Gas-turbulence source S (W/m3, >= 0) of eqs. (10)-(11) and dS/dT.
@@ -125,22 +140,127 @@ int ktc_gas_source_array(const ktc_gas_source_params *p, size_t n, const double 
                          const double *mu_eff, double rho_s, double d, const double *slip2,
                          const double *T, double *S, double *dS_dT, size_t *ibad);
 
-/* ---- Added by foam-wrapper ------------------------------------------------ */
+/**
+ * Terms of the granular energy equation (5), per unit volume (W/m3, cell
+ * values) or integrated (W, or W/m in 1D). Each is the term's contribution to
+ * the right-hand side: sources > 0, sinks < 0 (energy.h). The member order is
+ * the order of summation in ktc_energy_shares.
+ */
+typedef struct ktc_energy_terms {
+    double production;    /**< shear production tau : grad U, (3) */
+    double source;        /**< gas-turbulence source S, (10)-(11) */
+    double conduction;    /**< -div q, flux (6) (integrated over a domain: the net boundary flux) */
+    double pressure_work; /**< -P_s div U, (4) */
+    double diss_coll;     /**< collisional dissipation I = -gamma T, (7) */
+    double diss_drag;     /**< drag dissipation -3 beta T */
+} ktc_energy_terms;
+
+/* ---- Eq. (5) cell by cell: the terms with their switches ------------------ */
 
 /**
- * Array form of ktc_drag_dissipation: J1 = 3 beta and rate = -3 beta T per cell.
- * T may be NULL when rate is NULL. Any output may be NULL.
+ * Term switches of eq. (5): 1 keeps the term, 0 leaves it out of the equation
+ * (its term, derivative and coefficient are then exactly 0 and its inputs are
+ * not read or checked). Every consumer's switches map onto these: riser1d's
+ * model.shearProduction, model.gasSource, model.collisionalDissipation,
+ * model.dragDissipation; foam-wrapper's shearProduction, gasTurbulenceSource,
+ * conduction, pressureWork, collisionalDissipation, dragDissipation.
  */
-int ktc_drag_dissipation_array(size_t n, const double *beta, const double *T, double *J1,
-                               double *rate, size_t *ibad);
+typedef struct ktc_energy_options {
+    int shear_production;        /**< tau : grad U, stress (3) */
+    int gas_source;              /**< gas-turbulence source S, (10)-(11) or Simonin's */
+    int conduction;              /**< -div q, flux (6) */
+    int pressure_work;           /**< -P_s div U, (4) */
+    int collisional_dissipation; /**< -gamma T, (7) */
+    int drag_dissipation;        /**< -3 beta T */
+    int clip_production;         /**< 1: a negative shear work (a discretisation
+                                      artefact of a non-symmetric tau : grad U) gives
+                                      production 0, counted; 0: taken as it is */
+} ktc_energy_options;
+
+/** Every term on, production not clipped (the paper's eq. (5)). */
+void ktc_energy_options_default(ktc_energy_options *o);
 
 /**
- * Array form of ktc_gas_source_coeff (coefficient a of the gas-turbulence
- * source (10)-(11), kg/(m2 s2)): a = c_source 162 eps mu_eff^2 / (rho_s d^3).
+ * The state of one cell. The closures of eq. (5) that are local algebra are
+ * evaluated here (collisional dissipation (7) from eps, T, g0 and the
+ * particle; drag dissipation from beta, by ktc_drag_dissipation); the terms
+ * that need the caller's discretisation or a model the caller chooses come in
+ * as values: the shear work tau : grad U, the conduction -div q, the pressure
+ * work -P_s div U and the gas source S (ktc_gas_source, or
+ * ktc_gas_source_simonin).
  */
-int ktc_gas_source_coeff_array(const ktc_gas_source_params *p, size_t n, const double *eps,
-                               const double *mu_eff, double rho_s, double d, double *a,
-                               size_t *ibad);
+typedef struct ktc_energy_state {
+    double eps;           /**< solids volume fraction, [0, 1) */
+    double T;             /**< granular temperature, m2/s2 (>= 0) */
+    double g0;            /**< radial distribution (8), >= 1 */
+    double beta;          /**< drag coefficient, kg/(m3 s) (>= 0) */
+    double shear_work;    /**< tau : grad U with the stress (3), W/m3 (the caller's discretisation) */
+    double source;        /**< gas-turbulence source S, W/m3 (>= 0 for the paper's forms) */
+    double dsource_dT;    /**< dS/dT at fixed slip, kg/(m3 s) (0 where unknown) */
+    double conduction;    /**< -div q, W/m3 (0 when the caller adds the fluxes itself) */
+    double pressure_work; /**< -P_s div U, W/m3 (0 in fully developed flow) */
+} ktc_energy_state;
+
+/** The terms of eq. (5) in one cell. */
+typedef struct ktc_energy_balance {
+    ktc_energy_terms terms;     /**< contributions to the right-hand side (sources > 0,
+                                     sinks < 0), W/m3; 0 for a term switched off */
+    ktc_energy_terms dterms_dT; /**< their T-derivatives at fixed eps, g0, beta and shear
+                                     work, kg/(m3 s): collisional -(3/2) gamma (gamma ~
+                                     sqrt T), drag -3 beta, source dsource_dT; 0 for
+                                     production, conduction and pressure work (they are
+                                     the caller's discretisation) */
+    double sum;       /**< sum of the terms in ktc_energy_terms member order, W/m3 */
+    double dsum_dT;   /**< sum of dterms_dT in member order, kg/(m3 s) */
+    double magnitude; /**< sum of |terms| in member order, W/m3 (a residual row scale) */
+    double gamma;     /**< collisional coefficient of (7), kg/(m3 s): diss_coll = -gamma T
+                           (the implicit sink coefficient); 0 when off */
+    double J1;        /**< 3 beta, kg/(m3 s): diss_drag = -J1 T; 0 when off */
+    int production_clipped; /**< 1 when clip_production set a negative shear work to 0 */
+} ktc_energy_balance;
+
+/**
+ * The terms of eq. (5) of one cell for the switches o:
+ *   production    = shear_work                  (max(shear_work, 0) with clip_production)
+ *   source        = S
+ *   conduction    = -div q,  pressure_work = -P_s div U   (as given)
+ *   diss_coll     = -gamma T, gamma = 12 (1 - e^2) eps^2 g0 rho_s sqrt(T) / (d sqrt(pi))  (7)
+ *   diss_drag     = -3 beta T                   (ktc_drag_dissipation)
+ * and their sum, T-derivatives and magnitude. Units W/m3 (coefficients kg/(m3 s)).
+ * Domain: T >= 0 always (KTC_ETEMP, KTC_ENAN); for the terms switched on:
+ * the domain of ktc_collisional_dissipation (p->d, p->rho_s, p->e, eps, g0),
+ * beta >= 0 (KTC_EPARAM), finite shear work, source, dsource_dT, conduction
+ * and pressure work (KTC_ENAN); p->eps_max is not read. o, p, s or b NULL:
+ * KTC_EARG. A non-finite result: KTC_ERANGE. On error *b is unchanged.
+ */
+int ktc_energy_balance_cell(const ktc_energy_options *o, const ktc_particle *p,
+                            const ktc_energy_state *s, ktc_energy_balance *b);
+
+/** Inputs of ktc_energy_balance_array, struct of arrays over n cells (ktc_energy_state's members). */
+typedef struct ktc_energy_cells {
+    const double *eps, *T, *g0; /**< required (T always; eps, g0 with collisional dissipation) */
+    const double *beta;         /**< required with drag dissipation */
+    const double *shear_work, *source, *dsource_dT, *conduction, *pressure_work;
+                                /**< may be NULL: taken as 0 */
+} ktc_energy_cells;
+
+/** Outputs of ktc_energy_balance_array; any pointer may be NULL (skipped). */
+typedef struct ktc_energy_fields {
+    double *production, *source, *conduction, *pressure_work, *diss_coll, *diss_drag; /**< terms */
+    double *sum;   /**< ktc_energy_balance::sum */
+    double *gamma; /**< ktc_energy_balance::gamma */
+    double *J1;    /**< ktc_energy_balance::J1 */
+} ktc_energy_fields;
+
+/**
+ * Array form of ktc_energy_balance_cell over n cells, bit for bit the scalar
+ * form per cell. nclipped (may be NULL) counts the cells whose production was
+ * clipped. A required input NULL with n > 0: KTC_EARG. Errors as the scalar
+ * form, with the first failing cell in *ibad.
+ */
+int ktc_energy_balance_array(const ktc_energy_options *o, const ktc_particle *p, size_t n,
+                             const ktc_energy_cells *in, const ktc_energy_fields *out,
+                             size_t *nclipped, size_t *ibad);
 
 #ifdef __cplusplus
 }

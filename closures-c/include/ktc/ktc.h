@@ -15,6 +15,7 @@
 #include "ktc/radial.h"
 #include "ktc/pressure.h"
 #include "ktc/transport.h"
+#include "ktc/particle.h"
 #include "ktc/energy.h"
 #include "ktc/drag.h"
 #include "ktc/turbulence.h"

@@ -27,7 +27,7 @@
  * Energy shares: the terms of the granular energy equation (5), each the
  * term's contribution to the right-hand side (the closures-c convention:
  * sources > 0, sinks < 0; magnitudes are also accepted, only |term| and the
- * sign of gains matter), see ::ktc_energy_terms.
+ * sign of gains matter), see ::ktc_energy_terms (energy.h).
  *
  * Singular limits: a rate of 0 has an infinite time scale. The time-scale
  * functions take a cap t_max: with t_max > 0 the result is min(1/rate, t_max)
@@ -41,6 +41,7 @@
 
 #include <stddef.h>
 #include "ktc/status.h"
+#include "ktc/energy.h" /* ktc_energy_terms */
 
 #ifdef __cplusplus
 extern "C" {
@@ -135,21 +136,6 @@ int ktc_gas_stress_share(double e, double inv_t12x, double inv_t2c, double *shar
  * Domain: t2c >= 0, t12x > 0 (KTC_EPARAM); overflow: KTC_ERANGE.
  */
 int ktc_collision_relaxation_ratio(double t2c, double t12x, double *ratio);
-
-/**
- * Terms of the granular energy equation (5), per unit volume (W/m3, cell
- * values) or integrated (W, or W/m in 1D). Each is the term's contribution to
- * the right-hand side: sources > 0, sinks < 0 (energy.h). The member order is
- * the order of summation in ktc_energy_shares.
- */
-typedef struct ktc_energy_terms {
-    double production;    /**< shear production tau : grad U, (3) */
-    double source;        /**< gas-turbulence source S, (10)-(11) */
-    double conduction;    /**< -div q, flux (6) (integrated over a domain: the net boundary flux) */
-    double pressure_work; /**< -P_s div U, (4) */
-    double diss_coll;     /**< collisional dissipation I = -gamma T, (7) */
-    double diss_drag;     /**< drag dissipation -3 beta T */
-} ktc_energy_terms;
 
 /**
  * Shares of the granular energy balance:

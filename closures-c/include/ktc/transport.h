@@ -69,6 +69,19 @@ typedef struct ktc_pl_result {
 /** Paper Table 1 values: d = 129 um, rho_s = 2540 kg/m3, e = 0.98. */
 void ktc_pl_params_default(ktc_pl_params *p);
 
+/**
+ * Conductivity of the energy flux (6), q = -K grad T:
+ *   K = (3/2) eps rho_s kappa     [kg/(m s)]
+ * with kappa the diffusion coefficient (m2/s) the model keeps, kappa_t +
+ * kappa_c of (A7), (A6) (or kappa_t alone without the collisional parts).
+ * Plain arithmetic, no checks: the one place of the factor, for callers that
+ * have checked eps, rho_s and kappa (ktc_pl_transport's results).
+ */
+static inline double ktc_pl_conductivity(double eps, double rho_s, double kappa)
+{
+    return 1.5 * eps * rho_s * kappa;
+}
+
 /** Peirano-Leckner coefficients (A1)-(A7) at one point. */
 int ktc_pl_transport(const ktc_pl_params *p, double eps, double T, double g0, double inv_t12x,
                      double k12, double t12t, ktc_pl_result *out);
