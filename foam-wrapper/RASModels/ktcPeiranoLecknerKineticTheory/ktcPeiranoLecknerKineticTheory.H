@@ -112,7 +112,11 @@ Description
     pressure.h).
 
 SourceFiles
-    ktcPeiranoLecknerKineticTheory.C
+    ktcPeiranoLecknerKineticTheory.C              constructor, correct, stresses
+    ktcPeiranoLecknerKineticTheoryCoeffs.C        the Coeffs: reading, checks,
+                                                  closure options
+    ktcPeiranoLecknerKineticTheoryEnergy.C        the terms of eq. (5)
+    ktcPeiranoLecknerKineticTheoryDiagnostics.C   writeDiagnostics
 
 \*---------------------------------------------------------------------------*/
 
@@ -127,6 +131,7 @@ SourceFiles
 #include "frictionalStressModel.H"
 #include "ktc/radial.h"
 #include "ktc/transport.h"
+#include "ktc/energy.h"
 #include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -165,12 +170,10 @@ class ktcPeiranoLecknerKineticTheory
             ktc_radial_model radial_;
             bool relaxationFromDrag_;
 
-            bool conduction_;
-            bool shearProduction_;
-            bool pressureWork_;
-            bool collisionalDissipation_;
-            bool dragDissipation_;
-            bool gasTurbulenceSource_;
+            //- The terms of eq. (5) kept (conduction, shearProduction,
+            //  pressureWork, collisionalDissipation, dragDissipation,
+            //  gasTurbulenceSource) and the production clip
+            ktc_energy_options terms_;
             bool collisionalStresses_;
 
             //- Named reduced model (full, jenkinsRichman, ...)
@@ -244,13 +247,14 @@ class ktcPeiranoLecknerKineticTheory
             const volScalarField& g0
         ) const;
 
-        //- Shear production tau : grad U, negative cells clipped to 0
-        //  (counted in nClip)
-        tmp<volScalarField> shearProduction
-        (
-            const volTensorField& gradU,
-            label& nClip
-        ) const;
+        //- Options of the gas-turbulence source (10)-(11)
+        ktc_gas_source_params gasSourceParams() const;
+
+        //- Dimensions of a term of eq. (5) [W/m3]
+        dimensionSet dimEnergyRate() const;
+
+        //- Shear work tau : grad U (the stress (3) with nut_, lambda_)
+        tmp<volScalarField> shearWork(const volTensorField& gradU) const;
 
         //- Gas-turbulence source S at max(Theta, ThetaSmall) (cells below
         //  ThetaSmall counted in nFloor)
@@ -258,6 +262,41 @@ class ktcPeiranoLecknerKineticTheory
         (
             const volScalarField& alpha,
             label& nFloor
+        ) const;
+
+        //- Outputs of energyTerms: the terms of eq. (5) (contributions to
+        //  the right-hand side, W/m3; 0 where a term is off) and the
+        //  implicit sink coefficients gamma (7) and J1 = 3 beta [kg/m3/s]
+        struct energyTermOutputs
+        {
+            volScalarField& production;
+            volScalarField& source;
+            volScalarField& conduction;
+            volScalarField& pressureWork;
+            volScalarField& collisional;
+            volScalarField& drag;
+            volScalarField& gamma;
+            volScalarField& J1;
+        };
+
+        //- The terms of eq. (5) per cell with this model's switches
+        //  (closures-c ktc_energy_balance_array), from the parts the
+        //  discretisation gives (shear work, gas source, conduction -div q,
+        //  pressure work -P_s div U: zero fields where a term is off);
+        //  internalOnly: the cells only, negative shear work clipped and
+        //  counted in nClip (for the matrix), else every patch too (for
+        //  the written diagnostics)
+        void energyTerms
+        (
+            const volScalarField& alpha,
+            const volScalarField& beta,
+            const volScalarField& shearWork,
+            const volScalarField& source,
+            const volScalarField& conduction,
+            const volScalarField& pressureWork,
+            const energyTermOutputs& out,
+            const bool internalOnly,
+            label& nClip
         ) const;
 
         //- Diagnostic field i (created on first use)

@@ -1,0 +1,292 @@
+/*---------------------------------------------------------------------------*\
+    foam-wrapper: OpenFOAM shim over closures-c (libktc)
+
+    ktcPeiranoLecknerKineticTheory: diagnostics (writeDiagnostics on)
+
+\*---------------------------------------------------------------------------*/
+
+#include "ktcPeiranoLecknerKineticTheory.H"
+#include "twoPhaseSystem.H"
+#include "ktcFoamFields.H"
+#include "ktc/transport.h"
+#include "ktc/energy.h"
+#include "ktc/regime.h"
+#include "IOmanip.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::volScalarField&
+Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnosticField
+(
+    const label i,
+    const word& name,
+    const dimensionSet& dims
+)
+{
+    if (diagnostics_.size() <= i)
+    {
+        diagnostics_.resize(i + 1);
+    }
+    if (!diagnostics_.set(i))
+    {
+        diagnostics_.set
+        (
+            i,
+            new volScalarField
+            (
+                IOobject
+                (
+                    IOobject::groupName(name, phase_.name()),
+                    runTime_.timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::AUTO_WRITE
+                ),
+                mesh_,
+                dimensionedScalar(dims, Zero)
+            )
+        );
+    }
+    return diagnostics_[i];
+}
+
+
+void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
+(
+    const volScalarField& alpha,
+    const volScalarField& beta,
+    const volTensorField& gradU
+)
+{
+    const twoPhaseSystem& fluid = refCast<const twoPhaseSystem>(phase_.fluid());
+    const phaseModel& gas = fluid.otherPhase(phase_);
+    const volScalarField& rho = phase_.rho();
+    tmp<volScalarField> tda(phase_.d());
+    const volScalarField& da = tda();
+    const double ev = e_.value();
+    const double Lfree = freePathLength_;
+    const double epsFloor = phase_.residualAlpha().value();
+    const ktc_pl_foam_options opts(stressOptions());
+
+    // Cap of the time scales where their rate is 0 [s]
+    const double tMax = GREAT;
+
+    // Peirano-Leckner parts at the new Theta: the drag's 1/t12_x (A4),
+    // nu_t (A3), nu_c (A2) of the model as solved, 1/t2_c (A5)
+    volScalarField invT12x(ktcFoam::newField("invT12x", alpha, inv(dimTime)));
+    volScalarField nuT(ktcFoam::newField("nuT", alpha, dimViscosity));
+    volScalarField nuC(ktcFoam::newField("nuC", alpha, dimViscosity));
+    volScalarField invT2c(ktcFoam::newField("invT2c", alpha, inv(dimTime)));
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::PeiranoLeckner",
+        {&alpha, &Theta_, &gs0_, &beta},
+        {&rho, &da},
+        {&invT12x, &nuT, &nuC, &invT2c},
+        [ev, epsFloor, opts, Lfree]
+        (
+            std::size_t n, const double* const* in, const double* uni,
+            double* const* out, std::size_t* ibad
+        )
+        {
+            ktc_pl_params p{uni[1], uni[0], ev, Lfree};
+            return ktc_pl_foam_opts_array
+            (
+                &p, &opts, n, in[0], in[1], in[2], in[3], epsFloor,
+                nullptr, nullptr, out[0], out[1], out[2], out[3], ibad
+            );
+        }
+    );
+
+    // Time scales
+    const auto timeScale = [tMax]
+    (
+        std::size_t n, const double* const* in, const double*,
+        double* const* out, std::size_t* ibad
+    )
+    {
+        return ktc_time_scale_array(n, in[0], tMax, out[0], ibad);
+    };
+    volScalarField& t12x = diagnosticField(0, "t12x", dimTime);
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::t12x", {&invT12x}, {}, {&t12x}, timeScale
+    );
+    volScalarField& t2c = diagnosticField(1, "t2c", dimTime);
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::t2c", {&invT2c}, {}, {&t2c}, timeScale
+    );
+    const volScalarField shearGas("magGradUGas", mag(fvc::grad(gas.U())));
+    volScalarField& tEddy = diagnosticField(2, "tEddy", dimTime);
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::tEddy",
+        {&shearGas},
+        {},
+        {&tEddy},
+        [tMax]
+        (
+            std::size_t n, const double* const* in, const double*,
+            double* const* out, std::size_t* ibad
+        )
+        {
+            return ktc_eddy_time_array(n, in[0], tMax, out[0], ibad);
+        }
+    );
+
+    // Numbers
+    volScalarField& St = diagnosticField(3, "St", dimless);
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::St",
+        {&t12x, &tEddy},
+        {},
+        {&St},
+        []
+        (
+            std::size_t n, const double* const* in, const double*,
+            double* const* out, std::size_t* ibad
+        )
+        {
+            return ktc_stokes_number_array(n, in[0], in[1], out[0], ibad);
+        }
+    );
+    const volScalarField rhoGas("rhoGas", gas.rho());
+    const volScalarField muGas("muGas", gas.mu());
+    const volScalarField magUr("magUr", mag(U_ - gas.U()));
+    volScalarField& Rep = diagnosticField(4, "Rep", dimless);
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::Rep",
+        {&alpha, &rhoGas, &muGas, &magUr},
+        {&da},
+        {&Rep},
+        []
+        (
+            std::size_t n, const double* const* in, const double* uni,
+            double* const* out, std::size_t* ibad
+        )
+        {
+            return ktc_particle_reynolds_array
+            (
+                n, in[0], in[1], in[2], uni[0], in[3], out[0], ibad
+            );
+        }
+    );
+    volScalarField& nucByNut = diagnosticField(5, "nucByNut", dimless);
+    ktcFoam::evaluate
+    (
+        typeName + "::diagnostics::nucByNut",
+        {&nuC, &nuT},
+        {},
+        {&nucByNut},
+        []
+        (
+            std::size_t n, const double* const* in, const double*,
+            double* const* out, std::size_t* ibad
+        )
+        {
+            // Theta = 0 (nu_t = 0, documented singular limit): 0
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const int st = ktc_collisional_ratio(in[0][i], in[1][i], out[0] + i);
+                if (st == KTC_ESINGULAR)
+                {
+                    out[0][i] = 0;
+                }
+                else if (st != KTC_OK)
+                {
+                    *ibad = i;
+                    return st;
+                }
+            }
+            return int(KTC_OK);
+        }
+    );
+
+    // Terms of eq. (5) per unit volume: contributions to the right-hand side
+    const dimensionSet dimRate(dimEnergyRate());
+    volScalarField& production = diagnosticField(6, "ThetaProduction", dimRate);
+    volScalarField& conduction = diagnosticField(7, "ThetaConduction", dimRate);
+    volScalarField& pressureWork = diagnosticField(8, "ThetaPressureWork", dimRate);
+    volScalarField& collisional =
+        diagnosticField(9, "ThetaCollisionalDissipation", dimRate);
+    volScalarField& drag = diagnosticField(10, "ThetaDragDissipation", dimRate);
+    volScalarField& source = diagnosticField(11, "ThetaGasSource", dimRate);
+    const dimensionedScalar zero(dimRate, Zero);
+
+    // the parts the discretisation gives (zero where a term is off), the
+    // local terms by closures-c (energyTerms)
+    label nClip = 0, nFloor = 0;
+    const volScalarField work
+    (
+        terms_.shear_production ? shearWork(gradU) : zero*alpha
+    );
+    const volScalarField cond
+    (
+        terms_.conduction
+      ? fvc::laplacian(kappa_, Theta_, "laplacian(kappa,Theta)")
+      : zero*alpha
+    );
+    const volScalarField work_p
+    (
+        terms_.pressure_work ? -PsCoeff(alpha, gs0_)*Theta_*tr(gradU) : zero*alpha
+    );
+    const volScalarField S
+    (
+        terms_.gas_source ? gasSource(alpha, nFloor) : zero*alpha
+    );
+    const dimensionSet dimCoeff(rho.dimensions()/dimTime);
+    volScalarField gamma(ktcFoam::newField("gamma", alpha, dimCoeff));
+    volScalarField J1(ktcFoam::newField("J1", alpha, dimCoeff));
+    const energyTermOutputs out
+    {
+        production, source, conduction, pressureWork, collisional, drag,
+        gamma, J1
+    };
+    energyTerms(alpha, beta, work, S, cond, work_p, out, false, nClip);
+
+    // Volume-integrated shares, one log line per write time
+    if (diagnosticsTimeIndex_ == runTime_.timeIndex()) return;
+    diagnosticsTimeIndex_ = runTime_.timeIndex();
+
+    const scalarField& V = mesh_.V().field();
+    const auto integralMag = [&V](const volScalarField& f)
+    {
+        return gSum(mag(f.primitiveField())*V);
+    };
+    const ktc_energy_terms terms
+    {
+        integralMag(production),
+        integralMag(source),
+        integralMag(conduction),
+        integralMag(pressureWork),
+        integralMag(collisional),
+        integralMag(drag)
+    };
+    ktc_energy_terms share;
+    const int st = ktc_energy_shares(&terms, &share, nullptr);
+    if (st != KTC_OK)
+    {
+        FatalErrorInFunction
+            << typeName << "::diagnostics: energy shares: "
+            << ktcFoam::statusText(st).c_str() << exit(FatalError);
+    }
+    const scalar total =
+        terms.production + terms.source + terms.conduction
+      + terms.pressure_work + terms.diss_coll + terms.diss_drag;
+
+    Info<< setprecision(4)
+        << "ktc energy shares (of sum integral |term| dV = " << total
+        << " W): production " << share.production
+        << " source " << share.source
+        << " conduction " << share.conduction
+        << " pressureWork " << share.pressure_work
+        << " collisionalDissipation " << share.diss_coll
+        << " dragDissipation " << share.diss_drag
+        << setprecision(IOstream::defaultPrecision()) << endl;
+}
+
+
+// ************************************************************************* //
