@@ -1,5 +1,5 @@
-/* One-equation k-l gas turbulence and the finite-core eddy viscosity: see
- * ktc/turbulence.h for the formulas and their sources. */
+/* One-equation k-l gas turbulence: see ktc/turbulence.h for the formulas and
+ * their sources. */
 #include "ktc/turbulence.h"
 #include "internal.h"
 
@@ -135,20 +135,6 @@ int ktc_kl_wall_k(const ktc_kl_params *p, double u_tau, double *k)
     const double v = u_tau * u_tau / sqrt(p->C_mu);
     KTC_RESULT(v);
     ktc_put(k, v);
-    return KTC_OK;
-}
-
-int ktc_eddy_viscosity_floor(double mu_ml, double mu_R, double *mu_t)
-{
-    KTC_FINITE(mu_ml);
-    KTC_FINITE(mu_R);
-    KTC_REQUIRE(mu_ml >= 0.0 && mu_R >= 0.0, KTC_EPARAM);
-    /* smooth maximum: exact away from the crossing, 5 % above max there
-     * (a kink would stall Newton's method where the two cross) */
-    const double dm = mu_ml - mu_R, w = 0.05 * (mu_ml + mu_R);
-    const double v = 0.5 * (mu_ml + mu_R + sqrt(dm * dm + w * w));
-    KTC_RESULT(v);
-    ktc_put(mu_t, v);
     return KTC_OK;
 }
 

@@ -435,7 +435,7 @@ int ktc_foam_transport_model_from_name(const char *name, ktc_foam_transport_mode
     return KTC_EMODEL;
 }
 
-/* ---- Added by foam-wrapper ------------------------------------------------ */
+/* ---- Peirano-Leckner coefficients of the phase, t12_x from the drag ------ */
 
 void ktc_pl_foam_options_default(ktc_pl_foam_options *o)
 {
@@ -443,24 +443,24 @@ void ktc_pl_foam_options_default(ktc_pl_foam_options *o)
         return;
     o->gas_in_stresses = 1;
     o->collisional = 1;
+    o->eps_floor = 0.0;
 }
 
 int ktc_pl_foam_array(const ktc_pl_params *p, size_t n, const double *eps, const double *T,
                       const double *g0, const double *beta, double eps_floor, double *nu,
                       double *kappa, double *inv_t12x_out, size_t *ibad)
 {
-    const ktc_pl_foam_options o = {1, 1};
-    return ktc_pl_foam_opts_array(p, &o, n, eps, T, g0, beta, eps_floor, nu, kappa, inv_t12x_out,
-                                  NULL, NULL, NULL, ibad);
+    const ktc_pl_foam_options o = {1, 1, eps_floor};
+    const ktc_pl_foam_fields out = {nu, kappa, inv_t12x_out, NULL, NULL, NULL};
+    return ktc_pl_foam_opts_array(p, &o, n, eps, T, g0, beta, &out, ibad);
 }
 
 int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_pl_foam_options *o, size_t n,
                            const double *eps, const double *T, const double *g0,
-                           const double *beta, double eps_floor, double *nu, double *kappa,
-                           double *inv_t12x_out, double *nu_t_out, double *nu_c_out,
-                           double *inv_t2c_out, size_t *ibad)
+                           const double *beta, const ktc_pl_foam_fields *out, size_t *ibad)
 {
-    KTC_REQUIRE(p != NULL && o != NULL, KTC_EARG);
+    KTC_REQUIRE(p != NULL && o != NULL && out != NULL, KTC_EARG);
+    const double eps_floor = o->eps_floor;
     KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
     if (!isfinite(eps_floor))
         return ktc_array_fail(KTC_ENAN, 0, ibad);
@@ -494,12 +494,13 @@ int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_pl_foam_options *o,
                                              o->collisional ? r.kappa_t + r.kappa_c : r.kappa_t);
         if (!isfinite(k))
             return ktc_array_fail(KTC_ERANGE, i, ibad);
-        ktc_put(nu ? nu + i : NULL, o->collisional ? eps[i] * (r.nu_t + r.nu_c) : eps[i] * r.nu_t);
-        ktc_put(kappa ? kappa + i : NULL, k);
-        ktc_put(inv_t12x_out ? inv_t12x_out + i : NULL, inv_t12x);
-        ktc_put(nu_t_out ? nu_t_out + i : NULL, r.nu_t);
-        ktc_put(nu_c_out ? nu_c_out + i : NULL, nu_c);
-        ktc_put(inv_t2c_out ? inv_t2c_out + i : NULL, r.inv_t2c);
+        ktc_put(out->nu ? out->nu + i : NULL,
+                o->collisional ? eps[i] * (r.nu_t + r.nu_c) : eps[i] * r.nu_t);
+        ktc_put(out->kappa ? out->kappa + i : NULL, k);
+        ktc_put(out->inv_t12x ? out->inv_t12x + i : NULL, inv_t12x);
+        ktc_put(out->nu_t ? out->nu_t + i : NULL, r.nu_t);
+        ktc_put(out->nu_c ? out->nu_c + i : NULL, nu_c);
+        ktc_put(out->inv_t2c ? out->inv_t2c + i : NULL, r.inv_t2c);
     }
     return KTC_OK;
 }

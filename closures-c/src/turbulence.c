@@ -240,7 +240,7 @@ int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, d
     return KTC_OK;
 }
 
-/* ---- Added by foam-wrapper ------------------------------------------------ */
+/* ---- Zero-equation eddy viscosities: per cell, Reichardt, the floor ------- */
 
 int ktc_mixing_length_psi_array(size_t n, const double *y, double R, const double *rho,
                                 const double *strain, const double *eps_s, double *mu_t,
@@ -326,5 +326,19 @@ int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y
             return ktc_array_fail(st, i, ibad);
         mu_t[i] = psi * m;
     }
+    return KTC_OK;
+}
+
+int ktc_eddy_viscosity_floor(double mu_ml, double mu_R, double *mu_t)
+{
+    KTC_FINITE(mu_ml);
+    KTC_FINITE(mu_R);
+    KTC_REQUIRE(mu_ml >= 0.0 && mu_R >= 0.0, KTC_EPARAM);
+    /* smooth maximum: exact away from the crossing, 5 % above max there
+     * (a kink would stall Newton's method where the two cross) */
+    const double dm = mu_ml - mu_R, w = 0.05 * (mu_ml + mu_R);
+    const double v = 0.5 * (mu_ml + mu_R + sqrt(dm * dm + w * w));
+    KTC_RESULT(v);
+    ktc_put(mu_t, v);
     return KTC_OK;
 }

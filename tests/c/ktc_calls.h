@@ -340,9 +340,10 @@ static int kc_jj(const double *a, int m, double *o)
 static int kc_plfoamo_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     ktc_pl_params p = {a[0], a[1], a[2], 0.0};
-    ktc_pl_foam_options opt = {m & 1 ? 0 : 1, m & 2 ? 0 : 1};
-    return ktc_pl_foam_opts_array(&p, &opt, KC_N, c[3], c[4], c[5], c[6], a[7], o, o + KC_N,
-                                  o + 2 * KC_N, o + 3 * KC_N, o + 4 * KC_N, o + 5 * KC_N, ib);
+    ktc_pl_foam_options opt = {m & 1 ? 0 : 1, m & 2 ? 0 : 1, a[7]};
+    const ktc_pl_foam_fields out = {o, o + KC_N, o + 2 * KC_N, o + 3 * KC_N, o + 4 * KC_N,
+                                    o + 5 * KC_N};
+    return ktc_pl_foam_opts_array(&p, &opt, KC_N, c[3], c[4], c[5], c[6], &out, ib);
 }
 static int kc_tscale(const double *a, int m, double *o)
 {

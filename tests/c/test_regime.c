@@ -224,11 +224,13 @@ static void pl_options(void)
     double nu0[N], ka0[N], it0[N], nu[N], ka[N], it[N], nut[N], nuc[N], i2c[N];
     ktc_pl_foam_options o;
     ktc_pl_foam_options_default(&o);
-    check_true("pl_options_default", o.gas_in_stresses == 1 && o.collisional == 1);
+    check_true("pl_options_default",
+               o.gas_in_stresses == 1 && o.collisional == 1 && o.eps_floor == 0.0);
+    o.eps_floor = 1e-6;
     ktc_pl_foam_array(&p, N, eps, T, g0, beta, 1e-6, nu0, ka0, it0, NULL);
     check_status("pl_options_full_status",
-                 ktc_pl_foam_opts_array(&p, &o, N, eps, T, g0, beta, 1e-6, nu, ka, it, nut, nuc,
-                                        i2c, NULL),
+                 ktc_pl_foam_opts_array(&p, &o, N, eps, T, g0, beta,
+                                        &(ktc_pl_foam_fields){nu, ka, it, nut, nuc, i2c}, NULL),
                  KTC_OK);
     check_bits("pl_options_full_nu_bits", nu, nu0, N);
     check_bits("pl_options_full_kappa_bits", ka, ka0, N);
@@ -244,7 +246,8 @@ static void pl_options(void)
 
     /* kineticStresses: nu = eps nu_t, kappa = 1.5 eps rho_s kappa_t, nu_c reported 0 */
     o.collisional = 0;
-    ktc_pl_foam_opts_array(&p, &o, N, eps, T, g0, beta, 1e-6, nu, ka, it, nut, nuc, NULL, NULL);
+    ktc_pl_foam_opts_array(&p, &o, N, eps, T, g0, beta,
+                                        &(ktc_pl_foam_fields){nu, ka, it, nut, nuc, NULL}, NULL);
     ok = 1;
     for (int i = 0; i < N; ++i) {
         ktc_pl_result r;
@@ -258,18 +261,19 @@ static void pl_options(void)
     o.collisional = 1;
     o.gas_in_stresses = 0;
     ktc_pl_foam_array(&p, N, eps, T, g0, NULL, 1e-6, nu0, ka0, NULL, NULL);
-    ktc_pl_foam_opts_array(&p, &o, N, eps, T, g0, beta, 1e-6, nu, ka, it, NULL, NULL, NULL, NULL);
+    ktc_pl_foam_opts_array(&p, &o, N, eps, T, g0, beta,
+                                        &(ktc_pl_foam_fields){nu, ka, it, NULL, NULL, NULL}, NULL);
     check_bits("pl_options_jr_nu_bits", nu, nu0, N);
     check_bits("pl_options_jr_kappa_bits", ka, ka0, N);
     check_bits("pl_options_jr_inv_t12x_drag", it, it0, N);
 
     size_t ib = 99;
-    check_status("pl_options_null", ktc_pl_foam_opts_array(&p, NULL, N, eps, T, g0, beta, 1e-6, nu,
-                                                           ka, it, NULL, NULL, NULL, &ib),
+    check_status("pl_options_null", ktc_pl_foam_opts_array(&p, NULL, N, eps, T, g0, beta,
+                                        &(ktc_pl_foam_fields){nu, ka, it, NULL, NULL, NULL}, &ib),
                  KTC_EARG);
     const double Tbad[N] = {0.05, -1.0, 0.3};
-    check_status("pl_options_bad_T", ktc_pl_foam_opts_array(&p, &o, N, eps, Tbad, g0, beta, 1e-6, nu,
-                                                            ka, it, NULL, NULL, NULL, &ib),
+    check_status("pl_options_bad_T", ktc_pl_foam_opts_array(&p, &o, N, eps, Tbad, g0, beta,
+                                        &(ktc_pl_foam_fields){nu, ka, it, NULL, NULL, NULL}, &ib),
                  KTC_ETEMP);
     check_true("pl_options_bad_T_ibad", ib == 1);
 }

@@ -157,23 +157,24 @@ int ktc_foam_conductivity_array(ktc_foam_transport_model m, double L, size_t n, 
 const char *ktc_foam_transport_model_name(ktc_foam_transport_model m);
 int ktc_foam_transport_model_from_name(const char *name, ktc_foam_transport_model *m);
 
-/* ---- Added by foam-wrapper ------------------------------------------------ */
+/* ---- Peirano-Leckner coefficients of the phase, t12_x from the drag ------ */
 
 /**
- * Peirano-Leckner coefficients (A2)-(A7) in OpenFOAM v1912's kinetic-theory
- * conventions (used by foam-wrapper's ktcPeiranoLeckner viscosity and
- * conductivity models and its ktcPeiranoLecknerKineticTheory RAS model):
- *   inv_t12x = beta / (max(eps, eps_floor) rho_s)  [1/s]  (A4) with beta from the
- *              drag law, t12_x = eps rho_s / beta; beta == NULL gives 0, the
- *              Jenkins-Richman / Lun et al. (1984) limit (singular at eps = 0);
+ * Peirano-Leckner coefficients (A2)-(A7) as the coefficients of the phase's
+ * stress and energy flux (the form of OpenFOAM v1912's kinetic-theory
+ * viscosity and conductivity sub-models), with the relaxation time from the
+ * drag coefficient:
+ *   inv_t12x = beta / (max(eps, eps_floor) rho_s)  [1/s]  (A4): t12_x = eps rho_s / beta;
+ *              beta == NULL gives 0, the Jenkins-Richman / Lun et al. (1984)
+ *              limit of a granular gas without interstitial fluid (singular at eps = 0);
  *   k12 = 0 (the paper's case: t2_c << t12_x);
- *   nu       = eps (nu_t + nu_c)                    [m2/s]      viscosityModel::nu
- *              (OpenFOAM's nut is the solids shear viscosity over rho_s, e.g.
- *              Gidaspow's (4/5) eps^2 d g0 (1+e) sqrt(T/pi) + ...; the paper's
- *              stress (3) is 2 eps rho_s (nu_c + nu_t) dev(S));
- *   kappa    = (3/2) eps rho_s (kappa_t + kappa_c)  [kg/(m s)]  conductivityModel::kappa
- *              (OpenFOAM's Theta equation is (3/2) alpha rho DTheta/Dt =
- *              div(kappa grad Theta) + ..., i.e. the paper's flux (6)).
+ *   nu       = eps (nu_t + nu_c)                    [m2/s]
+ *              (the solids shear viscosity over rho_s, per unit mixture volume:
+ *              the stress (3) is 2 eps rho_s (nu_c + nu_t) dev(S); OpenFOAM's
+ *              viscosityModel::nu, e.g. Gidaspow's (4/5) eps^2 d g0 (1+e) sqrt(T/pi) + ...);
+ *   kappa    = (3/2) eps rho_s (kappa_t + kappa_c)  [kg/(m s)]  (ktc_pl_conductivity)
+ *              (the flux (6); OpenFOAM's conductivityModel::kappa, whose Theta
+ *              equation is (3/2) alpha rho DTheta/Dt = div(kappa grad Theta) + ...).
  * Any of nu, kappa, inv_t12x_out may be NULL.
  * Domain as ktc_pl_transport, plus beta >= 0 and eps_floor >= 0 (eps_floor > 0
  * keeps inv_t12x finite where eps = 0 with beta > 0).
@@ -183,35 +184,44 @@ int ktc_pl_foam_array(const ktc_pl_params *p, size_t n, const double *eps, const
                       const double *g0, const double *beta, double eps_floor, double *nu,
                       double *kappa, double *inv_t12x_out, size_t *ibad);
 
-/** Options of ktc_pl_foam_opts_array (the named reduced models of the 1D solver). */
+/** Options of ktc_pl_foam_opts_array: which physics the coefficients keep. */
 typedef struct ktc_pl_foam_options {
-    int gas_in_stresses; /**< 1: 1/t12_x = beta/(max(eps, eps_floor) rho_s) in (A3), (A7);
-                              0: 1/t12_x = 0 there (Jenkins-Richman / Lun limit,
-                              reduced model jenkinsRichman); inv_t12x_out still reports the
-                              drag's 1/t12_x */
-    int collisional;     /**< 1: the collisional parts nu_c (A2) and kappa_c (A6) are included;
-                              0: kinetic parts only, nu = eps nu_t, kappa = (3/2) eps rho_s
-                              kappa_t (reduced model kineticStresses, as the 1D solver's
-                              model.collisionalStresses off) */
+    int gas_in_stresses; /**< 1: 1/t12_x = beta/(max(eps, eps_floor) rho_s) in (A3), (A7),
+                              the gas's part of the kinetic stresses; 0: 1/t12_x = 0
+                              there, the Jenkins-Richman / Lun et al. (1984) granular gas
+                              (the drag's 1/t12_x is still reported in inv_t12x) */
+    int collisional;     /**< 1: the collisional parts nu_c (A2) and kappa_c (A6) are
+                              included; 0: the kinetic parts only, nu = eps nu_t,
+                              kappa = (3/2) eps rho_s kappa_t (transport by the particles'
+                              free flight alone; the pressure (4) and the bulk viscosity
+                              (A1) are not affected) */
+    double eps_floor;    /**< floor of eps in 1/t12_x, >= 0 (0: none) */
 } ktc_pl_foam_options;
 
-/** The full model: gas_in_stresses = 1, collisional = 1. */
+/** The full model: gas_in_stresses = 1, collisional = 1, eps_floor = 0. */
 void ktc_pl_foam_options_default(ktc_pl_foam_options *o);
+
+/** Outputs of ktc_pl_foam_opts_array, per cell; any pointer may be NULL (skipped). */
+typedef struct ktc_pl_foam_fields {
+    double *nu;       /**< eps (nu_t + nu_c) as solved, m2/s */
+    double *kappa;    /**< (3/2) eps rho_s (kappa_t + kappa_c) as solved, kg/(m s) */
+    double *inv_t12x; /**< the drag's 1/t12_x (A4), 1/s */
+    double *nu_t;     /**< nu_t (A3), m2/s */
+    double *nu_c;     /**< nu_c (A2), m2/s; 0 where o->collisional = 0 (the model as solved) */
+    double *inv_t2c;  /**< collision frequency 1/t2_c (A5), 1/s */
+} ktc_pl_foam_fields;
 
 /**
  * ktc_pl_foam_array with options, and the per-cell parts for diagnostics
  * (regime.h): with o->gas_in_stresses = 1 and o->collisional = 1 the outputs
- * nu, kappa, inv_t12x_out are bit for bit those of ktc_pl_foam_array; beta ==
- * NULL is ktc_pl_foam_array's Jenkins-Richman limit (inv_t12x_out 0).
- * Extra outputs (any may be NULL): nu_t_out (A3), nu_c_out (A2; 0 where
- * o->collisional = 0, the model as solved), inv_t2c_out (A5), all per cell.
- * o == NULL: KTC_EARG. Domain and errors as ktc_pl_foam_array.
+ * nu, kappa, inv_t12x are bit for bit those of ktc_pl_foam_array with
+ * eps_floor = o->eps_floor; beta == NULL is ktc_pl_foam_array's
+ * Jenkins-Richman limit (inv_t12x 0).
+ * o or out NULL: KTC_EARG. Domain and errors as ktc_pl_foam_array.
  */
 int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_pl_foam_options *o, size_t n,
                            const double *eps, const double *T, const double *g0,
-                           const double *beta, double eps_floor, double *nu, double *kappa,
-                           double *inv_t12x_out, double *nu_t_out, double *nu_c_out,
-                           double *inv_t2c_out, size_t *ibad);
+                           const double *beta, const ktc_pl_foam_fields *out, size_t *ibad);
 
 #ifdef __cplusplus
 }

@@ -1,8 +1,9 @@
 /**
  * @file turbulence.h
  * @brief Gas-phase turbulence closures: the seed paper's modulation psi (13),
- *        a mixing-length eddy viscosity (Nikuradse length, van Driest damping)
- *        and a log-law wall function.
+ *        zero-equation eddy viscosities (mixing length with Nikuradse's length
+ *        and van Driest damping, Reichardt's distribution, their floor), a
+ *        log-law wall function, and the one-equation k-l model.
  *
  * psi (13):          psi(eps) = (1 - eps^(1/3))^2,  mu_t* = psi mu_t.
  * Nikuradse (pipe or channel of radius/half-width R, y = distance from the wall):
@@ -23,6 +24,8 @@
 extern "C" {
 #endif
 
+/* ---- Zero-equation gas eddy viscosity ------------------------------------ */
+
 /** psi(eps) of eq. (13) and dpsi/deps (either may be NULL). Domain 0 <= eps <= 1;
  *  dpsi/deps -> -inf as eps -> 0: at eps = 0 it is returned as 0 only if psi is
  *  requested alone; asking for the derivative at eps = 0 returns KTC_ESINGULAR. */
@@ -38,32 +41,6 @@ int ktc_van_driest(double yplus, double A_plus, double *f);
 /** mu_t = rho l^2 |dVdy| (Pa s). Domain: rho > 0, l >= 0, dVdy finite. */
 int ktc_mixing_length_viscosity(double rho, double l, double dVdy, double *mu_t);
 
-/** Log-law constants. */
-typedef struct ktc_loglaw_params {
-    double kappa; /**< von Karman constant, (0, 1); 0.41 */
-    double B;     /**< log-law intercept; 5.2 */
-} ktc_loglaw_params;
-
-void ktc_loglaw_params_default(ktc_loglaw_params *p);
-
-/** Intersection y+ of the linear and log profiles for these constants. */
-int ktc_loglaw_yplus_lam(const ktc_loglaw_params *p, double *yplus_lam);
-
-/**
- * Friction velocity from the velocity V at distance y from the wall (wall
- * function), m/s: the root of V/u_tau = ln(y u_tau/nu)/kappa + B by Brent's
- * method (bracket [u_lin, 2^k u_lin], u_lin the linear-law value, stopped at a
- * bracket width of 1e-14 relative; the same iterates as GSL's Brent fsolver,
- * without its global error handler), the linear law u_tau = sqrt(V nu / y)
- * below y+_lam. Also returns y+ and du_tau/dV (dimensionless, for
- * Newton Jacobians); any output may be NULL. Domain: V >= 0, y > 0, nu > 0.
- * Errors: KTC_ENAN, KTC_EPARAM, KTC_EDENS on bad arguments; KTC_ENOCONV if
- * the root is not bracketed or not found in 200 steps (not expected).
- */
-int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, double *utau,
-                    double *yplus, double *dutau_dV);
-
-/* ---- Added by foam-wrapper ------------------------------------------------ */
 
 /**
  * Mixing-length gas eddy viscosity reduced by psi (13), per cell:
@@ -89,6 +66,70 @@ int ktc_mixing_length_psi_array(size_t n, const double *y, double R, const doubl
 int ktc_eddy_viscosity_reichardt(double rho, double kappa, double u_tau, double R, double y,
                                  double *mu_t);
 
+/**
+ * Mixing length with a finite core: the smooth maximum
+ *   mu_t = (mu_ml + mu_R + sqrt((mu_ml - mu_R)^2 + (0.05 (mu_ml + mu_R))^2)) / 2
+ * the mixing-length value mu_ml and Reichardt's distribution mu_R (both Pa s,
+ * >= 0, computed by the caller with ktc_mixing_length_viscosity and
+ * ktc_eddy_viscosity_reichardt). Reichardt's profile is the measured
+ * single-phase eddy viscosity (about 0.07 u_tau R on the axis, kappa u_tau y,
+ * the mixing-length value, in the log region), so it is the floor where the
+ * mixing length collapses (flat V in the core) and leaves the wall region to
+ * the mixing length. The rounding is 5 % where the two are equal (a kink
+ * would stall Newton's method at the crossing; sqrt(a^2 + b^2) would put the
+ * log-region viscosity 41 % high, where the two agree).
+ */
+int ktc_eddy_viscosity_floor(double mu_ml, double mu_R, double *mu_t);
+
+/** The zero-equation gas eddy viscosities composed per cell by ktc_gas_eddy_viscosity_array. */
+typedef enum ktc_eddy_model {
+    KTC_EDDY_MIXING_LENGTH = 0,       /**< rho l^2 |S|, l Nikuradse's */
+    KTC_EDDY_MIXING_LENGTH_FLOOR = 1, /**< ktc_eddy_viscosity_floor(mixing length, Reichardt) */
+    KTC_EDDY_REICHARDT = 2            /**< Reichardt's distribution, scaled by u_tau */
+} ktc_eddy_model;
+
+/**
+ * Zero-equation gas eddy viscosity per cell (pipe or channel flow with an
+ * undamped mixing length, i.e. with a wall function; the 1D solver composes
+ * the same at its faces):
+ *   mu_ml = rho l(y)^2 |S|                         (ktc_mixing_length_viscosity, l Nikuradse's)
+ *   mu_R  = rho kappa u_tau R (1 - xi^2)(1 + 2 xi^2)/6   (ktc_eddy_viscosity_reichardt)
+ *   mu_t  = psi(eps_s) * { mu_ml | ktc_eddy_viscosity_floor(mu_ml, mu_R) | mu_R }
+ * with y clipped to [0, R]. u_tau (m/s, >= 0) per cell (not read for
+ * KTC_EDDY_MIXING_LENGTH, may then be NULL); eps_s may be NULL (psi = 1).
+ * Domain: R > 0, 0 < kappa < 1, y >= 0, rho > 0, |S| finite, 0 <= eps_s <= 1.
+ */
+int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y, double R,
+                                 double kappa, const double *rho, const double *strain,
+                                 const double *u_tau, const double *eps_s, double *mu_t,
+                                 size_t *ibad);
+
+/* ---- Wall law (log law) -------------------------------------------------- */
+
+/** Log-law constants. */
+typedef struct ktc_loglaw_params {
+    double kappa; /**< von Karman constant, (0, 1); 0.41 */
+    double B;     /**< log-law intercept; 5.2 */
+} ktc_loglaw_params;
+
+void ktc_loglaw_params_default(ktc_loglaw_params *p);
+
+/** Intersection y+ of the linear and log profiles for these constants. */
+int ktc_loglaw_yplus_lam(const ktc_loglaw_params *p, double *yplus_lam);
+
+/**
+ * Friction velocity from the velocity V at distance y from the wall (wall
+ * function), m/s: the root of V/u_tau = ln(y u_tau/nu)/kappa + B by Brent's
+ * method (bracket [u_lin, 2^k u_lin], u_lin the linear-law value, stopped at a
+ * bracket width of 1e-14 relative; the same iterates as GSL's Brent fsolver,
+ * without its global error handler), the linear law u_tau = sqrt(V nu / y)
+ * below y+_lam. Also returns y+ and du_tau/dV (dimensionless, for
+ * Newton Jacobians); any output may be NULL. Domain: V >= 0, y > 0, nu > 0.
+ * Errors: KTC_ENAN, KTC_EPARAM, KTC_EDENS on bad arguments; KTC_ENOCONV if
+ * the root is not bracketed or not found in 200 steps (not expected).
+ */
+int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, double *utau,
+                    double *yplus, double *dutau_dV);
 
 /* ---- One-equation (k-l) gas turbulence ----------------------------------- */
 
@@ -159,45 +200,6 @@ int ktc_kl_k_from_viscosity(const ktc_kl_params *p, double rho, double l, double
 
 /** Wall-function value of k in the first cell, u_tau^2 / sqrt(C_mu) (m2/s2); u_tau >= 0. */
 int ktc_kl_wall_k(const ktc_kl_params *p, double u_tau, double *k);
-
-/**
- * Mixing length with a finite core: the smooth maximum
- *   mu_t = (mu_ml + mu_R + sqrt((mu_ml - mu_R)^2 + (0.05 (mu_ml + mu_R))^2)) / 2
- * the mixing-length value mu_ml and Reichardt's distribution mu_R (both Pa s,
- * >= 0, computed by the caller with ktc_mixing_length_viscosity and
- * ktc_eddy_viscosity_reichardt). Reichardt's profile is the measured
- * single-phase eddy viscosity (about 0.07 u_tau R on the axis, kappa u_tau y,
- * the mixing-length value, in the log region), so it is the floor where the
- * mixing length collapses (flat V in the core) and leaves the wall region to
- * the mixing length. The rounding is 5 % where the two are equal (a kink
- * would stall Newton's method at the crossing; sqrt(a^2 + b^2) would put the
- * log-region viscosity 41 % high, where the two agree).
- */
-int ktc_eddy_viscosity_floor(double mu_ml, double mu_R, double *mu_t);
-
-/* ---- Added by foam-wrapper: the 1D solver's zero-equation models per cell -- */
-
-/** Zero-equation gas eddy viscosities (riser1d model.eddyViscosity). */
-typedef enum ktc_eddy_model {
-    KTC_EDDY_MIXING_LENGTH = 0,       /**< rho l^2 |S|, l Nikuradse's */
-    KTC_EDDY_MIXING_LENGTH_FLOOR = 1, /**< ktc_eddy_viscosity_floor(mixing length, Reichardt) */
-    KTC_EDDY_REICHARDT = 2            /**< Reichardt's distribution, scaled by u_tau */
-} ktc_eddy_model;
-
-/**
- * Gas eddy viscosity per cell, as riser1d composes it at a face (with an
- * undamped mixing length, i.e. a wall function):
- *   mu_ml = rho l(y)^2 |S|                         (ktc_mixing_length_viscosity, l Nikuradse's)
- *   mu_R  = rho kappa u_tau R (1 - xi^2)(1 + 2 xi^2)/6   (ktc_eddy_viscosity_reichardt)
- *   mu_t  = psi(eps_s) * { mu_ml | ktc_eddy_viscosity_floor(mu_ml, mu_R) | mu_R }
- * with y clipped to [0, R]. u_tau (m/s, >= 0) per cell (not read for
- * KTC_EDDY_MIXING_LENGTH, may then be NULL); eps_s may be NULL (psi = 1).
- * Domain: R > 0, 0 < kappa < 1, y >= 0, rho > 0, |S| finite, 0 <= eps_s <= 1.
- */
-int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y, double R,
-                                 double kappa, const double *rho, const double *strain,
-                                 const double *u_tau, const double *eps_s, double *mu_t,
-                                 size_t *ibad);
 
 #ifdef __cplusplus
 }

@@ -241,7 +241,6 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
     const volScalarField& da = tda();
     const double ev = e_.value();
     const double Lfree = freePathLength_;
-    const double epsFloor = phase_.residualAlpha().value();
     const bool fromDrag = relaxationFromDrag_;
     const ktc_pl_foam_options opts(stressOptions());
 
@@ -251,18 +250,21 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
         {&alpha, &Theta_, &gs0_, &beta},
         {&rho, &da},
         {&nut_, &kappa_},
-        [ev, epsFloor, fromDrag, opts, Lfree]
+        [ev, fromDrag, opts, Lfree]
         (
             std::size_t n, const double* const* in, const double* uni,
             double* const* out, std::size_t* ibad
         )
         {
-            ktc_pl_params p{uni[1], uni[0], ev, Lfree};
+            const ktc_pl_params p{uni[1], uni[0], ev, Lfree};
+            const ktc_pl_foam_fields f
+            {
+                out[0], out[1], nullptr, nullptr, nullptr, nullptr
+            };
             return ktc_pl_foam_opts_array
             (
                 &p, &opts, n, in[0], in[1], in[2], fromDrag ? in[3] : nullptr,
-                epsFloor, out[0], out[1], nullptr, nullptr, nullptr, nullptr,
-                ibad
+                &f, ibad
             );
         }
     );

@@ -269,6 +269,7 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::stressOptions() const
     ktc_pl_foam_options_default(&o);
     o.gas_in_stresses = relaxationFromDrag_ ? 1 : 0;
     o.collisional = collisionalStresses_ ? 1 : 0;
+    o.eps_floor = phase_.residualAlpha().value();
     return o;
 }
 

@@ -65,7 +65,6 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
     const volScalarField& da = tda();
     const double ev = e_.value();
     const double Lfree = freePathLength_;
-    const double epsFloor = phase_.residualAlpha().value();
     const ktc_pl_foam_options opts(stressOptions());
 
     // Cap of the time scales where their rate is 0 [s]
@@ -83,17 +82,20 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
         {&alpha, &Theta_, &gs0_, &beta},
         {&rho, &da},
         {&invT12x, &nuT, &nuC, &invT2c},
-        [ev, epsFloor, opts, Lfree]
+        [ev, opts, Lfree]
         (
             std::size_t n, const double* const* in, const double* uni,
             double* const* out, std::size_t* ibad
         )
         {
-            ktc_pl_params p{uni[1], uni[0], ev, Lfree};
+            const ktc_pl_params p{uni[1], uni[0], ev, Lfree};
+            const ktc_pl_foam_fields f
+            {
+                nullptr, nullptr, out[0], out[1], out[2], out[3]
+            };
             return ktc_pl_foam_opts_array
             (
-                &p, &opts, n, in[0], in[1], in[2], in[3], epsFloor,
-                nullptr, nullptr, out[0], out[1], out[2], out[3], ibad
+                &p, &opts, n, in[0], in[1], in[2], in[3], &f, ibad
             );
         }
     );

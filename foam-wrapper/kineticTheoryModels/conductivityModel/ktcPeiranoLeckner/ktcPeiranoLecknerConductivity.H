@@ -26,7 +26,7 @@ SourceFiles
 #ifndef conductivityModels_ktcPeiranoLeckner_H
 #define conductivityModels_ktcPeiranoLeckner_H
 
-#include "conductivityModel.H"
+#include "ktcTransportModel.H"
 #include "ktcPeiranoLecknerTransport.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -40,14 +40,8 @@ namespace conductivityModels
 
 class ktcPeiranoLeckner
 :
-    public conductivityModel
+    public ktcFoam::conductivityModelOf<ktcFoam::PeiranoLecknerTransport>
 {
-    // Private data
-
-        dictionary coeffDict_;
-
-        ktcFoam::PeiranoLecknerTransport transport_;
-
 public:
 
     //- Runtime type information
@@ -61,21 +55,6 @@ public:
 
     //- Destructor
     virtual ~ktcPeiranoLeckner() = default;
-
-
-    // Member Functions
-
-        tmp<volScalarField> kappa
-        (
-            const volScalarField& alpha1,
-            const volScalarField& Theta,
-            const volScalarField& g0,
-            const volScalarField& rho1,
-            const volScalarField& da,
-            const dimensionedScalar& e
-        ) const;
-
-        virtual bool read();
 };
 
 

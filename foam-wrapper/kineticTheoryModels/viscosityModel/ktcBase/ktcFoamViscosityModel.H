@@ -1,25 +1,22 @@
 /*---------------------------------------------------------------------------*\
     foam-wrapper: OpenFOAM shim over closures-c (libktc)
 
-Class
+Typedef
     Foam::kineticTheoryModels::viscosityModels::ktcFoamViscosityModel
 
 Description
-    Base of the C twins of OpenFOAM v1912's viscosity models: nu comes from
-    ktc_foam_viscosity_array (closures-c transport.h) on the fields' own
-    memory. HrenyaSinclair's length L is read from <TypeName>Coeffs.
-
-SourceFiles
-    ktcFoamViscosityModel.C
+    Base of the C twins of OpenFOAM v1912's viscosity models: the shared
+    template of the viscosity and conductivity models (ktcTransportModel.H) over the twins'
+    Transport (ktcFoamTransport.H). A twin derives from it and passes its
+    typeName and its ktc_foam_transport_model to the constructor.
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef ktcFoamViscosityModel_H
 #define ktcFoamViscosityModel_H
 
-#include "viscosityModel.H"
-#include "dimensionedScalar.H"
-#include "ktc/transport.h"
+#include "ktcTransportModel.H"
+#include "ktcFoamTransport.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -30,61 +27,12 @@ namespace kineticTheoryModels
 namespace viscosityModels
 {
 
-class ktcFoamViscosityModel
-:
-    public viscosityModel
-{
-protected:
-
-    // Protected data
-
-        const ktc_foam_transport_model model_;
-
-        //- Coefficients dictionary (<TypeName>Coeffs)
-        dictionary coeffDict_;
-
-        //- Length scale (HrenyaSinclair only)
-        dimensionedScalar L_;
-
-
-public:
-
-    // Constructors
-
-        ktcFoamViscosityModel
-        (
-            const dictionary& dict,
-            const word& type,
-            const ktc_foam_transport_model model
-        );
-
-
-    //- Destructor
-    virtual ~ktcFoamViscosityModel() = default;
-
-
-    // Member Functions
-
-        tmp<volScalarField> nu
-        (
-            const volScalarField& alpha1,
-            const volScalarField& Theta,
-            const volScalarField& g0,
-            const volScalarField& rho1,
-            const volScalarField& da,
-            const dimensionedScalar& e
-        ) const;
-
-        virtual bool read();
-
-private:
-
-        const word type_;
-};
-
+typedef ktcFoam::viscosityModelOf<ktcFoam::FoamTransport> ktcFoamViscosityModel;
 
 } // End namespace viscosityModels
 } // End namespace kineticTheoryModels
 } // End namespace Foam
 
 #endif
+
+// ************************************************************************* //

@@ -3,7 +3,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "ktcPeiranoLecknerViscosity.H"
-#include "ktcFoamFields.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -28,45 +27,8 @@ Foam::kineticTheoryModels::viscosityModels::ktcPeiranoLeckner::ktcPeiranoLeckner
     const dictionary& dict
 )
 :
-    viscosityModel(dict),
-    coeffDict_(dict.optionalSubDict(typeName + "Coeffs")),
-    transport_(coeffDict_)
+    ktcFoam::viscosityModelOf<ktcFoam::PeiranoLecknerTransport>(dict, typeName)
 {}
-
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::tmp<Foam::volScalarField>
-Foam::kineticTheoryModels::viscosityModels::ktcPeiranoLeckner::nu
-(
-    const volScalarField& alpha1,
-    const volScalarField& Theta,
-    const volScalarField& g0,
-    const volScalarField& rho1,
-    const volScalarField& da,
-    const dimensionedScalar& e
-) const
-{
-    tmp<volScalarField> tres
-    (
-        ktcFoam::newField("nu", alpha1, da.dimensions()*sqrt(Theta.dimensions()))
-    );
-
-    transport_.evaluate
-    (
-        "ktcPeiranoLeckner::nu", alpha1, Theta, g0, rho1, da, e, &tres.ref(), nullptr
-    );
-
-    return tres;
-}
-
-
-bool Foam::kineticTheoryModels::viscosityModels::ktcPeiranoLeckner::read()
-{
-    coeffDict_ <<= dict_.optionalSubDict(typeName + "Coeffs");
-    transport_.read(coeffDict_);
-    return true;
-}
 
 
 // ************************************************************************* //

@@ -26,7 +26,7 @@ SourceFiles
 #ifndef viscosityModels_ktcPeiranoLeckner_H
 #define viscosityModels_ktcPeiranoLeckner_H
 
-#include "viscosityModel.H"
+#include "ktcTransportModel.H"
 #include "ktcPeiranoLecknerTransport.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -40,14 +40,8 @@ namespace viscosityModels
 
 class ktcPeiranoLeckner
 :
-    public viscosityModel
+    public ktcFoam::viscosityModelOf<ktcFoam::PeiranoLecknerTransport>
 {
-    // Private data
-
-        dictionary coeffDict_;
-
-        ktcFoam::PeiranoLecknerTransport transport_;
-
 public:
 
     //- Runtime type information
@@ -61,21 +55,6 @@ public:
 
     //- Destructor
     virtual ~ktcPeiranoLeckner() = default;
-
-
-    // Member Functions
-
-        tmp<volScalarField> nu
-        (
-            const volScalarField& alpha1,
-            const volScalarField& Theta,
-            const volScalarField& g0,
-            const volScalarField& rho1,
-            const volScalarField& da,
-            const dimensionedScalar& e
-        ) const;
-
-        virtual bool read();
 };
 
 

@@ -1,0 +1,97 @@
+/*---------------------------------------------------------------------------*\
+    foam-wrapper: OpenFOAM shim over closures-c (libktc)
+\*---------------------------------------------------------------------------*/
+
+#include "ktcFoamTransport.H"
+#include "ktcFoamFields.H"
+#include "ktcCoeffs.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::ktcFoam::FoamTransport::FoamTransport
+(
+    const dictionary& coeffDict,
+    const ktc_foam_transport_model model
+)
+:
+    model_(model),
+    L_("L", dimLength, 1)
+{
+    read(coeffDict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::ktcFoam::FoamTransport::read(const dictionary& coeffDict)
+{
+    if (model_ == KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR)
+    {
+        L_ = readCoeff(coeffDict, "L", dimLength, positive());
+    }
+}
+
+
+void Foam::ktcFoam::FoamTransport::evaluate
+(
+    const word& what,
+    const volScalarField& alpha1,
+    const volScalarField& Theta,
+    const volScalarField& g0,
+    const volScalarField& rho1,
+    const volScalarField& da,
+    const dimensionedScalar& e,
+    volScalarField* nu,
+    volScalarField* kappa
+) const
+{
+    const ktc_foam_transport_model m = model_;
+    const double L = L_.value();
+    const double ev = e.value();
+    if (nu)
+    {
+        ktcFoam::evaluate
+        (
+            what,
+            {&alpha1, &Theta, &g0},
+            {&da},
+            {nu},
+            [m, L, ev]
+            (
+                std::size_t n, const double* const* in, const double* uni,
+                double* const* out, std::size_t* ibad
+            )
+            {
+                return ktc_foam_viscosity_array
+                (
+                    m, L, n, in[0], in[1], in[2], uni[0], ev, out[0], ibad
+                );
+            }
+        );
+    }
+    if (kappa)
+    {
+        ktcFoam::evaluate
+        (
+            what,
+            {&alpha1, &Theta, &g0},
+            {&rho1, &da},
+            {kappa},
+            [m, L, ev]
+            (
+                std::size_t n, const double* const* in, const double* uni,
+                double* const* out, std::size_t* ibad
+            )
+            {
+                return ktc_foam_conductivity_array
+                (
+                    m, L, n, in[0], in[1], in[2], uni[0], uni[1], ev, out[0],
+                    ibad
+                );
+            }
+        );
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,82 @@
+/*---------------------------------------------------------------------------*\
+    foam-wrapper: OpenFOAM shim over closures-c (libktc)
+
+Class
+    Foam::ktcFoam::FoamTransport
+
+Description
+    The Transport (ktcTransportModel.H) of the C twins of OpenFOAM v1912's
+    kinetic-theory viscosity and conductivity models (Gidaspow, Syamlal,
+    HrenyaSinclair): nu from ktc_foam_viscosity_array, kappa from
+    ktc_foam_conductivity_array (closures-c transport.h), on the fields' own
+    memory. HrenyaSinclair's length L is read from <TypeName>Coeffs.
+
+SourceFiles
+    ktcFoamTransport.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ktcFoamTransport_H
+#define ktcFoamTransport_H
+
+#include "volFields.H"
+#include "dictionary.H"
+#include "ktc/transport.h"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace ktcFoam
+{
+
+class FoamTransport
+{
+    // Private data
+
+        //- The OpenFOAM model this is the twin of
+        const ktc_foam_transport_model model_;
+
+        //- Length scale (HrenyaSinclair only)
+        dimensionedScalar L_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the <TypeName>Coeffs dictionary and the model
+        FoamTransport
+        (
+            const dictionary& coeffDict,
+            const ktc_foam_transport_model model
+        );
+
+
+    // Member Functions
+
+        //- Re-read the coefficients
+        void read(const dictionary& coeffDict);
+
+        //- Evaluate; nu or kappa may be nullptr
+        void evaluate
+        (
+            const word& what,
+            const volScalarField& alpha1,
+            const volScalarField& Theta,
+            const volScalarField& g0,
+            const volScalarField& rho1,
+            const volScalarField& da,
+            const dimensionedScalar& e,
+            volScalarField* nu,
+            volScalarField* kappa
+        ) const;
+};
+
+
+} // End namespace ktcFoam
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
