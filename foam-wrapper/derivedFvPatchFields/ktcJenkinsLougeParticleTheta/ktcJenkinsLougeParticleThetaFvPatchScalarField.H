@@ -37,6 +37,10 @@ Description
     }
     \endverbatim
 
+See also
+    ktcParticleWallThetaFvPatchScalarField (the mixed condition, the
+    coefficients)
+
 SourceFiles
     ktcJenkinsLougeParticleThetaFvPatchScalarField.C
 
@@ -45,7 +49,7 @@ SourceFiles
 #ifndef ktcJenkinsLougeParticleThetaFvPatchScalarField_H
 #define ktcJenkinsLougeParticleThetaFvPatchScalarField_H
 
-#include "mixedFvPatchFields.H"
+#include "ktcParticleWallThetaFvPatchScalarField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -53,26 +57,26 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-         Class ktcJenkinsLougeParticleThetaFvPatchScalarField Declaration
+    Class ktcJenkinsLougeParticleThetaFvPatchScalarField Declaration
 \*---------------------------------------------------------------------------*/
 
 class ktcJenkinsLougeParticleThetaFvPatchScalarField
 :
-    public mixedFvPatchScalarField
+    public ktcParticleWallThetaFvPatchScalarField
 {
-    // Private data
+protected:
 
-        //- Particle-wall restitution coefficient e_w
-        scalar restitutionCoefficient_;
+    // Protected Member Functions
 
-        //- Particle-wall friction coefficient mu_w
-        scalar frictionCoefficient_;
-
-
-    // Private Member Functions
-
-        //- Read and check the coefficients
-        void readCoeffs(const dictionary& dict);
+        //- q_gen and q_diss from closures-c
+        virtual void wallFluxes
+        (
+            const phaseModel& phase,
+            const scalarField& Theta,
+            const scalarField& gs0,
+            scalarField& qGen,
+            scalarField& qDiss
+        ) const;
 
 
 public:
@@ -140,15 +144,6 @@ public:
                 new ktcJenkinsLougeParticleThetaFvPatchScalarField(*this, iF)
             );
         }
-
-
-    // Member functions
-
-        //- Update the coefficients associated with the patch field
-        virtual void updateCoeffs();
-
-        //- Write
-        virtual void write(Ostream&) const;
 };
 
 

@@ -21,33 +21,6 @@ namespace Foam
 }
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-void Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::readCoeffs
-(
-    const dictionary& dict
-)
-{
-    restitutionCoefficient_ = dict.get<scalar>("restitutionCoefficient");
-    specularityCoefficient_ = dict.get<scalar>("specularityCoefficient");
-
-    if (!(restitutionCoefficient_ > 0 && restitutionCoefficient_ <= 1))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Coefficient 'restitutionCoefficient' = "
-            << restitutionCoefficient_ << " on patch " << patch().name()
-            << " is outside the allowed range (0, 1]" << exit(FatalIOError);
-    }
-    if (!(specularityCoefficient_ >= 0 && specularityCoefficient_ <= 1))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Coefficient 'specularityCoefficient' = "
-            << specularityCoefficient_ << " on patch " << patch().name()
-            << " is outside the allowed range [0, 1]" << exit(FatalIOError);
-    }
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::
@@ -57,14 +30,8 @@ ktcJohnsonJacksonParticleThetaFvPatchScalarField
     const DimensionedField<scalar, volMesh>& iF
 )
 :
-    mixedFvPatchScalarField(p, iF),
-    restitutionCoefficient_(0.9),
-    specularityCoefficient_(0.3)
-{
-    refValue() = Zero;
-    refGrad() = Zero;
-    valueFraction() = Zero;
-}
+    ktcParticleWallThetaFvPatchScalarField(p, iF, "specularityCoefficient", 0.9, 0.3)
+{}
 
 
 Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::
@@ -75,27 +42,8 @@ ktcJohnsonJacksonParticleThetaFvPatchScalarField
     const dictionary& dict
 )
 :
-    mixedFvPatchScalarField(p, iF),
-    restitutionCoefficient_(0),
-    specularityCoefficient_(0)
-{
-    readCoeffs(dict);
-
-    if (dict.found("value"))
-    {
-        fvPatchScalarField::operator=
-        (
-            scalarField("value", dict, p.size())
-        );
-    }
-    else
-    {
-        evaluate();
-    }
-    refValue() = *this;
-    refGrad() = Zero;
-    valueFraction() = Zero;
-}
+    ktcParticleWallThetaFvPatchScalarField(p, iF, dict, "specularityCoefficient")
+{}
 
 
 Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::
@@ -107,9 +55,7 @@ ktcJohnsonJacksonParticleThetaFvPatchScalarField
     const fvPatchFieldMapper& mapper
 )
 :
-    mixedFvPatchScalarField(ptf, p, iF, mapper),
-    restitutionCoefficient_(ptf.restitutionCoefficient_),
-    specularityCoefficient_(ptf.specularityCoefficient_)
+    ktcParticleWallThetaFvPatchScalarField(ptf, p, iF, mapper)
 {}
 
 
@@ -119,9 +65,7 @@ ktcJohnsonJacksonParticleThetaFvPatchScalarField
     const ktcJohnsonJacksonParticleThetaFvPatchScalarField& ptf
 )
 :
-    mixedFvPatchScalarField(ptf),
-    restitutionCoefficient_(ptf.restitutionCoefficient_),
-    specularityCoefficient_(ptf.specularityCoefficient_)
+    ktcParticleWallThetaFvPatchScalarField(ptf)
 {}
 
 
@@ -132,30 +76,21 @@ ktcJohnsonJacksonParticleThetaFvPatchScalarField
     const DimensionedField<scalar, volMesh>& iF
 )
 :
-    mixedFvPatchScalarField(ptf, iF),
-    restitutionCoefficient_(ptf.restitutionCoefficient_),
-    specularityCoefficient_(ptf.specularityCoefficient_)
+    ktcParticleWallThetaFvPatchScalarField(ptf, iF)
 {}
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
-void Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::updateCoeffs()
+void Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::wallFluxes
+(
+    const phaseModel& phase,
+    const scalarField& Theta,
+    const scalarField& gs0,
+    scalarField& qGen,
+    scalarField& qDiss
+) const
 {
-    if (updated())
-    {
-        return;
-    }
-
-    const twoPhaseSystem& fluid =
-        db().lookupObject<twoPhaseSystem>("phaseProperties");
-    const phaseModel& phase
-    (
-        fluid.phase1().name() == internalField().group()
-      ? fluid.phase1()
-      : fluid.phase2()
-    );
-
     const fvPatchScalarField& alpha =
         patch().lookupPatchField<volScalarField, scalar>
         (
@@ -166,50 +101,26 @@ void Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::updateCoeffs()
         (
             IOobject::groupName("U", phase.name())
         );
-    const fvPatchScalarField& gs0 =
-        patch().lookupPatchField<volScalarField, scalar>
-        (
-            IOobject::groupName("gs0", phase.name())
-        );
-    const fvPatchScalarField& kappa =
-        patch().lookupPatchField<volScalarField, scalar>
-        (
-            IOobject::groupName("kappa", phase.name())
-        );
     const scalarField& rho = phase.rho().boundaryField()[patch().index()];
-    const scalarField Theta(patchInternalField());
-    const scalarField& delta = patch().deltaCoeffs();
 
     ktc_jj_params jj;
     ktc_jj_params_default(&jj);
-    jj.phi = specularityCoefficient_;
-    jj.e_w = restitutionCoefficient_;
+    jj.phi = wallCoeff();
+    jj.e_w = restitutionCoefficient();
     jj.eps_max =
         db().lookupObject<IOdictionary>
         (
             IOobject::groupName("turbulenceProperties", phase.name())
         ).subDict("RAS").subDict("kineticTheoryCoeffs").get<scalar>("alphaMax");
 
-    scalarField& vf = valueFraction();
-    scalarField& rv = refValue();
-    scalarField& rg = refGrad();
-
     forAll(Theta, facei)
     {
-        if (gs0[facei] == 0)
-        {
-            // gs0 not evaluated yet (start-up): zero gradient
-            vf[facei] = 0;
-            rv[facei] = Theta[facei];
-            rg[facei] = 0;
-            continue;
-        }
+        if (gs0[facei] == 0) continue;
 
-        double qGen = 0, qDiss = 0;
         const int st = ktc_jj_wall
         (
             &jj, alpha[facei], gs0[facei], rho[facei], Theta[facei],
-            mag(U[facei]), nullptr, &qGen, &qDiss
+            mag(U[facei]), nullptr, &qGen[facei], &qDiss[facei]
         );
         if (st != KTC_OK)
         {
@@ -222,37 +133,7 @@ void Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::updateCoeffs()
                 << " Theta=" << Theta[facei] << " |U|=" << mag(U[facei])
                 << " alphaMax=" << jj.eps_max << exit(FatalError);
         }
-
-        // q_diss = D Theta (D >= 0); kappa dTheta/dn = q_gen - D Theta_wall
-        const scalar D = Theta[facei] > 0 ? qDiss/Theta[facei] : 0;
-        const scalar kd = kappa[facei]*delta[facei];
-        if (D > 0)
-        {
-            vf[facei] = D/(D + kd);
-            rv[facei] = qGen/D;
-            rg[facei] = 0;
-        }
-        else
-        {
-            vf[facei] = 0;
-            rv[facei] = Theta[facei];
-            rg[facei] = kappa[facei] > 0 ? qGen/kappa[facei] : 0;
-        }
     }
-
-    mixedFvPatchScalarField::updateCoeffs();
-}
-
-
-void Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::write
-(
-    Ostream& os
-) const
-{
-    fvPatchScalarField::write(os);
-    os.writeEntry("restitutionCoefficient", restitutionCoefficient_);
-    os.writeEntry("specularityCoefficient", specularityCoefficient_);
-    writeEntry("value", os);
 }
 
 

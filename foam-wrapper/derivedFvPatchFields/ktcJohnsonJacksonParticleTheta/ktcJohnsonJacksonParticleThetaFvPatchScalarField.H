@@ -41,6 +41,10 @@ Description
     alphaMax is read from the particle turbulence dictionary's
     RAS/kineticTheoryCoeffs (as the stock condition).
 
+See also
+    ktcParticleWallThetaFvPatchScalarField (the mixed condition, the
+    coefficients)
+
 SourceFiles
     ktcJohnsonJacksonParticleThetaFvPatchScalarField.C
 
@@ -49,7 +53,7 @@ SourceFiles
 #ifndef ktcJohnsonJacksonParticleThetaFvPatchScalarField_H
 #define ktcJohnsonJacksonParticleThetaFvPatchScalarField_H
 
-#include "mixedFvPatchFields.H"
+#include "ktcParticleWallThetaFvPatchScalarField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -57,26 +61,26 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-         Class ktcJohnsonJacksonParticleThetaFvPatchScalarField Declaration
+    Class ktcJohnsonJacksonParticleThetaFvPatchScalarField Declaration
 \*---------------------------------------------------------------------------*/
 
 class ktcJohnsonJacksonParticleThetaFvPatchScalarField
 :
-    public mixedFvPatchScalarField
+    public ktcParticleWallThetaFvPatchScalarField
 {
-    // Private data
+protected:
 
-        //- Particle-wall restitution coefficient e_w
-        scalar restitutionCoefficient_;
+    // Protected Member Functions
 
-        //- Specularity coefficient phi
-        scalar specularityCoefficient_;
-
-
-    // Private Member Functions
-
-        //- Read and check the coefficients
-        void readCoeffs(const dictionary& dict);
+        //- q_gen and q_diss from closures-c
+        virtual void wallFluxes
+        (
+            const phaseModel& phase,
+            const scalarField& Theta,
+            const scalarField& gs0,
+            scalarField& qGen,
+            scalarField& qDiss
+        ) const;
 
 
 public:
@@ -144,15 +148,6 @@ public:
                 new ktcJohnsonJacksonParticleThetaFvPatchScalarField(*this, iF)
             );
         }
-
-
-    // Member functions
-
-        //- Update the coefficients associated with the patch field
-        virtual void updateCoeffs();
-
-        //- Write
-        virtual void write(Ostream&) const;
 };
 
 
