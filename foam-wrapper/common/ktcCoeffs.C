@@ -4,6 +4,7 @@
 
 #include "ktcCoeffs.H"
 #include "Switch.H"
+#include "OStringStream.H"
 #include <limits>
 #include <sstream>
 
@@ -115,6 +116,32 @@ bool Foam::ktcFoam::readSwitch
 )
 {
     return dict.lookupOrDefault<Switch>(key, Switch(deflt));
+}
+
+
+Foam::word Foam::ktcFoam::readChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const word& deflt,
+    const wordList& allowed
+)
+{
+    const word value(dict.lookupOrDefault<word>(key, deflt));
+    if (!allowed.found(value))
+    {
+        OStringStream os;
+        forAll(allowed, i)
+        {
+            os  << (i ? " " : "") << allowed[i];
+        }
+        FatalIOErrorInFunction(dict)
+            << "Coefficient '" << key << "' = " << value
+            << " in dictionary " << dict.name()
+            << " is not one of the allowed values (" << os.str().c_str() << ")"
+            << exit(FatalIOError);
+    }
+    return value;
 }
 
 

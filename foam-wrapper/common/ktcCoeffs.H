@@ -16,6 +16,7 @@ Description
 
 #include "dimensionedScalar.H"
 #include "dictionary.H"
+#include "wordList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -74,6 +75,16 @@ dimensionedScalar readCoeffOrDefault
 
 //- Read a switch with a default (FatalIOError on a non-bool entry)
 bool readSwitch(const dictionary& dict, const word& key, const bool deflt);
+
+//- A word entry that must be one of allowed (default deflt); any other
+//  value is a FatalIOError naming the key, the value and the allowed values
+word readChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const word& deflt,
+    const wordList& allowed
+);
 
 
 } // End namespace ktcFoam

@@ -4,6 +4,7 @@
 
 #include "ktcPeiranoLecknerTransport.H"
 #include "ktcFoamFields.H"
+#include "ktcCoeffs.H"
 #include "twoPhaseSystem.H"
 #include "dragModel.H"
 #include "ktc/transport.h"
@@ -26,23 +27,10 @@ Foam::ktcFoam::PeiranoLecknerTransport::PeiranoLecknerTransport
 
 void Foam::ktcFoam::PeiranoLecknerTransport::read(const dictionary& coeffDict)
 {
-    const word r(coeffDict.lookupOrDefault<word>("relaxationTime", "drag"));
-    if (r == "drag")
-    {
-        relaxation_ = relaxation::drag;
-    }
-    else if (r == "none")
-    {
-        relaxation_ = relaxation::none;
-    }
-    else
-    {
-        FatalIOErrorInFunction(coeffDict)
-            << "Coefficient 'relaxationTime' = " << r
-            << " in dictionary " << coeffDict.name()
-            << " is not one of the allowed values (drag none)"
-            << exit(FatalIOError);
-    }
+    relaxation_ =
+        readChoice(coeffDict, "relaxationTime", "drag", {"drag", "none"}) == "drag"
+      ? relaxation::drag
+      : relaxation::none;
     phaseName_ = coeffDict.lookupOrDefault<word>("phase", word::null);
 }
 

@@ -33,34 +33,17 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::readCoeffs()
         readCoeffOrDefault(d, "gasSourceCoeff", dimless, 1, nonNegative()).value();
     gasSourceFluctuations_ = readSwitch(d, "gasSourceFluctuations", true);
 
-    const word form(d.lookupOrDefault<word>("sourceForm", "paper"));
-    if (form != "paper" && form != "koch")
-    {
-        FatalIOErrorInFunction(d)
-            << "Coefficient 'sourceForm' = " << form
-            << " in dictionary " << d.name()
-            << " is not one of the allowed values (paper koch)"
-            << exit(FatalIOError);
-    }
-    sourceKoch_ = (form == "koch");
+    sourceKoch_ =
+        readChoice(d, "sourceForm", "paper", {"paper", "koch"}) == "koch";
 
-    const word freePath(d.lookupOrDefault<word>("freePath", "unbounded"));
-    if (freePath == "hrenyaSinclair")
-    {
-        freePathLength_ = readCoeff(d, "L", dimLength, positive()).value();
-    }
-    else if (freePath == "unbounded")
-    {
-        freePathLength_ = 0;
-    }
-    else
-    {
-        FatalIOErrorInFunction(d)
-            << "Coefficient 'freePath' = " << freePath
-            << " in dictionary " << d.name()
-            << " is not one of the allowed values (unbounded hrenyaSinclair)"
-            << exit(FatalIOError);
-    }
+    const word freePath
+    (
+        readChoice(d, "freePath", "unbounded", {"unbounded", "hrenyaSinclair"})
+    );
+    freePathLength_ =
+        freePath == "hrenyaSinclair"
+      ? readCoeff(d, "L", dimLength, positive()).value()
+      : 0;
     thetaPressureGradient_ = readSwitch(d, "thetaPressureGradient", true);
 
     const word radialName(d.lookupOrDefault<word>("radialModel", "LunSavage"));
@@ -74,16 +57,8 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::readCoeffs()
             << exit(FatalIOError);
     }
 
-    const word relax(d.lookupOrDefault<word>("relaxationTime", "drag"));
-    if (relax != "drag" && relax != "none")
-    {
-        FatalIOErrorInFunction(d)
-            << "Coefficient 'relaxationTime' = " << relax
-            << " in dictionary " << d.name()
-            << " is not one of the allowed values (drag none)"
-            << exit(FatalIOError);
-    }
-    relaxationFromDrag_ = (relax == "drag");
+    relaxationFromDrag_ =
+        readChoice(d, "relaxationTime", "drag", {"drag", "none"}) == "drag";
 
     // The terms of eq. (5) (closures-c ktc_energy_options); a negative
     // discrete shear production is clipped (counted)
@@ -131,16 +106,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::readReducedModel
         "full", "jenkinsRichman", "kineticStresses", "algebraicT", "noGasSource"
     });
 
-    reducedModel_ = d.lookupOrDefault<word>("reducedModel", "full");
-    if (!names.found(reducedModel_))
-    {
-        FatalIOErrorInFunction(d)
-            << "Coefficient 'reducedModel' = " << reducedModel_
-            << " in dictionary " << d.name()
-            << " is not one of the allowed values"
-            << " (full jenkinsRichman kineticStresses algebraicT noGasSource)"
-            << exit(FatalIOError);
-    }
+    reducedModel_ = ktcFoam::readChoice(d, "reducedModel", "full", names);
 
     // The switch the reduced model sets, and its value
     word key;
