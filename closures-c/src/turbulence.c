@@ -242,17 +242,25 @@ int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, d
 
 /* ---- Zero-equation eddy viscosities: per cell, Reichardt, the floor ------- */
 
+/* a wall distance of a per-cell form: finite, >= 0, clipped to the radius R */
+static int wall_distance(double y, double R, double *yc)
+{
+    KTC_FINITE(y);
+    KTC_REQUIRE(y >= 0.0, KTC_EPARAM);
+    *yc = y < R ? y : R;
+    return KTC_OK;
+}
+
 int ktc_mixing_length_psi_array(size_t n, const double *y, double R, const double *rho,
                                 const double *strain, const double *eps_s, double *mu_t,
                                 double *l_out, double *psi_out, size_t *ibad)
 {
     KTC_REQUIRE(n == 0 || (y && rho && strain), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
-        if (!isfinite(y[i]))
-            return ktc_array_fail(KTC_ENAN, i, ibad);
-        if (y[i] < 0.0)
-            return ktc_array_fail(KTC_EPARAM, i, ibad);
-        const double yc = y[i] < R ? y[i] : R;
+        double yc;
+        const int sy = wall_distance(y[i], R, &yc);
+        if (sy)
+            return ktc_array_fail(sy, i, ibad);
         double l, psi = 1.0, m;
         int st = ktc_mixing_length_nikuradse(yc, R, &l);
         if (!st && eps_s)
@@ -301,11 +309,10 @@ int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y
     KTC_FINITE(kappa);
     KTC_REQUIRE(R > 0.0 && kappa > 0.0 && kappa < 1.0, KTC_EPARAM);
     for (size_t i = 0; i < n; ++i) {
-        if (!isfinite(y[i]))
-            return ktc_array_fail(KTC_ENAN, i, ibad);
-        if (y[i] < 0.0)
-            return ktc_array_fail(KTC_EPARAM, i, ibad);
-        const double yc = y[i] < R ? y[i] : R;
+        double yc;
+        const int sy = wall_distance(y[i], R, &yc);
+        if (sy)
+            return ktc_array_fail(sy, i, ibad);
         double m = 0.0, psi = 1.0;
         int st = 0;
         if (model != KTC_EDDY_REICHARDT) {
