@@ -160,10 +160,8 @@ typedef struct ktc_energy_terms {
 /**
  * Term switches of eq. (5): 1 keeps the term, 0 leaves it out of the equation
  * (its term, derivative and coefficient are then exactly 0 and its inputs are
- * not read or checked). Every consumer's switches map onto these: riser1d's
- * model.shearProduction, model.gasSource, model.collisionalDissipation,
- * model.dragDissipation; foam-wrapper's shearProduction, gasTurbulenceSource,
- * conduction, pressureWork, collisionalDissipation, dragDissipation.
+ * not read or checked). A reduced model of eq. (5) is a set of these switches;
+ * the solvers map their own term switches onto them.
  */
 typedef struct ktc_energy_options {
     int shear_production;        /**< tau : grad U, stress (3) */
