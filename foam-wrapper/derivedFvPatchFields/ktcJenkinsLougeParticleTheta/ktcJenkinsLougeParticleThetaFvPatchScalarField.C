@@ -48,40 +48,6 @@ ktcJenkinsLougeParticleThetaFvPatchScalarField
 {}
 
 
-Foam::ktcJenkinsLougeParticleThetaFvPatchScalarField::
-ktcJenkinsLougeParticleThetaFvPatchScalarField
-(
-    const ktcJenkinsLougeParticleThetaFvPatchScalarField& ptf,
-    const fvPatch& p,
-    const DimensionedField<scalar, volMesh>& iF,
-    const fvPatchFieldMapper& mapper
-)
-:
-    ktcParticleWallThetaFvPatchScalarField(ptf, p, iF, mapper)
-{}
-
-
-Foam::ktcJenkinsLougeParticleThetaFvPatchScalarField::
-ktcJenkinsLougeParticleThetaFvPatchScalarField
-(
-    const ktcJenkinsLougeParticleThetaFvPatchScalarField& ptf
-)
-:
-    ktcParticleWallThetaFvPatchScalarField(ptf)
-{}
-
-
-Foam::ktcJenkinsLougeParticleThetaFvPatchScalarField::
-ktcJenkinsLougeParticleThetaFvPatchScalarField
-(
-    const ktcJenkinsLougeParticleThetaFvPatchScalarField& ptf,
-    const DimensionedField<scalar, volMesh>& iF
-)
-:
-    ktcParticleWallThetaFvPatchScalarField(ptf, iF)
-{}
-
-
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
 void Foam::ktcJenkinsLougeParticleThetaFvPatchScalarField::wallFluxes

@@ -102,20 +102,10 @@ public:
             const dictionary&
         );
 
-        //- Construct by mapping onto a new patch
-        ktcJenkinsLougeParticleThetaFvPatchScalarField
-        (
-            const ktcJenkinsLougeParticleThetaFvPatchScalarField&,
-            const fvPatch&,
-            const DimensionedField<scalar, volMesh>&,
-            const fvPatchFieldMapper&
-        );
-
-        //- Construct as copy
-        ktcJenkinsLougeParticleThetaFvPatchScalarField
-        (
-            const ktcJenkinsLougeParticleThetaFvPatchScalarField&
-        );
+        //- Construct by mapping onto a new patch, and as copy setting the
+        //  internal field reference: the base's
+        using ktcParticleWallThetaFvPatchScalarField::
+            ktcParticleWallThetaFvPatchScalarField;
 
         //- Construct and return a clone
         virtual tmp<fvPatchScalarField> clone() const
@@ -125,13 +115,6 @@ public:
                 new ktcJenkinsLougeParticleThetaFvPatchScalarField(*this)
             );
         }
-
-        //- Construct as copy setting internal field reference
-        ktcJenkinsLougeParticleThetaFvPatchScalarField
-        (
-            const ktcJenkinsLougeParticleThetaFvPatchScalarField&,
-            const DimensionedField<scalar, volMesh>&
-        );
 
         //- Construct and return a clone setting internal field reference
         virtual tmp<fvPatchScalarField> clone

@@ -46,40 +46,6 @@ ktcJohnsonJacksonParticleThetaFvPatchScalarField
 {}
 
 
-Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::
-ktcJohnsonJacksonParticleThetaFvPatchScalarField
-(
-    const ktcJohnsonJacksonParticleThetaFvPatchScalarField& ptf,
-    const fvPatch& p,
-    const DimensionedField<scalar, volMesh>& iF,
-    const fvPatchFieldMapper& mapper
-)
-:
-    ktcParticleWallThetaFvPatchScalarField(ptf, p, iF, mapper)
-{}
-
-
-Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::
-ktcJohnsonJacksonParticleThetaFvPatchScalarField
-(
-    const ktcJohnsonJacksonParticleThetaFvPatchScalarField& ptf
-)
-:
-    ktcParticleWallThetaFvPatchScalarField(ptf)
-{}
-
-
-Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::
-ktcJohnsonJacksonParticleThetaFvPatchScalarField
-(
-    const ktcJohnsonJacksonParticleThetaFvPatchScalarField& ptf,
-    const DimensionedField<scalar, volMesh>& iF
-)
-:
-    ktcParticleWallThetaFvPatchScalarField(ptf, iF)
-{}
-
-
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
 void Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::wallFluxes

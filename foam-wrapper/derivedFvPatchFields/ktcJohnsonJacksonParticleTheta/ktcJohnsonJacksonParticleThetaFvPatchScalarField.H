@@ -106,20 +106,10 @@ public:
             const dictionary&
         );
 
-        //- Construct by mapping onto a new patch
-        ktcJohnsonJacksonParticleThetaFvPatchScalarField
-        (
-            const ktcJohnsonJacksonParticleThetaFvPatchScalarField&,
-            const fvPatch&,
-            const DimensionedField<scalar, volMesh>&,
-            const fvPatchFieldMapper&
-        );
-
-        //- Construct as copy
-        ktcJohnsonJacksonParticleThetaFvPatchScalarField
-        (
-            const ktcJohnsonJacksonParticleThetaFvPatchScalarField&
-        );
+        //- Construct by mapping onto a new patch, and as copy setting the
+        //  internal field reference: the base's
+        using ktcParticleWallThetaFvPatchScalarField::
+            ktcParticleWallThetaFvPatchScalarField;
 
         //- Construct and return a clone
         virtual tmp<fvPatchScalarField> clone() const
@@ -129,13 +119,6 @@ public:
                 new ktcJohnsonJacksonParticleThetaFvPatchScalarField(*this)
             );
         }
-
-        //- Construct as copy setting internal field reference
-        ktcJohnsonJacksonParticleThetaFvPatchScalarField
-        (
-            const ktcJohnsonJacksonParticleThetaFvPatchScalarField&,
-            const DimensionedField<scalar, volMesh>&
-        );
 
         //- Construct and return a clone setting internal field reference
         virtual tmp<fvPatchScalarField> clone

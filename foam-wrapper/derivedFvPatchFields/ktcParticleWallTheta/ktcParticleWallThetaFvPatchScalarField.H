@@ -116,6 +116,17 @@ protected:
             const word& wallCoeffName
         );
 
+        //- Construct as copy
+        ktcParticleWallThetaFvPatchScalarField
+        (
+            const ktcParticleWallThetaFvPatchScalarField&
+        );
+
+
+public:
+
+    // Constructors (inherited by the derived conditions)
+
         //- Construct by mapping onto a new patch
         ktcParticleWallThetaFvPatchScalarField
         (
@@ -125,12 +136,6 @@ protected:
             const fvPatchFieldMapper&
         );
 
-        //- Construct as copy
-        ktcParticleWallThetaFvPatchScalarField
-        (
-            const ktcParticleWallThetaFvPatchScalarField&
-        );
-
         //- Construct as copy setting internal field reference
         ktcParticleWallThetaFvPatchScalarField
         (
@@ -138,8 +143,6 @@ protected:
             const DimensionedField<scalar, volMesh>&
         );
 
-
-public:
 
     //- Destructor
     virtual ~ktcParticleWallThetaFvPatchScalarField() = default;
