@@ -240,7 +240,16 @@ int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, d
     return KTC_OK;
 }
 
-/* ---- Added by foam-wrapper ------------------------------------------------ */
+/* ---- Zero-equation eddy viscosities: per cell, Reichardt, the floor ------- */
+
+/* a wall distance of a per-cell form: finite, >= 0, clipped to the radius R */
+static int wall_distance(double y, double R, double *yc)
+{
+    KTC_FINITE(y);
+    KTC_REQUIRE(y >= 0.0, KTC_EPARAM);
+    *yc = y < R ? y : R;
+    return KTC_OK;
+}
 
 int ktc_mixing_length_psi_array(size_t n, const double *y, double R, const double *rho,
                                 const double *strain, const double *eps_s, double *mu_t,
@@ -248,11 +257,10 @@ int ktc_mixing_length_psi_array(size_t n, const double *y, double R, const doubl
 {
     KTC_REQUIRE(n == 0 || (y && rho && strain), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
-        if (!isfinite(y[i]))
-            return ktc_array_fail(KTC_ENAN, i, ibad);
-        if (y[i] < 0.0)
-            return ktc_array_fail(KTC_EPARAM, i, ibad);
-        const double yc = y[i] < R ? y[i] : R;
+        double yc;
+        const int sy = wall_distance(y[i], R, &yc);
+        if (sy)
+            return ktc_array_fail(sy, i, ibad);
         double l, psi = 1.0, m;
         int st = ktc_mixing_length_nikuradse(yc, R, &l);
         if (!st && eps_s)
@@ -301,11 +309,10 @@ int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y
     KTC_FINITE(kappa);
     KTC_REQUIRE(R > 0.0 && kappa > 0.0 && kappa < 1.0, KTC_EPARAM);
     for (size_t i = 0; i < n; ++i) {
-        if (!isfinite(y[i]))
-            return ktc_array_fail(KTC_ENAN, i, ibad);
-        if (y[i] < 0.0)
-            return ktc_array_fail(KTC_EPARAM, i, ibad);
-        const double yc = y[i] < R ? y[i] : R;
+        double yc;
+        const int sy = wall_distance(y[i], R, &yc);
+        if (sy)
+            return ktc_array_fail(sy, i, ibad);
         double m = 0.0, psi = 1.0;
         int st = 0;
         if (model != KTC_EDDY_REICHARDT) {
@@ -326,5 +333,19 @@ int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y
             return ktc_array_fail(st, i, ibad);
         mu_t[i] = psi * m;
     }
+    return KTC_OK;
+}
+
+int ktc_eddy_viscosity_floor(double mu_ml, double mu_R, double *mu_t)
+{
+    KTC_FINITE(mu_ml);
+    KTC_FINITE(mu_R);
+    KTC_REQUIRE(mu_ml >= 0.0 && mu_R >= 0.0, KTC_EPARAM);
+    /* smooth maximum: exact away from the crossing, 5 % above max there
+     * (a kink would stall Newton's method where the two cross) */
+    const double dm = mu_ml - mu_R, w = 0.05 * (mu_ml + mu_R);
+    const double v = 0.5 * (mu_ml + mu_R + sqrt(dm * dm + w * w));
+    KTC_RESULT(v);
+    ktc_put(mu_t, v);
     return KTC_OK;
 }
