@@ -81,7 +81,7 @@ int ktc_pressure_coeff(ktc_pressure_model m, double eps, double g0, double g0p, 
 /* Arithmetic loops of the array form (inputs already in the domain); each
  * also accumulates the finiteness check of its results (kernels.h). Returns
  * nonzero if some result is not finite. */
-KTC_KERNEL static int pressure_loops(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
+static int pressure_loops(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
                           const double *g0p, double rho, double e, double *coeff, double *dcoeff)
 {
     uint64_t bad = 0;
@@ -130,7 +130,7 @@ static int pressure_inputs_bad(size_t n, const double *eps, const double *g0, co
     return ktc_flagged(bad);
 }
 
-KTC_KERNEL int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
+int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
                              const double *g0p, double rho_s, double e, double *coeff,
                              double *dcoeff, size_t *ibad)
 {

@@ -130,7 +130,20 @@ int ktc_radial_g0(const ktc_radial_params *p, double eps, double *g0, double *dg
         bad |= ktc_nonfinite(v_);                   \
     }
 
-KTC_KERNEL static int radial_loops(const ktc_radial_params *p, size_t n, const double *eps,
+/* Carnahan-Starling: plain arithmetic, the one radial model whose loops gain
+ * from the AVX2 clone (the others call pow or cbrt per cell, and their AVX2
+ * clones were measured slower: Allrun-benchmark, docs/foam-wrapper.md) */
+KTC_KERNEL static int cs_loops(size_t n, const double *eps, double *g0, double *dg0)
+{
+    uint64_t bad = 0;
+    if (g0)
+        KTC_LOOP(g0, cs_g0(eps[i]));
+    if (dg0)
+        KTC_LOOP(dg0, cs_dg0(eps[i]));
+    return ktc_flagged(bad);
+}
+
+static int radial_loops(const ktc_radial_params *p, size_t n, const double *eps,
                          double *g0, double *dg0)
 {
     const double am = p->eps_max, amf = p->eps_min_friction;
@@ -144,10 +157,8 @@ KTC_KERNEL static int radial_loops(const ktc_radial_params *p, size_t n, const d
             KTC_LOOP(dg0, ls_dg0(eps[i], am));
         break;
     case KTC_RADIAL_FOAM_CARNAHAN_STARLING:
-        if (g0)
-            KTC_LOOP(g0, cs_g0(eps[i]));
-        if (dg0)
-            KTC_LOOP(dg0, cs_dg0(eps[i]));
+        if (cs_loops(n, eps, g0, dg0))
+            bad |= (uint64_t)1 << 63;
         break;
     case KTC_RADIAL_FOAM_SINCLAIR_JACKSON: {
         /* above eps_min_friction (g0, g0') and below 1e-3 (g0') the value is
@@ -166,7 +177,7 @@ KTC_KERNEL static int radial_loops(const ktc_radial_params *p, size_t n, const d
     return ktc_flagged(bad);
 }
 
-KTC_KERNEL int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
+int ktc_radial_g0_array(const ktc_radial_params *p, size_t n, const double *eps,
                         double *g0, double *dg0, size_t *ibad)
 {
     int st = ktc_radial_params_check(p);
