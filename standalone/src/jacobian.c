@@ -46,6 +46,37 @@ static void set_global_column(riser_solver *s, int g, const double *F)
         gsl_matrix_set(s->Dm, (size_t)k, (size_t)g, (s->Ft[n + k] - F[n + k]) / s->h[j]);
 }
 
+/* The global columns whose residual dependence is linear and explicit, set
+ * analytically at the stages of x: dP/dz enters the U and V rows only, as
+ * -eps vol and -(1 - eps) vol (the body-force terms of assemble_cell); the
+ * continuation parameter without arclength only its own row, x - 1. Returns
+ * whether global g is set so (the others are differenced). */
+static int global_is_analytic(const riser_solver *s, int g)
+{
+    return g == 0 || (g == 3 && s->arc_key == 0);
+}
+
+static void global_column_analytic(riser_solver *s, int g)
+{
+    const int n = s->n;
+    if (g == 0) {
+        /* (B holds Z = A^-1 B of the last factorisation: every entry is set) */
+        for (int i = 0; i < n; ++i)
+            gsl_matrix_set(s->Bm, (size_t)i, 0, 0.0);
+        for (int i = 0; i < s->N; ++i) {
+            gsl_matrix_set(s->Bm, (size_t)(NV * i), 0, -s->eps[i] * s->vol[i]);
+            gsl_matrix_set(s->Bm, (size_t)(NV * i + 1), 0, -(1.0 - s->eps[i]) * s->vol[i]);
+        }
+        for (int k = 0; k < RISER_NG; ++k)
+            gsl_matrix_set(s->Dm, (size_t)k, 0, 0.0);
+    } else if (g == 3 && s->arc_key == 0) {
+        for (int i = 0; i < n; ++i)
+            gsl_matrix_set(s->Bm, (size_t)i, 3, 0.0);
+        for (int k = 0; k < RISER_NG; ++k)
+            gsl_matrix_set(s->Dm, (size_t)k, 3, k == 3 ? 1.0 : 0.0);
+    }
+}
+
 /* The reference Jacobian (solver.jacobian full): a whole residual evaluation
  * per colour of the band (columns LB + UB + 1 apart) and per global. */
 static int jacobian_full(riser_solver *s, const double *x, const double *F, const double *contrib)
@@ -73,6 +104,8 @@ static int jacobian_full(riser_solver *s, const double *x, const double *F, cons
     }
     for (int g = 0; g < RISER_NG; ++g) {
         const int j = n + g;
+        if (global_is_analytic(s, g))
+            continue;
         s->xt[j] = x[j] + s->h[j];
         int st = rs_evaluate(s, s->xt, s->Ft, s->w, s->contribt);
         s->xt[j] = x[j];
@@ -118,6 +151,9 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
                   *all = s->mask + 3 * N + 2; /* length N + 1 each */
     memset(none, 0, (size_t)N + 1);
     memset(all, 1, (size_t)N + 1);
+    for (int g = 0; g < RISER_NG; ++g)
+        if (global_is_analytic(s, g))
+            global_column_analytic(s, g);
     stages_copy(s, 1);
     for (int v = 0; v < NV; ++v) {
         const int moves_faces = v == 1 || v == 3 || (v == 2 && s->c.psi);
@@ -154,6 +190,8 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
     }
     for (int g = 0; g < RISER_NG; ++g) {
         const int j = n + g;
+        if (global_is_analytic(s, g))
+            continue;
         const int whole = g == 3 && s->arc_key != 0; /* the case itself moves */
         const unsigned char *cm = g == 1 ? all : none, *fm = g == 2 ? all : none;
         s->xt[j] = x[j] + s->h[j];
@@ -184,14 +222,19 @@ int rs_jacobian(riser_solver *s, const double *x, const double *F, const double 
     memcpy(s->xt, x, (size_t)nt * sizeof(double));
     fd_steps(s, x);
     int st;
+    /* the stage arrays must be those of x (the local differences start from
+     * them, the analytic columns read them) */
+    if (!s->stages_valid || memcmp(s->x_stages, x, (size_t)nt * sizeof(double)) ||
+        memcmp(&s->c_stages, &s->c, sizeof s->c))
+        if ((st = rs_evaluate(s, x, s->Ft, s->w, s->contribt)))
+            return st;
     if (s->c.jac_full) {
+        /* the analytic columns first: the differences below leave the stages of perturbed states */
+        for (int g = 0; g < RISER_NG; ++g)
+            if (global_is_analytic(s, g))
+                global_column_analytic(s, g);
         st = jacobian_full(s, x, F, contrib);
     } else {
-        /* the stage arrays must be those of x */
-        if (!s->stages_valid || memcmp(s->x_stages, x, (size_t)nt * sizeof(double)) ||
-            memcmp(&s->c_stages, &s->c, sizeof s->c))
-            if ((st = rs_evaluate(s, x, s->Ft, s->w, s->contribt)))
-                return st;
         st = jacobian_local(s, x, F, contrib);
     }
     if (st)
@@ -205,7 +248,7 @@ int rs_jacobian(riser_solver *s, const double *x, const double *F, const double 
         return KTC_OK;
     /* GSL's error handler is off process-wide (ktc_riser_init): toggling it
      * here would race with other threads */
-    int gst = gsl_linalg_LU_band_decomp((size_t)n, LB, UB, s->AB, s->piv);
+    int gst = rs_band_lu(n, LB, UB, s->AB->data, s->AB->tda, s->piv->data);
     if (gst || (gst = bordered_factor(s)))
         return KTC_ESINGULAR;
     /* a Newton-mode factorisation, or one of a pseudo-time step of 1 s or more
@@ -227,8 +270,15 @@ static int bordered_factor(riser_solver *s)
         int nonzero = 0;
         for (int i = 0; i < n && !nonzero; ++i)
             nonzero = gsl_vector_get(&cv.vector, (size_t)i) != 0.0;
-        if (nonzero)
-            st |= gsl_linalg_LU_band_svx(LB, UB, s->AB, s->piv, &cv.vector);
+        if (nonzero) {
+            /* the column of B (stride tda) through a contiguous copy */
+            double *col = s->Ft; /* scratch of length nt */
+            for (int i = 0; i < n; ++i)
+                col[i] = gsl_vector_get(&cv.vector, (size_t)i);
+            rs_band_solve(n, LB, UB, s->AB->data, s->AB->tda, s->piv->data, col);
+            for (int i = 0; i < n; ++i)
+                gsl_vector_set(&cv.vector, (size_t)i, col[i]);
+        }
     }
     const double *Bz = s->Bm->data, *Cz = s->Cm->data;
     const size_t bt = s->Bm->tda, ct = s->Cm->tda;
@@ -259,10 +309,9 @@ int rs_bordered_solve(riser_solver *s, const double *F, double *dx)
 {
     const int n = s->n;
     int st = 0;
-    gsl_vector_view y = gsl_vector_view_array(dx, (size_t)n);
     for (int i = 0; i < n; ++i)
         dx[i] = -F[i];
-    st |= gsl_linalg_LU_band_svx(LB, UB, s->AB, s->piv, &y.vector);
+    rs_band_solve(n, LB, UB, s->AB->data, s->AB->tda, s->piv->data, dx);
     const double *Bz = s->Bm->data, *Cz = s->Cm->data;
     const size_t bt = s->Bm->tda, ct = s->Cm->tda;
     double rhs[RISER_NG];

@@ -60,7 +60,12 @@ int rs_newton(riser_solver *s, riser_result *res, double t_end, int *used_dampin
     }
     memcpy(s->eps_guess, s->eps, (size_t)s->N * sizeof(double));
     const double dt0 = 1e-4, dt_newton = 1e3;
+    /* Newton again once a pseudo-time step of at least NEWTON_DT leaves a scaled residual
+     * below NEWTON_R (the pseudo-time steps converge linearly there); if its
+     * step is refused, pseudo-time resumes at the step it left (dt_back) */
+    const double NEWTON_R = 1e-4, NEWTON_DT = 0.1;
     double dt = dt_start; /* 0: Newton; > 0: pseudo-time step, s */
+    double dt_back = 0.0;
     if (dt > 0)
         *used_ptc = 1;
     double *w = malloc((size_t)s->nt * sizeof(double));
@@ -121,7 +126,8 @@ int rs_newton(riser_solver *s, riser_result *res, double t_end, int *used_dampin
         }
         if (st) {
             if (dt == 0.0 && !c->newton_only) {
-                dt = dt0;
+                dt = dt_back > 0.0 ? dt_back : dt0;
+                dt_back = 0.0;
                 *used_ptc = 1;
                 continue;
             }
@@ -178,8 +184,12 @@ int rs_newton(riser_solver *s, riser_result *res, double t_end, int *used_dampin
                         }
                         double f = chg > 0 ? 1.0 / chg : 2.0;
                         dt *= f > 2.0 ? 2.0 : f < 0.5 ? 0.5 : f;
-                        if (dt > dt_newton)
+                        if (dt > dt_newton) {
                             dt = 0.0; /* back to Newton */
+                        } else if (dt >= NEWTON_DT && max_scaled(s, s->Ft, s->absF) < NEWTON_R) {
+                            dt_back = dt;
+                            dt = 0.0;
+                        }
                     }
                     break;
                 }
@@ -210,7 +220,8 @@ int rs_newton(riser_solver *s, riser_result *res, double t_end, int *used_dampin
                 break;
             }
             if (dt == 0.0) {
-                dt = dt0;
+                dt = dt_back > 0.0 ? dt_back : dt0;
+                dt_back = 0.0;
                 *used_ptc = 1;
             } else {
                 dt *= 0.25;

@@ -117,6 +117,11 @@ void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp);
 /* guess.c */
 void rs_reset_if_needed(riser_solver *s);
 
+/* band.c: LU with partial pivoting of a band matrix in GSL's (LAPACK's)
+ * band layout, and its solve; KTC_ESINGULAR on a zero or non-finite pivot */
+int rs_band_lu(int n, int kl, int ku, double *ab, size_t ld, unsigned *piv);
+void rs_band_solve(int n, int kl, int ku, const double *ab, size_t ld, const unsigned *piv, double *b);
+
 /* jacobian.c */
 int rs_bordered_solve(riser_solver *s, const double *F, double *dx);
 int rs_jacobian(riser_solver *s, const double *x, const double *F, const double *contrib,

@@ -56,14 +56,38 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
     }
     double *xs = malloc((size_t)s->nt * sizeof(double));
     /* first try the whole way at once (theta 0 -> 1, pseudo-transient from the
-     * uniform-T solution), then smaller steps in theta */
+     * uniform-T solution), then smaller steps in theta. The problems with
+     * theta < 1 are only starts: solved to HOMOTOPY_TOL, not the target's
+     * tolerance (the step to theta = 1 begins at a scaled residual of order 1
+     * either way).
+     * The step to theta = 1 is tried first with a pseudo-time step of 1 s,
+     * about the solids' drag relaxation time (129 um glass: 0.1-1 s), and at
+     * most FAST_ITER iterations; when that fails, from the uniform-T state
+     * again with 1e-4 s (the safe schedule). Measured on the paper case: 15
+     * Newton iterations and 9 Jacobians instead of 26 and 22; no point of the
+     * stability map lost (docs/standalone-benchmark.md, docs/design-space.md). */
+    enum { FAST_ITER = 30 };
+    const double HOMOTOPY_TOL = 1e-4;
+    const riser_case target = s->c;
     double theta = 0.0, dth = 1.0;
     double done = -1.0;
-    int st = KTC_ENOCONV;
+    int st = KTC_ENOCONV, fast = 1;
     while (rs_now_s() < t_end) {
         s->theta = theta;
         memcpy(xs, s->x, (size_t)s->nt * sizeof(double));
-        st = rs_newton(s, res, t_end, damp, ptc, theta > 0 ? 1e-4 : 0.0);
+        const int try_fast = fast && theta >= 1.0;
+        if (theta < 1.0)
+            s->c.tol = HOMOTOPY_TOL > target.tol ? HOMOTOPY_TOL : target.tol;
+        if (try_fast && s->c.max_iter > FAST_ITER)
+            s->c.max_iter = FAST_ITER;
+        st = rs_newton(s, res, t_end, damp, ptc, theta > 0 ? (try_fast ? 1.0 : 1e-4) : 0.0);
+        s->c = target;
+        if (st && try_fast) {
+            /* the fast schedule failed: the same step with the safe one */
+            fast = 0;
+            memcpy(s->x, xs, (size_t)s->nt * sizeof(double));
+            continue;
+        }
         if (!st) {
             done = theta;
             if (theta >= 1.0)
