@@ -4,13 +4,73 @@
 #include <stdio.h>
 #include "case.h"
 #include "riser.h"
+#include "riser_internal.h"
 #include "ktc/riser1d.h"
+
+/* The band LU of band.c against GSL's on random band matrices of the
+ * solver's widths (nv 3 and 4), weak diagonals so that rows are interchanged:
+ * the largest |x - x_gsl| / max |x_gsl| of the solves; and a zero column must
+ * be reported singular. Returns the number of failures. */
+static int check_band_lu(void)
+{
+    int nfail = 0;
+    unsigned seed = 12345u;
+    for (int nv = 3; nv <= 4; ++nv) {
+        const int kl = 2 * nv - 1, ku = kl, n = 40 * nv, ld = 2 * kl + ku + 1;
+        gsl_matrix *a = gsl_matrix_calloc((size_t)n, (size_t)ld), *b = gsl_matrix_calloc((size_t)n, (size_t)ld);
+        gsl_vector_uint *pa = gsl_vector_uint_alloc((size_t)n), *pb = gsl_vector_uint_alloc((size_t)n);
+        double x[200], y[200];
+        for (int j = 0; j < n; ++j)
+            for (int i = j - ku; i <= j + kl; ++i)
+                if (i >= 0 && i < n) {
+                    seed = seed * 1103515245u + 12345u;
+                    double v = (double)(seed >> 8) / 16777216.0 - 0.5;
+                    if (i == j)
+                        v *= 0.01; /* weak diagonal: pivoting needed */
+                    gsl_matrix_set(a, (size_t)j, (size_t)(kl + ku + i - j), v);
+                }
+        gsl_matrix_memcpy(b, a);
+        int sa = rs_band_lu(n, kl, ku, a->data, a->tda, pa->data);
+        int sb = gsl_linalg_LU_band_decomp((size_t)n, (size_t)kl, (size_t)ku, b, pb);
+        for (int i = 0; i < n; ++i)
+            x[i] = y[i] = sin(1.0 + i);
+        rs_band_solve(n, kl, ku, a->data, a->tda, pa->data, x);
+        gsl_vector_view yv = gsl_vector_view_array(y, (size_t)n);
+        gsl_linalg_LU_band_svx((size_t)kl, (size_t)ku, b, pb, &yv.vector);
+        double dmax = 0, ymax = 0;
+        for (int i = 0; i < n; ++i) {
+            dmax = fmax(dmax, fabs(x[i] - y[i]));
+            ymax = fmax(ymax, fabs(y[i]));
+        }
+        const int ok = sa == 0 && sb == 0 && dmax <= 1e-10 * ymax;
+        nfail += !ok;
+        printf("%s standalone/band_lu_equals_gsl_nv%d: max |x - x_gsl| / max |x_gsl| %.2e\n", ok ? "PASS" : "FAIL",
+               nv, dmax / (ymax + 1e-300));
+        /* a zero column: singular */
+        for (int i = 0; i < ld; ++i)
+            gsl_matrix_set(b, (size_t)(n / 2), (size_t)i, 0.0);
+        gsl_matrix_memcpy(a, b);
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < kl; ++i)
+                gsl_matrix_set(a, (size_t)j, (size_t)i, 0.0);
+        const int ss = rs_band_lu(n, kl, ku, a->data, a->tda, pa->data);
+        nfail += ss != KTC_ESINGULAR;
+        printf("%s standalone/band_lu_singular_nv%d: status %d\n", ss == KTC_ESINGULAR ? "PASS" : "FAIL", nv, ss);
+        gsl_matrix_free(a);
+        gsl_matrix_free(b);
+        gsl_vector_uint_free(pa);
+        gsl_vector_uint_free(pb);
+    }
+    return nfail;
+}
 
 int main(int argc, char **argv)
 {
     if (argc < 2)
         return 2;
     ktc_riser_init(); /* GSL's error handler off, as every user of riser.c needs */
+    if (check_band_lu())
+        return 1;
     const char *opts[][3] = {{"grid.cells=8", "", ""},
                              {"grid.cells=50", "", ""},
                              {"grid.cells=200", "", ""},
