@@ -61,10 +61,16 @@ $(PC): Makefile
 	  'Libs: -L$${libdir} -lktcriser' \
 	  'Libs.private: -lm -pthread' > $@
 
-# riser1d: a client of the static library
+# riser1d: a client of the static library, itself linked statically (GSL
+# and the C library too; not with the sanitizers, which need the shared C
+# library): a design study runs it thousands of times, and the dynamic
+# loader's relocations were measured at 3-4 ms of an 18 ms run
+# (docs/standalone-benchmark.md). STATIC=0 links it dynamically.
+STATIC ?= 1
+BIN_LDFLAGS := $(if $(and $(filter 1,$(STATIC)),$(filter-out 1,$(SAN))),-static)
 $(BIN): $(MAIN_OBJ) $(LIBA)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -o $@ $(MAIN_OBJ) $(LIBA) $(LIBS)
+	$(CC) $(CFLAGS) $(BIN_LDFLAGS) -o $@ $(MAIN_OBJ) $(LIBA) $(LIBS)
 
 clean:
 	rm -rf $(BUILD)/obj/standalone $(BIN) $(LIBA) $(LIBSO) $(PC) $(HDR_OUT)
@@ -73,7 +79,13 @@ clean:
 
 # test program of tests/standalone (links the solver objects)
 TEST_JAC := $(BUILD)/tests/standalone_test_jacobian
-tests: $(TEST_JAC)
+# riser1d linked dynamically, for valgrind (memcheck cannot follow malloc in
+# a static executable)
+BIN_DYN := $(BUILD)/tests/riser1d_dynamic
+tests: $(TEST_JAC) $(BIN_DYN)
+$(BIN_DYN): $(MAIN_OBJ) $(LIBA)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -o $@ $(MAIN_OBJ) $(LIBA) $(LIBS)
 $(TEST_JAC): $(TOP)/tests/standalone/test_jacobian.c $(LIBA)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(KTC_CFLAGS) -Isrc $< -o $@ $(LIBA) $(LIBS)
