@@ -68,8 +68,7 @@ int rs_newton(riser_solver *s, riser_result *res, double t_end, int *used_dampin
     double dt_back = 0.0;
     if (dt > 0)
         *used_ptc = 1;
-    double *w = malloc((size_t)s->nt * sizeof(double));
-    double *M = malloc((size_t)s->nt * sizeof(double));
+    double *w = s->newton_w, *M = s->newton_m; /* no allocation in a solve */
     /* the factorisation of the previous Newton solve, if it converged, is the
      * first chord step's (continuation and sweep steps start next to it) */
     int nfail = 0, rc = KTC_ENOCONV, reuse_ok = c->jac_reuse && s->factor_ok;
@@ -255,7 +254,5 @@ int rs_newton(riser_solver *s, riser_result *res, double t_end, int *used_dampin
     }
     if (rc)
         s->factor_ok = 0;
-    free(w);
-    free(M);
     return rc;
 }

@@ -27,7 +27,7 @@ riser_solver *riser_create(const riser_case *c)
     s->n = NV * N;
     s->nt = s->n + RISER_NG;
     size_t nt = (size_t)s->nt, Nz = (size_t)N;
-    double **arrs[] = {&s->x, &s->xt, &s->F, &s->Ft, &s->absF, &s->w, &s->dx, &s->h};
+    double **arrs[] = {&s->x, &s->xt, &s->F, &s->Ft, &s->absF, &s->w, &s->dx, &s->h, &s->newton_w, &s->newton_m};
     for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; ++k)
         *arrs[k] = dalloc(nt);
     s->contrib = dalloc(Nz * RISER_NG);
@@ -78,7 +78,7 @@ void riser_free(riser_solver *s)
 {
     if (!s)
         return;
-    double *all[] = {s->x, s->xt, s->F, s->Ft, s->absF, s->w, s->dx, s->h, s->contrib,
+    double *all[] = {s->x, s->xt, s->F, s->Ft, s->absF, s->w, s->dx, s->h, s->newton_w, s->newton_m, s->contrib,
                      s->contribt, s->rc, s->vol, s->eps_guess, s->eps, s->T, s->g0, s->beta,
                      s->mus, s->Kt, s->gam, s->S, s->mutc, s->prod, s->nus, s->kap, s->t12x,
                      s->t2c, s->nut_s, s->nuc_s, s->cond, s->ur, s->kk, s->Pk, s->Dk, s->Sk, s->prof.k, s->prof.k_prod, s->prof.k_diss, s->prof.k_sink, s->arc_t, s->arc_x0, s->arc_w, s->rf, s->af, s->mutf, s->mutf_raw, s->wT, s->lnTref, s->prof.r, s->prof.eps, s->prof.U,

@@ -42,6 +42,7 @@ struct riser_solver {
     double *kk, *Pk, *Dk, *Sk; /* k-l model: k, its production, dissipation, particle sink */
     double *rf, *rc, *vol, *af, Vtot, delta_w;
     double *x, *xt, *F, *Ft, *absF, *w, *contrib, *contribt, *dx, *h;
+    double *newton_w, *newton_m; /* rs_newton: merit weights, pseudo-time mass matrix */
     double *eps_guess;
     /* cell and face work arrays of the last evaluation */
     double *eps, *T, *g0, *beta, *mus, *Kt, *gam, *S, *mutc, *mutf, *prod, *nus, *kap, *t12x, *t2c;
