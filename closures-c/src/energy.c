@@ -278,9 +278,15 @@ int ktc_energy_balance_cell(const ktc_energy_options *o, const ktc_particle *p,
     }
     if (o->collisional_dissipation) {
         double I;
-        if ((st = ktc_collisional_dissipation(s->eps, s->T, s->g0, p->rho_s, p->d, p->e, &r.gamma,
-                                              &I)))
+        if (s->gamma > 0.0) {
+            /* the caller's ktc_collisional_dissipation at this state: I = -gamma T, as there */
+            KTC_FINITE(s->gamma);
+            r.gamma = s->gamma;
+            I = -s->gamma * s->T;
+        } else if ((st = ktc_collisional_dissipation(s->eps, s->T, s->g0, p->rho_s, p->d, p->e,
+                                                     &r.gamma, &I))) {
             return st;
+        }
         t->diss_coll = I;
         dt->diss_coll = -1.5 * r.gamma;
     }
@@ -322,7 +328,7 @@ int ktc_energy_balance_array(const ktc_energy_options *o, const ktc_particle *p,
                                     at(in->g0, i),         at(in->beta, i),
                                     at(in->shear_work, i), at(in->source, i),
                                     at(in->dsource_dT, i), at(in->conduction, i),
-                                    at(in->pressure_work, i)};
+                                    at(in->pressure_work, i), 0.0};
         ktc_energy_balance b;
         int st = ktc_energy_balance_cell(o, p, &s, &b);
         if (st)

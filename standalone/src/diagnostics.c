@@ -77,7 +77,7 @@ void rs_finish(riser_solver *s, riser_result *res)
         {
             /* the terms of eq. (5) as the residual has them (its production) */
             const ktc_energy_state es = {s->eps[i], s->T[i], s->g0[i], s->beta[i], s->prod[i],
-                                         s->S[i], 0.0, 0.0, 0.0};
+                                         s->S[i], 0.0, 0.0, 0.0, 0.0};
             ktc_energy_balance eb;
             if (ktc_energy_balance_cell(&eo, &part, &es, &eb) != KTC_OK)
                 eb.terms.production = eb.terms.source = eb.gamma = eb.J1 = NAN;

@@ -182,6 +182,12 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     /* time scales (A4), (A5) (regime.h); no collisions (1/t2_c = 0): infinite */
     if ((st = ktc_relaxation_time(c->rho_s, bpe, &s->t12x[i])))
         return st;
+    /* the collisional coefficient of (7) (0 when off or elastic: the balance
+     * then evaluates it, to the same 0) */
+    s->gcoll[i] = 0.0;
+    if (e->eo.collisional_dissipation &&
+        (st = ktc_collisional_dissipation(eps, T, g0, c->rho_s, c->d, c->e, &s->gcoll[i], NULL)))
+        return st;
     if (ktc_time_scale(r.inv_t2c, 0.0, &s->t2c[i]) != KTC_OK)
         s->t2c[i] = INFINITY;
     return KTC_OK;
@@ -366,9 +372,13 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     /* eq. (5): the local terms (closures-c), the conduction as the flux difference */
     ktc_energy_balance eb;
     {
+        /* gamma of (7) from the cell stage (the same ktc_collisional_dissipation
+         * call: bit for bit what the balance would evaluate), so that a
+         * Jacobian colour re-assembling a row whose cell did not move does
+         * not evaluate it again */
         const ktc_energy_state es = {eps, T, s->g0[i], s->beta[i],
                                      s->mus[i] * 0.5 * (gU_l * gU_l + gU_r * gU_r), s->S[i], 0.0,
-                                     0.0, 0.0};
+                                     0.0, 0.0, s->gcoll[i]};
         int st;
         if ((st = ktc_energy_balance_cell(&e->eo, &e->part, &es, &eb)))
             return st;

@@ -34,7 +34,7 @@ riser_solver *riser_create(const riser_case *c)
     s->contribt = dalloc(Nz * RISER_NG);
     double **carr[] = {&s->rc, &s->vol, &s->eps_guess, &s->eps, &s->T, &s->g0, &s->beta, &s->mus,
                        &s->Kt, &s->gam, &s->S, &s->mutc, &s->prod, &s->nus, &s->kap, &s->t12x,
-                       &s->t2c, &s->nut_s, &s->nuc_s, &s->cond, &s->ur, &s->kk, &s->Pk, &s->Dk, &s->Sk, &s->pc};
+                       &s->t2c, &s->nut_s, &s->nuc_s, &s->cond, &s->ur, &s->kk, &s->Pk, &s->Dk, &s->Sk, &s->pc, &s->gcoll};
     for (size_t k = 0; k < sizeof carr / sizeof carr[0]; ++k)
         *carr[k] = dalloc(Nz);
     s->rf = dalloc(Nz + 1);
@@ -63,7 +63,7 @@ riser_solver *riser_create(const riser_case *c)
         *parr[k] = dalloc(Nz);
     double **stage[NSTAGE_CELL] = {&s->eps, &s->T,  &s->g0,  &s->beta, &s->kk,   &s->nus, &s->nut_s, &s->nuc_s,
                                    &s->ur,  &s->kap, &s->mus, &s->Kt,   &s->gam,  &s->t12x, &s->t2c, &s->mutc,
-                                   &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk,  &s->pc};
+                                   &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk,  &s->pc, &s->gcoll};
     memcpy(s->stage_cell, stage, sizeof stage);
     s->x_stages = dalloc(nt);
     s->pred_x = dalloc(nt);
@@ -92,6 +92,7 @@ void riser_free(riser_solver *s)
     free(s->pred_x);
     free(s->stage_save);
     free(s->pc);
+    free(s->gcoll);
     free(s->mask);
     gsl_matrix_free(s->AB);
     gsl_matrix_free(s->Bm);

@@ -33,7 +33,7 @@
 #define LB (s->lb)
 #define UB (s->ub)
 /* per-cell arrays written by the stages of one evaluation */
-#define NSTAGE_CELL 23
+#define NSTAGE_CELL 24
 
 struct riser_solver {
     riser_case c;
@@ -47,6 +47,7 @@ struct riser_solver {
     /* cell and face work arrays of the last evaluation */
     double *eps, *T, *g0, *beta, *mus, *Kt, *gam, *S, *mutc, *mutf, *prod, *nus, *kap, *t12x, *t2c;
     double *nut_s, *nuc_s, *cond, *ur, *mutf_raw, *pc;
+    double *gcoll; /* the collisional coefficient of (7) from the cell stage */
     double Uw, cs_w, qgen_w, qdiss_w, tauw_g, tauw_s;
     gsl_matrix *AB, *Bm, *Cm, *Dm, *Sm;
     gsl_vector_uint *piv;

@@ -461,7 +461,7 @@ static int kc_ebal(const double *a, int m, double *o)
     ktc_energy_options_default(&eo);
     eo.clip_production = m;
     const ktc_particle p = {a[0], a[1], a[2], 0.645};
-    const ktc_energy_state s = {a[3], a[4], a[5], a[6], a[7], a[8], 0.0, a[9], 0.0};
+    const ktc_energy_state s = {a[3], a[4], a[5], a[6], a[7], a[8], 0.0, a[9], 0.0, 0.0};
     ktc_energy_balance b;
     int st = ktc_energy_balance_cell(&eo, &p, &s, &b);
     if (!st) {

@@ -45,7 +45,7 @@ static void test_energy_balance(void)
     ktc_gas_source_params sp;
     ktc_gas_source_params_default(&sp);
     ktc_gas_source(&sp, eps, 1.8e-5 + 1e-3, p.rho_s, p.d, 0.64, T, &S, &dS);
-    const ktc_energy_state st = {eps, T, g0, beta, W, S, dS, cond, pw};
+    const ktc_energy_state st = {eps, T, g0, beta, W, S, dS, cond, pw, 0.0};
     ktc_energy_options o;
     ktc_energy_options_default(&o);
     check_true("balance_options_default",
@@ -58,6 +58,22 @@ static void test_energy_balance(void)
     check_true("balance_source", b.terms.source == S);
     check_true("balance_conduction", b.terms.conduction == cond && b.terms.pressure_work == pw);
     check_true("balance_coll", b.terms.diss_coll == -gam * T && b.gamma == gam);
+    {
+        /* the caller's gamma (ktc_collisional_dissipation at the same state): the same balance, bit for bit */
+        ktc_energy_state sg = st;
+        sg.gamma = gam;
+        ktc_energy_balance bg;
+        check_status("balance_given_gamma_status", ktc_energy_balance_cell(&o, &p, &sg, &bg), KTC_OK);
+        check_true("balance_given_gamma_same",
+                   bg.sum == b.sum && bg.dsum_dT == b.dsum_dT && bg.magnitude == b.magnitude &&
+                       bg.terms.diss_coll == b.terms.diss_coll && bg.gamma == b.gamma);
+        /* and it is what is used: twice the gamma, twice the collisional term */
+        sg.gamma = 2.0 * gam;
+        check_status("balance_given_gamma_used", ktc_energy_balance_cell(&o, &p, &sg, &bg), KTC_OK);
+        check_true("balance_given_gamma_used_value", bg.terms.diss_coll == -(2.0 * gam) * T);
+        sg.gamma = INFINITY;
+        check_status("balance_given_gamma_nonfinite", ktc_energy_balance_cell(&o, &p, &sg, &bg), KTC_ENAN);
+    }
     check_true("balance_drag", b.terms.diss_drag == -3.0 * beta * T && b.J1 == 3.0 * beta);
     check_true("balance_sum", b.sum == W + S + cond + pw - gam * T - 3.0 * beta * T);
     check_true("balance_magnitude",
@@ -148,7 +164,7 @@ static void test_energy_balance(void)
         check_true("balance_array_clipped", nclip == 1);
         int same = 1;
         for (int i = 0; i < M; ++i) {
-            const ktc_energy_state si = {e5[i], T5[i], g5[i], b5[i], W5[i], S5[i], 0, 0, 0};
+            const ktc_energy_state si = {e5[i], T5[i], g5[i], b5[i], W5[i], S5[i], 0, 0, 0, 0};
             ktc_energy_balance_cell(&oc, &p, &si, &b);
             same &= prod[i] == b.terms.production && src[i] == b.terms.source &&
                     dc[i] == b.terms.diss_coll && dd[i] == b.terms.diss_drag && sum[i] == b.sum &&

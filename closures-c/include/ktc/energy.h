@@ -197,6 +197,11 @@ typedef struct ktc_energy_state {
     double dsource_dT;    /**< dS/dT at fixed slip, kg/(m3 s) (0 where unknown) */
     double conduction;    /**< -div q, W/m3 (0 when the caller adds the fluxes itself) */
     double pressure_work; /**< -P_s div U, W/m3 (0 in fully developed flow) */
+    double gamma;         /**< the collisional coefficient of (7), kg/(m3 s), when the caller
+                               has evaluated it with ktc_collisional_dissipation at this eps,
+                               T, g0 and particle (a solver whose Jacobian re-assembles rows
+                               whose cell did not change); 0: evaluated here. Either way the
+                               result is the same, bit for bit (tests/c/test_energy.c) */
 } ktc_energy_state;
 
 /** The terms of eq. (5) in one cell. */
@@ -226,7 +231,8 @@ typedef struct ktc_energy_balance {
  *   diss_drag     = -3 beta T                   (ktc_drag_dissipation)
  * and their sum, T-derivatives and magnitude. Units W/m3 (coefficients kg/(m3 s)).
  * Domain: T >= 0 always (KTC_ETEMP, KTC_ENAN); for the terms switched on:
- * the domain of ktc_collisional_dissipation (p->d, p->rho_s, p->e, eps, g0),
+ * the domain of ktc_collisional_dissipation (p->d, p->rho_s, p->e, eps, g0;
+ * not checked again when s->gamma > 0 is given, which must be finite),
  * beta >= 0 (KTC_EPARAM), finite shear work, source, dsource_dT, conduction
  * and pressure work (KTC_ENAN); p->eps_max is not read. o, p, s or b NULL:
  * KTC_EARG. A non-finite result: KTC_ERANGE. On error *b is unchanged.
