@@ -56,7 +56,7 @@ typedef struct guess_ctx {
     riser_solver *s;
     const ktc_radial_params *rp;
     int i;
-    double dU;
+    double dU, g0; /* the cell's slip and g0 (eps is fixed in the balance) */
     ktc_gas_source_params gsp;
 } guess_ctx;
 
@@ -70,8 +70,8 @@ static double local_balance(double lnT, void *ctx)
     const riser_case *c = &s->c;
     const int i = g->i;
     const double T = exp(lnT);
-    double S = 0, gam = 0, beta, bpe, ur, g0;
-    ktc_radial_g0(g->rp, s->eps[i], &g0, NULL);
+    double S = 0, gam = 0, beta, bpe, ur;
+    const double g0 = g->g0;
     ktc_slip_speed(g->dU, T, c->drag_fluctuations, &ur);
     ktc_drag_wenyu(s->eps[i], c->rho_g, c->mu, c->d, ur, &beta, &bpe);
     double t12x = 1.0;
@@ -112,6 +112,66 @@ static void illinois(double (*f)(double, void *), void *ctx, double a, double b,
         fb = fx;
     }
     *root = x;
+}
+
+/* P0 and every eps_i of the guess at the cells' T (s->T) and solids
+ * velocities: P_s(eps_i, T_i) = P0 in every cell (eq. 4) and the solids flux
+ * sum_i rho_s eps_i U_i vol_i = G_s V, by Newton's method on z_i = ln eps_i
+ * and y = ln P0 together: rows r_i = ln coeff(eps_i) + ln T_i - y, so that
+ * dz_i = (dy - r_i) / k_i with k_i = eps_i coeff'/coeff, and dy from the
+ * linearised flux. One g0 and one g0' per cell and iteration, where solving
+ * each eps_i for every trial P0 took about four of each. Steps in z bounded
+ * by 1, eps_i below eps_max. On success (every |r_i| and the relative flux
+ * error below 1e-12, within 50 iterations) eps_guess holds the eps_i, *y ln
+ * P0, and it returns 1; else 0 and eps_guess is unchanged. */
+static int joint_p0(riser_solver *s, const ktc_radial_params *rp, double *y_io)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    double *z = s->Ft, *r = s->w, *k = s->dx; /* scratch of length >= N */
+    double y = *y_io;
+    for (int i = 0; i < N; ++i)
+        z[i] = log(fmin(fmax(s->eps_guess[i], 1e-12), 0.999 * c->eps_max));
+    for (int it = 0; it < 50; ++it) {
+        double rmax = 0.0, flux = 0.0, num = 0.0, den = 0.0;
+        for (int i = 0; i < N; ++i) {
+            const double eps = exp(z[i]);
+            double g0, g0p, co, dco;
+            if (ktc_radial_g0(rp, eps, &g0, &g0p) ||
+                ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, g0p, c->rho_s, c->e, &co, &dco) || !(co > 0.0))
+                return 0;
+            r[i] = log(co * s->T[i]) - y;
+            k[i] = eps * dco / co;
+            if (!(k[i] > 0.0) || !isfinite(r[i]))
+                return 0;
+            rmax = fmax(rmax, fabs(r[i]));
+            const double w = c->rho_s * s->x[NV * i] * s->vol[i];
+            flux += w * eps;
+            /* flux(z + dz) = flux + sum w eps dz, dz = (dy - r) / k */
+            num -= w * eps * r[i] / k[i];
+            den += w * eps / k[i];
+        }
+        const double target = c->Gs * s->Vtot;
+        if (rmax < 1e-12 && fabs(flux - target) < 1e-12 * target) {
+            for (int i = 0; i < N; ++i)
+                s->eps_guess[i] = exp(z[i]);
+            *y_io = y;
+            return 1;
+        }
+        if (!(den > 0.0))
+            return 0;
+        double dy = (target - flux - num) / den;
+        if (fabs(dy) > 2.0)
+            dy = dy > 0 ? 2.0 : -2.0;
+        y += dy;
+        for (int i = 0; i < N; ++i) {
+            double dz = (dy - r[i]) / k[i];
+            if (fabs(dz) > 1.0)
+                dz = dz > 0 ? 1.0 : -1.0;
+            z[i] = fmin(z[i] + dz, log(0.999 * c->eps_max));
+        }
+    }
+    return 0;
 }
 
 /* The built-in guess: a turbulent single-phase gas profile (1/7 power law,
@@ -189,6 +249,7 @@ void riser_reset(riser_solver *s)
             if (c->gas_source) {
                 g.i = i;
                 g.dU = s->x[NV * i] - s->x[NV * i + 1];
+                g.g0 = s->g0[i]; /* of the evaluated state, whose eps the balance keeps */
                 /* the local balance: S(T) = (gamma + 3 beta) T, in ln T */
                 double lnT;
                 illinois(local_balance, &g, log(1e-8), log(1e3), 1e-10, &lnT);
@@ -198,12 +259,15 @@ void riser_reset(riser_solver *s)
                 T = 1e-6;
             s->T[i] = T;
         }
-        /* P0 from the solids flux: Newton in ln P0 inside a bracket (the flux
-         * grows with P0; d eps / d ln P0 = coeff / coeff' at fixed T) */
+        /* P0 from the solids flux: first Newton's method on every ln eps_i and
+         * ln P0 together (joint_p0), else Newton in ln P0 inside a bracket with
+         * each eps_i solved for (the flux grows with P0; d eps / d ln P0 =
+         * coeff / coeff' at fixed T) */
         double lo = log(1e-12), hi = log(1e8), y = s->x[s->n + 1];
         if (!(y > lo && y < hi))
             y = 0.5 * (lo + hi);
-        for (int k = 0; k < 100; ++k) {
+        const int joint = joint_p0(s, &rp, &y);
+        for (int k = 0; k < 100 && !joint; ++k) {
             double flux = 0, dflux = 0;
             double *dl = s->Ft; /* scratch: d eps_i / d ln P0 */
             for (int i = 0; i < N; ++i) {
@@ -238,8 +302,8 @@ void riser_reset(riser_solver *s)
         }
         s->x[s->n + 1] = y;
         for (int i = 0; i < N; ++i) {
-            double e_i = 0.0;
-            if (eps_from_pressure(c, &rp, exp(y), s->T[i], s->eps_guess[i], &e_i))
+            double e_i = s->eps_guess[i];
+            if (!joint && eps_from_pressure(c, &rp, exp(y), s->T[i], s->eps_guess[i], &e_i))
                 e_i = 0;
             if (e_i < 1e-12)
                 e_i = 1e-12;

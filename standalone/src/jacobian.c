@@ -251,9 +251,12 @@ int rs_jacobian(riser_solver *s, const double *x, const double *F, const double 
     int gst = rs_band_lu(n, LB, UB, s->AB->data, s->AB->tda, s->piv->data);
     if (gst || (gst = bordered_factor(s)))
         return KTC_ESINGULAR;
-    /* a Newton-mode factorisation, or one of a pseudo-time step of 1 s or more
-     * (the end of a pseudo-transient solve), can serve chord steps */
-    s->factor_ok = ptc_shift <= 1.0;
+    /* a Newton-mode factorisation, or one of a pseudo-time step of 0.1 s or
+     * more (the end of a pseudo-transient solve: rs_newton returns to Newton
+     * from such a step, and its chord steps finish the solve with it), can
+     * serve the chord steps of the next solve (the contraction monitor
+     * refuses them if it no longer contracts) */
+    s->factor_ok = ptc_shift <= 10.0;
     return KTC_OK;
 }
 

@@ -137,11 +137,12 @@ static int cell_state(riser_solver *s, const eval_ctx *e, const double *x, int i
     /* eps = eps_max / (1 + exp(-q)) stays in (0, eps_max) */
     const double q = x[NV * i + 2];
     const double eps = c->eps_max / (1.0 + exp(-q));
-    double g0, g0p, pc;
+    double g0, pc;
     if (!(eps > 0.0))
         return KTC_EEPS;
-    if ((st = ktc_radial_g0(&e->rp, eps, &g0, &g0p)) ||
-        (st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, g0p, c->rho_s, c->e, &pc, NULL)))
+    /* (the coefficient alone reads no g0': not evaluated, one pow less per cell) */
+    if ((st = ktc_radial_g0(&e->rp, eps, &g0, NULL)) ||
+        (st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, 0.0, c->rho_s, c->e, &pc, NULL)))
         return st;
     s->eps[i] = eps;
     s->g0[i] = g0;
