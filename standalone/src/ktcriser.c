@@ -31,12 +31,13 @@ struct ktc_riser {
     riser_case grid; /* the case rs was created for */
     riser_result res;
     int have_result, have_profiles, warm;
-    /* secant predictor along a one-key sweep: the keys set since the last
-     * solve (one numeric key, chg_key, from chg_old to chg_new, or chg_n > 1),
-     * and the solution before the current one (prev_x at prev_val of prev_key;
-     * the current one is at cur_val) */
+    /* predictor along a one-key sweep: the keys set since the last solve (one
+     * numeric key, chg_key, from chg_old to chg_new, or chg_n > 1), and the
+     * have_prev (0, 1 or 2) solutions before the current one (prev_x at
+     * prev_val, prev2_x at prev2_val, of prev_key; the current one is at
+     * cur_val); before: a spare buffer */
     int chg_n, chg_key, prev_key, have_prev;
-    double chg_old, chg_new, prev_val, cur_val, *prev_x, *before;
+    double chg_old, chg_new, prev_val, prev2_val, cur_val, *prev_x, *prev2_x, *before;
     char msg[MSG_LEN];
 };
 
@@ -355,8 +356,9 @@ static int recreate(ktc_riser *s)
     s->warm = 0;
     s->have_prev = 0;
     free(s->prev_x);
+    free(s->prev2_x);
     free(s->before);
-    s->prev_x = s->before = NULL; /* the state length may change */
+    s->prev_x = s->prev2_x = s->before = NULL; /* the state length may change */
     s->have_profiles = 0;
     if (!s->rs) {
         snprintf(s->msg, sizeof s->msg, "cannot allocate the solver for %d cells", s->kc->c.cells);
@@ -400,6 +402,7 @@ void ktc_riser_free(ktc_riser *s)
     riser_free(s->rs);
     ktc_riser_case_free(s->kc);
     free(s->prev_x);
+    free(s->prev2_x);
     free(s->before);
     free(s);
 }
@@ -456,25 +459,49 @@ static int solve(ktc_riser *s, int fresh)
         if (st)
             return st;
     }
-    /* along a one-key sweep, the secant through the last two solutions predicts the next */
+    /* along a one-key sweep, the extrapolation through the last solutions
+     * predicts the next: Lagrange's parabola through the last three (at p2,
+     * p1, p0, the current one) when there are three, the secant through the
+     * last two else. As x + w1 (x - x1) + w2 (x - x2): w_k = -L_k(p), L_k the
+     * Lagrange basis polynomials. (Measured on the 100-point G_s sweep of
+     * docs/standalone-benchmark.md: fewer Newton iterations per point than the
+     * secant.) */
     const int one_key = s->warm && s->chg_n == 1 && s->chg_new != s->chg_old;
     int n = 0;
     const double *x = riser_state(s->rs, &n);
-    if (one_key && s->have_prev && s->chg_key == s->prev_key && s->chg_old == s->cur_val &&
-        s->cur_val != s->prev_val)
-        riser_set_predictor(s->rs, s->prev_x, (s->chg_new - s->cur_val) / (s->cur_val - s->prev_val));
-    const int keep = one_key && x && (s->before || (s->before = malloc((size_t)n * sizeof(double)))) &&
-                     (s->prev_x || (s->prev_x = malloc((size_t)n * sizeof(double))));
+    const int chain = one_key && s->have_prev && s->chg_key == s->prev_key && s->chg_old == s->cur_val &&
+                      s->cur_val != s->prev_val;
+    if (chain) {
+        const double p = s->chg_new, p0 = s->cur_val, p1 = s->prev_val, p2 = s->prev2_val;
+        if (s->have_prev >= 2 && p2 != p0 && p2 != p1) {
+            const double L1 = (p - p0) * (p - p2) / ((p1 - p0) * (p1 - p2));
+            const double L2 = (p - p0) * (p - p1) / ((p2 - p0) * (p2 - p1));
+            riser_set_predictor(s->rs, s->prev_x, -L1, s->prev2_x, -L2);
+        } else {
+            riser_set_predictor(s->rs, s->prev_x, (p - p0) / (p0 - p1), NULL, 0.0);
+        }
+    }
+    const size_t bytes = (size_t)n * sizeof(double);
+    const int keep = one_key && x && (s->before || (s->before = malloc(bytes))) &&
+                     (s->prev_x || (s->prev_x = malloc(bytes))) && (s->prev2_x || (s->prev2_x = malloc(bytes)));
     if (keep)
-        memcpy(s->before, x, (size_t)n * sizeof(double));
+        memcpy(s->before, x, bytes);
+    const int hist = chain ? s->have_prev : 0; /* the history this solve continues */
     s->have_prev = 0;
     int st = riser_solve(s->rs, &s->kc->c, &s->res);
     s->have_result = 1;
     if (!st && keep) {
-        double *t = s->prev_x;
-        s->prev_x = s->before, s->before = t;
+        /* before (the solution this solve started from) becomes prev_x, and
+         * prev_x prev2_x if the history continued */
+        double *spare = hist >= 1 ? s->prev2_x : s->prev_x;
+        if (hist >= 1) {
+            s->prev2_x = s->prev_x;
+            s->prev2_val = s->prev_val;
+        }
+        s->prev_x = s->before;
+        s->before = spare;
         s->prev_key = s->chg_key, s->prev_val = s->chg_old, s->cur_val = s->chg_new;
-        s->have_prev = 1;
+        s->have_prev = hist >= 1 ? 2 : 1;
     }
     s->chg_n = 0;
     if (st) {

@@ -67,6 +67,7 @@ riser_solver *riser_create(const riser_case *c)
     memcpy(s->stage_cell, stage, sizeof stage);
     s->x_stages = dalloc(nt);
     s->pred_x = dalloc(nt);
+    s->pred_x2 = dalloc(nt);
     s->stage_save = dalloc((size_t)NSTAGE_CELL * Nz + 2 * (Nz + 1) + 6);
     s->mask = calloc(4 * Nz + 4, 1); /* cells, faces, none, all */
     rs_set_grid(s, c->R);
@@ -90,6 +91,7 @@ void riser_free(riser_solver *s)
         free(all[k]);
     free(s->x_stages);
     free(s->pred_x);
+    free(s->pred_x2);
     free(s->stage_save);
     free(s->pc);
     free(s->gcoll);
@@ -114,23 +116,29 @@ void rs_set_case(riser_solver *s, const riser_case *c)
         rs_set_grid(s, c->R);
 }
 
-/* The secant predictor of riser_set_predictor: x + w (x - x_prev); the state
- * before it is kept in x_unpredicted for the fallback. */
+/* The predictor of riser_set_predictor: x + w (x - x_prev) + w2 (x -
+ * x_prev2); the state before it is kept in x_unpredicted for the fallback. */
 static void predict(riser_solver *s, double *x_unpredicted)
 {
     memcpy(x_unpredicted, s->x, (size_t)s->nt * sizeof(double));
     for (int k = 0; k < s->nt; ++k)
         if (k != s->n + 3) /* the continuation parameter is not extrapolated */
-            s->x[k] += s->pred_w * (s->x[k] - s->pred_x[k]);
+            s->x[k] += s->pred_w * (s->x[k] - s->pred_x[k]) +
+                       (s->pred_w2 != 0.0 ? s->pred_w2 * (s->x[k] - s->pred_x2[k]) : 0.0);
 }
 
-void riser_set_predictor(riser_solver *s, const double *x_prev, double w)
+void riser_set_predictor(riser_solver *s, const double *x_prev, double w, const double *x_prev2, double w2)
 {
-    s->pred_w = 0.0;
-    if (!s->have_state || !x_prev || !(fabs(w) <= 2.0) || w == 0.0)
+    s->pred_w = s->pred_w2 = 0.0;
+    if (!x_prev2)
+        w2 = 0.0;
+    if (!s->have_state || !x_prev || !(fabs(w) <= 4.0) || w == 0.0 || !(fabs(w2) <= 4.0))
         return;
     memcpy(s->pred_x, x_prev, (size_t)s->nt * sizeof(double));
+    if (w2 != 0.0)
+        memcpy(s->pred_x2, x_prev2, (size_t)s->nt * sizeof(double));
     s->pred_w = w;
+    s->pred_w2 = w2;
 }
 
 const double *riser_state(const riser_solver *s, int *n)
@@ -169,7 +177,7 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
     const int predicted = s->have_state && s->pred_w != 0.0;
     if (predicted)
         predict(s, x0); /* x0: the previous solution, for the fallbacks below */
-    s->pred_w = 0.0;
+    s->pred_w = s->pred_w2 = 0.0;
     if (s->have_state || c->newton_only) {
         st = rs_newton(s, res, t_end, &damp, &ptc, 0.0);
         if (st && predicted) {

@@ -67,8 +67,9 @@ struct riser_solver {
      * Newton-mode one, or with a pseudo-time step of 1 s or more, from a solve
      * that converged or is running */
     int factor_ok;
-    /* secant predictor for the next solve (riser_set_predictor): x_prev, weight */
-    double *pred_x, pred_w;
+    /* predictor for the next solve (riser_set_predictor): the earlier
+     * solutions and their weights (pred_w2 = 0: the secant) */
+    double *pred_x, pred_w, *pred_x2, pred_w2;
     riser_case fresh_case;
     int skip_factor; /* test aid: leave the band matrix unfactorised */
     /* homotopy: energy rows are theta F_energy + (1 - theta) wT (ln T - ln Tref) */

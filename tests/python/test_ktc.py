@@ -252,6 +252,33 @@ def _sweep():
     return "9 points, -dP/dz and iterations as riser1d --sweep"
 
 
+@check("sweep_predicted_points_equal_cold_solves")
+def _predicted():
+    # a sweep predicts each point from the last three solutions (the parabola
+    # in the swept key, libktcriser): the points it converges to are the cold
+    # solves' (to the tolerance's effect on -dP/dz), and with equal steps it
+    # needs fewer Newton iterations than a continuation without prediction
+    # (each point from the previous solution: Solver.continue_to after reset of
+    # the history, i.e. another key touched in between)
+    case = ktc.Case.read(os.path.join(TUT, "paper_Vs10_Gs300"))
+    vals = [250 + 10 * k for k in range(8)]
+    res = list(ktc.Solver(case).sweep("Gs", vals, profiles=False))
+    plain = ktc.Solver(case)
+    its_plain = 0
+    for k, v in enumerate(vals):
+        if k:
+            plain.set(**{"particles.e": 0.98})  # a second key set: no prediction for this solve
+        r = plain.solve(Gs=v)
+        its_plain += r.newton_iterations if k >= 3 else 0
+    its_pred = sum(r.newton_iterations for r in res[3:])
+    for r, v in zip(res, vals):
+        c = ktc.Solver(case, Gs=v).solve()
+        assert r.converged and close(r.dpdz, c.dpdz, 1e-7), (v, r.dpdz, c.dpdz)
+    assert its_pred < its_plain, (its_pred, its_plain)
+    return "8 points equal their cold solves; points 4-8: %d Newton iterations predicted, %d from the last solution" % (
+        its_pred, its_plain)
+
+
 @check("arclength_same_as_riser1d")
 def _arc():
     # the paper as written: its branch has the two choking folds (the recommended set has none above 0.5 m/s)
