@@ -99,6 +99,11 @@ int rs_newton(riser_solver *s, riser_result *res, double t_end, int *used_dampin
             rc = KTC_OK;
             break;
         }
+        if (s->ptc_dt_floor > 0.0 && dt > 0.0 && dt < s->ptc_dt_floor) {
+            snprintf(s->fail, sizeof s->fail, "pseudo-time step %.3g s below the floor %.3g s after %d iterations",
+                     dt, s->ptc_dt_floor, it);
+            break;
+        }
         if (rs_now_s() > t_end) {
             snprintf(s->fail, sizeof s->fail,
                      "time limit %.3g s reached after %d Newton iterations (scaled residual %.2e)",

@@ -72,6 +72,9 @@ struct riser_solver {
     double *pred_x, pred_w, *pred_x2, pred_w2;
     riser_case fresh_case;
     int skip_factor; /* test aid: leave the band matrix unfactorised */
+    /* rs_newton stops when its pseudo-time step falls below this (s; 0: no
+     * floor): the fast schedule of rs_homotopy gives up early */
+    double ptc_dt_floor;
     /* homotopy: energy rows are theta F_energy + (1 - theta) wT (ln T - ln Tref) */
     double theta, *wT, *lnTref;
     /* pseudo-arclength continuation: parameter x[n+3] = p / p_ref (key 1: G_s, 2: V_s);

@@ -62,11 +62,16 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
      * either way).
      * The step to theta = 1 is tried first with a pseudo-time step of 1 s,
      * about the solids' drag relaxation time (129 um glass: 0.1-1 s), and at
-     * most FAST_ITER iterations; when that fails, from the uniform-T state
+     * most FAST_ITER iterations and above FAST_DT_FLOOR; when that fails, from the uniform-T state
      * again with 1e-4 s (the safe schedule). Measured on the paper case: 15
      * Newton iterations and 9 Jacobians instead of 26 and 22; no point of the
      * stability map lost (docs/standalone-benchmark.md, docs/design-space.md). */
     enum { FAST_ITER = 30 };
+    /* the fast attempt is abandoned once its step has fallen below 1e-2 s (two
+     * decades under its start): measured on the paper's G_s = 400 case, where
+     * it falls by halves from the first step and, without the floor, took 30
+     * iterations before the safe schedule converged */
+    const double FAST_DT_FLOOR = 1e-2;
     const double HOMOTOPY_TOL = 1e-4;
     const riser_case target = s->c;
     double theta = 0.0, dth = 1.0;
@@ -80,7 +85,9 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
             s->c.tol = HOMOTOPY_TOL > target.tol ? HOMOTOPY_TOL : target.tol;
         if (try_fast && s->c.max_iter > FAST_ITER)
             s->c.max_iter = FAST_ITER;
+        s->ptc_dt_floor = try_fast ? FAST_DT_FLOOR : 0.0;
         st = rs_newton(s, res, t_end, damp, ptc, theta > 0 ? (try_fast ? 1.0 : 1e-4) : 0.0);
+        s->ptc_dt_floor = 0.0;
         s->c = target;
         if (st && try_fast) {
             /* the fast schedule failed: the same step with the safe one */
