@@ -27,8 +27,9 @@ KTC_HDRS  := $(wildcard $(TOP)/closures-c/include/ktc/*.h) $(wildcard $(TOP)/clo
 DICT_SRCS := $(TOP)/standalone/src/dict.c $(TOP)/standalone/src/case.c
 DICT_HDRS := $(TOP)/standalone/src/dict.h $(TOP)/standalone/src/case.h $(TOP)/standalone/src/riser_case.h
 
-RISER_SRCS := $(DICT_SRCS) $(addprefix $(TOP)/standalone/src/,riser.c grid.c residual.c guess.c jacobian.c newton.c \
-              diagnostics.c strategy.c arclength.c)
+# the solver's files: every file of standalone/src but the command line and
+# the library API (so that a new file of the solver is fuzzed too)
+RISER_SRCS := $(DICT_SRCS) $(filter-out %/main.c %/ktcriser.c %/dict.c %/case.c,$(wildcard $(TOP)/standalone/src/*.c))
 RISER_HDRS := $(DICT_HDRS) $(TOP)/standalone/src/riser.h $(TOP)/standalone/src/riser_internal.h $(TOP)/standalone/src/riser_case.h
 
 all: $(OUT)/fuzz_closures $(OUT)/fuzz_dict $(OUT)/fuzz_riser
