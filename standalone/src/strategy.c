@@ -509,7 +509,14 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
         goal.c_source = anchor.c_source;
     }
     *lam_reached = 0.0;
-    double lam = 0.0, dl = 0.25, lam_prev = -1.0;
+    /* The whole way first, in at most JUMP_ITER Newton iterations; if that
+     * fails, adaptive steps from a quarter of the way (dl 1 x 0.25). Measured:
+     * Tsuji's cases 22-26 iterations instead of 31-35, the stability map's
+     * median 25 instead of 36, no point of it or of the design-space map lost
+     * (docs/stability-map.md, docs/design-space.md). */
+    enum { JUMP_ITER = 20 };
+    double lam = 0.0, dl = 1.0, lam_prev = -1.0;
+    int first = 1;
     const size_t bytes = (size_t)s->nt * sizeof(double);
     double *xs = malloc(bytes), *xp = malloc(bytes);
     riser_case cb, last = anchor;
@@ -518,6 +525,9 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
         blend(&anchor, &goal, next, &cb);
         if (next < 1.0 || fade)
             cb.tol = rs_path_tol(target);
+        if (first && cb.max_iter > JUMP_ITER)
+            cb.max_iter = JUMP_ITER;
+        first = 0;
         rs_set_case(s, &cb);
         memcpy(xs, s->x, bytes);
         st = rs_newton(s, res, t_end, damp, ptc, 0.0);
