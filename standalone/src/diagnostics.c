@@ -53,7 +53,14 @@ void rs_finish(riser_solver *s, riser_result *res)
 {
     const riser_case *c = &s->c;
     const int N = s->N;
-    rs_evaluate(s, s->x, s->F, s->absF, s->contrib);
+    /* the stage arrays, F, absF and contrib are x's when the solve's last
+     * evaluation was of x at this case (a Newton iteration's, of the full
+     * model: theta = 1, no arclength row); else evaluate again */
+    const int current = s->stages_valid && s->theta == 1.0 && s->arc_key == 0 &&
+                        !memcmp(s->x_stages, s->x, (size_t)s->nt * sizeof(double)) &&
+                        !memcmp(&s->c_stages, &s->c, sizeof s->c);
+    if (!current)
+        rs_evaluate(s, s->x, s->F, s->absF, s->contrib);
     riser_profiles *p = &s->prof;
     double me = 0, ms = 0, mg = 0, pr = 0, sr = 0, dc = 0, dd = 0;
     ktc_radial_params rp;
