@@ -64,8 +64,9 @@ $(PC): Makefile
 # riser1d: a client of the static library, itself linked statically (GSL
 # and the C library too; not with the sanitizers, which need the shared C
 # library): a design study runs it thousands of times, and the dynamic
-# loader's relocations were measured at 3-4 ms of an 18 ms run
-# (docs/standalone-benchmark.md). STATIC=0 links it dynamically.
+# loader's relocations cost 3-4 ms of an 18 ms run (measured: 40 runs of
+# riser1d on tutorials/standalone/paper_Vs10_Gs300 each, alternated, 18.3 ms
+# linked dynamically against 14.8 ms statically). STATIC=0 links it dynamically.
 STATIC ?= 1
 BIN_LDFLAGS := $(if $(and $(filter 1,$(STATIC)),$(filter-out 1,$(SAN))),-static)
 $(BIN): $(MAIN_OBJ) $(LIBA)

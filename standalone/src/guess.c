@@ -236,9 +236,10 @@ void riser_reset(riser_solver *s)
      * evaluated eddy viscosity, then P0 chosen so that the solids flux matches.
      * One pass: the cold solve's homotopy starts from this guess's velocities
      * and mean T only (rs_homotopy), and two more passes of this fixed point
-     * (the earlier choice) cost 1.5 ms of a 5 ms paper-case solve without
-     * saving a Newton iteration there or converging a point of the stability
-     * map that one pass does not (docs/standalone-benchmark.md). */
+     * (the earlier choice) cost 1.5 ms of a 5 ms paper-case solve and saved
+     * no Newton iteration there (measured when this was chosen: 15 iterations
+     * and 9 Jacobians with one pass, 16 and 12 with three), nor converged a
+     * point of scripts/stability-map that one pass does not. */
     do {
         if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
             break;

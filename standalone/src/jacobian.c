@@ -224,8 +224,7 @@ int rs_jacobian(riser_solver *s, const double *x, const double *F, const double 
     int st;
     /* the stage arrays must be those of x (the local differences start from
      * them, the analytic columns read them) */
-    if (!s->stages_valid || memcmp(s->x_stages, x, (size_t)nt * sizeof(double)) ||
-        memcmp(&s->c_stages, &s->c, sizeof s->c))
+    if (!rs_stages_of(s, x))
         if ((st = rs_evaluate(s, x, s->Ft, s->w, s->contribt)))
             return st;
     if (s->c.jac_full) {

@@ -526,6 +526,12 @@ int rs_evaluate_masked(riser_solver *s, const double *x, double *F, double *absF
     return KTC_OK;
 }
 
+int rs_stages_of(const riser_solver *s, const double *x)
+{
+    return s->stages_valid && !memcmp(s->x_stages, x, (size_t)s->nt * sizeof(double)) &&
+           !memcmp(&s->c_stages, &s->c, sizeof s->c);
+}
+
 int rs_evaluate(riser_solver *s, const double *x, double *F, double *absF, double *contrib)
 {
     return rs_evaluate_masked(s, x, F, absF, contrib, NULL, NULL, NULL);

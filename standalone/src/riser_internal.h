@@ -112,6 +112,8 @@ void rs_set_grid(riser_solver *s, double R);
 int rs_cell_gas_source(const riser_solver *s, const ktc_gas_source_params *gsp, int i, double mut, double slip2,
     double T, double beta, double t12x, double *S);
 int rs_evaluate(riser_solver *s, const double *x, double *F, double *absF, double *contrib);
+/* whether the stage arrays are those of state x at the current case (the last evaluation's) */
+int rs_stages_of(const riser_solver *s, const double *x);
 int rs_evaluate_masked(riser_solver *s, const double *x, double *F, double *absF, double *contrib,
     const unsigned char *states, const unsigned char *cells, const unsigned char *faces);
 void rs_kl_params(const riser_case *c, ktc_kl_params *kp);

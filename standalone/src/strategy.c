@@ -63,9 +63,10 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
      * The step to theta = 1 is tried first with a pseudo-time step of 1 s,
      * about the solids' drag relaxation time (129 um glass: 0.1-1 s), and at
      * most FAST_ITER iterations and above FAST_DT_FLOOR; when that fails, from the uniform-T state
-     * again with 1e-4 s (the safe schedule). Measured on the paper case: 15
-     * Newton iterations and 9 Jacobians instead of 26 and 22; no point of the
-     * stability map lost (docs/standalone-benchmark.md, docs/design-space.md). */
+     * again with 1e-4 s (the safe schedule). Measured on the paper case
+     * (riser1d tutorials/standalone/paper_Vs10_Gs300): 15 Newton iterations
+     * and 9 Jacobians instead of 26 and 22; no point of scripts/stability-map
+     * or scripts/design-space-map lost. */
     enum { FAST_ITER = 30 };
     /* the fast attempt is abandoned once its step has fallen below 1e-2 s (two
      * decades under its start): measured on the paper's G_s = 400 case, where
@@ -511,9 +512,10 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
     *lam_reached = 0.0;
     /* The whole way first, in at most JUMP_ITER Newton iterations; if that
      * fails, adaptive steps from a quarter of the way (dl 1 x 0.25). Measured:
-     * Tsuji's cases 22-26 iterations instead of 31-35, the stability map's
-     * median 25 instead of 36, no point of it or of the design-space map lost
-     * (docs/stability-map.md, docs/design-space.md). */
+     * riser1d on tutorials/standalone/tsuji1984_case01-03 26, 22 and 22
+     * iterations instead of 35, 32 and 31; the median of the iterations column
+     * of docs/stability-map.md 25 instead of 34; no point of
+     * scripts/stability-map or scripts/design-space-map lost. */
     enum { JUMP_ITER = 20 };
     double lam = 0.0, dl = 1.0, lam_prev = -1.0;
     int first = 1;

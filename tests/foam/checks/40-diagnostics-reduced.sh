@@ -14,17 +14,6 @@ kt=RAS/ktcPeiranoLecknerKineticTheoryCoeffs
 tp=constant/turbulenceProperties.particles
 dSteps=20
 
-# ktcInternalValues file: the internal-field values, one per line
-# ("uniform" fields: the single value)
-ktcInternalValues()
-{
-    awk '/^internalField/ { if ($2 == "uniform") { v = $3; sub(";", "", v); print v; exit }
-                            s = 1; next }
-         s == 1 && /^\(/ { s = 2; next }
-         s == 2 && /^\)/ { exit }
-         s == 2 { print $1 }' "$1"
-}
-
 # ktcSameTimeDir caseA caseB time: every field file of the time folder
 # byte-identical (sets ktcDiffFiles)
 ktcSameTimeDir()
@@ -161,8 +150,7 @@ fi
 
 #--- reducedModel -----------------------------------------------------------------
 # name:switch=value that it sets (the tutorial's explicit "on" entries removed)
-for spec in jenkinsRichman:relaxationTime=none kineticStresses:collisionalStresses=off \
-            algebraicT:conduction=off noGasSource:gasTurbulenceSource=off
+for spec in $ktcReducedModelSwitches
 do
     m="${spec%%:*}"; sw="${spec#*:}"; key="${sw%%=*}"
     cm="$(ktcRiserVariant "reduced-$m" "-$key" "reducedModel=$m")"

@@ -114,3 +114,19 @@ ktcLess()
 {
     awk -v a="$1" -v b="$2" 'BEGIN { exit !(a + 0 < b + 0) }'
 }
+
+# ktcInternalValues file: the internal-field values, one per line
+# ("uniform" fields: the single value)
+ktcInternalValues()
+{
+    awk '/^internalField/ { if ($2 == "uniform") { v = $3; sub(";", "", v); print v; exit }
+                            s = 1; next }
+         s == 1 && /^\(/ { s = 2; next }
+         s == 2 && /^\)/ { exit }
+         s == 2 { print $1 }' "$1"
+}
+
+# the reduced models of ktcPeiranoLecknerKineticTheory, as name:switch=value
+# (the switch each sets)
+ktcReducedModelSwitches="jenkinsRichman:relaxationTime=none kineticStresses:collisionalStresses=off \
+algebraicT:conduction=off noGasSource:gasTurbulenceSource=off"
