@@ -83,12 +83,16 @@ TEST_JAC := $(BUILD)/tests/standalone_test_jacobian
 # riser1d linked dynamically, for valgrind (memcheck cannot follow malloc in
 # a static executable)
 BIN_DYN := $(BUILD)/tests/riser1d_dynamic
-tests: $(TEST_JAC) $(BIN_DYN)
+TEST_NUMFMT := $(BUILD)/tests/standalone_test_numfmt
+tests: $(TEST_JAC) $(TEST_NUMFMT) $(BIN_DYN)
 $(BIN_DYN): $(MAIN_OBJ) $(LIBA)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -o $@ $(MAIN_OBJ) $(LIBA) $(LIBS)
 $(TEST_JAC): $(TOP)/tests/standalone/test_jacobian.c $(LIBA)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(KTC_CFLAGS) -Isrc $< -o $@ $(LIBA) $(LIBS)
+$(TEST_NUMFMT): $(TOP)/tests/standalone/test_numfmt.c src/numfmt.c src/numfmt.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Isrc $< src/numfmt.c -o $@ -lm
 .PHONY: tests
 , := ,

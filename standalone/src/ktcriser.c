@@ -31,6 +31,7 @@ struct ktc_riser {
     riser_case grid; /* the case rs was created for */
     riser_result res;
     int have_result, have_profiles, warm;
+    int pristine; /* rs is as riser_create made it for grid (not solved since) */
     /* predictor along a one-key sweep: the keys set since the last solve (one
      * numeric key, chg_key, from chg_old to chg_new, or chg_n > 1), and the
      * have_prev (0, 1 or 2) solutions before the current one (prev_x at
@@ -365,6 +366,7 @@ static int recreate(ktc_riser *s)
         return KTC_RISER_ENOMEM;
     }
     s->grid = s->kc->c;
+    s->pristine = 1;
     return KTC_RISER_OK;
 }
 
@@ -454,7 +456,10 @@ int ktc_riser_set_number(ktc_riser *s, const char *key, double v)
  * (else the built-in guess of the last case solved, as riser1d's sweeps do) */
 static int solve(ktc_riser *s, int fresh)
 {
-    if ((!s->warm && fresh) || !same_grid(&s->kc->c, &s->grid) || !s->rs) {
+    /* (a solver not used since it was created for this very case is the new
+     * one a cold start would make: ktc_riser_new then solve creates one) */
+    const int unused = s->rs && s->pristine && !memcmp(&s->kc->c, &s->grid, sizeof s->grid);
+    if (((!s->warm && fresh) || !same_grid(&s->kc->c, &s->grid) || !s->rs) && !unused) {
         int st = recreate(s);
         if (st)
             return st;
@@ -488,6 +493,7 @@ static int solve(ktc_riser *s, int fresh)
         memcpy(s->before, x, bytes);
     const int hist = chain ? s->have_prev : 0; /* the history this solve continues */
     s->have_prev = 0;
+    s->pristine = 0;
     int st = riser_solve(s->rs, &s->kc->c, &s->res);
     s->have_result = 1;
     if (!st && keep) {
@@ -613,6 +619,7 @@ int ktc_riser_arclength(ktc_riser *s, const char *key, double p_end, int max_poi
     }
     arc_tramp a = {cb, ctx};
     char msg[1024];
+    s->pristine = 0;
     int n = riser_arclength(s->rs, &s->kc->c, k, p_end, max_points, arc_point, &a, msg, sizeof msg);
     snprintf(s->msg, sizeof s->msg, "%s", msg);
     /* the state is the last branch point, with the continuation parameter set */

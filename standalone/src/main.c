@@ -12,6 +12,7 @@
 
 #include "ktc/ktc.h"
 #include "ktcriser_internal.h"
+#include "numfmt.h"
 
 static int write_atomic(const char *dir, const char *name, const char *tmpl_suffix,
                         int (*writer)(FILE *, void *), void *ctx, char *err, size_t errlen)
@@ -58,9 +59,14 @@ static int write_profiles(FILE *f, void *v)
         }
     }
     fputc('\n', f);
+    /* each number as "%.10g" (rs_format_g10: the same bytes, faster) */
+    char num[RS_G10_MAX];
     for (int i = 0; i < n; ++i)
-        for (int k = 0; k < nc; ++k)
-            fprintf(f, "%.10g%c", cols[(size_t)k * (size_t)n + (size_t)i], k + 1 < nc ? ',' : '\n');
+        for (int k = 0; k < nc; ++k) {
+            const int len = rs_format_g10(cols[(size_t)k * (size_t)n + (size_t)i], num, sizeof num);
+            fwrite(num, 1, (size_t)len, f);
+            fputc(k + 1 < nc ? ',' : '\n', f);
+        }
     free(cols);
     return ferror(f) ? -1 : 0;
 }
