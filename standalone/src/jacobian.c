@@ -86,12 +86,12 @@ static int jacobian_full(riser_solver *s, const double *x, const double *F, cons
     for (int color = 0; color < ncol; ++color) {
         for (int j = color; j < n; j += ncol)
             s->xt[j] = x[j] + s->h[j];
-        int st = rs_evaluate(s, s->xt, s->Ft, s->w /* scratch */, s->contribt);
+        int st = rs_evaluate(s, s->xt, s->Ft, NULL /* no row scales */, s->contribt);
         if (st) {
             /* try the other side */
             for (int j = color; j < n; j += ncol)
                 s->xt[j] = x[j] - s->h[j], s->h[j] = -s->h[j];
-            st = rs_evaluate(s, s->xt, s->Ft, s->w, s->contribt);
+            st = rs_evaluate(s, s->xt, s->Ft, NULL, s->contribt);
             if (st)
                 return st;
         }
@@ -107,7 +107,7 @@ static int jacobian_full(riser_solver *s, const double *x, const double *F, cons
         if (global_is_analytic(s, g))
             continue;
         s->xt[j] = x[j] + s->h[j];
-        int st = rs_evaluate(s, s->xt, s->Ft, s->w, s->contribt);
+        int st = rs_evaluate(s, s->xt, s->Ft, NULL, s->contribt);
         s->xt[j] = x[j];
         if (st)
             return st;
@@ -167,14 +167,14 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
                     faces[i] = faces[i + 1] = 1;
                 s->xt[NV * i + v] = x[NV * i + v] + s->h[NV * i + v];
             }
-            int st = rs_evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, sm, cells, faces);
+            int st = rs_evaluate_masked(s, s->xt, s->Ft, NULL, s->contribt, sm, cells, faces);
             if (st) {
                 stages_copy(s, 0);
                 for (int i = r; i < N; i += 3) {
                     const int j = NV * i + v;
                     s->xt[j] = x[j] - s->h[j], s->h[j] = -s->h[j];
                 }
-                st = rs_evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, sm, cells, faces);
+                st = rs_evaluate_masked(s, s->xt, s->Ft, NULL, s->contribt, sm, cells, faces);
                 if (st)
                     return st;
             }
@@ -195,8 +195,8 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
         const int whole = g == 3 && s->arc_key != 0; /* the case itself moves */
         const unsigned char *cm = g == 1 ? all : none, *fm = g == 2 ? all : none;
         s->xt[j] = x[j] + s->h[j];
-        int st = whole ? rs_evaluate(s, s->xt, s->Ft, s->w, s->contribt)
-                       : rs_evaluate_masked(s, s->xt, s->Ft, s->w, s->contribt, none, cm, fm);
+        int st = whole ? rs_evaluate(s, s->xt, s->Ft, NULL, s->contribt)
+                       : rs_evaluate_masked(s, s->xt, s->Ft, NULL, s->contribt, none, cm, fm);
         s->xt[j] = x[j];
         if (st)
             return st;
@@ -225,7 +225,7 @@ int rs_jacobian(riser_solver *s, const double *x, const double *F, const double 
     /* the stage arrays must be those of x (the local differences start from
      * them, the analytic columns read them) */
     if (!rs_stages_of(s, x))
-        if ((st = rs_evaluate(s, x, s->Ft, s->w, s->contribt)))
+        if ((st = rs_evaluate(s, x, s->Ft, NULL, s->contribt)))
             return st;
     if (s->c.jac_full) {
         /* the analytic columns first: the differences below leave the stages of perturbed states */
@@ -376,7 +376,7 @@ double riser_check_jacobian(riser_solver *s, unsigned seed)
     for (int k = 0; k < nt; ++k)
         s->xt[k] = s->x[k] + t * v[k];
     double err = 0;
-    if (rs_evaluate(s, s->xt, s->Ft, s->w, s->contribt))
+    if (rs_evaluate(s, s->xt, s->Ft, NULL, s->contribt))
         err = INFINITY;
     double jmax = 0;
     for (int k = 0; k < nt; ++k) {

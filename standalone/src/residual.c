@@ -367,9 +367,11 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     const double drag = s->beta[i] * (V - U);
     const double wU = -eps * e->G, wg = eps * c->rho_s * c->g, wV = -(1.0 - eps) * e->G;
     F[NV * i] = FU_r - FU_l + vol * (wU + drag - wg);
-    absF[NV * i] = fabs(FU_r) + fabs(FU_l) + vol * (fabs(wU) + fabs(drag) + fabs(wg));
+    if (absF)
+        absF[NV * i] = fabs(FU_r) + fabs(FU_l) + vol * (fabs(wU) + fabs(drag) + fabs(wg));
     F[NV * i + 1] = FV_r - FV_l + vol * (wV - drag);
-    absF[NV * i + 1] = fabs(FV_r) + fabs(FV_l) + vol * (fabs(wV) + fabs(drag));
+    if (absF)
+        absF[NV * i + 1] = fabs(FV_r) + fabs(FV_l) + vol * (fabs(wV) + fabs(drag));
     /* eq. (5): the local terms (closures-c), the conduction as the flux difference */
     ktc_energy_balance eb;
     {
@@ -388,18 +390,21 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     s->gam[i] = eb.gamma;
     F[NV * i + 2] = FT_r - FT_l + vol * eb.sum;
     s->cond[i] = (FT_r - FT_l) / vol;
-    absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * eb.magnitude;
+    if (absF)
+        absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * eb.magnitude;
     if (s->theta < 1.0) {
         const double hom = s->wT[i] * (log(T) - s->lnTref[i]);
         F[NV * i + 2] = s->theta * F[NV * i + 2] + (1.0 - s->theta) * hom;
-        absF[NV * i + 2] = s->theta * absF[NV * i + 2] + (1.0 - s->theta) * s->wT[i];
+        if (absF)
+            absF[NV * i + 2] = s->theta * absF[NV * i + 2] + (1.0 - s->theta) * s->wT[i];
     }
     if (kl) {
         /* k equation: diffusion + eps_g mu_t* |dV/dr|^2 - eps_g rho_g eps_k - Pi_k */
         const double Pk = (1.0 - eps) * s->mutc[i] * 0.5 * (gV_l * gV_l + gV_r * gV_r);
         s->Pk[i] = Pk;
         F[NV * i + 3] = FK_r - FK_l + vol * (Pk - s->Dk[i] - s->Sk[i]);
-        absF[NV * i + 3] = fabs(FK_r) + fabs(FK_l) + vol * (Pk + s->Dk[i] + s->Sk[i]);
+        if (absF)
+            absF[NV * i + 3] = fabs(FK_r) + fabs(FK_l) + vol * (Pk + s->Dk[i] + s->Sk[i]);
         if (i == N - 1 && c->gas_wall == GASWALL_FUNCTION) {
             /* wall function: k of the first cell from u_tau */
             double kw;
@@ -407,7 +412,8 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
             if ((st = ktc_kl_wall_k(&e->klp, fabs(e->ut), &kw)))
                 return st;
             F[NV * i + 3] = x[NV * i + 3] - log(kw > 1e-300 ? kw : 1e-300);
-            absF[NV * i + 3] = 1.0;
+            if (absF)
+                absF[NV * i + 3] = 1.0;
         }
     }
     Fl[0] = FU_r;
@@ -454,7 +460,8 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
         for (int i = 0; i < N; ++i)
             sum += contrib[RISER_NG * i + g];
         F[s->n + g] = g < 2 ? sum - 1.0 : sum;
-        absF[s->n + g] = 1.0;
+        if (absF)
+            absF[s->n + g] = 1.0;
     }
     if (s->arc_key) {
         for (int k = s->n; k < s->nt; ++k)
@@ -462,6 +469,12 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
         F[s->n + 3] -= s->arc_ds;
     } else {
         F[s->n + 3] = x[s->n + 3] - 1.0;
+    }
+    if (!absF) {
+        for (int k = 0; k < s->nt; ++k)
+            if (!isfinite(F[k]))
+                return KTC_ERANGE;
+        return KTC_OK;
     }
     /* row scales: the sum of term magnitudes, floored at 1% of the mean over
      * the same equation's cells, so that rows whose terms all vanish (axis)
@@ -481,7 +494,8 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
     return KTC_OK;
 }
 
-/* Residuals F (length nt), absolute term sums absF (row scales), and the
+/* Residuals F (length nt), absolute term sums absF (row scales; absF NULL:
+ * not computed, as the Jacobian's perturbed evaluations need none), and the
  * per-cell contributions to the global constraints, with eps, g0 and the
  * pressure coefficient re-evaluated for the cells with states[i] != 0 (masks
  * covering states must cover cells too), the cell stage for the cells with
