@@ -73,7 +73,13 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
      * it falls by halves from the first step and, without the floor, took 30
      * iterations before the safe schedule converged */
     const double FAST_DT_FLOOR = 1e-2;
-    const double HOMOTOPY_TOL = 1e-4;
+    /* 3e-2, not 1e-4: the uniform-T start needs no more (measured: Tsuji's
+     * three tutorial cases 23, 19 and 19 Newton iterations instead of 26, 22
+     * and 22, the paper's four 13, 14, 30 and 12 instead of 15, 15, 31 and 14
+     * (riser1d tutorials/standalone/CASE); scripts/stability-map
+     * still 230 of 231, scripts/design-space-map 437 of 512 instead of 436,
+     * no point lost) */
+    const double HOMOTOPY_TOL = 3e-2;
     const riser_case target = s->c;
     double theta = 0.0, dth = 1.0;
     double done = -1.0;
