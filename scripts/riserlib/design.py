@@ -34,10 +34,11 @@ LIMIT = 10.0   # time limit of each solve, s
 CONVERGED = "converged"
 CHOKED = "choked (fold found)"
 NO_SOLUTION = "no fully developed solution (T vanishes without the source)"
+PACKED = "packed (the solids reach eps_max on the path)"
 NUMERICAL = "numerical failure"
 VIOLATED = "converged but an invariant fails"
 REJECTED = "input rejected"
-PHYSICAL = (CHOKED, NO_SOLUTION)
+PHYSICAL = (CHOKED, NO_SOLUTION, PACKED)
 
 
 def sobol(n, skip=0):
@@ -92,12 +93,14 @@ def groups(p):
 def classify(message):
     """The class of a failed solve from the solver's message (its diagnosis
     comes first: 'choked: ...', 'no fully developed solution: ...',
-    'numerical failure ...')."""
+    'packed: ...', 'numerical failure ...')."""
     m = message.split(": ", 1)[1] if message.startswith("no converged solution for") else message
     if m.startswith("choked:"):
         return CHOKED
     if m.startswith("no fully developed solution"):
         return NO_SOLUTION
+    if m.startswith("packed:"):
+        return PACKED
     return NUMERICAL
 
 

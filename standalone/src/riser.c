@@ -270,11 +270,11 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
             snprintf(diag, sizeof diag,
                      "; last iterate: max eps/eps_max %.4g at r/R %.3f%s, T from %.3g to %.3g m2/s2",
                      s->eps[im] / c->eps_max, s->rc[im] / c->R,
-                     s->eps[im] > 0.99 * c->eps_max ? " (packing reached: outside the model's validity)" : "",
+                     s->eps[im] >= PACKED_FRACTION * c->eps_max ? " (packing reached: outside the model's validity)" : "",
                      s->T[it], s->T[iT]);
         }
         /* the diagnosis first: a physical limit the continuation found (a fold,
-         * T vanishing without the source), else a numerical failure */
+         * T vanishing without the source, packing), else a numerical failure */
         const char *lead = s->diag_kind ? s->diag
                                         : cont[0] ? "numerical failure: no physical limit found (no fold on the path "
                                                     "from the anchor case, T stays positive)"

@@ -100,6 +100,9 @@ struct riser_solver {
 };
 
 enum { DIAG_NONE = 0, DIAG_FOLD = 1, DIAG_NO_T = 2, DIAG_PACKING = 3 };
+/* a solids fraction of at least this fraction of eps_max counts as packing
+ * (the model's edge: g0 diverges at eps_max) in the failure diagnoses */
+#define PACKED_FRACTION 0.99
 
 /* riser.c */
 double rs_now_s(void);

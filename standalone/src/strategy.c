@@ -559,6 +559,24 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
          * back, the path folds. */
         memcpy(s->x, xs, bytes);
         rs_set_case(s, &last);
+        /* the last converged state: has it reached packing (the model's edge:
+         * g0 diverges at eps_max, and a packed layer would need the frictional
+         * stresses the model does not have)? */
+        int packed = 0, ip = 0, iT = 0;
+        double eps_p = 0.0, T_p = 0.0, T_top = 0.0, r_p = 0.0;
+        if (!rs_evaluate(s, s->x, s->Ft, NULL, s->contribt)) {
+            for (int i = 0; i < s->N; ++i) {
+                if (s->eps[i] > s->eps[ip])
+                    ip = i;
+                if (s->T[i] > s->T[iT])
+                    iT = i;
+            }
+            packed = s->eps[ip] >= PACKED_FRACTION * last.eps_max;
+            eps_p = s->eps[ip] / last.eps_max;
+            T_p = s->T[ip];
+            T_top = s->T[iT];
+            r_p = s->rc[ip] / last.R;
+        }
         double lam_fold, lam_max;
         int nfolds;
         riser_case goal_ctl = goal;
@@ -586,6 +604,15 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
                      "followed the branch around %d turning point%s, up to %.3g of the way)",
                      lam_fold, at, fade ? ", the gas source on" : "", nfolds, nfolds > 1 ? "s" : "", lam_max);
             s->diag_kind = DIAG_FOLD;
+        } else if (packed) {
+            char at[300];
+            describe_path_point(&anchor, &goal, lam, at, sizeof at);
+            snprintf(s->diag, sizeof s->diag,
+                     "packed: on the path from the anchor case the solids pack at r/R = %.4g (eps = %.4g of "
+                     "eps_max at %.3g of the way, %.150s; T there %.2g m2/s2, at most %.3g): a packed layer needs "
+                     "frictional stresses, which the model does not have (no fold on the path)",
+                     r_p, eps_p, lam, at, T_p, T_top);
+            s->diag_kind = DIAG_PACKING;
         }
     }
     free(xs);
