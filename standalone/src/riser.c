@@ -203,12 +203,15 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
                 snprintf(why + strlen(why), sizeof why - strlen(why),
                          "%scontinuation in %s from the anchor case reached %.3g of the way (%.300s)",
                          why[0] ? "; " : "", cont, lam < 0 ? 0.0 : lam, s->fail);
-            if (st && s->diag_kind == DIAG_NO_T && !c->gas_source && rs_now_s() < t_diag) {
-                /* T vanished as the source faded out at the target's parameters:
-                 * that branch has no T > 0 without the source, but another may
-                 * (shear production and the wall holding T up): the path that
-                 * fades the source along the way from the anchor case */
+            if (st && (s->diag_kind == DIAG_NO_T || s->diag_kind == DIAG_PACKING) && !c->gas_source &&
+                rs_now_s() < t_diag) {
+                /* T vanished (or the solids packed) as the source faded out at
+                 * the target's parameters: that branch has no solution within
+                 * the model without the source, but another may (shear
+                 * production and the wall holding T up): the path that fades
+                 * the source along the way from the anchor case */
                 char diag1[sizeof s->diag], cont2[96];
+                const int kind1 = s->diag_kind;
                 snprintf(diag1, sizeof diag1, "%s", s->diag);
                 s->diag_kind = DIAG_NONE;
                 s->diag[0] = 0;
@@ -223,7 +226,7 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
                              "; continuation with the source faded along the path reached %.3g of the way (%.200s)",
                              lam2 < 0 ? 0.0 : lam2, s->fail);
                     snprintf(s->diag, sizeof s->diag, "%s", diag1);
-                    s->diag_kind = DIAG_NO_T;
+                    s->diag_kind = kind1;
                 }
             }
         } else {

@@ -444,6 +444,31 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
             s->diag_kind = DIAG_NO_T;
         }
     }
+    if (rc && !s->diag_kind) {
+        /* has the last converged state of the fade packed somewhere (the
+         * model's edge)? */
+        riser_case cl = *goal;
+        cl.c_source = c_last;
+        rs_set_case(s, &cl);
+        memcpy(s->x, xl, bytes);
+        int ip = 0, iT = 0;
+        if (!rs_evaluate(s, s->x, s->Ft, NULL, s->contribt)) {
+            for (int i = 0; i < s->N; ++i) {
+                if (s->eps[i] > s->eps[ip])
+                    ip = i;
+                if (s->T[i] > s->T[iT])
+                    iT = i;
+            }
+            if (s->eps[ip] >= PACKED_FRACTION * s->c.eps_max) {
+                snprintf(s->diag, sizeof s->diag,
+                         "packed: as the gas source fades out at the target's parameters the solids pack at r/R = "
+                         "%.4g (eps = %.5g of eps_max at cSource = %.2g; T there %.2g m2/s2, at most %.3g): a "
+                         "packed layer needs frictional stresses, which the model does not have",
+                         s->rc[ip] / s->c.R, s->eps[ip] / s->c.eps_max, c_last, s->T[ip], s->T[iT]);
+                s->diag_kind = DIAG_PACKING;
+            }
+        }
+    }
     if (rc)
         snprintf(s->fail, sizeof s->fail, "the source fade-out at the target reached cSource = %.2g (%s)", *c_reached,
                  why[0] ? why : "time limit");
@@ -608,7 +633,7 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
             char at[300];
             describe_path_point(&anchor, &goal, lam, at, sizeof at);
             snprintf(s->diag, sizeof s->diag,
-                     "packed: on the path from the anchor case the solids pack at r/R = %.4g (eps = %.4g of "
+                     "packed: on the path from the anchor case the solids pack at r/R = %.4g (eps = %.5g of "
                      "eps_max at %.3g of the way, %.150s; T there %.2g m2/s2, at most %.3g): a packed layer needs "
                      "frictional stresses, which the model does not have (no fold on the path)",
                      r_p, eps_p, lam, at, T_p, T_top);
