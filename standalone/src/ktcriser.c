@@ -684,70 +684,94 @@ static double col_t_eddy(const riser_profiles *p, const riser_case *c, int i)
     return isfinite(p->t_eddy[i]) ? p->t_eddy[i] : -1.0;
 }
 
-typedef struct col_spec {
+/* what every profile column and summary value is called (the first member of
+ * col_spec and sum_spec) */
+typedef struct field_names {
     const char *name, *shortname, *unit, *help;
+} field_names;
+
+/* the names of entry i of a table of count entries of size bytes each, whose
+ * first member is a field_names; NULL outside the table */
+static const field_names *names_of(const void *table, size_t size, int count, int i)
+{
+    return i >= 0 && i < count ? (const field_names *)((const char *)table + (size_t)i * size) : NULL;
+}
+
+static int names_info(const field_names *f, const char **name, const char **shortname, const char **unit,
+                      const char **help)
+{
+    if (!f)
+        return KTC_RISER_EINVAL;
+    if (name)
+        *name = f->name;
+    if (shortname)
+        *shortname = f->shortname;
+    if (unit)
+        *unit = f->unit;
+    if (help)
+        *help = f->help;
+    return KTC_RISER_OK;
+}
+
+/* the entry called name (full or short) of such a table, or -1 */
+static int names_index(const void *table, size_t size, int count, const char *name)
+{
+    for (int i = 0; name && i < count; ++i) {
+        const field_names *f = names_of(table, size, count, i);
+        if (!strcmp(f->name, name) || !strcmp(f->shortname, name))
+            return i;
+    }
+    return -1;
+}
+
+typedef struct col_spec {
+    field_names id;
     col_fn f;
 } col_spec;
 
 /* the columns of profiles.csv, in its order */
 static const col_spec COLS[] = {
-    {"r_m", "r", "m", "radius of the cell centre", col_r},
-    {"r_over_R", "r_over_R", "-", "radius over the pipe radius", col_r_over_R},
-    {"eps", "eps", "-", "solids volume fraction", col_eps},
-    {"U_m_per_s", "U", "m/s", "solids axial velocity", col_U},
-    {"V_m_per_s", "V", "m/s", "gas axial velocity", col_V},
-    {"T_m2_per_s2", "T", "m2/s2", "granular temperature", col_T},
-    {"Ps_Pa", "Ps", "Pa", "particle pressure", col_Ps},
-    {"nu_s_m2_per_s", "nu_s", "m2/s", "solids kinematic viscosity", col_nu_s},
-    {"kappa_m2_per_s", "kappa", "m2/s", "granular conductivity (kinematic)", col_kappa},
-    {"mu_t_Pa_s", "mu_t", "Pa s", "gas eddy viscosity (with psi)", col_mu_t},
-    {"beta_kg_per_m3_s", "beta", "kg/m3/s", "drag coefficient", col_beta},
-    {"Gr_kg_per_m2_s", "Gr", "kg/m2/s", "local solids mass flux rho_s eps U", col_Gr},
-    {"Gr_over_Gs", "Gr_over_Gs", "-", "local solids flux over G_s", col_Gr_over_Gs},
-    {"shear_production_W_per_m3", "shear_production", "W/m3", "shear production of granular energy", col_prod},
-    {"gas_source_W_per_m3", "gas_source", "W/m3", "gas-turbulence source of granular energy", col_src},
-    {"collisional_dissipation_W_per_m3", "collisional_dissipation", "W/m3", "inelastic collisional dissipation",
+    {{"r_m", "r", "m", "radius of the cell centre"}, col_r},
+    {{"r_over_R", "r_over_R", "-", "radius over the pipe radius"}, col_r_over_R},
+    {{"eps", "eps", "-", "solids volume fraction"}, col_eps},
+    {{"U_m_per_s", "U", "m/s", "solids axial velocity"}, col_U},
+    {{"V_m_per_s", "V", "m/s", "gas axial velocity"}, col_V},
+    {{"T_m2_per_s2", "T", "m2/s2", "granular temperature"}, col_T},
+    {{"Ps_Pa", "Ps", "Pa", "particle pressure"}, col_Ps},
+    {{"nu_s_m2_per_s", "nu_s", "m2/s", "solids kinematic viscosity"}, col_nu_s},
+    {{"kappa_m2_per_s", "kappa", "m2/s", "granular conductivity (kinematic)"}, col_kappa},
+    {{"mu_t_Pa_s", "mu_t", "Pa s", "gas eddy viscosity (with psi)"}, col_mu_t},
+    {{"beta_kg_per_m3_s", "beta", "kg/m3/s", "drag coefficient"}, col_beta},
+    {{"Gr_kg_per_m2_s", "Gr", "kg/m2/s", "local solids mass flux rho_s eps U"}, col_Gr},
+    {{"Gr_over_Gs", "Gr_over_Gs", "-", "local solids flux over G_s"}, col_Gr_over_Gs},
+    {{"shear_production_W_per_m3", "shear_production", "W/m3", "shear production of granular energy"}, col_prod},
+    {{"gas_source_W_per_m3", "gas_source", "W/m3", "gas-turbulence source of granular energy"}, col_src},
+    {{"collisional_dissipation_W_per_m3", "collisional_dissipation", "W/m3", "inelastic collisional dissipation"},
      col_diss_coll},
-    {"drag_dissipation_W_per_m3", "drag_dissipation", "W/m3", "drag dissipation 3 beta T", col_diss_drag},
-    {"t12x_s", "t12x", "s", "particle relaxation time t12_x", col_t12x},
-    {"t2c_s", "t2c", "s", "time between collisions t2_c (-1: infinite)", col_t2c},
-    {"t_eddy_s", "t_eddy", "s", "eddy time 1/|dV/dr| (-1: infinite)", col_t_eddy},
-    {"stokes", "stokes", "-", "Stokes number t12_x / t_eddy", col_stokes},
-    {"Re_p", "Re_p", "-", "particle Reynolds number", col_re_p},
-    {"nu_c_over_nu_t", "nu_c_over_nu_t", "-", "collisional over kinetic viscosity", col_coll_ratio},
-    {"conduction_W_per_m3", "conduction", "W/m3", "conduction of granular energy", col_cond},
-    {"k_m2_per_s2", "k", "m2/s2", "gas turbulent kinetic energy (k-l model; 0 otherwise)", col_k},
-    {"k_production_W_per_m3", "k_production", "W/m3", "production of k by the mean shear", col_k_prod},
-    {"k_dissipation_W_per_m3", "k_dissipation", "W/m3", "dissipation of k", col_k_diss},
-    {"k_particle_sink_W_per_m3", "k_particle_sink", "W/m3", "particle sink of k", col_k_sink},
+    {{"drag_dissipation_W_per_m3", "drag_dissipation", "W/m3", "drag dissipation 3 beta T"}, col_diss_drag},
+    {{"t12x_s", "t12x", "s", "particle relaxation time t12_x"}, col_t12x},
+    {{"t2c_s", "t2c", "s", "time between collisions t2_c (-1: infinite)"}, col_t2c},
+    {{"t_eddy_s", "t_eddy", "s", "eddy time 1/|dV/dr| (-1: infinite)"}, col_t_eddy},
+    {{"stokes", "stokes", "-", "Stokes number t12_x / t_eddy"}, col_stokes},
+    {{"Re_p", "Re_p", "-", "particle Reynolds number"}, col_re_p},
+    {{"nu_c_over_nu_t", "nu_c_over_nu_t", "-", "collisional over kinetic viscosity"}, col_coll_ratio},
+    {{"conduction_W_per_m3", "conduction", "W/m3", "conduction of granular energy"}, col_cond},
+    {{"k_m2_per_s2", "k", "m2/s2", "gas turbulent kinetic energy (k-l model; 0 otherwise)"}, col_k},
+    {{"k_production_W_per_m3", "k_production", "W/m3", "production of k by the mean shear"}, col_k_prod},
+    {{"k_dissipation_W_per_m3", "k_dissipation", "W/m3", "dissipation of k"}, col_k_diss},
+    {{"k_particle_sink_W_per_m3", "k_particle_sink", "W/m3", "particle sink of k"}, col_k_sink},
 };
 #define NCOLS ((int)(sizeof COLS / sizeof COLS[0]))
 
 int ktc_riser_profile_count(void) { return NCOLS; }
-const char *ktc_riser_profile_name(int i) { return i >= 0 && i < NCOLS ? COLS[i].name : NULL; }
+const char *ktc_riser_profile_name(int i) { return i >= 0 && i < NCOLS ? COLS[i].id.name : NULL; }
 
 int ktc_riser_profile_info(int i, const char **name, const char **shortname, const char **unit, const char **help)
 {
-    if (i < 0 || i >= NCOLS)
-        return KTC_RISER_EINVAL;
-    if (name)
-        *name = COLS[i].name;
-    if (shortname)
-        *shortname = COLS[i].shortname;
-    if (unit)
-        *unit = COLS[i].unit;
-    if (help)
-        *help = COLS[i].help;
-    return KTC_RISER_OK;
+    return names_info(names_of(COLS, sizeof COLS[0], NCOLS, i), name, shortname, unit, help);
 }
 
-int ktc_riser_profile_index(const char *name)
-{
-    for (int i = 0; name && i < NCOLS; ++i)
-        if (!strcmp(COLS[i].name, name) || !strcmp(COLS[i].shortname, name))
-            return i;
-    return -1;
-}
+int ktc_riser_profile_index(const char *name) { return names_index(COLS, sizeof COLS[0], NCOLS, name); }
 
 int ktc_riser_profile(const ktc_riser *s, int i, double *out, size_t n)
 {
@@ -790,7 +814,7 @@ int ktc_riser_profile_by_name(const ktc_riser *s, const char *name, double *out,
 typedef enum { S_RD, S_RI, S_CD, S_CI } sum_kind;
 
 typedef struct sum_spec {
-    const char *name, *shortname, *unit, *help;
+    field_names id;
     sum_kind kind;
     size_t off;
 } sum_spec;
@@ -802,92 +826,76 @@ typedef struct sum_spec {
 
 /* the numeric entries of summary.json, in its order */
 static const sum_spec SUMS[] = {
-    {"converged", "converged", "-", "1 if converged", RI(converged)},
-    {"dpdz_Pa_per_m", "dpdz", "Pa/m", "pressure drop per length -dP/dz", RD(dpdz)},
-    {"mean_solids_fraction", "mean_eps", "-", "area-mean solids fraction", RD(mean_eps)},
-    {"flux_error_solids_rel", "flux_error_solids", "-", "relative error of the solids flux", RD(flux_error_solids)},
-    {"flux_error_gas_rel", "flux_error_gas", "-", "relative error of the gas flux", RD(flux_error_gas)},
-    {"max_scaled_residual", "max_scaled_residual", "-", "max scaled residual", RD(max_scaled_residual)},
-    {"newton_iterations", "newton_iterations", "-", "Newton iterations", RI(newton_iterations)},
-    {"jacobians", "jacobians", "-", "Jacobian evaluations", RI(jacobians)},
-    {"cells", "cells", "-", "radial cells", CI(cells)},
-    {"wall_time_s", "wall_time", "s", "wall time of the solve", RD(wall_time_s)},
-    {"particle_pressure_Pa", "particle_pressure", "Pa", "particle pressure level P0", RD(P0)},
-    {"u_tau_m_per_s", "u_tau", "m/s", "gas friction velocity", RD(u_tau)},
-    {"first_cell_yplus", "first_cell_yplus", "-", "y+ of the first cell centre", RD(first_cell_yplus)},
-    {"wall_shear_gas_Pa", "wall_shear_gas", "Pa", "gas wall shear stress", RD(wall_shear_gas)},
-    {"wall_shear_solids_Pa", "wall_shear_solids", "Pa", "solids wall shear stress", RD(wall_shear_solids)},
-    {"energy_balance_W_per_m.shear_production", "energy_balance.shear_production", "W/m",
-     "integrated shear production (pipe: per radian)", RD(energy_production)},
-    {"energy_balance_W_per_m.gas_source", "energy_balance.gas_source", "W/m", "integrated gas-turbulence source",
+    {{"converged", "converged", "-", "1 if converged"}, RI(converged)},
+    {{"dpdz_Pa_per_m", "dpdz", "Pa/m", "pressure drop per length -dP/dz"}, RD(dpdz)},
+    {{"mean_solids_fraction", "mean_eps", "-", "area-mean solids fraction"}, RD(mean_eps)},
+    {{"flux_error_solids_rel", "flux_error_solids", "-", "relative error of the solids flux"}, RD(flux_error_solids)},
+    {{"flux_error_gas_rel", "flux_error_gas", "-", "relative error of the gas flux"}, RD(flux_error_gas)},
+    {{"max_scaled_residual", "max_scaled_residual", "-", "max scaled residual"}, RD(max_scaled_residual)},
+    {{"newton_iterations", "newton_iterations", "-", "Newton iterations"}, RI(newton_iterations)},
+    {{"jacobians", "jacobians", "-", "Jacobian evaluations"}, RI(jacobians)},
+    {{"cells", "cells", "-", "radial cells"}, CI(cells)},
+    {{"wall_time_s", "wall_time", "s", "wall time of the solve"}, RD(wall_time_s)},
+    {{"particle_pressure_Pa", "particle_pressure", "Pa", "particle pressure level P0"}, RD(P0)},
+    {{"u_tau_m_per_s", "u_tau", "m/s", "gas friction velocity"}, RD(u_tau)},
+    {{"first_cell_yplus", "first_cell_yplus", "-", "y+ of the first cell centre"}, RD(first_cell_yplus)},
+    {{"wall_shear_gas_Pa", "wall_shear_gas", "Pa", "gas wall shear stress"}, RD(wall_shear_gas)},
+    {{"wall_shear_solids_Pa", "wall_shear_solids", "Pa", "solids wall shear stress"}, RD(wall_shear_solids)},
+    {{"energy_balance_W_per_m.shear_production", "energy_balance.shear_production", "W/m",
+     "integrated shear production (pipe: per radian)"}, RD(energy_production)},
+    {{"energy_balance_W_per_m.gas_source", "energy_balance.gas_source", "W/m", "integrated gas-turbulence source"},
      RD(energy_source)},
-    {"energy_balance_W_per_m.collisional_dissipation", "energy_balance.collisional_dissipation", "W/m",
-     "integrated collisional dissipation", RD(energy_diss_coll)},
-    {"energy_balance_W_per_m.drag_dissipation", "energy_balance.drag_dissipation", "W/m",
-     "integrated drag dissipation", RD(energy_diss_drag)},
-    {"energy_balance_W_per_m.wall_flux_in", "energy_balance.wall_flux_in", "W/m", "granular energy flux in at the wall",
+    {{"energy_balance_W_per_m.collisional_dissipation", "energy_balance.collisional_dissipation", "W/m",
+     "integrated collisional dissipation"}, RD(energy_diss_coll)},
+    {{"energy_balance_W_per_m.drag_dissipation", "energy_balance.drag_dissipation", "W/m",
+     "integrated drag dissipation"}, RD(energy_diss_drag)},
+    {{"energy_balance_W_per_m.wall_flux_in", "energy_balance.wall_flux_in", "W/m", "granular energy flux in at the wall"},
      RD(energy_wall_flux)},
-    {"energy_balance_W_per_m.relative_imbalance", "energy_balance.relative_imbalance", "-",
-     "relative imbalance of the energy balance", RD(energy_imbalance)},
-    {"energy_balance_W_per_m.imbalance_bound_from_tolerance", "energy_balance.imbalance_bound_from_tolerance", "-",
-     "imbalance bound implied by the tolerance", RD(energy_imbalance_bound)},
-    {"k_balance_W_per_m.production", "k_balance.production", "W/m", "integrated production of k (k-l)",
+    {{"energy_balance_W_per_m.relative_imbalance", "energy_balance.relative_imbalance", "-",
+     "relative imbalance of the energy balance"}, RD(energy_imbalance)},
+    {{"energy_balance_W_per_m.imbalance_bound_from_tolerance", "energy_balance.imbalance_bound_from_tolerance", "-",
+     "imbalance bound implied by the tolerance"}, RD(energy_imbalance_bound)},
+    {{"k_balance_W_per_m.production", "k_balance.production", "W/m", "integrated production of k (k-l)"},
      RD(k_production)},
-    {"k_balance_W_per_m.dissipation", "k_balance.dissipation", "W/m", "integrated dissipation of k", RD(k_dissipation)},
-    {"k_balance_W_per_m.particle_sink", "k_balance.particle_sink", "W/m", "integrated particle sink of k",
+    {{"k_balance_W_per_m.dissipation", "k_balance.dissipation", "W/m", "integrated dissipation of k"}, RD(k_dissipation)},
+    {{"k_balance_W_per_m.particle_sink", "k_balance.particle_sink", "W/m", "integrated particle sink of k"},
      RD(k_particle_sink)},
-    {"k_balance_W_per_m.flux_in", "k_balance.flux_in", "W/m", "diffusive flux of k into the transported region",
+    {{"k_balance_W_per_m.flux_in", "k_balance.flux_in", "W/m", "diffusive flux of k into the transported region"},
      RD(k_wall_flux)},
-    {"k_balance_W_per_m.relative_imbalance", "k_balance.relative_imbalance", "-", "relative imbalance of the k budget",
+    {{"k_balance_W_per_m.relative_imbalance", "k_balance.relative_imbalance", "-", "relative imbalance of the k budget"},
      RD(k_imbalance)},
-    {"k_balance_W_per_m.imbalance_bound_from_tolerance", "k_balance.imbalance_bound_from_tolerance", "-",
-     "imbalance bound implied by the tolerance", RD(k_imbalance_bound)},
-    {"regime.t2c_over_t12x_median", "regime.t2c_over_t12x_median", "-", "median t2_c / t12_x",
+    {{"k_balance_W_per_m.imbalance_bound_from_tolerance", "k_balance.imbalance_bound_from_tolerance", "-",
+     "imbalance bound implied by the tolerance"}, RD(k_imbalance_bound)},
+    {{"regime.t2c_over_t12x_median", "regime.t2c_over_t12x_median", "-", "median t2_c / t12_x"},
      RD(t2c_over_t12x_median)},
-    {"regime.t2c_over_t12x_max", "regime.t2c_over_t12x_max", "-", "max t2_c / t12_x", RD(t2c_over_t12x_max)},
-    {"regime.stokes_median", "regime.stokes_median", "-", "median Stokes number", RD(stokes_median)},
-    {"regime.stokes_max", "regime.stokes_max", "-", "max Stokes number", RD(stokes_max)},
-    {"regime.Re_p_max", "regime.Re_p_max", "-", "max particle Reynolds number", RD(re_p_max)},
-    {"regime.nu_c_over_nu_t_median", "regime.nu_c_over_nu_t_median", "-", "median nu_c / nu_t",
+    {{"regime.t2c_over_t12x_max", "regime.t2c_over_t12x_max", "-", "max t2_c / t12_x"}, RD(t2c_over_t12x_max)},
+    {{"regime.stokes_median", "regime.stokes_median", "-", "median Stokes number"}, RD(stokes_median)},
+    {{"regime.stokes_max", "regime.stokes_max", "-", "max Stokes number"}, RD(stokes_max)},
+    {{"regime.Re_p_max", "regime.Re_p_max", "-", "max particle Reynolds number"}, RD(re_p_max)},
+    {{"regime.nu_c_over_nu_t_median", "regime.nu_c_over_nu_t_median", "-", "median nu_c / nu_t"},
      RD(coll_ratio_median)},
-    {"regime.share_gas_in_stresses", "regime.share_gas_in_stresses", "-", "share of the gas in the stresses",
+    {{"regime.share_gas_in_stresses", "regime.share_gas_in_stresses", "-", "share of the gas in the stresses"},
      RD(share_gas_in_stresses)},
-    {"regime.share_collisional_viscosity", "regime.share_collisional_viscosity", "-",
-     "share of the collisional viscosity", RD(share_collisional_viscosity)},
-    {"regime.share_conduction", "regime.share_conduction", "-", "share of conduction in the energy balance",
+    {{"regime.share_collisional_viscosity", "regime.share_collisional_viscosity", "-",
+     "share of the collisional viscosity"}, RD(share_collisional_viscosity)},
+    {{"regime.share_conduction", "regime.share_conduction", "-", "share of conduction in the energy balance"},
      RD(share_conduction)},
-    {"regime.share_gas_source", "regime.share_gas_source", "-", "share of the gas source in the production",
+    {{"regime.share_gas_source", "regime.share_gas_source", "-", "share of the gas source in the production"},
      RD(share_gas_source)},
-    {"operating.Vs", "Vs", "m/s", "superficial gas velocity", CD(Vs)},
-    {"operating.Gs", "Gs", "kg/m2/s", "solids mass flux", CD(Gs)},
+    {{"operating.Vs", "Vs", "m/s", "superficial gas velocity"}, CD(Vs)},
+    {{"operating.Gs", "Gs", "kg/m2/s", "solids mass flux"}, CD(Gs)},
 };
 #define NSUMS ((int)(sizeof SUMS / sizeof SUMS[0]))
 
 int ktc_riser_summary_count(void) { return NSUMS; }
-const char *ktc_riser_summary_name(int i) { return i >= 0 && i < NSUMS ? SUMS[i].name : NULL; }
+const char *ktc_riser_summary_name(int i) { return i >= 0 && i < NSUMS ? SUMS[i].id.name : NULL; }
 
 int ktc_riser_summary_info(int i, const char **name, const char **shortname, const char **unit, const char **help)
 {
-    if (i < 0 || i >= NSUMS)
-        return KTC_RISER_EINVAL;
-    if (name)
-        *name = SUMS[i].name;
-    if (shortname)
-        *shortname = SUMS[i].shortname;
-    if (unit)
-        *unit = SUMS[i].unit;
-    if (help)
-        *help = SUMS[i].help;
-    return KTC_RISER_OK;
+    return names_info(names_of(SUMS, sizeof SUMS[0], NSUMS, i), name, shortname, unit, help);
 }
 
-int ktc_riser_summary_index(const char *name)
-{
-    for (int i = 0; name && i < NSUMS; ++i)
-        if (!strcmp(SUMS[i].name, name) || !strcmp(SUMS[i].shortname, name))
-            return i;
-    return -1;
-}
+int ktc_riser_summary_index(const char *name) { return names_index(SUMS, sizeof SUMS[0], NSUMS, name); }
 
 static double sum_value(const ktc_riser *s, int i)
 {
