@@ -261,6 +261,29 @@ static double min_T(const riser_solver *s)
  * solution with T > 0 without it, on this branch); a fold of the branch in m
  * says the same. Returns 0 with the target solved. */
 #define FADE_DECADES 10.0
+/* Packing at the state x of the current case (the model's edge: g0 diverges
+ * at eps_max, and a packed layer would need the frictional stresses the model
+ * does not have): evaluates it and, when some eps >= PACKED_FRACTION eps_max,
+ * describes where in *p and returns 1. */
+typedef struct packing {
+    double r_over_R, eps_ratio, T, T_max; /* the densest cell, its eps / eps_max and T; the largest T */
+} packing;
+
+static int packed_state(riser_solver *s, packing *p)
+{
+    if (rs_evaluate(s, s->x, s->Ft, NULL, s->contribt))
+        return 0;
+    int ip = 0, iT = 0;
+    for (int i = 0; i < s->N; ++i) {
+        if (s->eps[i] > s->eps[ip])
+            ip = i;
+        if (s->T[i] > s->T[iT])
+            iT = i;
+    }
+    *p = (packing){s->rc[ip] / s->c.R, s->eps[ip] / s->c.eps_max, s->T[ip], s->T[iT]};
+    return s->eps[ip] >= PACKED_FRACTION * s->c.eps_max;
+}
+
 static int fade_source(riser_solver *s, const riser_case *goal, const riser_case *target, riser_result *res,
                        double t_end, int *damp, int *ptc, double *c_reached)
 {
@@ -451,22 +474,14 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
         cl.c_source = c_last;
         rs_set_case(s, &cl);
         memcpy(s->x, xl, bytes);
-        int ip = 0, iT = 0;
-        if (!rs_evaluate(s, s->x, s->Ft, NULL, s->contribt)) {
-            for (int i = 0; i < s->N; ++i) {
-                if (s->eps[i] > s->eps[ip])
-                    ip = i;
-                if (s->T[i] > s->T[iT])
-                    iT = i;
-            }
-            if (s->eps[ip] >= PACKED_FRACTION * s->c.eps_max) {
-                snprintf(s->diag, sizeof s->diag,
-                         "packed: as the gas source fades out at the target's parameters the solids pack at r/R = "
-                         "%.4g (eps = %.5g of eps_max at cSource = %.2g; T there %.2g m2/s2, at most %.3g): a "
-                         "packed layer needs frictional stresses, which the model does not have",
-                         s->rc[ip] / s->c.R, s->eps[ip] / s->c.eps_max, c_last, s->T[ip], s->T[iT]);
-                s->diag_kind = DIAG_PACKING;
-            }
+        packing pk;
+        if (packed_state(s, &pk)) {
+            snprintf(s->diag, sizeof s->diag,
+                     "packed: as the gas source fades out at the target's parameters the solids pack at r/R = "
+                     "%.4g (eps = %.5g of eps_max at cSource = %.2g; T there %.2g m2/s2, at most %.3g): a packed "
+                     "layer needs frictional stresses, which the model does not have",
+                     pk.r_over_R, pk.eps_ratio, c_last, pk.T, pk.T_max);
+            s->diag_kind = DIAG_PACKING;
         }
     }
     if (rc)
@@ -584,24 +599,9 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
          * back, the path folds. */
         memcpy(s->x, xs, bytes);
         rs_set_case(s, &last);
-        /* the last converged state: has it reached packing (the model's edge:
-         * g0 diverges at eps_max, and a packed layer would need the frictional
-         * stresses the model does not have)? */
-        int packed = 0, ip = 0, iT = 0;
-        double eps_p = 0.0, T_p = 0.0, T_top = 0.0, r_p = 0.0;
-        if (!rs_evaluate(s, s->x, s->Ft, NULL, s->contribt)) {
-            for (int i = 0; i < s->N; ++i) {
-                if (s->eps[i] > s->eps[ip])
-                    ip = i;
-                if (s->T[i] > s->T[iT])
-                    iT = i;
-            }
-            packed = s->eps[ip] >= PACKED_FRACTION * last.eps_max;
-            eps_p = s->eps[ip] / last.eps_max;
-            T_p = s->T[ip];
-            T_top = s->T[iT];
-            r_p = s->rc[ip] / last.R;
-        }
+        /* the last converged state: has it packed? */
+        packing pk;
+        const int packed = packed_state(s, &pk);
         double lam_fold, lam_max;
         int nfolds;
         riser_case goal_ctl = goal;
@@ -636,7 +636,7 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
                      "packed: on the path from the anchor case the solids pack at r/R = %.4g (eps = %.5g of "
                      "eps_max at %.3g of the way, %.150s; T there %.2g m2/s2, at most %.3g): a packed layer needs "
                      "frictional stresses, which the model does not have (no fold on the path)",
-                     r_p, eps_p, lam, at, T_p, T_top);
+                     pk.r_over_R, pk.eps_ratio, lam, at, pk.T, pk.T_max);
             s->diag_kind = DIAG_PACKING;
         }
     }
