@@ -230,8 +230,8 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
                 }
             }
         } else {
-            if (s->diag_kind == DIAG_NO_T)
-                break; /* the target has no solution with T > 0: the homotopy cannot help */
+            if (s->diag_kind == DIAG_NO_T || s->diag_kind == DIAG_PACKING)
+                break; /* no solution on the paths tried (T vanishes, or the solids pack): the homotopy at the target converged none of the design-space or stability-map points after either diagnosis */
             hom = 1;
             s->c = *c;
             if (s->have_state)
