@@ -72,6 +72,7 @@ static const key_spec SPEC[] = {
     {"solver.globalisation", K_WORD, "auto", 0, 0, 0, 0, "auto|newton", OFF(newton_only), "auto: damped Newton, pseudo-transient, homotopy; newton: damped Newton only"},
     {"solver.jacobian", K_WORD, "local", 0, 0, 0, 0, "local|full", OFF(jac_full), "finite-difference Jacobian: closures re-evaluated only in the cells a perturbation reaches, or the whole residual per colour (the reference; the same matrix)"},
     {"solver.jacobianReuse", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(jac_reuse), "Newton mode: keep the factorised Jacobian while each step at least halves the residual (chord steps)"},
+    {"solver.gridSequencing", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(grid_seq), "cold start on 100 cells or more: solve on a quarter of the cells first and start Newton from its interpolation (off: the strategy from the built-in guess directly)"},
     {"solver.guess", K_WORD, "uniformT", 0, 0, 0, 0, "uniformT|coreAnnulus", OFF(guess), "temperature profile the homotopy starts from (branch search)"},
     {"solver.verbose", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(verbose), "print Newton history"},
     {"sweep.key", K_WORD, "none", 0, 0, 0, 0, NULL, OFF(sweep_key), "dotted key to sweep (sweep mode)"},

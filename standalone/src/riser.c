@@ -148,12 +148,88 @@ const double *riser_state(const riser_solver *s, int *n)
     return s->have_state ? s->x : NULL;
 }
 
+/* Grid sequencing (solver.gridSequencing): a cold start on N >= 4 SEQ_MIN
+ * cells first solves the same case on N / 4 cells (itself by riser_solve,
+ * so that 400 cells and more descend further), within a third of the time
+ * limit, and starts Newton on this grid from its solution interpolated
+ * linearly in r between the coarse cell centres: constant towards the axis
+ * (symmetry), and towards the wall U to the coarse solids slip velocity and,
+ * with the resolved gas wall, V to 0 at r = R; q (and ln k) constant there.
+ * The globals (dP/dz, ln P0, u_tau) are the coarse ones. Returns 1 with s->x
+ * so set (the coarse solve's Newton iterations and Jacobians in *its, *jac),
+ * else 0 with the reason in fail. */
+enum { SEQ_MIN = 25 };
+
+static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac, int *ncoarse, char *fail,
+                        size_t len)
+{
+    riser_case cc = *c;
+    cc.cells = c->cells / 4;
+    cc.time_limit = c->time_limit / 3.0;
+    cc.verbose = 0;
+    *ncoarse = cc.cells;
+    riser_solver *cs = riser_create(&cc);
+    if (!cs) {
+        snprintf(fail, len, "cannot allocate the coarse solver");
+        return 0;
+    }
+    riser_result cr;
+    const int st = riser_solve(cs, &cc, &cr);
+    *its = cr.newton_iterations;
+    *jac = cr.jacobians;
+    if (st) {
+        snprintf(fail, len, "the solve on %d cells failed: %.200s", cc.cells, cr.message);
+        riser_free(cs);
+        return 0;
+    }
+    const int N = s->N, Nc = cs->N, nv = NV, L = Nc - 1;
+    for (int j = 0; j < N; ++j) {
+        const double r = s->rc[j];
+        for (int v = 0; v < nv; ++v) {
+            double val;
+            if (r <= cs->rc[0]) {
+                val = cs->x[v];
+            } else if (r >= cs->rc[L]) {
+                /* between the last coarse centre and the wall */
+                const double a = (r - cs->rc[L]) / (c->R - cs->rc[L]);
+                const double xL = cs->x[nv * L + v];
+                if (v == 0)
+                    val = xL + a * (cs->Uw - xL);
+                else if (v == 1 && c->gas_wall == GASWALL_RESOLVED)
+                    val = (1.0 - a) * xL;
+                else
+                    val = xL;
+            } else {
+                int i = 0;
+                while (i + 1 < L && cs->rc[i + 1] < r)
+                    ++i;
+                const double a = (r - cs->rc[i]) / (cs->rc[i + 1] - cs->rc[i]);
+                val = (1.0 - a) * cs->x[nv * i + v] + a * cs->x[nv * (i + 1) + v];
+            }
+            s->x[nv * j + v] = val;
+        }
+    }
+    for (int g = 0; g < RISER_NG; ++g)
+        s->x[s->n + g] = cs->x[cs->n + g];
+    s->x[s->n + 3] = 1.0;
+    s->u_ref = cs->u_ref;
+    s->need_guess = 0;
+    s->fresh = 0;
+    s->have_state = 0;
+    riser_free(cs);
+    return 1;
+}
+
 int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
 {
     const double t0 = rs_now_s();
     memset(res, 0, sizeof *res);
     rs_set_case(s, c);
-    if (s->need_guess)
+    int seq = 0, seq_its = 0, seq_jac = 0, seq_n = 0;
+    char seq_fail[300] = "";
+    if (!s->have_state && !c->newton_only && c->grid_seq && c->cells >= 4 * SEQ_MIN)
+        seq = coarse_start(s, c, &seq_its, &seq_jac, &seq_n, seq_fail, sizeof seq_fail);
+    if (s->need_guess && !seq)
         riser_reset(s);
     s->theta = 1.0;
     s->diag_kind = DIAG_NONE;
@@ -178,15 +254,25 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
     if (predicted)
         predict(s, x0); /* x0: the previous solution, for the fallbacks below */
     s->pred_w = s->pred_w2 = 0.0;
-    if (s->have_state || c->newton_only) {
+    if (s->have_state || c->newton_only || seq) {
         st = rs_newton(s, res, t_end, &damp, &ptc, 0.0);
         if (st && predicted) {
             /* the secant prediction failed: Newton from the previous solution itself */
             memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
             st = rs_newton(s, res, t_end, &damp, &ptc, 0.0);
         }
-        snprintf(first_fail, sizeof first_fail, "%s", s->fail);
+        snprintf(first_fail, sizeof first_fail, "%s%.900s", seq ? "Newton from the coarse grid's solution: " : "",
+                 s->fail);
+        if (st && seq) {
+            /* the strategy from the built-in guess on this grid */
+            riser_reset(s);
+            memcpy(x0, s->x, (size_t)s->nt * sizeof(double));
+        }
+    } else if (seq_fail[0]) {
+        snprintf(first_fail, sizeof first_fail, "grid sequencing: %s", seq_fail);
     }
+    res->newton_iterations += seq_its;
+    res->jacobians += seq_jac;
     /* Cold start: if the case lies outside the range where the homotopy is
      * known to work, continue from the anchor case first; the homotopy at the
      * target itself is the last resort (and the first choice inside the range). */
@@ -254,8 +340,12 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
     }
     s->c = *c;
     free(x0);
-    snprintf(res->strategy, sizeof res->strategy, "%s%s%s%s%s%s", "newton", damp ? "+damping" : "",
-             ptc ? "+pseudo-transient" : "", hom ? "+homotopy" : "", cont[0] ? "+continuation-in-" : "", cont);
+    char seq_tag[48] = "";
+    if (seq && !st && !hom && !cont[0])
+        snprintf(seq_tag, sizeof seq_tag, "+grid-sequencing-from-%d-cells", seq_n);
+    snprintf(res->strategy, sizeof res->strategy, "%s%s%s%s%s%s%s", "newton", damp ? "+damping" : "",
+             ptc ? "+pseudo-transient" : "", hom ? "+homotopy" : "", cont[0] ? "+continuation-in-" : "", cont,
+             seq_tag);
     res->wall_time_s = rs_now_s() - t0;
     if (st) {
         res->converged = 0;

@@ -52,6 +52,7 @@ typedef struct riser_case {
     int newton_only;   /* solver.globalisation newton: no pseudo-transient, no homotopy */
     int jac_full;      /* solver.jacobian full: every finite-difference colour a whole residual */
     int jac_reuse;     /* solver.jacobianReuse: chord steps while the residual contracts */
+    int grid_seq;      /* solver.gridSequencing: a cold start begins on a coarser grid */
     /* sweep (optional) */
     char sweep_key[RISER_MAX_KEY];
     double sweep_from, sweep_to;
