@@ -197,8 +197,8 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
                     val = xL + a * (cs->Uw - xL);
                 else if (v == 1 && c->gas_wall == GASWALL_RESOLVED)
                     val = (1.0 - a) * xL;
-                else
-                    val = xL;
+                else /* q, ln k: the line through the last two coarse cells */
+                    val = xL + (r - cs->rc[L]) * (xL - cs->x[nv * (L - 1) + v]) / (cs->rc[L] - cs->rc[L - 1]);
             } else {
                 int i = 0;
                 while (i + 1 < L && cs->rc[i + 1] < r)
