@@ -76,7 +76,8 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
     /* 3e-2, not 1e-4: the uniform-T start needs no more (measured: Tsuji's
      * three tutorial cases 23, 19 and 19 Newton iterations instead of 26, 22
      * and 22, the paper's four 13, 14, 30 and 12 instead of 15, 15, 31 and 14
-     * (riser1d tutorials/standalone/CASE); scripts/stability-map
+     * (riser1d tutorials/standalone/CASE solver.gridSequencing=off, before
+     * grid sequencing was the default); scripts/stability-map
      * still 230 of 231, scripts/design-space-map 437 of 512 instead of 436,
      * no point lost) */
     const double HOMOTOPY_TOL = 3e-2;
