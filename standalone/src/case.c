@@ -158,15 +158,18 @@ static int set_value(riser_case *c, const key_spec *s, const char *v, const char
             snprintf(err, errlen, "%s: key '%s' = '%s' is not a number (%s)", loc, s->key, v, s->help);
             return -1;
         }
-        range_text(rng, sizeof rng, s);
+        /* (the range's text only for a message: formatting it for every key
+         * was measured to be about half the cost of setting one key) */
         if (!isfinite(x) || x < s->lo || x > s->hi || (s->lo_open && x == s->lo) ||
             (s->hi_open && x == s->hi)) {
+            range_text(rng, sizeof rng, s);
             snprintf(err, errlen, "%s: key '%s' = %s outside the allowed range %s (%s)", loc, s->key,
                      v, rng, s->help);
             return -1;
         }
         if (s->type == K_INT) {
             if (x != floor(x)) {
+                range_text(rng, sizeof rng, s);
                 snprintf(err, errlen, "%s: key '%s' = %s must be an integer in %s", loc, s->key, v, rng);
                 return -1;
             }
@@ -244,9 +247,12 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
             continue;
         }
         e->used = 1;
-        where(loc, sizeof loc, d, e);
-        if (set_value(c, s, e->value, loc, err, errlen))
+        if (set_value(c, s, e->value, "", err, errlen)) {
+            /* the message again with its file:line (formatted only for a message) */
+            where(loc, sizeof loc, d, e);
+            set_value(c, s, e->value, loc, err, errlen);
             return -1;
+        }
     }
     for (size_t i = 0; i < d->n; ++i) {
         if (d->e[i].used)
