@@ -34,11 +34,11 @@ struct ktc_riser {
     int pristine; /* rs is as riser_create made it for grid (not solved since) */
     /* predictor along a one-key sweep: the keys set since the last solve (one
      * numeric key, chg_key, from chg_old to chg_new, or chg_n > 1), and the
-     * have_prev (0, 1 or 2) solutions before the current one (prev_x at
-     * prev_val, prev2_x at prev2_val, of prev_key; the current one is at
-     * cur_val); before: a spare buffer */
+     * have_prev (0 to RISER_PRED_MAX) solutions before the current one
+     * (prev_x[k] at prev_val[k], nearest first, of prev_key; the current one
+     * is at cur_val); before: a spare buffer */
     int chg_n, chg_key, prev_key, have_prev;
-    double chg_old, chg_new, prev_val, prev2_val, cur_val, *prev_x, *prev2_x, *before;
+    double chg_old, chg_new, prev_val[RISER_PRED_MAX], cur_val, *prev_x[RISER_PRED_MAX], *before;
     char msg[MSG_LEN];
 };
 
@@ -356,10 +356,12 @@ static int recreate(ktc_riser *s)
     s->rs = riser_create(&s->kc->c);
     s->warm = 0;
     s->have_prev = 0;
-    free(s->prev_x);
-    free(s->prev2_x);
+    for (int k = 0; k < RISER_PRED_MAX; ++k) {
+        free(s->prev_x[k]);
+        s->prev_x[k] = NULL; /* the state length may change */
+    }
     free(s->before);
-    s->prev_x = s->prev2_x = s->before = NULL; /* the state length may change */
+    s->before = NULL;
     s->have_profiles = 0;
     if (!s->rs) {
         snprintf(s->msg, sizeof s->msg, "cannot allocate the solver for %d cells", s->kc->c.cells);
@@ -403,8 +405,8 @@ void ktc_riser_free(ktc_riser *s)
         return;
     riser_free(s->rs);
     ktc_riser_case_free(s->kc);
-    free(s->prev_x);
-    free(s->prev2_x);
+    for (int k = 0; k < RISER_PRED_MAX; ++k)
+        free(s->prev_x[k]);
     free(s->before);
     free(s);
 }
@@ -465,30 +467,43 @@ static int solve(ktc_riser *s, int fresh)
             return st;
     }
     /* along a one-key sweep, the extrapolation through the last solutions
-     * predicts the next: Lagrange's parabola through the last three (at p2,
-     * p1, p0, the current one) when there are three, the secant through the
-     * last two else. As x + w1 (x - x1) + w2 (x - x2): w_k = -L_k(p), L_k the
-     * Lagrange basis polynomials. (Measured on the 100-point G_s sweep of
-     * scripts/bench-standalone: 352 Newton iterations and 37 Jacobians in all,
-     * against 423 and 39 with the secant.) */
+     * predicts the next: Lagrange's polynomial through the current one (at p0)
+     * and the have_prev before it (at p1, p2, p3): the secant, the parabola,
+     * or the cubic when there are three. As x + sum_k w_k (x - x_k): w_k =
+     * -L_k(p), L_k the Lagrange basis polynomials. (Measured on the 100-point
+     * G_s sweep of scripts/bench-standalone: 317 Newton iterations and 29
+     * Jacobians in all with the cubic; 352 and 37 with the
+     * parabola, 423 and 39 with the secant.) */
     const int one_key = s->warm && s->chg_n == 1 && s->chg_new != s->chg_old;
     int n = 0;
     const double *x = riser_state(s->rs, &n);
     const int chain = one_key && s->have_prev && s->chg_key == s->prev_key && s->chg_old == s->cur_val &&
-                      s->cur_val != s->prev_val;
+                      s->cur_val != s->prev_val[0];
     if (chain) {
-        const double p = s->chg_new, p0 = s->cur_val, p1 = s->prev_val, p2 = s->prev2_val;
-        if (s->have_prev >= 2 && p2 != p0 && p2 != p1) {
-            const double L1 = (p - p0) * (p - p2) / ((p1 - p0) * (p1 - p2));
-            const double L2 = (p - p0) * (p - p1) / ((p2 - p0) * (p2 - p1));
-            riser_set_predictor(s->rs, s->prev_x, -L1, s->prev2_x, -L2);
-        } else {
-            riser_set_predictor(s->rs, s->prev_x, (p - p0) / (p0 - p1), NULL, 0.0);
+        double nodes[RISER_PRED_MAX + 1] = {s->cur_val};
+        int m = 0; /* earlier solutions used: the nodes must be distinct */
+        for (int k = 0; k < s->have_prev; ++k) {
+            int distinct = 1;
+            for (int j = 0; j <= m; ++j)
+                distinct = distinct && s->prev_val[k] != nodes[j];
+            if (!distinct || k != m)
+                break;
+            nodes[++m] = s->prev_val[k];
         }
+        double w[RISER_PRED_MAX];
+        for (int k = 1; k <= m; ++k) {
+            double L = 1.0;
+            for (int j = 0; j <= m; ++j)
+                if (j != k)
+                    L *= (s->chg_new - nodes[j]) / (nodes[k] - nodes[j]);
+            w[k - 1] = -L;
+        }
+        riser_set_predictor(s->rs, (const double *const *)s->prev_x, w, m);
     }
     const size_t bytes = (size_t)n * sizeof(double);
-    const int keep = one_key && x && (s->before || (s->before = malloc(bytes))) &&
-                     (s->prev_x || (s->prev_x = malloc(bytes))) && (s->prev2_x || (s->prev2_x = malloc(bytes)));
+    int keep = one_key && x && (s->before || (s->before = malloc(bytes)));
+    for (int k = 0; k < RISER_PRED_MAX && keep; ++k)
+        keep = s->prev_x[k] || (s->prev_x[k] = malloc(bytes));
     if (keep)
         memcpy(s->before, x, bytes);
     const int hist = chain ? s->have_prev : 0; /* the history this solve continues */
@@ -497,17 +512,19 @@ static int solve(ktc_riser *s, int fresh)
     int st = riser_solve(s->rs, &s->kc->c, &s->res);
     s->have_result = 1;
     if (!st && keep) {
-        /* before (the solution this solve started from) becomes prev_x, and
-         * prev_x prev2_x if the history continued */
-        double *spare = hist >= 1 ? s->prev2_x : s->prev_x;
-        if (hist >= 1) {
-            s->prev2_x = s->prev_x;
-            s->prev2_val = s->prev_val;
+        /* before (the solution this solve started from) becomes prev_x[0],
+         * the history moves one place if it continued, and the buffer that
+         * falls off is the next spare */
+        const int kept = hist < RISER_PRED_MAX ? hist : RISER_PRED_MAX - 1;
+        double *spare = s->prev_x[kept];
+        for (int k = kept; k > 0; --k) {
+            s->prev_x[k] = s->prev_x[k - 1];
+            s->prev_val[k] = s->prev_val[k - 1];
         }
-        s->prev_x = s->before;
+        s->prev_x[0] = s->before;
         s->before = spare;
-        s->prev_key = s->chg_key, s->prev_val = s->chg_old, s->cur_val = s->chg_new;
-        s->have_prev = hist >= 1 ? 2 : 1;
+        s->prev_key = s->chg_key, s->prev_val[0] = s->chg_old, s->cur_val = s->chg_new;
+        s->have_prev = kept + 1;
     }
     s->chg_n = 0;
     if (st) {

@@ -66,8 +66,8 @@ riser_solver *riser_create(const riser_case *c)
                                    &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk,  &s->pc, &s->gcoll};
     memcpy(s->stage_cell, stage, sizeof stage);
     s->x_stages = dalloc(nt);
-    s->pred_x = dalloc(nt);
-    s->pred_x2 = dalloc(nt);
+    for (int j = 0; j < RISER_PRED_MAX; ++j)
+        s->pred_x[j] = dalloc(nt);
     s->stage_save = dalloc((size_t)NSTAGE_CELL * Nz + 2 * (Nz + 1) + 6);
     s->mask = calloc(4 * Nz + 4, 1); /* cells, faces, none, all */
     rs_set_grid(s, c->R);
@@ -90,8 +90,8 @@ void riser_free(riser_solver *s)
     for (size_t k = 0; k < sizeof all / sizeof all[0]; ++k)
         free(all[k]);
     free(s->x_stages);
-    free(s->pred_x);
-    free(s->pred_x2);
+    for (int j = 0; j < RISER_PRED_MAX; ++j)
+        free(s->pred_x[j]);
     free(s->stage_save);
     free(s->pc);
     free(s->gcoll);
@@ -116,29 +116,34 @@ void rs_set_case(riser_solver *s, const riser_case *c)
         rs_set_grid(s, c->R);
 }
 
-/* The predictor of riser_set_predictor: x + w (x - x_prev) + w2 (x -
- * x_prev2); the state before it is kept in x_unpredicted for the fallback. */
+/* The predictor of riser_set_predictor: x + sum_j w_j (x - x_j); the state
+ * before it is kept in x_unpredicted for the fallback. */
 static void predict(riser_solver *s, double *x_unpredicted)
 {
     memcpy(x_unpredicted, s->x, (size_t)s->nt * sizeof(double));
-    for (int k = 0; k < s->nt; ++k)
-        if (k != s->n + 3) /* the continuation parameter is not extrapolated */
-            s->x[k] += s->pred_w * (s->x[k] - s->pred_x[k]) +
-                       (s->pred_w2 != 0.0 ? s->pred_w2 * (s->x[k] - s->pred_x2[k]) : 0.0);
+    for (int k = 0; k < s->nt; ++k) {
+        if (k == s->n + 3)
+            continue; /* the continuation parameter is not extrapolated */
+        double d = 0.0;
+        for (int j = 0; j < s->pred_m; ++j)
+            d += s->pred_w[j] * (x_unpredicted[k] - s->pred_x[j][k]);
+        s->x[k] += d;
+    }
 }
 
-void riser_set_predictor(riser_solver *s, const double *x_prev, double w, const double *x_prev2, double w2)
+void riser_set_predictor(riser_solver *s, const double *const *x_prev, const double *w, int m)
 {
-    s->pred_w = s->pred_w2 = 0.0;
-    if (!x_prev2)
-        w2 = 0.0;
-    if (!s->have_state || !x_prev || !(fabs(w) <= 4.0) || w == 0.0 || !(fabs(w2) <= 4.0))
+    s->pred_m = 0;
+    if (!s->have_state || m < 1 || m > RISER_PRED_MAX)
         return;
-    memcpy(s->pred_x, x_prev, (size_t)s->nt * sizeof(double));
-    if (w2 != 0.0)
-        memcpy(s->pred_x2, x_prev2, (size_t)s->nt * sizeof(double));
-    s->pred_w = w;
-    s->pred_w2 = w2;
+    for (int j = 0; j < m; ++j)
+        if (!x_prev[j] || !(fabs(w[j]) <= 8.0) || w[j] == 0.0)
+            return;
+    for (int j = 0; j < m; ++j) {
+        memcpy(s->pred_x[j], x_prev[j], (size_t)s->nt * sizeof(double));
+        s->pred_w[j] = w[j];
+    }
+    s->pred_m = m;
 }
 
 const double *riser_state(const riser_solver *s, int *n)
@@ -250,10 +255,10 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
      * on the paper's cases). */
     int st = KTC_ENOCONV;
     char first_fail[1024] = "";
-    const int predicted = s->have_state && s->pred_w != 0.0;
+    const int predicted = s->have_state && s->pred_m > 0;
     if (predicted)
         predict(s, x0); /* x0: the previous solution, for the fallbacks below */
-    s->pred_w = s->pred_w2 = 0.0;
+    s->pred_m = 0;
     if (s->have_state || c->newton_only || seq) {
         st = rs_newton(s, res, t_end, &damp, &ptc, 0.0);
         if (st && predicted) {

@@ -74,15 +74,15 @@ const riser_profiles *riser_get_profiles(const riser_solver *s, int *ncells);
 /* The current solution's state vector (length *n), NULL before a converged solve. */
 const double *riser_state(const riser_solver *s, int *n);
 
-/* A predictor for the next riser_solve from the current solution x:
- * x + w (x - x_prev) + w2 (x - x_prev2), x_prev and x_prev2 the solutions
- * before it on the same grid (x_prev2 NULL or w2 = 0: the secant through the
- * last two), w and w2 the weights of Lagrange's extrapolation in the swept
- * parameter (|w|, |w2| <= 4, else the predictor is ignored: equal steps give
- * 1 for the secant, 3 and -1 for the parabola). The next solve
- * starts Newton from the prediction, and from the current solution itself if
- * that fails. */
-void riser_set_predictor(riser_solver *s, const double *x_prev, double w, const double *x_prev2, double w2);
+/* The predictor of the next solve along a one-key sweep: x + sum_k w[k] (x -
+ * x_prev[k]), k < m <= RISER_PRED_MAX, x the current solution and x_prev[k] the
+ * earlier ones (nearest first), w the weights of Lagrange's extrapolation in
+ * the swept parameter (|w[k]| <= 8, else the predictor is ignored: equal steps
+ * give 1 for the secant, 3 and -1 for the parabola, 6, -4 and 1 for the
+ * cubic). The next solve starts Newton from the prediction, and from the
+ * current solution itself if that fails. */
+#define RISER_PRED_MAX 3
+void riser_set_predictor(riser_solver *s, const double *const *x_prev, const double *w, int m);
 
 /* Reset to the built-in initial guess. */
 void riser_reset(riser_solver *s);

@@ -68,8 +68,9 @@ struct riser_solver {
      * that converged or is running */
     int factor_ok;
     /* predictor for the next solve (riser_set_predictor): the earlier
-     * solutions and their weights (pred_w2 = 0: the secant) */
-    double *pred_x, pred_w, *pred_x2, pred_w2;
+     * solutions pred_x[k] and their weights pred_w[k], k < pred_m (0: none) */
+    double *pred_x[RISER_PRED_MAX], pred_w[RISER_PRED_MAX];
+    int pred_m;
     riser_case fresh_case;
     int skip_factor; /* test aid: leave the band matrix unfactorised */
     /* rs_newton stops when its pseudo-time step falls below this (s; 0: no

@@ -254,7 +254,7 @@ def _sweep():
 
 @check("sweep_predicted_points_equal_cold_solves")
 def _predicted():
-    # a sweep predicts each point from the last three solutions (the parabola
+    # a sweep predicts each point from the last four solutions (the cubic
     # in the swept key, libktcriser): the points it converges to are the cold
     # solves' (to the tolerance's effect on -dP/dz), and with equal steps it
     # needs fewer Newton iterations than a continuation without prediction
