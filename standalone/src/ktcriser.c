@@ -486,7 +486,7 @@ static int solve(ktc_riser *s, int fresh)
             int distinct = 1;
             for (int j = 0; j <= m; ++j)
                 distinct = distinct && s->prev_val[k] != nodes[j];
-            if (!distinct || k != m)
+            if (!distinct)
                 break;
             nodes[++m] = s->prev_val[k];
         }

@@ -159,7 +159,8 @@ const double *riser_state(const riser_solver *s, int *n)
  * limit, and starts Newton on this grid from its solution interpolated
  * linearly in r between the coarse cell centres: constant towards the axis
  * (symmetry), and towards the wall U to the coarse solids slip velocity and,
- * with the resolved gas wall, V to 0 at r = R; q (and ln k) constant there.
+ * with the resolved gas wall, V to 0 at r = R; q (and ln k) on the line
+ * through the last two coarse cells there.
  * The globals (dP/dz, ln P0, u_tau) are the coarse ones. Returns 1 with s->x
  * so set (the coarse solve's Newton iterations and Jacobians in *its, *jac),
  * else 0 with the reason in fail. */
@@ -188,8 +189,11 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
         return 0;
     }
     const int N = s->N, Nc = cs->N, nv = NV, L = Nc - 1;
+    int i = 0; /* the coarse interval of r: both grids run from the axis out */
     for (int j = 0; j < N; ++j) {
         const double r = s->rc[j];
+        while (i + 1 < L && cs->rc[i + 1] < r)
+            ++i;
         for (int v = 0; v < nv; ++v) {
             double val;
             if (r <= cs->rc[0]) {
@@ -205,9 +209,6 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
                 else /* q, ln k: the line through the last two coarse cells */
                     val = xL + (r - cs->rc[L]) * (xL - cs->x[nv * (L - 1) + v]) / (cs->rc[L] - cs->rc[L - 1]);
             } else {
-                int i = 0;
-                while (i + 1 < L && cs->rc[i + 1] < r)
-                    ++i;
                 const double a = (r - cs->rc[i]) / (cs->rc[i + 1] - cs->rc[i]);
                 val = (1.0 - a) * cs->x[nv * i + v] + a * cs->x[nv * (i + 1) + v];
             }
@@ -322,7 +323,9 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
             }
         } else {
             if (s->diag_kind == DIAG_NO_T || s->diag_kind == DIAG_PACKING)
-                break; /* no solution on the paths tried (T vanishes, or the solids pack): the homotopy at the target converged none of the design-space or stability-map points after either diagnosis */
+                break; /* no solution on the paths tried (T vanishes, or the solids pack):
+                        * the homotopy at the target converged none of the
+                        * design-space or stability-map points after either */
             hom = 1;
             s->c = *c;
             if (s->have_state)
