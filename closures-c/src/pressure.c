@@ -81,7 +81,7 @@ int ktc_pressure_coeff(ktc_pressure_model m, double eps, double g0, double g0p, 
 /* Arithmetic loops of the array form (inputs already in the domain); each
  * also accumulates the finiteness check of its results (kernels.h). Returns
  * nonzero if some result is not finite. */
-static int pressure_loops(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
+KTC_KERNEL static int pressure_loops(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
                           const double *g0p, double rho, double e, double *coeff, double *dcoeff)
 {
     uint64_t bad = 0;
@@ -116,7 +116,7 @@ static int pressure_loops(ktc_pressure_model m, size_t n, const double *eps, con
 }
 
 /* pass 1: the domain of every input cell, in one pass */
-static int pressure_inputs_bad(size_t n, const double *eps, const double *g0, const double *g0p)
+KTC_KERNEL static int pressure_inputs_bad(size_t n, const double *eps, const double *g0, const double *g0p)
 {
     const ktc_range re = ktc_range_of(0.0, 1.0), rg = ktc_range_of(1.0, INFINITY),
                     rp = ktc_range_of(0.0, INFINITY);

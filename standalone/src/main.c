@@ -163,13 +163,39 @@ static int load(const char *dir, int argc, char **argv, int first, ktc_riser_cas
     return ktc_riser_case_read(c, path, (const char *const *)argv + first, argc - first, err, errlen) ? -1 : 0;
 }
 
-static void remove_results(const char *dir)
+static void remove_file(const char *dir, const char *name)
 {
     char p[1200];
-    snprintf(p, sizeof p, "%s/profiles.csv", dir);
+    snprintf(p, sizeof p, "%s/%s", dir, name);
     remove(p);
-    snprintf(p, sizeof p, "%s/summary.json", dir);
-    remove(p);
+}
+
+/* A run that ends without writing its results leaves none of an earlier run
+ * (never a stale result that looks valid): a single solve's are
+ * profiles.csv and summary.json, a sweep's sweep.csv (sweep.method list) or
+ * branch.csv (arclength). Input rejected before the sweep's method is known
+ * removes both. */
+static void remove_results(const char *dir)
+{
+    remove_file(dir, "profiles.csv");
+    remove_file(dir, "summary.json");
+}
+
+static void remove_sweep_results(const char *dir)
+{
+    remove_file(dir, "sweep.csv");
+    remove_file(dir, "branch.csv");
+}
+
+/* whether dir holds a riserDict (a case whose earlier results may be removed) */
+static int is_case(const char *dir)
+{
+    char p[1100];
+    snprintf(p, sizeof p, "%s/riserDict", dir);
+    FILE *f = fopen(p, "r");
+    if (f)
+        fclose(f);
+    return f != NULL;
 }
 
 static int run_single(const char *dir, const ktc_riser_case *kc, int recommend, double recommend_tol)
@@ -283,6 +309,7 @@ static void arc_point(const ktc_riser_branch_point *p, void *v)
 static int run_arclength(const char *dir, const ktc_riser_case *kc)
 {
     const riser_case *c = ktc_riser_case_internal(kc);
+    remove_file(dir, "branch.csv"); /* never leave a stale result that looks valid */
     int key = !strcmp(c->sweep_key, "operating.Gs") ? 1 : !strcmp(c->sweep_key, "operating.Vs") ? 2 : 0;
     if (!key) {
         fprintf(stderr, "riser1d: sweep.method arclength needs sweep.key operating.Gs or operating.Vs (got '%s')\n",
@@ -353,6 +380,7 @@ static int run_sweep(const char *dir, const ktc_riser_case *kc)
     const riser_case *c = ktc_riser_case_internal(kc);
     if (c->sweep_arc)
         return run_arclength(dir, kc);
+    remove_file(dir, "sweep.csv"); /* never leave a stale result that looks valid */
     char err[1024];
     if (c->sweep_log && !(c->sweep_from > 0 && c->sweep_to > 0)) {
         fprintf(stderr, "riser1d: sweep.spacing log needs sweep.from and sweep.to > 0 (got %g, %g)\n", c->sweep_from,
@@ -425,6 +453,12 @@ int main(int argc, char **argv)
     char err[1024];
     if (load(dir, argc, argv, sweep || recommend ? 3 : 2, &c, err, sizeof err)) {
         fprintf(stderr, "riser1d: %s\n", err);
+        if (is_case(dir)) {
+            if (sweep)
+                remove_sweep_results(dir);
+            else
+                remove_results(dir);
+        }
         return 1;
     }
     int rc = sweep ? run_sweep(dir, c) : run_single(dir, c, recommend, 0.05);

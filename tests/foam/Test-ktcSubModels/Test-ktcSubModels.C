@@ -14,8 +14,14 @@ Description
     Prints one line per check: "PASS <name> maxRel=..." or
     "FAIL <name> <reason>"; exits 1 if any check failed.
 
+    With -benchmark N, times N calls of each closure both ways instead
+    ("BENCH" lines), and two floors ("FLOOR" lines): a C twin's result
+    field alone, and one product of two fields as a built-in expression
+    makes it (tests/foam/benchmark/Allrun-benchmark reads both).
+
 Usage
     Test-ktcSubModels -case <case> [-phase particles] [-tol 1e-13]
+    Test-ktcSubModels -case <case> -benchmark N
 
 \*---------------------------------------------------------------------------*/
 
@@ -24,6 +30,7 @@ Usage
 #include "viscosityModel.H"
 #include "conductivityModel.H"
 #include "granularPressureModel.H"
+#include "ktcFoamFields.H"
 #include <chrono>
 
 using namespace Foam;
@@ -360,6 +367,17 @@ void benchmark
         if (m == "Lun") { sumB += tb + tbp; sumK += tk + tkp; }
     }
     line("fluidisedBed-set-per-step(SinclairJackson,Gidaspow,Gidaspow,Lun)", sumB, sumK);
+
+    // Floors: what every C twin pays before its arithmetic (its one result
+    // field, allocated and freed), and what one operation of a built-in
+    // expression pays (a product of two fields, into a new registered field)
+    const scalar tField = timeIt(nRep, [&]
+    {
+        ktcFoam::newResultField("granularPressureCoeff", alpha, rho.dimensions());
+    });
+    const scalar tProduct = timeIt(nRep, [&]{ tmp<volScalarField> t(rho*alpha); });
+    Info<< "FLOOR newResultField " << tField << nl
+        << "FLOOR product " << tProduct << endl;
 }
 
 } // End anonymous namespace
