@@ -80,7 +80,9 @@ int ktc_pressure_coeff(ktc_pressure_model m, double eps, double g0, double g0p, 
 
 /* Arithmetic loops of the array form (inputs already in the domain); each
  * also accumulates the finiteness check of its results (kernels.h). Returns
- * nonzero if some result is not finite. */
+ * nonzero if some result is not finite. This loop and the domain check below
+ * have AVX2 clones (KTC_KERNEL): 2.2 us instead of 5.0 us for both passes
+ * over 6000 cells (docs/foam-wrapper.md, "Current figures"). */
 KTC_KERNEL static int pressure_loops(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
                           const double *g0p, double rho, double e, double *coeff, double *dcoeff)
 {
