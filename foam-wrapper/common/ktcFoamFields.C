@@ -58,31 +58,57 @@ bool allEqual(const scalar* x, const label n)
 }
 
 
+//- Most inputs, "uniform" fields and outputs of one call (each list): the
+//  pointers live on the stack, so a call allocates nothing but its result
+//  fields (six std::vectors per call before, about 0.2 us of a 4 us call)
+constexpr std::size_t maxArgs = 16;
+
+//- The raw pointers of one part (internal field or one patch)
+struct partPointers
+{
+    const scalar* in[maxArgs];
+    const scalar* uni[maxArgs];
+    scalar* out[maxArgs];
+    std::size_t nIn = 0, nUni = 0, nOut = 0;
+};
+
+
+//- FatalError unless every list of a call fits partPointers
+void checkArgCounts(const word& what, std::size_t nIn, std::size_t nUni, std::size_t nOut)
+{
+    if (nIn > maxArgs || nUni > maxArgs || nOut > maxArgs)
+    {
+        FatalErrorInFunction
+            << what << ": " << nIn << " inputs, " << nUni << " uniform fields, "
+            << nOut << " outputs; at most " << maxArgs << " each" << nl
+            << exit(FatalError);
+    }
+}
+
+
 // One part (internal field or one patch) with raw pointers
 void evaluatePart
 (
     const word& what,
     const std::function<word()>& part,
-    const std::vector<const scalar*>& in,
-    const std::vector<const scalar*>& uni,
+    const partPointers& p,
     const nameFunction& names,
-    const std::vector<scalar*>& out,
     const label n,
-    const ktcFoam::kernel& k,
-    std::vector<const double*>& pin,
-    std::vector<double*>& pout,
-    std::vector<double>& vuni
+    const ktcFoam::kernel& k
 )
 {
     if (n == 0) return;
 
-    const std::size_t nIn = in.size();
-    const std::size_t nUni = uni.size();
-    const std::size_t nOut = out.size();
+    const std::size_t nIn = p.nIn;
+    const std::size_t nUni = p.nUni;
+    const std::size_t nOut = p.nOut;
+    const scalar* const* in = p.in;
+    const scalar* const* uni = p.uni;
+    scalar* const* out = p.out;
 
-    pin.resize(nIn);
-    pout.resize(nOut);
-    vuni.resize(nUni);
+    const double* pin[maxArgs];
+    double* pout[maxArgs];
+    double vuni[maxArgs];
 
     // The usual case, every "uniform" field constant over the part: one call
     bool allUniform = true;
@@ -120,7 +146,7 @@ void evaluatePart
 
         std::size_t ibad = 0;
         const int status =
-            k(std::size_t(end - start), pin.data(), vuni.data(), pout.data(), &ibad);
+            k(std::size_t(end - start), pin, vuni, pout, &ibad);
 
         if (status != KTC_OK)
         {
@@ -244,6 +270,8 @@ void Foam::ktcFoam::evaluate
     const kernel& k
 )
 {
+    checkArgCounts(what, in.size(), uniform.size(), out.size());
+
     // Names of the inputs, only for an error message
     const nameFunction names = [&in, &uniform](wordList& nm)
     {
@@ -251,31 +279,25 @@ void Foam::ktcFoam::evaluate
         for (const volScalarField* f : uniform) nm.append(f->name());
     };
 
-    // Buffers reused by every part
-    std::vector<const scalar*> pin, puni;
-    std::vector<scalar*> pout;
-    std::vector<const double*> bin;
-    std::vector<double*> bout;
-    std::vector<double> buni;
-    pin.reserve(in.size());
-    puni.reserve(uniform.size());
-    pout.reserve(out.size());
+    partPointers p;
+    p.nIn = in.size();
+    p.nUni = uniform.size();
+    p.nOut = out.size();
 
     // Internal field
     {
-        for (const volScalarField* f : in) pin.push_back(f->primitiveField().cdata());
-        for (const volScalarField* f : uniform) puni.push_back(f->primitiveField().cdata());
+        std::size_t i = 0;
+        for (const volScalarField* f : in) p.in[i++] = f->primitiveField().cdata();
+        i = 0;
+        for (const volScalarField* f : uniform) p.uni[i++] = f->primitiveField().cdata();
+        i = 0;
         label n = -1;
         for (volScalarField* f : out)
         {
-            pout.push_back(f->primitiveFieldRef().data());
+            p.out[i++] = f->primitiveFieldRef().data();
             n = f->primitiveField().size();
         }
-        evaluatePart
-        (
-            what, []{ return word("cell"); }, pin, puni, names, pout, n, k,
-            bin, bout, buni
-        );
+        evaluatePart(what, []{ return word("cell"); }, p, names, n, k);
     }
 
     // Every non-coupled patch, with the patch values of the inputs; coupled
@@ -290,22 +312,22 @@ void Foam::ktcFoam::evaluate
             anyCoupled = true;
             continue;
         }
-        pin.clear();
-        puni.clear();
-        pout.clear();
+        std::size_t i = 0;
         for (const volScalarField* f : in)
         {
-            pin.push_back(f->boundaryField()[patchi].cdata());
+            p.in[i++] = f->boundaryField()[patchi].cdata();
         }
+        i = 0;
         for (const volScalarField* f : uniform)
         {
-            puni.push_back(f->boundaryField()[patchi].cdata());
+            p.uni[i++] = f->boundaryField()[patchi].cdata();
         }
+        i = 0;
         label n = 0;
         for (volScalarField* f : out)
         {
             scalarField& pf = f->boundaryFieldRef()[patchi];
-            pout.push_back(pf.data());
+            p.out[i++] = pf.data();
             n = pf.size();
         }
         evaluatePart
@@ -315,7 +337,7 @@ void Foam::ktcFoam::evaluate
             {
                 return word("patch " + out0.mesh().boundary()[patchi].name() + " face");
             },
-            pin, puni, names, pout, n, k, bin, bout, buni
+            p, names, n, k
         );
     }
 
@@ -338,6 +360,8 @@ void Foam::ktcFoam::evaluateInternal
     const kernel& k
 )
 {
+    checkArgCounts(what, in.size(), uniform.size(), out.size());
+
     const std::size_t nIn = in.size(), nUni = uniform.size();
     const nameFunction names = [nIn, nUni](wordList& nm)
     {
@@ -345,24 +369,22 @@ void Foam::ktcFoam::evaluateInternal
         for (std::size_t i = 0; i < nUni; ++i) nm.append("param" + Foam::name(label(i)));
     };
 
-    std::vector<const scalar*> pin;
-    for (const scalarField* f : in) pin.push_back(f->cdata());
-    std::vector<const scalar*> puni;
-    for (const scalarField* f : uniform) puni.push_back(f->cdata());
-    std::vector<scalar*> pout;
+    partPointers p;
+    p.nIn = nIn;
+    p.nUni = nUni;
+    p.nOut = out.size();
+    std::size_t i = 0;
+    for (const scalarField* f : in) p.in[i++] = f->cdata();
+    i = 0;
+    for (const scalarField* f : uniform) p.uni[i++] = f->cdata();
+    i = 0;
     label n = 0;
     for (scalarField* f : out)
     {
-        pout.push_back(f->data());
+        p.out[i++] = f->data();
         n = f->size();
     }
-    std::vector<const double*> bin;
-    std::vector<double*> bout;
-    std::vector<double> buni;
-    evaluatePart
-    (
-        what, []{ return word("cell"); }, pin, puni, names, pout, n, k, bin, bout, buni
-    );
+    evaluatePart(what, []{ return word("cell"); }, p, names, n, k);
 }
 
 

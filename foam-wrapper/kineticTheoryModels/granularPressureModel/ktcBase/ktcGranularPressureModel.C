@@ -17,7 +17,9 @@ ktcGranularPressureModel
 :
     granularPressureModel(dict),
     model_(model),
-    type_(type)
+    type_(type),
+    coeffName_(type + "::granularPressureCoeff"),
+    coeffPrimeName_(type + "::granularPressureCoeffPrime")
 {}
 
 
@@ -43,7 +45,7 @@ granularPressureCoeff
 
     ktcFoam::evaluate
     (
-        type_ + "::granularPressureCoeff",
+        coeffName_,
         {&alpha1, &g0},
         {&rho1},
         {&tc.ref()},
@@ -85,7 +87,7 @@ granularPressureCoeffPrime
 
     ktcFoam::evaluate
     (
-        type_ + "::granularPressureCoeffPrime",
+        coeffPrimeName_,
         {&alpha1, &g0, &g0prime},
         {&rho1},
         {&tc.ref()},

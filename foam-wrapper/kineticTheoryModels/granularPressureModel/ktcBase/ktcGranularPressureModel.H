@@ -41,6 +41,11 @@ protected:
 
         const word type_;
 
+        //- "<type>::granularPressureCoeff" and "...Prime", the names an
+        //  error message gives (built once, not at every call)
+        const word coeffName_;
+        const word coeffPrimeName_;
+
 
 public:
 
