@@ -23,10 +23,9 @@ typedef std::function<void(wordList& names)> nameFunction;
 //  against 0.0 (split into runs, still exact) and for NaNs of one pattern
 //  (passed on as the value, which libktc then rejects). Integer XOR and OR
 //  with no early exit, into eight independent accumulators: the compiler
-//  vectorises it, and the OR chains do not wait on each other. The bool
-//  accumulation of == it replaces ran one cell at a time, about 2.6 us for
-//  6000 cells, as long as the pressure kernel itself; one accumulator,
-//  vectorised, 1.6 us; eight, 0.47 us.
+//  vectorises it, and the OR chains do not wait on each other (the bool
+//  accumulation of == it replaces was not vectorised; docs/foam-wrapper.md,
+//  "Current figures", has the timings).
 bool allEqual(const scalar* x, const label n)
 {
     constexpr label nAcc = 8;
@@ -60,7 +59,7 @@ bool allEqual(const scalar* x, const label n)
 
 //- Most inputs, "uniform" fields and outputs of one call (each list): the
 //  pointers live on the stack, so a call allocates nothing but its result
-//  fields (six std::vectors per call before, about 0.2 us of a 4 us call)
+//  fields
 constexpr std::size_t maxArgs = 16;
 
 //- The raw pointers of one part (internal field or one patch)

@@ -28,7 +28,6 @@ SourceFiles
 #include "volFields.H"
 #include <functional>
 #include <initializer_list>
-#include <vector>
 #include <cstddef>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -17,7 +17,6 @@ ktcGranularPressureModel
 :
     granularPressureModel(dict),
     model_(model),
-    type_(type),
     coeffName_(type + "::granularPressureCoeff"),
     coeffPrimeName_(type + "::granularPressureCoeffPrime")
 {}

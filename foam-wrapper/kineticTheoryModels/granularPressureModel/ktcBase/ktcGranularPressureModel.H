@@ -39,8 +39,6 @@ protected:
 
         const ktc_pressure_model model_;
 
-        const word type_;
-
         //- "<type>::granularPressureCoeff" and "...Prime", the names an
         //  error message gives (built once, not at every call)
         const word coeffName_;
