@@ -41,13 +41,14 @@ $(LIBSO): $(LIB_OBJS) $(BUILD)/lib/libktc.so
 	$(CC) -shared -Wl,-soname,libktcriser.so -Wl,-rpath,'$$ORIGIN' $(if $(filter 1,$(SAN)),-fsanitize=address$(,)undefined) \
 	  -o $@ $(LIB_OBJS) -L$(BUILD)/lib -lktc $(GSL_LIBS) -lm -pthread
 
+# copy-if-different: an unchanged header keeps its installed timestamp
 $(HDR_OUT): include/ktc/riser1d.h
 	@mkdir -p $(dir $@)
-	cp -f $< $@
+	@cmp -s $< $@ || { cp -f $< $@.tmp && mv -f $@.tmp $@ && echo "installed $@"; }
 
 $(PC): Makefile
 	@mkdir -p $(dir $@)
-	printf '%s\n' \
+	@printf '%s\n' \
 	  'prefix=$(BUILD)' \
 	  'libdir=$${prefix}/lib' \
 	  'includedir=$${prefix}/include' \
@@ -59,7 +60,8 @@ $(PC): Makefile
 	  'Requires.private: gsl' \
 	  'Cflags: -I$${includedir}' \
 	  'Libs: -L$${libdir} -lktcriser' \
-	  'Libs.private: -lm -pthread' > $@
+	  'Libs.private: -lm -pthread' > $@.tmp
+	@cmp -s $@.tmp $@ && rm -f $@.tmp || { mv -f $@.tmp $@ && echo "wrote $@"; }
 
 # riser1d: a client of the static library, itself linked statically (GSL
 # and the C library too; not with the sanitizers, which need the shared C
@@ -84,7 +86,8 @@ TEST_JAC := $(BUILD)/tests/standalone_test_jacobian
 # a static executable)
 BIN_DYN := $(BUILD)/tests/riser1d_dynamic
 TEST_NUMFMT := $(BUILD)/tests/standalone_test_numfmt
-tests: $(TEST_JAC) $(TEST_NUMFMT) $(BIN_DYN)
+TEST_DEF := $(BUILD)/tests/standalone_test_defaults
+tests: $(TEST_JAC) $(TEST_NUMFMT) $(TEST_DEF) $(BIN_DYN)
 $(BIN_DYN): $(MAIN_OBJ) $(LIBA)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -o $@ $(MAIN_OBJ) $(LIBA) $(LIBS)
@@ -94,5 +97,8 @@ $(TEST_JAC): $(TOP)/tests/standalone/test_jacobian.c $(LIBA)
 $(TEST_NUMFMT): $(TOP)/tests/standalone/test_numfmt.c src/numfmt.c src/numfmt.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -Isrc $< src/numfmt.c -o $@ -lm
+$(TEST_DEF): $(TOP)/tests/standalone/test_defaults.c $(LIBA)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(KTC_CFLAGS) -I include $< -o $@ $(LIBA) $(LIBS)
 .PHONY: tests
 , := ,

@@ -38,14 +38,14 @@ static const key_spec SPEC[] = {
     {"particles.eps_max", K_NUM, "0.645", 0, 1, 1, 1, NULL, OFF(eps_max), "maximum packing, (0, 1)"},
     {"wall.specularity", K_NUM, "0.3", 0, 1, 0, 0, NULL, OFF(phi), "Johnson-Jackson specularity, [0, 1]"},
     {"wall.e_w", K_NUM, "0.9", 0, 1, 1, 0, NULL, OFF(e_w), "particle-wall restitution, (0, 1]"},
-    {"wall.model", K_WORD, "johnsonJackson", 0, 0, 0, 0, "johnsonJackson|jenkinsLouge", OFF(wall_model), "particle wall: Johnson-Jackson (specularity, e_w) or Jenkins-Louge flat frictional wall, sliding (friction, e_w)"},
+    {"wall.model", K_WORD, "jenkinsLouge", 0, 0, 0, 0, "johnsonJackson|jenkinsLouge", OFF(wall_model), "particle wall: Johnson-Jackson (specularity, e_w) or Jenkins-Louge flat frictional wall, sliding (friction, e_w)"},
     {"wall.friction", K_NUM, "0.092", 0, 0.5, 0, 0, NULL, OFF(mu_w), "particle-wall friction coefficient (jenkinsLouge), [0, 0.5]"},
     {"wall.gas", K_WORD, "resolved", 0, 0, 0, 0, "resolved|wallFunction", OFF(gas_wall), "gas wall treatment"},
     {"wall.A_plus", K_NUM, "26", 1, 100, 0, 0, NULL, OFF(A_plus), "van Driest constant (resolved wall)"},
     {"operating.Vs", K_NUM, NULL, 0.01, 100, 0, 0, NULL, OFF(Vs), "superficial gas velocity, m/s"},
     {"operating.Gs", K_NUM, NULL, 0, 5000, 1, 0, NULL, OFF(Gs), "solids mass flux, kg/m2/s"},
     {"model.gasSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(gas_source), "gas-turbulence energy source (10)-(11)"},
-    {"model.psi", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(psi), "turbulence modulation psi (13)"},
+    {"model.psi", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(psi), "turbulence modulation psi (13)"},
     {"model.psiInSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(psi_in_source), "the source (10) uses the psi-reduced eddy viscosity"},
     {"model.collisionalStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(collisional_stresses), "collisional pressure, viscosity, conductivity"},
     {"model.collisionalDissipation", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(collisional_dissipation), "inelastic dissipation (7)"},
@@ -57,9 +57,9 @@ static const key_spec SPEC[] = {
     {"model.gasInStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(jr_limit), "1/t12_x from the drag in (A3), (A7); off: Jenkins-Richman / Lun limit"},
     {"model.reduced", K_WORD, "full", 0, 0, 0, 0, "full|jenkinsRichman|kineticStresses|algebraicT|noGasSource", OFF(reduced), "named reduced model (sets the switches, see docs)"},
     {"model.cSource", K_NUM, "1", 0, 100, 0, 0, NULL, OFF(c_source), "multiplier of the paper's source constant"},
-    {"model.eddyViscosity", K_WORD, "mixingLength", 0, 0, 0, 0, "mixingLength|reichardt|mixingLengthFloor|kl", OFF(eddy_model), "gas eddy viscosity: Nikuradse mixing length, Reichardt (u_tau), mixing length with Reichardt floor, one-equation k-l"},
+    {"model.eddyViscosity", K_WORD, "mixingLengthFloor", 0, 0, 0, 0, "mixingLength|reichardt|mixingLengthFloor|kl", OFF(eddy_model), "gas eddy viscosity: Nikuradse mixing length, Reichardt (u_tau), mixing length with Reichardt floor, one-equation k-l"},
     {"model.klParticleSink", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(kl_sink), "particle sink 2 beta k/(1+eta) in the k equation (kl)"},
-    {"model.freePath", K_WORD, "unbounded", 0, 0, 0, 0, "unbounded|hrenyaSinclair", OFF(free_path), "kinetic stresses: as (A3), (A7), or bounded by the mean free path over R (Hrenya-Sinclair 1997)"},
+    {"model.freePath", K_WORD, "hrenyaSinclair", 0, 0, 0, 0, "unbounded|hrenyaSinclair", OFF(free_path), "kinetic stresses: as (A3), (A7), or bounded by the mean free path over R (Hrenya-Sinclair 1997)"},
     {"model.sourceForm", K_WORD, "paper", 0, 0, 0, 0, "paper|koch|simonin", OFF(source_form), "gas source beta <u'.v'>: eq. (10) as printed, its Koch (9) limit (paper / (2 sqrt(pi))), or Simonin's beta k12"},
     {"model.particleStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(particle_stresses), "solids viscosity and solids wall shear (off: test of the drag-weight limit)"},
     {"model.preset", K_WORD, "recommended", 0, 0, 0, 0, "asWritten|recommended", OFF(preset), "defaults of the model keys: the paper as written, or the recommended set (docs/paper-reproduction.md)"},
@@ -84,26 +84,36 @@ static const key_spec SPEC[] = {
 };
 #define NSPEC (sizeof SPEC / sizeof SPEC[0])
 
-/* Defaults that model.preset recommended changes (keys given in the case
- * file or on the command line still win). The choice and its sources:
- * docs/paper-reproduction.md. */
+/* The schema's defaults are those of the default preset, model.preset
+ * recommended (the choice and its sources: docs/paper-reproduction.md), so
+ * that what --keys, ktc.keys() and Case.get() list is what a solve uses.
+ * model.preset asWritten changes these defaults back to the paper as written
+ * (keys given in the case file or on the command line still win). */
 typedef struct preset_value {
     const char *key, *value;
 } preset_value;
-static const preset_value PRESET_RECOMMENDED_VALUES[] = {
-    {"model.eddyViscosity", "mixingLengthFloor"},
-    {"model.psi", "off"},
-    {"wall.model", "jenkinsLouge"},
-    {"model.freePath", "hrenyaSinclair"},
+static const preset_value PRESET_AS_WRITTEN_VALUES[] = {
+    {"model.eddyViscosity", "mixingLength"},
+    {"model.psi", "on"},
+    {"wall.model", "johnsonJackson"},
+    {"model.freePath", "unbounded"},
 };
+#define NPRESET_AS_WRITTEN (sizeof PRESET_AS_WRITTEN_VALUES / sizeof PRESET_AS_WRITTEN_VALUES[0])
 
 static const char *preset_default(int preset, const key_spec *s)
 {
-    if (preset == PRESET_RECOMMENDED)
-        for (size_t i = 0; i < sizeof PRESET_RECOMMENDED_VALUES / sizeof PRESET_RECOMMENDED_VALUES[0]; ++i)
-            if (!strcmp(PRESET_RECOMMENDED_VALUES[i].key, s->key))
-                return PRESET_RECOMMENDED_VALUES[i].value;
+    if (preset == PRESET_AS_WRITTEN)
+        for (size_t i = 0; i < NPRESET_AS_WRITTEN; ++i)
+            if (!strcmp(PRESET_AS_WRITTEN_VALUES[i].key, s->key))
+                return PRESET_AS_WRITTEN_VALUES[i].value;
     return s->def;
+}
+
+/* the asWritten default of a key that the preset changes; NULL otherwise */
+static const char *as_written_default(const key_spec *s)
+{
+    const char *v = preset_default(PRESET_AS_WRITTEN, s);
+    return v != s->def ? v : NULL;
 }
 
 static size_t lev(const char *a, const char *b)
@@ -329,9 +339,18 @@ void case_print_schema(void)
             snprintf(rng, sizeof rng, "%s", s->words);
         else if (s->type == K_BOOL)
             snprintf(rng, sizeof rng, "on|off");
-        printf("%-28s %-6s %-12s %-20s %s\n", s->key,
+        const char *aw = as_written_default(s);
+        char def[96];
+        if (aw)
+            snprintf(def, sizeof def, "%s (preset recommended)", s->def);
+        else
+            snprintf(def, sizeof def, "%s", s->def ? s->def : "(required)");
+        printf("%-28s %-6s %-12s %-20s %s", s->key,
                s->type == K_NUM ? "number" : s->type == K_INT ? "int" : s->type == K_BOOL ? "bool" : "word",
-               s->def ? s->def : "(required)", rng, s->help);
+               def, rng, s->help);
+        if (aw)
+            printf(" [model.preset asWritten: %s]", aw);
+        putchar('\n');
     }
 }
 
@@ -361,6 +380,19 @@ int case_key_info(size_t i, const char **key, const char **type, const char **de
             snprintf(range, rangelen, "on|off");
     }
     return 0;
+}
+
+const char *case_key_default(size_t i, const char *preset)
+{
+    if (i >= NSPEC)
+        return NULL;
+    const int p = preset && !strcmp(preset, "asWritten") ? PRESET_AS_WRITTEN : PRESET_RECOMMENDED;
+    return preset_default(p, &SPEC[i]);
+}
+
+const char *case_key_preset_note(size_t i)
+{
+    return i < NSPEC && as_written_default(&SPEC[i]) ? "recommended" : NULL;
 }
 
 const char *case_word(const riser_case *c, const char *key, char *buf, size_t n)

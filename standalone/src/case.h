@@ -28,6 +28,15 @@ const char *case_word(const riser_case *c, const char *key, char *buf, size_t n)
 int case_key_info(size_t i, const char **key, const char **type, const char **def, char *range, size_t rangelen,
                   const char **help);
 
+/* Key i's default under the preset named preset ("recommended" or
+ * "asWritten"; NULL: the default preset, recommended); NULL for a required
+ * key or i out of range. case_key_info's default is the default preset's. */
+const char *case_key_default(size_t i, const char *preset);
+
+/* "recommended" if key i's default is set by the preset (model.preset
+ * asWritten changes it), NULL otherwise. */
+const char *case_key_preset_note(size_t i);
+
 /* Write the schema (every key, default and range) as a table to stdout. */
 void case_print_schema(void);
 

@@ -100,6 +100,18 @@ int ktc_riser_key_info(int i, const char **name, const char **type, const char *
     return KTC_RISER_OK;
 }
 
+int ktc_riser_key_default(int i, const char *preset, const char **def, int *preset_set)
+{
+    if (i < 0 || (size_t)i >= case_key_count() ||
+        (preset && strcmp(preset, "recommended") && strcmp(preset, "asWritten")))
+        return KTC_RISER_EINVAL;
+    if (def)
+        *def = case_key_default((size_t)i, preset);
+    if (preset_set)
+        *preset_set = case_key_preset_note((size_t)i) != NULL;
+    return KTC_RISER_OK;
+}
+
 static int key_index(const char *key)
 {
     const int n = ktc_riser_key_count();
@@ -318,8 +330,9 @@ int ktc_riser_case_get(const ktc_riser_case *kc, const char *key, char *buf, siz
     if (i < 0)
         return KTC_RISER_EINVAL;
     const dict_entry *e = dict_find(kc->d, key);
-    const char *def;
-    case_key_info((size_t)i, NULL, NULL, &def, NULL, 0, NULL);
+    /* an unset key: the default of the case's own preset */
+    const dict_entry *pe = dict_find(kc->d, "model.preset");
+    const char *def = case_key_default((size_t)i, pe ? pe->value : NULL);
     const char *v = e ? e->value : def ? def : "";
     if (!buf || len == 0)
         return KTC_RISER_ESIZE;

@@ -82,10 +82,19 @@ KTC_RISER_API int ktc_riser_key_count(void);
  * def: default value as text, or NULL for a required key (operating.Vs,
  * operating.Gs); range: the allowed range ("[1e-06, 0.01]"), words
  * ("pipe|channel") or "on|off", written into a caller buffer of rangelen
- * bytes (may be NULL); help: meaning and unit. Returns KTC_RISER_EINVAL for i
- * out of range. */
+ * bytes (may be NULL); help: meaning and unit. The default is the one a
+ * solve uses under the default preset (model.preset recommended); see
+ * ktc_riser_key_default() for the other preset. Returns KTC_RISER_EINVAL for
+ * i out of range. */
 KTC_RISER_API int ktc_riser_key_info(int i, const char **name, const char **type, const char **def, char *range,
                                      size_t rangelen, const char **help);
+
+/** Key i's default under the preset named preset ("recommended", the
+ * default preset, or "asWritten"; NULL: the default preset) into *def (NULL
+ * for a required key). *preset_set (may be NULL) is 1 if model.preset
+ * changes this key's default, else 0. Returns KTC_RISER_EINVAL for i out of
+ * range or an unknown preset name. */
+KTC_RISER_API int ktc_riser_key_default(int i, const char *preset, const char **def, int *preset_set);
 
 /* ------------------------------------------------------------------ case */
 
@@ -131,7 +140,8 @@ KTC_RISER_API int ktc_riser_case_set_number(ktc_riser_case *c, const char *key, 
 KTC_RISER_API int ktc_riser_case_unset(ktc_riser_case *c, const char *key);
 
 /** The value of a key as text (the value set, else the default; "" for an
- * unset required key) into buf (len bytes). KTC_RISER_OK, KTC_RISER_EINVAL
+ * unset required key; an unset key takes the default of the case's own
+ * model.preset) into buf (len bytes). KTC_RISER_OK, KTC_RISER_EINVAL
  * (unknown key) or KTC_RISER_ESIZE (buffer too small, truncated). */
 KTC_RISER_API int ktc_riser_case_get(const ktc_riser_case *c, const char *key, char *buf, size_t len);
 
