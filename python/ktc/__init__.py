@@ -1,8 +1,10 @@
 """ktc: the 1D riser solver of ktc (fully developed gas-solid flow in a
 vertical pipe or channel, Zhang & Reese 2003) from Python.
 
-A thin ctypes layer over the shared library libktcriser (build/lib, built by
-./Allwmake). Cases take the keys of a riserDict (``riser1d --keys``) as
+A thin ctypes layer over the shared library libktcriser: the copy installed
+next to this file by ``pip install --no-build-isolation .`` (README.md), or,
+run from the repository (PYTHONPATH=python), build/lib/libktcriser.so built by
+./Allwmake. Cases take the keys of a riserDict (``riser1d --keys``) as
 keyword arguments::
 
     import ktc
@@ -17,8 +19,11 @@ units, True/False for switches, strings for words ("wallFunction").
 
 Units everywhere are SI: m, m/s, kg/m3, kg/m2/s, Pa, Pa/m, s.
 
+``repr(case)`` shows every key set, as keyword arguments that read back;
+``result.model`` the model choices of the case solved.
+
 Errors raise :class:`CaseError` (a bad key or value; ``.key`` names the key,
-the message the allowed range) or :class:`SolveError` (no converged solution;
+the message the allowed range; a misspelt name gets a did-you-mean) or :class:`SolveError` (no converged solution;
 the message says what the solver tried; the solver stays usable).
 
 numpy (Debian's python3-numpy) is used for arrays when installed; without it
@@ -36,7 +41,7 @@ except ImportError:  # numpy is expected; the module still works without it
     _np = None
 
 __all__ = ["Case", "Solver", "Result", "Branch", "solve", "keys", "KtcError", "CaseError", "SolveError",
-           "library_path"]
+           "library_path", "MODEL_KEYS"]
 
 # ------------------------------------------------------------------ library
 
@@ -45,12 +50,18 @@ _TOP = os.path.dirname(os.path.dirname(_HERE))
 
 
 def library_path():
-    """Path of the shared library used: $KTC_RISER_LIB, else build/lib of this
-    repository, else the system's libktcriser (ldconfig)."""
+    """Path of the shared library used: $KTC_RISER_LIB, else build/lib of the
+    repository when the module is run from its checkout (python/ktc), else
+    the copy next to this file (an installed package: ``pip install``), else
+    the system's libktcriser (ldconfig)."""
     env = os.environ.get("KTC_RISER_LIB")
     if env:
         return env
-    cand = os.path.join(_TOP, "build", "lib", "libktcriser.so")
+    if os.path.exists(os.path.join(_TOP, "standalone", "include", "ktc", "riser1d.h")):
+        cand = os.path.join(_TOP, "build", "lib", "libktcriser.so")
+        if os.path.exists(cand):
+            return cand
+    cand = os.path.join(_HERE, "libktcriser.so")
     if os.path.exists(cand):
         return cand
     return ctypes.util.find_library("ktcriser")
@@ -59,7 +70,9 @@ def library_path():
 def _load():
     path = library_path()
     if not path:
-        raise ImportError("ktc: libktcriser.so not found; build it with ./Allwmake (or set KTC_RISER_LIB)")
+        raise ImportError("ktc: libktcriser.so not found (not in build/lib of a checkout, nor next to %s, nor on the "
+                          "system): build it with ./Allwmake, install the package with "
+                          "'pip install --no-build-isolation .', or set KTC_RISER_LIB" % __file__)
     lib = ctypes.CDLL(path)
     c_int, c_double, c_char_p, c_size_t, c_void_p = (ctypes.c_int, ctypes.c_double, ctypes.c_char_p,
                                                     ctypes.c_size_t, ctypes.c_void_p)
@@ -176,6 +189,88 @@ def _aliases():
 
 
 _ALIAS = _aliases()
+_TYPE = {k["name"]: k["type"] for k in _KEYS}
+_SECTIONS = {n.split(".")[0] for n in _TYPE if "." in n}
+#: the keys of a Result's model block: the geometry and every model.* and wall.* choice
+MODEL_KEYS = tuple(k["name"] for k in _KEYS if k["name"] == "geometry" or k["name"].split(".")[0] in ("model", "wall"))
+
+
+def _short(key):
+    """The shortest keyword name of a dotted key that reads back to it: its
+    last part where that is unique and not a section name ("Vs", "d",
+    "cells"), else the key with underscores ("wall_model", "gas_rho")."""
+    last = key.split(".")[-1]
+    if _ALIAS.get(last) == key and last not in _SECTIONS:
+        return last
+    return key.replace(".", "_")
+
+
+def _literal(key, text):
+    """A key's text value ("0.0003", "on", "pipe") as a Python literal that
+    Case() accepts back (0.0003, True, 'pipe')."""
+    typ = _TYPE.get(key)
+    try:
+        if typ == "int":
+            return str(int(float(text)))
+        if typ == "number":
+            v = float(text)
+            return str(int(v)) if v.is_integer() and abs(v) < 1e15 else repr(v)
+    except ValueError:
+        pass
+    if typ == "bool" and text in ("on", "off"):
+        return "True" if text == "on" else "False"
+    return repr(text)
+
+
+def _value(key, text):
+    """A key's text value as a Python value: float (int for "int" keys), bool
+    for switches, str for words."""
+    typ = _TYPE.get(key)
+    try:
+        if typ == "int":
+            return int(float(text))
+        if typ == "number":
+            return float(text)
+    except ValueError:
+        return text
+    if typ == "bool" and text in ("on", "off"):
+        return text == "on"
+    return text
+
+
+def _lev(a, b):
+    """Edit distance (insertions, deletions, substitutions), as riser1d's."""
+    prev = list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        cur = [i]
+        for j, cb in enumerate(b, 1):
+            cur.append(min(prev[j - 1] + (ca != cb), prev[j] + 1, cur[j - 1] + 1))
+        prev = cur
+    return prev[-1]
+
+
+def _did_you_mean(name):
+    """The names nearest to an unknown keyword name, as (name shown, dotted
+    key) pairs: among every accepted name (dotted, with underscores, short;
+    an ambiguous short name stands for each of its keys, shown dotted),
+    compared without case, within riser1d's rule (an edit distance of at
+    most 3), and at most a third of the name's length (at least 1, less
+    than the name's length) so that short names do not suggest unrelated
+    keys. The nearest distance only; at most 3 keys."""
+    low = name.lower()
+    limit = min(3, max(1, len(name) // 3), len(name) - 1)
+    best = {}
+    for alias, key in _ALIAS.items():
+        for k in (key if isinstance(key, tuple) else (key,)):
+            shown = alias if not isinstance(key, tuple) else k
+            d = _lev(low, alias.lower())
+            if d <= limit and (k not in best or (d, len(shown)) < best[k][:2]):
+                best[k] = (d, len(shown), shown)
+    if not best:
+        return []
+    dmin = min(v[0] for v in best.values())
+    near = sorted((v[1], v[2], k) for k, v in best.items() if v[0] == dmin)
+    return [(shown, k) for _l, shown, k in near[:3]]
 
 # ---------------------------------------------------------------- errors
 
@@ -211,12 +306,23 @@ def _status(st):
     return _s(_lib.ktc_riser_status_name(st))
 
 
-def _resolve(name):
-    """Dotted key for a keyword name (see the module docstring)."""
+_NOVALUE = object()
+
+
+def _resolve(name, value=_NOVALUE):
+    """Dotted key for a keyword name (see the module docstring); CaseError
+    for an ambiguous or unknown name (with a did-you-mean, as riser1d's)."""
     k = _ALIAS.get(name)
+    given = "" if value is _NOVALUE else " (value %s)" % _text(value)
     if isinstance(k, tuple):
-        raise CaseError("key '%s' is ambiguous: use one of %s" % (name, ", ".join(k)), key=name)
-    return k if k is not None else name  # unknown: the library names it, with a did-you-mean
+        raise CaseError("key '%s'%s is ambiguous: use one of %s" % (name, given, ", ".join(k)), key=name)
+    if k is None:
+        near = _did_you_mean(name)
+        hint = ("did you mean %s? " % " or ".join(
+            "'%s'" % shown if shown == key else "'%s' (%s)" % (shown, key) for shown, key in near)) if near else ""
+        raise CaseError("unknown key '%s'%s: %sktc.keys() lists every key with its range" % (name, given, hint),
+                        key=name)
+    return k
 
 
 def _flatten(kw, prefix=""):
@@ -248,13 +354,14 @@ class Case:
     R (pipe radius, m), operating.Vs (superficial gas velocity, m/s) and
     operating.Gs (solids mass flux, kg/m2/s) are required before solving."""
 
-    def __init__(self, _handle=None, **kw):
+    def __init__(self, _handle=None, _keys=(), **kw):
         if _handle is None:
             h = ctypes.c_void_p()
             if _lib.ktc_riser_case_new(ctypes.byref(h)):
                 raise MemoryError("ktc: cannot allocate a case")
             _handle = h
         self._h = _handle
+        self._keys = dict.fromkeys(_keys)  # the dotted keys set from Python, in the order set
         self.set(**kw)
 
     @classmethod
@@ -281,15 +388,16 @@ class Case:
         h = ctypes.c_void_p()
         if _lib.ktc_riser_case_copy(ctypes.byref(h), self._h):
             raise MemoryError("ktc: cannot copy a case")
-        return Case(_handle=h)
+        return Case(_handle=h, _keys=self._keys)
 
     def set(self, **kw):
         """Set keys (keyword arguments as for the constructor); returns self.
         A rejected key raises CaseError and leaves the case unchanged."""
         for name, v in _flatten(kw):
-            key = _resolve(name)
+            key = _resolve(name, v)
             if _lib.ktc_riser_case_set(self._h, key.encode(), _text(v).encode()):
                 raise CaseError(_s(_lib.ktc_riser_case_message(self._h)), key=key)
+            self._keys[key] = None
         return self
 
     def unset(self, *names):
@@ -298,6 +406,7 @@ class Case:
             key = _resolve(name)
             if _lib.ktc_riser_case_unset(self._h, key.encode()):
                 raise CaseError(_s(_lib.ktc_riser_case_message(self._h)), key=key)
+            self._keys.pop(key, None)
         return self
 
     def get(self, name):
@@ -330,8 +439,36 @@ class Case:
             raise CaseError(msg, key=msg.split("'")[1] if "'" in msg else None)
         return self
 
+    def set_keys(self):
+        """The dotted keys set on this case, in order: those set from Python
+        (keyword arguments, set(), item assignment; not since unset), then
+        any other key whose value differs from a new Case's with the same
+        model.preset (keys a riserDict read by Case.read set away from their
+        defaults)."""
+        out = list(self._keys)
+        now = self.as_dict()
+        fresh = _default_values(now.get("model.preset"))
+        out += [k for k, v in now.items() if k not in self._keys and v != fresh.get(k)]
+        return out
+
     def __repr__(self):
-        return "Case(Vs=%s, Gs=%s)" % (self.get("operating.Vs") or "?", self.get("operating.Gs") or "?")
+        """Every key set (set_keys()), as keyword arguments that Case() takes
+        back: ``Case(R=0.1, Vs=10, Gs=300, d=0.0003)``."""
+        return "Case(%s)" % ", ".join("%s=%s" % (_short(k), _literal(k, self.get(k))) for k in self.set_keys())
+
+
+_DEFAULTS = {}
+
+
+def _default_values(preset):
+    """Every key's value (as text) in a new Case of the given model.preset,
+    read once per preset from the library; a new Case's for an unknown preset."""
+    if preset not in _DEFAULTS:
+        try:
+            _DEFAULTS[preset] = Case(**{"model.preset": preset}).as_dict()
+        except CaseError:
+            _DEFAULTS[preset] = Case().as_dict()
+    return _DEFAULTS[preset]
 
 
 # ----------------------------------------------------------------- result
@@ -360,9 +497,19 @@ class Result:
     (Pa), ``r.eps``, ``r.U``, ``r.V`` (m/s), ``r.T`` (m2/s2), ``r.r`` (m),
     ``r.r_over_R``, ``r.Gr_over_Gs``; ``ktc.PROFILE_COLUMNS`` and
     ``ktc.SUMMARY_FIELDS`` list every name with its unit. Also: converged
-    (bool), message, strategy, value (the swept value, in sweeps)."""
+    (bool), message, strategy, value (the swept value, in sweeps).
 
-    def __init__(self, summary, profiles, message, strategy, value=None, index=None):
+    model: the model choices of the case that was solved, as riser1d's
+    summary.json "model" block records them: a dict keyed by the dotted
+    case key for the geometry and every model.* and wall.* key
+    (``ktc.MODEL_KEYS``), with the values the solver's case holds
+    ({"geometry": "pipe", "wall.model": "jenkinsLouge", "model.psi":
+    False, "wall.specularity": 0.3, ...}: str for words, bool for switches,
+    float for numbers); also summary["model"]."""
+
+    def __init__(self, summary, profiles, message, strategy, value=None, index=None, model=None):
+        self.model = dict(model or {})
+        summary["model"] = self.model
         self.summary = summary
         self.profiles = profiles
         self.message = message
@@ -487,6 +634,8 @@ class Solver:
             msg = _s(err.value)
             raise CaseError(msg, key=msg.split("'")[1] if "'" in msg else None, status=_status(st))
         self._h = h
+        self._keys = dict(case._keys)  # as Case._keys, for case()
+        self._model = None  # the model block of the solver's case, read when a result needs it
 
     def __del__(self):
         h = getattr(self, "_h", None)
@@ -503,14 +652,30 @@ class Solver:
         """A copy of the solver's current case."""
         h = ctypes.c_void_p()
         _lib.ktc_riser_case_copy(ctypes.byref(h), _lib.ktc_riser_get_case(self._h))
-        return Case(_handle=h)
+        return Case(_handle=h, _keys=self._keys)
+
+    def model(self):
+        """The model block of the solver's case (see Result.model): read from
+        the library's case (ktc_riser_case_get), so that it shows what the
+        solver runs, preset defaults included."""
+        if self._model is None:
+            c = _lib.ktc_riser_get_case(self._h)
+            buf = ctypes.create_string_buffer(512)
+            m = {}
+            for k in MODEL_KEYS:
+                if _lib.ktc_riser_case_get(c, k.encode(), buf, len(buf)) == 0:
+                    m[k] = _value(k, _s(buf.value))
+            self._model = m
+        return dict(self._model)
 
     def set(self, **kw):
         """Set keys of the solver's case (as Case.set); returns self."""
         for name, v in _flatten(kw):
-            key = _resolve(name)
+            key = _resolve(name, v)
             if _lib.ktc_riser_set(self._h, key.encode(), _text(v).encode()):
                 raise CaseError(_s(_lib.ktc_riser_message(self._h)), key=key)
+            self._keys[key] = None
+            self._model = None
         return self
 
     def reset(self):
@@ -539,7 +704,7 @@ class Solver:
                     if _lib.ktc_riser_profile(self._h, i, ptr, nc) == 0:
                         prof[full] = _finish(a)
         return Result(summary, prof, _s(_lib.ktc_riser_message(self._h)), _s(_lib.ktc_riser_strategy(self._h)),
-                      value, index)
+                      value, index, self.model())
 
     def solve(self, **kw):
         """Solve (after setting the keyword keys, if any); returns a Result.
@@ -571,6 +736,9 @@ class Solver:
         for i, v in enumerate(values):
             if _lib.ktc_riser_set(self._h, key.encode(), _text(float(v)).encode()):
                 raise CaseError(_s(_lib.ktc_riser_message(self._h)), key=key)
+            self._keys[key] = None
+            if key in MODEL_KEYS:
+                self._model = None
             st = _lib.ktc_riser_solve(self._h)
             r = self._result(value=v, index=i, profiles=profiles)
             if progress is True:

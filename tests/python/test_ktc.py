@@ -371,5 +371,127 @@ def _bench():
     return "module %.3f s, riser1d --sweep %.3f s" % (t_mod, t_cli)
 
 
+DID_YOU_MEAN = [  # keyword name, the suggestions expected in the message (in order), or () for none
+    ("specularty", ("'specularity' (wall.specularity)",)),
+    ("wall_specularty", ("'wall_specularity' (wall.specularity)",)),
+    ("wall.specularty", ("'wall.specularity'",)),
+    ("Vss", ("'Vs' (operating.Vs)",)),
+    ("vs", ("'Vs' (operating.Vs)",)),
+    ("particles.rhoo", ("'particles.rho'",)),
+    ("rhoo", ("'gas.rho'", "'particles.rho'")),
+    ("eddyviscosity", ("'eddyViscosity' (model.eddyViscosity)",)),
+    ("cell", ("'cells' (grid.cells)",)),
+    ("zzzzzz", ()),
+    ("x", ()),
+]
+
+
+@check("unknown_keyword_names_get_a_did_you_mean")
+def _did_you_mean():
+    c = ktc.Case(R=0.027, Vs=10, Gs=300)
+    before = c.as_dict()
+    n = 0
+    for name, want in DID_YOU_MEAN:
+        for where, call in (("Case.set", lambda kw: c.set(**kw)), ("Case()", lambda kw: ktc.Case(**kw)),
+                            ("Solver.set", lambda kw: ktc.Solver(c).set(**kw))):
+            try:
+                call({name: 0.25})
+                raise AssertionError("%s: %s=0.25 accepted" % (where, name))
+            except ktc.CaseError as e:
+                msg = str(e)
+                assert e.key == name, "%s: key %r, expected %r" % (where, e.key, name)
+                assert ("unknown key '%s' (value 0.25)" % name) in msg, "%s: %s" % (where, msg)
+                if want:
+                    hint = "did you mean %s?" % " or ".join(want)
+                    assert hint in msg, "%s %s: %r lacks %r" % (where, name, msg, hint)
+                else:
+                    assert "did you mean" not in msg, "%s %s: unexpected suggestion in %r" % (where, name, msg)
+                assert "ktc.keys()" in msg, msg
+                n += 1
+    # nested dicts are dotted names; Vss must not suggest R (the library's nearest dotted key)
+    try:
+        c.set(wall={"specularty": 0.2})
+        raise AssertionError("wall={'specularty': ...} accepted")
+    except ktc.CaseError as e:
+        assert "did you mean 'wall.specularity'?" in str(e), str(e)
+    try:
+        c.set(Vss=10)
+    except ktc.CaseError as e:
+        assert "'R'" not in str(e), str(e)
+    assert c.as_dict() == before, "a rejected name changed the case"
+    return "%d misspellings: suggestions among dotted keys, underscore forms and short names" % n
+
+
+@check("repr_shows_every_key_set_and_reads_back")
+def _repr():
+    c = ktc.Case(R=0.1, Vs=10, Gs=300, d=3e-4)
+    assert repr(c) == "Case(R=0.1, Vs=10, Gs=300, d=0.0003)", repr(c)
+    c.set(wall_model="johnsonJackson", psi=True, gas_rho=1.1, e=0.99, cells=100, wall={"gas": "wallFunction"},
+          solver_tolerance=1e-10)
+    c["grid.clustering"] = 2.5
+    text = repr(c)
+    for part in ("R=0.1", "Vs=10", "Gs=300", "d=0.0003", "wall_model='johnsonJackson'", "psi=True", "gas_rho=1.1",
+                 "e=0.99", "cells=100", "wall_gas='wallFunction'", "tolerance=1e-10", "clustering=2.5"):
+        assert part in text, "%s lacks %s" % (text, part)
+    back = eval(text, {"Case": ktc.Case})
+    assert back.as_dict() == c.as_dict(), "repr does not read back to the same case: %s" % text
+    assert repr(back) == text, (repr(back), text)
+    c.unset("gas.rho")
+    assert "gas_rho" not in repr(c), repr(c)
+    assert repr(c.copy()) == repr(c), (repr(c.copy()), repr(c))
+    # through a solver, and for a case read from a riserDict (its keys away from the defaults)
+    s = ktc.Solver(R=0.027, Vs=10, Gs=300)
+    s.set(Gs=320, e=0.97)
+    assert repr(s.case()) == "Case(R=0.027, Vs=10, Gs=320, e=0.97)", repr(s.case())
+    r = ktc.Case.read(os.path.join(TUT, "paper_Vs10_Gs300"), **{"model.preset": "asWritten"})
+    assert eval(repr(r), {"Case": ktc.Case}).as_dict() == r.as_dict(), repr(r)
+    for part in ("R=0.027", "Vs=10", "Gs=300", "preset='asWritten'"):
+        assert part in repr(r), repr(r)
+    return "%s; %s" % (repr(ktc.Case(R=0.1, Vs=10, Gs=300, d=3e-4)), repr(r))
+
+
+# riser1d's summary.json "model" block names for the case keys of Result.model
+RISER1D_MODEL = {"geometry": "geometry", "wall.gas": "gas_wall", "wall.model": "wallModel",
+                 "wall.specularity": "specularity", "wall.e_w": "e_w", "wall.friction": "friction",
+                 "model.eddyViscosity": "eddyViscosity", "model.freePath": "freePath", "model.psi": "psi",
+                 "model.gasSource": "gasSource", "model.preset": "preset", "model.sourceForm": "sourceForm",
+                 "model.radial": "radial", "model.reduced": "reduced", "model.cSource": "cSource",
+                 "model.psiInSource": "psiInSource", "model.klParticleSink": "klParticleSink",
+                 "model.particleStresses": "particleStresses", "model.collisionalStresses": "collisionalStresses",
+                 "model.conduction": "conduction", "model.gasInStresses": "gasInStresses"}
+
+
+@check("result_model_block_same_as_riser1d")
+def _model():
+    n = 0
+    for args in ([], ["model.preset=asWritten"], ["wall.model=johnsonJackson", "model.eddyViscosity=reichardt",
+                                                 "wall.specularity=0.1"]):
+        p, d = run_cli("paper_Vs10_Gs300", args)
+        assert p.returncode == 0, p.stderr
+        with open(os.path.join(d, "summary.json")) as f:
+            ref = json.load(f)["model"]
+        kw = dict(a.split("=", 1) for a in args)
+        r = ktc.solve(ktc.Case.read(os.path.join(TUT, "paper_Vs10_Gs300"), **kw))
+        assert set(r.model) == set(ktc.MODEL_KEYS), sorted(set(ktc.MODEL_KEYS) ^ set(r.model))
+        assert r.summary["model"] == r.model
+        assert all(k == "geometry" or k.split(".")[0] in ("model", "wall") for k in r.model), sorted(r.model)
+        for key, name in RISER1D_MODEL.items():
+            mine, theirs = r.model[key], ref[name]
+            if isinstance(mine, bool):
+                theirs = bool(theirs)
+            assert mine == theirs, "%s: Result.model %r, riser1d's summary.json model.%s %r (%s)" % (
+                key, mine, name, theirs, " ".join(args) or "defaults")
+            n += 1
+    # the block follows the solver's case as it changes
+    s = ktc.Solver(R=0.027, Vs=10, Gs=300)
+    a = s.solve().model
+    b = s.solve(wall_model="johnsonJackson", psi=True).model
+    assert (b["wall.model"], b["model.psi"]) == ("johnsonJackson", True), b
+    assert a["wall.model"] != b["wall.model"] or a["model.psi"] != b["model.psi"], (a, b)
+    swept = list(s.sweep("model.cSource", [1.0, 0.9], profiles=False))
+    assert [x.model["model.cSource"] for x in swept] == [1.0, 0.9], [x.model["model.cSource"] for x in swept]
+    return "%d model choices in 3 cases equal riser1d's summary.json; the block follows set() and sweeps" % n
+
+
 shutil.rmtree(WORK, ignore_errors=True)
 sys.exit(1 if failures else 0)

@@ -9,7 +9,9 @@ both model presets: the paper as written has two folds near 2.1 and 2.3 m/s
 (between them three solutions share one V_s), the recommended set none between
 10 and 0.5 m/s: -dP/dz grows monotonically as V_s falls (docs/paper-reproduction.md).
 
-    export PYTHONPATH=$PWD/python         # from the repository root, after ./Allwmake
+    ~/ktc-env/bin/python tutorials/python/figure5_and_choking.py [OUT_DIR]   # ktc installed with pip (README.md)
+or, from the repository root after ./Allwmake, without installing:
+    export PYTHONPATH=$PWD/python
     /usr/bin/python3 tutorials/python/figure5_and_choking.py [OUT_DIR]
 
 Prints both as tables; with matplotlib installed (python3-matplotlib) also
