@@ -3,6 +3,7 @@
  * raises a floating-point exception (OpenFOAM traps overflow). */
 #include <float.h>
 #include "ktc/regime.h"
+#include "ktc/drag.h"
 #include "internal.h"
 
 /* q = num / den for num >= 0 and den > 0, both finite; KTC_ERANGE on overflow */
@@ -264,5 +265,64 @@ int ktc_energy_shares_array(size_t n, const ktc_energy_terms *t, ktc_energy_term
         if (st)
             return ktc_array_fail(st, i, ibad);
     }
+    return KTC_OK;
+}
+
+int ktc_terminal_velocity(double rho_g, double mu, double d, double rho_s, double g, double *vt)
+{
+    int st;
+    KTC_FINITE(rho_g);
+    KTC_FINITE(mu);
+    KTC_FINITE(d);
+    KTC_FINITE(rho_s);
+    KTC_FINITE(g);
+    if ((st = ktc_check_d(d)))
+        return st;
+    KTC_REQUIRE(rho_g > 0.0 && rho_s > rho_g, KTC_EDENS);
+    KTC_REQUIRE(mu > 0.0 && g >= 0.0, KTC_EPARAM);
+    const double w = (rho_s - rho_g) * g; /* net weight per unit particle volume */
+    if (w == 0.0) {
+        ktc_put(vt, 0.0);
+        return KTC_OK;
+    }
+    /* bracket: the drag per unit volume (beta/eps) v grows at least linearly
+     * (Stokes), so doubling reaches the weight */
+    double lo = 0.0, hi = 1e-3, f;
+    for (int k = 0;; ++k) {
+        double bpe;
+        if ((st = ktc_drag_wenyu(0.0, rho_g, mu, d, hi, NULL, &bpe)))
+            return st;
+        f = bpe * hi - w;
+        if (f >= 0.0)
+            break;
+        lo = hi;
+        hi *= 2.0;
+        KTC_REQUIRE(k < 200 && isfinite(hi), KTC_ERANGE);
+    }
+    for (int k = 0; k < 200 && hi - lo > 1e-12 * hi; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        double bpe;
+        if ((st = ktc_drag_wenyu(0.0, rho_g, mu, d, mid, NULL, &bpe)))
+            return st;
+        if (bpe * mid < w)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    ktc_put(vt, 0.5 * (lo + hi));
+    return KTC_OK;
+}
+
+int ktc_mean_free_path(double eps, double d, double *lambda)
+{
+    int st;
+    KTC_FINITE(eps);
+    KTC_FINITE(d);
+    if ((st = ktc_check_d(d)) || (st = ktc_check_eps01(eps)))
+        return st;
+    KTC_REQUIRE(eps > 0.0, KTC_ESINGULAR);
+    const double v = d / (6.0 * sqrt(2.0) * eps);
+    KTC_RESULT(v);
+    ktc_put(lambda, v);
     return KTC_OK;
 }

@@ -49,6 +49,56 @@ static double t2c_over_t12x(double t2c, double t12x)
     return r;
 }
 
+/* The two-phase mechanical energy budget and the -dP/dz split of the
+ * current state, from the same face values as the residual (assemble_cell):
+ * the solids and gas momentum rows times U_i and V_i, summed over the cells
+ * and summed by parts, give
+ *   pressure work = lifting + drag work + gas-stress work + solids shear
+ *                   + solids wall work
+ * up to sum_i (U_i F_U,i + V_i F_V,i), which the tolerance bounds. The wall
+ * cell's half-face (first centre to wall) counts as shear of its phase; the
+ * solids wall work is the wall shear times the solids slip velocity U_w. The
+ * gas has no gravity term in this model, so lifting is the solids'. */
+static void mechanical_budget(const riser_solver *s, riser_result *res)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    const double G = s->x[s->n]; /* dP/dz */
+    double pw = 0, lift = 0, drag = 0, shs = 0, shg = 0, me = 0, resid_abs = 0;
+    for (int i = 0; i < N; ++i) {
+        const double U = s->x[NV * i], V = s->x[NV * i + 1], eps = s->eps[i], vol = s->vol[i];
+        pw += vol * (-G) * (eps * U + (1.0 - eps) * V);
+        lift += vol * eps * c->rho_s * c->g * U;
+        drag += vol * s->beta[i] * (V - U) * (V - U);
+        me += vol * eps;
+        resid_abs += fabs(U) * s->absF[NV * i] + fabs(V) * s->absF[NV * i + 1];
+        if (i < N - 1) {
+            const double dr = s->rc[i + 1] - s->rc[i], a = s->af[i + 1];
+            const double dU = s->x[NV * (i + 1)] - U, dV = s->x[NV * (i + 1) + 1] - V;
+            const double epsf = 0.5 * (eps + s->eps[i + 1]);
+            shs += a * 0.5 * (s->mus[i] + s->mus[i + 1]) * dU * dU / dr;
+            shg += a * (1.0 - epsf) * (c->mu + s->mutf[i + 1]) * dV * dV / dr;
+        }
+    }
+    const double aw = s->af[N], UN = s->x[NV * (N - 1)], VN = s->x[NV * (N - 1) + 1];
+    shs += aw * s->tauw_s * (UN - s->Uw);
+    shg += aw * s->tauw_g * VN;
+    const double wallw = aw * s->tauw_s * s->Uw;
+    const double geo = c->geometry == GEOM_PIPE ? 2.0 * M_PI : 2.0;
+    res->mech_pressure_work = geo * pw;
+    res->mech_lifting = geo * lift;
+    res->mech_drag_work = geo * drag;
+    res->mech_gas_stress_work = geo * shg;
+    res->mech_solids_shear = geo * shs;
+    res->mech_solids_wall_work = geo * wallw;
+    const double spent = lift + drag + shg + shs + wallw;
+    res->mech_imbalance = fabs(pw - spent) / (fabs(pw) + fabs(spent) + 1e-300);
+    res->mech_imbalance_bound = c->tol * resid_abs / (fabs(pw) + fabs(spent) + 1e-300);
+    res->dpdz_weight = c->rho_s * c->g * me / s->Vtot;
+    res->dpdz_solids_wall = aw * s->tauw_s / s->Vtot;
+    res->dpdz_gas_wall = aw * s->tauw_g / s->Vtot;
+}
+
 void rs_finish(riser_solver *s, riser_result *res)
 {
     const riser_case *c = &s->c;
@@ -183,6 +233,13 @@ void rs_finish(riser_solver *s, riser_result *res)
         res->k_imbalance = fabs(kin - kout) / (kin + kout + 1e-300);
         res->k_imbalance_bound = c->tol * kabs / (kin + kout + 1e-300);
     }
+    mechanical_budget(s, res);
+    /* what the gas can give the particles' fluctuations: the particle sink of
+     * a transported k, else all the mechanical energy the gas dissipates */
+    res->gas_available = NV > 3 ? res->k_particle_sink : res->mech_drag_work + res->mech_gas_stress_work;
+    res->source_over_available = res->energy_source == 0.0 ? 0.0
+                                 : res->gas_available > 0.0 ? res->energy_source / res->gas_available
+                                                            : INFINITY;
     /* regime diagnostics */
     {
         double *tmp = malloc((size_t)N * sizeof(double));

@@ -661,6 +661,11 @@ int ktc_riser_arclength(ktc_riser *s, const char *key, double p_end, int max_poi
 }
 
 const char *ktc_riser_message(const ktc_riser *s) { return s->msg; }
+
+const char *ktc_riser_reason(const ktc_riser *s)
+{
+    return s->have_result && !s->res.converged && s->res.reason[0] ? s->res.reason : "";
+}
 const char *ktc_riser_strategy(const ktc_riser *s) { return s->have_result ? s->res.strategy : ""; }
 int ktc_riser_ncells(const ktc_riser *s) { return s->kc->c.cells; }
 
@@ -912,6 +917,43 @@ static const sum_spec SUMS[] = {
      RD(share_conduction)},
     {{"regime.share_gas_source", "regime.share_gas_source", "-", "share of the gas source in the production"},
      RD(share_gas_source)},
+    {{"energy_budget_W_per_m.pressure_work", "energy_budget.pressure_work", "W/m",
+     "two-phase mechanical energy budget: pressure work supplied, (-dP/dz) integral(eps_g V + eps U) dA"},
+     RD(mech_pressure_work)},
+    {{"energy_budget_W_per_m.lifting", "energy_budget.lifting", "W/m", "work lifting the solids, g integral(eps rho_s U) dA"},
+     RD(mech_lifting)},
+    {{"energy_budget_W_per_m.drag_work", "energy_budget.drag_work", "W/m", "drag work, integral(beta (V - U)^2) dA"},
+     RD(mech_drag_work)},
+    {{"energy_budget_W_per_m.gas_stress_work", "energy_budget.gas_stress_work", "W/m",
+     "gas-stress work, integral(eps_g (mu + mu_t) (dV/dr)^2) dA"}, RD(mech_gas_stress_work)},
+    {{"energy_budget_W_per_m.solids_shear", "energy_budget.solids_shear", "W/m", "solids shear work, integral(mu_s (dU/dr)^2) dA"},
+     RD(mech_solids_shear)},
+    {{"energy_budget_W_per_m.solids_wall_work", "energy_budget.solids_wall_work", "W/m",
+     "solids wall work: wall shear x solids slip x perimeter"}, RD(mech_solids_wall_work)},
+    {{"energy_budget_W_per_m.relative_imbalance", "energy_budget.relative_imbalance", "-",
+     "|supplied - spent| / (supplied + spent)"}, RD(mech_imbalance)},
+    {{"energy_budget_W_per_m.imbalance_bound_from_tolerance", "energy_budget.imbalance_bound_from_tolerance", "-",
+     "imbalance bound implied by the tolerance"}, RD(mech_imbalance_bound)},
+    {{"energy_budget_W_per_m.granular_source", "energy_budget.granular_source", "W/m",
+     "the gas-turbulence source of granular energy (as energy_balance.gas_source)"}, RD(energy_source)},
+    {{"energy_budget_W_per_m.gas_available", "energy_budget.gas_available", "W/m",
+     "what the gas can give the particles' fluctuations: the k equation's particle sink (k-l), else drag work + gas-stress work"},
+     RD(gas_available)},
+    {{"energy_budget_W_per_m.source_over_available", "source_over_available", "-",
+     "granular source / gas available (> 1: the model set creates energy)"}, RD(source_over_available)},
+    {{"dpdz_split_Pa_per_m.weight", "dpdz_weight", "Pa/m", "-dP/dz: suspension weight, rho_s g mean(eps)"}, RD(dpdz_weight)},
+    {{"dpdz_split_Pa_per_m.solids_wall_friction", "dpdz_solids_wall", "Pa/m", "-dP/dz: solids wall friction, perimeter x shear / area"},
+     RD(dpdz_solids_wall)},
+    {{"dpdz_split_Pa_per_m.gas_wall_friction", "dpdz_gas_wall", "Pa/m", "-dP/dz: gas wall friction, perimeter x shear / area"},
+     RD(dpdz_gas_wall)},
+    {{"validity.flags", "validity_flags", "-", "bits of the validity checks that failed (0: none; ktc_riser_check)"},
+     RI(validity)},
+    {{"validity.terminal_velocity_m_per_s", "terminal_velocity", "m/s", "single-particle terminal velocity"},
+     RD(terminal_velocity)},
+    {{"validity.max_eps_over_packing", "max_eps_over_packing", "-", "largest solids fraction over eps_max"},
+     RD(max_eps_over_packing)},
+    {{"validity.mean_free_path_over_R", "mean_free_path_over_R", "-", "mean free path at the mean solids fraction over R"},
+     RD(mfp_over_R)},
     {{"operating.Vs", "Vs", "m/s", "superficial gas velocity"}, CD(Vs)},
     {{"operating.Gs", "Gs", "kg/m2/s", "solids mass flux"}, CD(Gs)},
 };
@@ -968,4 +1010,19 @@ int ktc_riser_summary_all(const ktc_riser *s, double *out, size_t n)
     for (int i = 0; i < NSUMS; ++i)
         out[i] = sum_value(s, i);
     return KTC_RISER_OK;
+}
+
+/* ------------------------------------------------------------- validity */
+
+int ktc_riser_check_count(void) { return RISER_VALID_NCHECKS; }
+
+const char *ktc_riser_check(const ktc_riser *s, int k, char *buf, size_t len)
+{
+    if (buf && len)
+        buf[0] = 0;
+    if (!s || k < 0 || k >= RISER_VALID_NCHECKS)
+        return NULL;
+    if (!s->have_result)
+        return riser_validity_check(k, &s->kc->c, &s->res, NULL, 0);
+    return riser_validity_check(k, &s->kc->c, &s->res, buf, len);
 }

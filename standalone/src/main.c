@@ -83,6 +83,17 @@ static void json_str(FILE *f, const char *s)
     fputc('"', f);
 }
 
+/* a JSON number, or null where the value is not finite (a failed solve's
+ * budget, an infinite ratio): JSON has no NaN or Infinity */
+static const char *jnum(char *buf, size_t n, double v)
+{
+    if (isfinite(v))
+        snprintf(buf, n, "%.6g", v);
+    else
+        snprintf(buf, n, "null");
+    return buf;
+}
+
 static int write_summary(FILE *f, void *v)
 {
     const out_ctx *o = v;
@@ -91,6 +102,8 @@ static int write_summary(FILE *f, void *v)
     char w_eddy[32], w_red[32], w_pre[32], w_wall[32], w_fp[32], w_src[32];
     fprintf(f, "{\n  \"converged\": %s,\n  \"message\": ", r->converged ? "true" : "false");
     json_str(f, r->message);
+    fprintf(f, ",\n  \"reason\": ");
+    json_str(f, ktc_riser_reason(o->s));
     fprintf(f, ",\n  \"strategy\": ");
     json_str(f, r->strategy);
     fprintf(f,
@@ -120,6 +133,39 @@ static int write_summary(FILE *f, void *v)
             "\"flux_in\": %.6g, \"relative_imbalance\": %.3e, \"imbalance_bound_from_tolerance\": %.3e},\n",
             r->k_production, r->k_dissipation, r->k_particle_sink, r->k_wall_flux, r->k_imbalance,
             r->k_imbalance_bound);
+    /* the budget and validity numbers as JSON (null where not finite) */
+    const double jv[] = {r->mech_pressure_work, r->mech_lifting, r->mech_drag_work, r->mech_gas_stress_work,
+                         r->mech_solids_shear, r->mech_solids_wall_work, r->mech_imbalance,
+                         r->mech_imbalance_bound, r->energy_source, r->gas_available,
+                         r->source_over_available, r->dpdz_weight, r->dpdz_solids_wall, r->dpdz_gas_wall,
+                         r->terminal_velocity, r->max_eps_over_packing, r->mfp_over_R};
+    char jb[sizeof jv / sizeof jv[0]][32];
+    for (size_t k = 0; k < sizeof jv / sizeof jv[0]; ++k)
+        jnum(jb[k], sizeof jb[k], jv[k]);
+    fprintf(f,
+            "  \"energy_budget_W_per_m\": {\"pressure_work\": %s, \"lifting\": %s, \"drag_work\": %s, "
+            "\"gas_stress_work\": %s, \"solids_shear\": %s, \"solids_wall_work\": %s, "
+            "\"relative_imbalance\": %s, \"imbalance_bound_from_tolerance\": %s, \"granular_source\": %s, "
+            "\"gas_available\": %s, \"source_over_available\": %s},\n"
+            "  \"dpdz_split_Pa_per_m\": {\"weight\": %s, \"solids_wall_friction\": %s, \"gas_wall_friction\": %s},\n",
+            jb[0], jb[1], jb[2], jb[3], jb[4],
+            jb[5], jb[6], jb[7], jb[8], jb[9],
+            jb[10], jb[11], jb[12], jb[13]);
+    fprintf(f,
+            "  \"validity\": {\"flags\": %u, \"terminal_velocity_m_per_s\": %s, \"max_eps_over_packing\": %s, "
+            "\"mean_free_path_over_R\": %s, \"warnings\": [",
+            r->validity, jb[14], jb[15], jb[16]);
+    for (int k = 0, first = 1; k < ktc_riser_check_count(); ++k) {
+        char msg[600];
+        const char *name = ktc_riser_check(o->s, k, msg, sizeof msg);
+        if (!msg[0])
+            continue;
+        fprintf(f, "%s{\"check\": \"%s\", \"message\": ", first ? "" : ", ", name);
+        json_str(f, msg);
+        fputc('}', f);
+        first = 0;
+    }
+    fprintf(f, "]},\n");
     fprintf(f,
             "  \"operating\": {\"Vs\": %.10g, \"Gs\": %.10g},\n"
             "  \"model\": {\"geometry\": \"%s\", \"gas_wall\": \"%s\", \"gasSource\": %d, \"psi\": %d, "
@@ -212,7 +258,14 @@ static int run_single(const char *dir, const ktc_riser_case *kc, int recommend, 
     const riser_result r = *ktc_riser_internal_result(s);
     out_ctx o = {c, &r, s, ktc_riser_ncells(s)};
     if (st || !r.converged) {
-        fprintf(stderr, "riser1d: %s\n", ktc_riser_message(s));
+        /* one line in engineering terms first; what the solver tried only in
+         * the verbose output (and always in summary.json's message) */
+        const char *why = ktc_riser_reason(s);
+        fprintf(stderr, "riser1d: %s\n", why[0] ? why : ktc_riser_message(s));
+        if (why[0] && c->verbose)
+            fprintf(stderr, "riser1d: what was tried: %s\n", ktc_riser_message(s));
+        else if (why[0])
+            fprintf(stderr, "riser1d: what was tried: summary.json's \"message\" (or solver.verbose=on)\n");
         /* a summary that says converged: false, no profiles */
         if (write_atomic(dir, "summary.json", "tmp", write_summary, &o, err, sizeof err))
             fprintf(stderr, "riser1d: %s\n", err);
@@ -226,6 +279,7 @@ static int run_single(const char *dir, const ktc_riser_case *kc, int recommend, 
         ktc_riser_free(s);
         return 4;
     }
+    char w[5][32];
     printf("riser1d: converged (%s) in %d Newton iterations, %.2f ms on %d cells\n", r.strategy,
            r.newton_iterations, 1e3 * r.wall_time_s, c->cells);
     printf("  Vs = %g m/s, Gs = %g kg/m2/s, e = %g\n", c->Vs, c->Gs, c->e);
@@ -233,11 +287,24 @@ static int run_single(const char *dir, const ktc_riser_case *kc, int recommend, 
     printf("  flux errors: solids %.1e, gas %.1e; max scaled residual %.1e\n", r.flux_error_solids,
            r.flux_error_gas, r.max_scaled_residual);
     printf("  results: %s/profiles.csv, %s/summary.json\n", dir, dir);
-    if (c->gas_wall == GASWALL_FUNCTION && r.first_cell_yplus < 11.1)
-        fprintf(stderr,
-                "riser1d: warning: wall.gas wallFunction with the first cell at y+ = %.3g (below 11.1, where the "
-                "log law starts): use fewer cells or less grid.clustering, or wall.gas resolved\n",
-                r.first_cell_yplus);
+    printf("  case: R = %g m, d = %g um, rho_s = %g kg/m3; model.preset %s (%s wall, %s gas eddy viscosity, "
+           "psi %s, freePath %s, sourceForm %s)\n",
+           c->R, 1e6 * c->d, c->rho_s, case_word(c, "model.preset", w[0], sizeof w[0]),
+           case_word(c, "wall.model", w[1], sizeof w[1]), case_word(c, "model.eddyViscosity", w[2], sizeof w[2]),
+           c->psi ? "on" : "off", case_word(c, "model.freePath", w[3], sizeof w[3]),
+           case_word(c, "model.sourceForm", w[4], sizeof w[4]));
+    printf("  -dP/dz split: weight %.1f, solids wall friction %.1f, gas wall friction %.1f Pa/m\n", r.dpdz_weight,
+           r.dpdz_solids_wall, r.dpdz_gas_wall);
+    printf("  energy budget: pressure work %.3g W/m = lifting %.3g + drag %.3g + gas stress %.3g + solids shear "
+           "%.3g + solids wall %.3g; granular source %.3g of %.3g available (ratio %.2f)\n",
+           r.mech_pressure_work, r.mech_lifting, r.mech_drag_work, r.mech_gas_stress_work, r.mech_solids_shear,
+           r.mech_solids_wall_work, r.energy_source, r.gas_available, r.source_over_available);
+    for (int k = 0; k < ktc_riser_check_count(); ++k) {
+        char msg[600];
+        ktc_riser_check(s, k, msg, sizeof msg);
+        if (msg[0])
+            fprintf(stderr, "riser1d: warning: %s\n", msg);
+    }
     if (recommend) {
         /* Each reduced model drops terms whose share the diagnostics measure; that
          * share is a first-order estimate of the relative change it causes. The

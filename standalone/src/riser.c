@@ -226,6 +226,47 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
     return 1;
 }
 
+/* A failed solve in one line of engineering terms, from the diagnosis of
+ * the continuation (the details, in the solver's terms, go to the message) */
+static void failure_reason(const riser_solver *s, const riser_case *c, int timed_out, char *buf, size_t n)
+{
+    const char *geo = c->geometry == GEOM_PIPE ? "pipe" : "channel";
+    switch (s->diag_kind) {
+    case DIAG_PACKING: {
+        const double rr = s->diag_r_over_R;
+        snprintf(buf, n,
+                 "no fully developed flow at G_s = %g kg/m2/s, V_s = %g m/s in this %s: the solids pack %s on "
+                 "the way there, and the model (no frictional stresses) has no packed solution",
+                 c->Gs, c->Vs, geo, rr > 0.9 ? "at the wall" : rr < 0.1 ? "on the axis" : "inside the flow");
+        break;
+    }
+    case DIAG_FOLD:
+        snprintf(buf, n,
+                 "no fully developed flow at V_s = %g m/s, G_s = %g kg/m2/s: the solution branch folds back "
+                 "before this point (choking)",
+                 c->Vs, c->Gs);
+        break;
+    case DIAG_NO_T:
+        snprintf(buf, n,
+                 "no fully developed flow at V_s = %g m/s, G_s = %g kg/m2/s without the gas-turbulence source: "
+                 "shear and the wall alone do not sustain the particles' fluctuations (T -> 0)",
+                 c->Vs, c->Gs);
+        break;
+    default:
+        if (timed_out)
+            snprintf(buf, n,
+                     "no solution within solver.timeLimit = %g s at V_s = %g m/s, G_s = %g kg/m2/s on %d cells: "
+                     "give it more time or fewer cells",
+                     c->time_limit, c->Vs, c->Gs, c->cells);
+        else
+            snprintf(buf, n,
+                     "the solver did not converge at V_s = %g m/s, G_s = %g kg/m2/s: a numerical failure, no "
+                     "physical limit (packing, choking) was found",
+                     c->Vs, c->Gs);
+        break;
+    }
+}
+
 int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
 {
     const double t0 = rs_now_s();
@@ -380,6 +421,7 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
                                         : cont[0] ? "numerical failure: no physical limit found (no fold on the path "
                                                     "from the anchor case, T stays positive)"
                                                   : "numerical failure";
+        failure_reason(s, c, rs_now_s() >= t_end, res->reason, sizeof res->reason);
         snprintf(res->message, sizeof res->message, "%.560s; tried: %.250s%s%.300s%s", lead, first_fail,
                  first_fail[0] && strcmp(first_fail, s->fail) ? "; then " : "",
                  strcmp(first_fail, s->fail) ? s->fail : "", diag);
@@ -391,6 +433,10 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
     for (int i = 0; i < s->N; ++i)
         if (!(s->eps[i] > 0 && s->eps[i] < c->eps_max && s->T[i] > 0))
             res->converged = 0;
+    res->validity = 0;
+    res->reason[0] = 0;
+    if (res->converged)
+        riser_validity(c, &s->prof, s->N, res);
     snprintf(res->message, sizeof res->message, "%s",
              res->converged ? "converged" : "converged residual but an invariant failed");
     s->have_state = 1;

@@ -19,7 +19,8 @@ typedef struct riser_profiles {
 
 typedef struct riser_result {
     int converged;
-    char message[1200];    /* why it stopped */
+    char message[1200];    /* why it stopped, with what the solver tried */
+    char reason[400];      /* a failure in one line of engineering terms ("" when converged) */
     char strategy[128];    /* newton | damped newton | pseudo-transient | continuation in e */
     int newton_iterations;
     int jacobians;
@@ -53,7 +54,51 @@ typedef struct riser_result {
      * where k is transported, and the relative imbalance with its bound */
     double k_production, k_dissipation, k_particle_sink, k_wall_flux, k_imbalance, k_imbalance_bound;
     double first_cell_yplus; /* y+ of the first cell centre, u_tau delta / nu */
+    /* two-phase mechanical energy budget per unit length (W/m, as the
+     * granular terms): the pressure work supplied, and where it goes: lifting
+     * the solids, drag work, gas-stress work, solids shear, solids wall work.
+     * Each is the discrete sum the residual implies (the momentum rows times
+     * U and V), so the budget closes to the solver tolerance: mech_imbalance
+     * = |supplied - spent| / (supplied + spent), mech_imbalance_bound the
+     * relative imbalance the tolerance allows */
+    double mech_pressure_work, mech_lifting, mech_drag_work, mech_gas_stress_work, mech_solids_shear,
+        mech_solids_wall_work, mech_imbalance, mech_imbalance_bound;
+    /* what the gas can pass to the particles' fluctuations (W/m): with the
+     * transported k (k-l) the particle sink of the k equation, else the drag
+     * work plus the gas-stress work; source_over_available = energy_source /
+     * gas_available (> 1: the gas source creates energy) */
+    double gas_available, source_over_available;
+    /* -dP/dz split (Pa/m): suspension weight, solids wall friction, gas wall
+     * friction (they add up to dpdz: the axial momentum of the mixture) */
+    double dpdz_weight, dpdz_solids_wall, dpdz_gas_wall;
+    /* validity of the converged state (validity.c): RISER_VALID_* bits of the
+     * checks that failed, and the numbers they compare */
+    unsigned validity;
+    double terminal_velocity;    /* single-particle, m/s (ktc_terminal_velocity) */
+    double max_eps_over_packing; /* max eps / eps_max */
+    double r_max_eps;            /* r/R where eps is largest */
+    double mfp_over_R;           /* mean free path at the mean solids fraction over R */
 } riser_result;
+
+/* validity checks of a converged state (bits of riser_result.validity) */
+enum {
+    RISER_VALID_TERMINAL = 1u << 0,  /* V_s below the single-particle terminal velocity */
+    RISER_VALID_PACKING = 1u << 1,   /* eps above RISER_FRICTION_ONSET of packing */
+    RISER_VALID_FREE_PATH = 1u << 2, /* mean free path beyond R */
+    RISER_VALID_LOG_LAYER = 1u << 3, /* gas wall function with the first cell below y+ 30 */
+    RISER_VALID_ENERGY = 1u << 4,    /* granular source above what the gas supplies */
+    RISER_VALID_RANGE = 1u << 5,     /* R, d, rho_s or loading outside the validated range */
+    RISER_VALID_NCHECKS = 6
+};
+
+/* Fill res's validity fields from the case and the converged result (the
+ * energy budget and mean_eps must be set); returns res->validity. */
+unsigned riser_validity(const riser_case *c, const riser_profiles *p, int ncells, riser_result *res);
+
+/* Check k (0 <= k < RISER_VALID_NCHECKS): its name ("terminalVelocity", ...)
+ * and, when it failed (bit set in res->validity), a one-line message in
+ * engineering terms into buf; returns the name, or NULL for k out of range. */
+const char *riser_validity_check(int k, const riser_case *c, const riser_result *res, char *buf, size_t n);
 
 typedef struct riser_solver riser_solver;
 

@@ -96,6 +96,7 @@ struct riser_solver {
     /* diagnosis of the last failed continuation: kind (DIAG_*) and text */
     int diag_kind;
     char diag[600];
+    double diag_r_over_R; /* DIAG_PACKING: where the solids packed */
     riser_profiles prof;
     char fail[1024];
 };

@@ -483,6 +483,7 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
                      "layer needs frictional stresses, which the model does not have",
                      pk.r_over_R, pk.eps_ratio, c_last, pk.T, pk.T_max);
             s->diag_kind = DIAG_PACKING;
+            s->diag_r_over_R = pk.r_over_R;
         }
     }
     if (rc)
@@ -639,6 +640,7 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
                      "frictional stresses, which the model does not have (no fold on the path)",
                      pk.r_over_R, pk.eps_ratio, lam, at, pk.T, pk.T_max);
             s->diag_kind = DIAG_PACKING;
+            s->diag_r_over_R = pk.r_over_R;
         }
     }
     free(xs);

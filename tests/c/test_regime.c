@@ -278,6 +278,44 @@ static void pl_options(void)
     check_true("pl_options_bad_T_ibad", ib == 1);
 }
 
+/* the Schiller-Naumann force balance of a single sphere, written out here
+ * independently of the library: (rho_s - rho_g) g d^2 / (18 mu) = v (1 +
+ * 0.15 Re^0.687) (Re < 1000), Re = rho_g v d / mu; relative residual */
+static double sn_balance(double rho_g, double mu, double d, double rho_s, double g, double v)
+{
+    const double Re = rho_g * v * d / mu;
+    const double lhs = (rho_s - rho_g) * g * d * d / (18.0 * mu);
+    const double rhs = Re < 1000 ? v * (1.0 + 0.15 * pow(Re, 0.687)) : v * 0.44 * Re / 24.0;
+    return fabs(lhs - rhs) / lhs;
+}
+
+static void validity(void)
+{
+    double vt = -1;
+    /* the paper's glass beads, 129 um: about 0.8 m/s (model notes) */
+    check_status("terminal_velocity_status", ktc_terminal_velocity(1.2, 1.8e-5, 129e-6, 2540, 9.81, &vt), KTC_OK);
+    check_true("terminal_velocity_paper_beads_near_0.8", vt > 0.7 && vt < 0.9);
+    check_true("terminal_velocity_force_balance_129um", sn_balance(1.2, 1.8e-5, 129e-6, 2540, 9.81, vt) < 1e-10);
+    ktc_terminal_velocity(1.2, 1.8e-5, 300e-6, 2500, 9.81, &vt);
+    check_true("terminal_velocity_force_balance_300um", sn_balance(1.2, 1.8e-5, 300e-6, 2500, 9.81, vt) < 1e-10);
+    /* Stokes limit, 10 um: v = (rho_s - rho_g) g d^2 / (18 mu) within 0.5 % */
+    ktc_terminal_velocity(1.2, 1.8e-5, 10e-6, 2540, 9.81, &vt);
+    check_rel("terminal_velocity_stokes_limit", vt, 2538.8 * 9.81 * 1e-10 / (18 * 1.8e-5), 5e-3);
+    /* Newton regime, 5 mm: v = sqrt((4/3) g d (rho_s - rho_g) / (0.44 rho_g)) */
+    ktc_terminal_velocity(1.2, 1.8e-5, 5e-3, 2540, 9.81, &vt);
+    check_rel("terminal_velocity_newton_regime", vt, sqrt(4.0 / 3.0 * 9.81 * 5e-3 * 2538.8 / (0.44 * 1.2)), 1e-10);
+    check_status("terminal_velocity_no_gravity", ktc_terminal_velocity(1.2, 1.8e-5, 1e-4, 2540, 0.0, &vt), KTC_OK);
+    check_rel("terminal_velocity_no_gravity_zero", vt, 0.0, 0);
+    check_status("terminal_velocity_light_particle", ktc_terminal_velocity(1.2, 1.8e-5, 1e-4, 1.0, 9.81, &vt), KTC_EDENS);
+    check_status("terminal_velocity_bad_d", ktc_terminal_velocity(1.2, 1.8e-5, 0.0, 2540, 9.81, &vt), KTC_EDIAM);
+    check_status("terminal_velocity_nan", ktc_terminal_velocity(NAN, 1.8e-5, 1e-4, 2540, 9.81, &vt), KTC_ENAN);
+    double l = -1;
+    check_status("mean_free_path_status", ktc_mean_free_path(0.01, 129e-6, &l), KTC_OK);
+    check_rel("mean_free_path_value", l, 129e-6 / (6 * sqrt(2.0) * 0.01), 1e-15);
+    check_status("mean_free_path_zero_eps", ktc_mean_free_path(0.0, 129e-6, &l), KTC_ESINGULAR);
+    check_status("mean_free_path_bad_eps", ktc_mean_free_path(1.0, 129e-6, &l), KTC_EEPS);
+}
+
 int main(void)
 {
     ktc_test_suite = "regime";
@@ -287,6 +325,7 @@ int main(void)
     shares();
     arrays();
     pl_options();
+    validity();
     /* reaching this line means no trap fired */
     check_true("no_floating_point_exception", 1);
     return ktc_test_done();

@@ -156,6 +156,32 @@ int ktc_energy_shares(const ktc_energy_terms *t, ktc_energy_terms *share,
 int ktc_energy_shares_array(size_t n, const ktc_energy_terms *t, ktc_energy_terms *share,
                             ktc_energy_terms *gain_share, size_t *ibad);
 
+/**
+ * Single-particle terminal velocity v_t (m/s) of a sphere falling in still
+ * gas under the Wen & Yu (1966) drag at eps -> 0 (there it is the
+ * Schiller-Naumann C_D = 24/Re (1 + 0.15 Re^0.687), Re < 1000, 0.44 above):
+ * the root of (rho_s - rho_g) g = (beta/eps)(v_t) v_t, with beta/eps from
+ * ktc_drag_wenyu (the same drag the 1D solver uses), found by bisection to a
+ * relative 1e-12 (the drag force is increasing in v_t, so the root is unique).
+ * Used for the validity check "V_s below the terminal velocity": below it a
+ * dilute suspension cannot be carried up (Kunii & Levenspiel 1991, ch. 3).
+ * Domain: rho_g > 0, mu > 0, d > 0, rho_s > rho_g (KTC_EDENS), g >= 0
+ * (KTC_EPARAM); g = 0 gives 0.
+ */
+int ktc_terminal_velocity(double rho_g, double mu, double d, double rho_s, double g, double *vt);
+
+/**
+ * Mean free path of the particles (m), lambda_mfp = d / (6 sqrt(2) eps), the
+ * dilute hard-sphere form that Hrenya & Sinclair (1997, AIChE J 43, eq. 19)
+ * compare with the pipe scale (the same lambda_mfp as ktc_pl_transport's
+ * free-path bound, transport.h). Where lambda_mfp exceeds the pipe radius
+ * the particles cross the pipe between collisions: a continuum kinetic
+ * theory is outside its range there.
+ * Domain: d > 0 (KTC_EDIAM), 0 <= eps < 1 (KTC_EEPS); eps = 0: KTC_ESINGULAR
+ * (infinite path).
+ */
+int ktc_mean_free_path(double eps, double d, double *lambda);
+
 #ifdef __cplusplus
 }
 #endif

@@ -239,6 +239,13 @@ KTC_RISER_API int ktc_riser_arclength(ktc_riser *s, const char *key, double p_en
  * "converged", or why an arclength run stopped. Valid until the next call. */
 KTC_RISER_API const char *ktc_riser_message(const ktc_riser *s);
 
+/** After a failed solve: why, in one line of engineering terms (what
+ * physical limit was met, at which V_s and G_s: "the gas cannot carry G_s =
+ * 5000 kg/m2/s at V_s = 0.5 m/s in this pipe: the solids pack at the
+ * wall ..."); ktc_riser_message() has the same failure with what the solver
+ * tried. "" when the last solve converged or failed before solving. */
+KTC_RISER_API const char *ktc_riser_reason(const ktc_riser *s);
+
 /** Globalisation used by the last solve ("newton+damping+homotopy", ...). */
 KTC_RISER_API const char *ktc_riser_strategy(const ktc_riser *s);
 
@@ -306,6 +313,21 @@ KTC_RISER_API int ktc_riser_summary_by_name(const ktc_riser *s, const char *name
 /** Every summary value into out (n >= ktc_riser_summary_count()), in index
  * order. KTC_RISER_OK, KTC_RISER_ESIZE or KTC_RISER_ENORESULT. */
 KTC_RISER_API int ktc_riser_summary_all(const ktc_riser *s, double *out, size_t n);
+
+/* --------------------------------------------------------------- validity */
+
+/** Number of validity checks of a converged solve. */
+KTC_RISER_API int ktc_riser_check_count(void);
+
+/** Validity check k (0 <= k < ktc_riser_check_count()) of the last solve:
+ * returns its name ("terminalVelocity", "packing", "freePath", "logLayer",
+ * "energy", "validatedRange"), or NULL for k out of range. When the check
+ * failed, buf (len bytes) receives a one-line warning in engineering terms
+ * (what is outside the model's range, with the numbers); else "". A failed
+ * check does not make the solve fail: the result is the model's, outside its
+ * validity. The summary's "validity.flags" holds the failed checks as bits
+ * (1 << k). */
+KTC_RISER_API const char *ktc_riser_check(const ktc_riser *s, int k, char *buf, size_t len);
 
 #ifdef __cplusplus
 }
