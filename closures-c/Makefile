@@ -23,6 +23,10 @@ GSL_LIBS   := $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas
 SRCS := $(wildcard src/*.c)
 OBJS := $(patsubst src/%.c,$(BUILD)/obj/ktc/%.o,$(SRCS))
 HDRS := $(wildcard include/ktc/*.h)
+# the installed copies: one rule each, written only when the content changes,
+# so a rebuild leaves their timestamps (and everything compiled against them:
+# the OpenFOAM shim under wmake) alone
+HDRS_OUT := $(patsubst include/ktc/%,$(BUILD)/include/ktc/%,$(HDRS))
 
 LIBA := $(BUILD)/lib/libktc.a
 LIBSO := $(BUILD)/lib/libktc.so
@@ -30,7 +34,7 @@ PC   := $(BUILD)/lib/pkgconfig/ktc.pc
 
 all: $(LIBA) $(LIBSO) $(PC) headers $(BUILD)/bin/ktc_demo
 
-$(BUILD)/bin/ktc_demo: examples/ktc_demo.c $(LIBA) headers
+$(BUILD)/bin/ktc_demo: examples/ktc_demo.c $(LIBA) $(HDRS_OUT)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_BASE) -I$(BUILD)/include $< -o $@ $(LIBA) $(GSL_LIBS) -lm
 
@@ -46,13 +50,17 @@ $(LIBSO): $(OBJS)
 	@mkdir -p $(dir $@)
 	$(CC) -shared -Wl,-soname,libktc.so $(if $(filter 1,$(SAN)),-fsanitize=address$(,)undefined) -o $@ $(OBJS) $(GSL_LIBS) -lm
 
-headers: $(HDRS)
-	@mkdir -p $(BUILD)/include/ktc
-	cp -f $(HDRS) $(BUILD)/include/ktc/
+headers: $(HDRS_OUT)
+
+# copy-if-different: a header touched but unchanged (a checkout, an editor)
+# keeps its installed timestamp
+$(BUILD)/include/ktc/%.h: include/ktc/%.h
+	@mkdir -p $(dir $@)
+	@cmp -s $< $@ || { cp -f $< $@.tmp && mv -f $@.tmp $@ && echo "installed $@"; }
 
 $(PC): Makefile
 	@mkdir -p $(dir $@)
-	printf '%s\n' \
+	@printf '%s\n' \
 	  'prefix=$(BUILD)' \
 	  'libdir=$${prefix}/lib' \
 	  'includedir=$${prefix}/include' \
@@ -63,7 +71,8 @@ $(PC): Makefile
 	  'Requires.private: gsl' \
 	  'Cflags: -I$${includedir}' \
 	  'Libs: -L$${libdir} -lktc' \
-	  'Libs.private: -lm' > $@
+	  'Libs.private: -lm' > $@.tmp
+	@cmp -s $@.tmp $@ && rm -f $@.tmp || { mv -f $@.tmp $@ && echo "wrote $@"; }
 
 clean:
 	rm -rf $(BUILD)/obj/ktc $(LIBA) $(LIBSO) $(PC) $(BUILD)/include/ktc
