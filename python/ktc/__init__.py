@@ -40,7 +40,7 @@ try:
 except ImportError:  # numpy is expected; the module still works without it
     _np = None
 
-__all__ = ["Case", "Solver", "Result", "Branch", "solve", "keys", "KtcError", "CaseError", "SolveError",
+__all__ = ["Case", "Solver", "Result", "Branch", "solve", "keys", "KtcError", "CaseError", "SolveError", "ValidityWarning",
            "library_path", "MODEL_KEYS"]
 
 # ------------------------------------------------------------------ library
@@ -101,6 +101,10 @@ def _load():
         "ktc_riser_reset": (None, [c_void_p]),
         "ktc_riser_arclength": (c_int, [c_void_p, c_char_p, c_double, c_int, c_void_p, c_void_p]),
         "ktc_riser_message": (c_char_p, [c_void_p]),
+        "ktc_riser_reason": (c_char_p, [c_void_p]),
+        "ktc_riser_check_count": (c_int, []),
+        "ktc_riser_check": (c_char_p, [c_void_p, c_int, c_char_p, c_size_t]),
+        "ktc_riser_key_default": (c_int, [c_int, c_char_p, P(c_char_p), P(c_int)]),
         "ktc_riser_strategy": (c_char_p, [c_void_p]),
         "ktc_riser_ncells": (c_int, [c_void_p]),
         "ktc_riser_profile_count": (c_int, []),
@@ -153,8 +157,13 @@ def _read_keys():
         rng = ctypes.create_string_buffer(256)
         _lib.ktc_riser_key_info(i, ctypes.byref(name), ctypes.byref(typ), ctypes.byref(dflt), rng, 256,
                                 ctypes.byref(hlp))
-        out.append({"name": _s(name.value), "type": _s(typ.value), "default": _s(dflt.value),
-                    "range": _s(rng.value), "help": _s(hlp.value)})
+        row = {"name": _s(name.value), "type": _s(typ.value), "default": _s(dflt.value),
+               "range": _s(rng.value), "help": _s(hlp.value)}
+        # keys whose default model.preset sets: the default under each preset
+        aw, flag = ctypes.c_char_p(), ctypes.c_int()
+        if _lib.ktc_riser_key_default(i, b"asWritten", ctypes.byref(aw), ctypes.byref(flag)) == 0 and flag.value:
+            row["preset_defaults"] = {"recommended": row["default"], "asWritten": _s(aw.value)}
+        out.append(row)
     return out
 
 
@@ -170,7 +179,10 @@ __version__ = _s(_lib.ktc_riser_version())
 def keys():
     """Every case key: a list of dicts with name (dotted), type (number, int,
     bool, word), default (text; None for the required operating.Vs and
-    operating.Gs), range (allowed range or words) and help (meaning, unit)."""
+    operating.Gs), range (allowed range or words) and help (meaning, unit).
+    default is the value a solve uses under the default preset (model.preset
+    recommended); a key whose default the preset sets also has
+    preset_defaults ({"recommended": ..., "asWritten": ...})."""
     return [dict(k) for k in _KEYS]
 
 
@@ -294,12 +306,25 @@ class CaseError(KtcError, ValueError):
 
 
 class SolveError(KtcError, RuntimeError):
-    """No converged solution. .result is the Result of the failed solve
-    (summary only: converged 0, iterations, time)."""
+    """No converged solution. .reason: why, in one line of engineering terms
+    (the physical limit met, at which V_s and G_s); .details: what the
+    solver tried (the library's message); str(e) gives both. .result is the
+    Result of the failed solve (summary only: converged 0, iterations,
+    time)."""
 
-    def __init__(self, message, result=None, status="KTC_RISER_ENOCONV"):
-        super().__init__(message, status)
+    def __init__(self, message, result=None, status="KTC_RISER_ENOCONV", reason=""):
+        super().__init__(reason + "\n  what was tried: " + message if reason else message, status)
+        self.reason = reason or message
+        self.details = message
         self.result = result
+
+
+class ValidityWarning(UserWarning):
+    """A converged result outside the model's validity (V_s below the
+    terminal velocity, solids near packing, mean free path beyond R, the gas
+    wall function outside the log layer, a gas source above what the gas
+    supplies, a case outside the validated range). The message is riser1d's
+    warning; Result.warnings lists them all."""
 
 
 def _status(st):
@@ -507,8 +532,14 @@ class Result:
     False, "wall.specularity": 0.3, ...}: str for words, bool for switches,
     float for numbers); also summary["model"]."""
 
-    def __init__(self, summary, profiles, message, strategy, value=None, index=None, model=None):
+    def __init__(self, summary, profiles, message, strategy, value=None, index=None, model=None, warnings=None,
+                 reason=""):
         self.model = dict(model or {})
+        #: validity warnings of a converged result: a list of {"check", "message"} (see ValidityWarning)
+        self.warnings = list(warnings or [])
+        summary["warnings"] = self.warnings
+        #: a failed solve's one-line reason in engineering terms ("" when converged)
+        self.reason = reason
         summary["model"] = self.model
         self.summary = summary
         self.profiles = profiles
@@ -704,7 +735,16 @@ class Solver:
                     if _lib.ktc_riser_profile(self._h, i, ptr, nc) == 0:
                         prof[full] = _finish(a)
         return Result(summary, prof, _s(_lib.ktc_riser_message(self._h)), _s(_lib.ktc_riser_strategy(self._h)),
-                      value, index, self.model())
+                      value, index, self.model(), self._warnings(), _s(_lib.ktc_riser_reason(self._h)))
+
+    def _warnings(self):
+        out = []
+        buf = ctypes.create_string_buffer(1024)
+        for k in range(_lib.ktc_riser_check_count()):
+            name = _lib.ktc_riser_check(self._h, k, buf, len(buf))
+            if buf.value:
+                out.append({"check": _s(name), "message": _s(buf.value)})
+        return out
 
     def solve(self, **kw):
         """Solve (after setting the keyword keys, if any); returns a Result.
@@ -715,7 +755,10 @@ class Solver:
         st = _lib.ktc_riser_solve(self._h)
         res = self._result()
         if st:
-            raise SolveError(res.message, result=res, status=_status(st))
+            raise SolveError(res.message, result=res, status=_status(st), reason=res.reason)
+        import warnings
+        for w in res.warnings:
+            warnings.warn(w["message"], ValidityWarning, stacklevel=2)
         return res
 
     def continue_to(self, name, value):
@@ -747,7 +790,7 @@ class Solver:
             elif progress:
                 progress(i, len(values), v, r)
             if st and raise_on_failure:
-                raise SolveError(r.message, result=r, status=_status(st))
+                raise SolveError(r.message, result=r, status=_status(st), reason=r.reason)
             yield r
 
     def arclength(self, name, end, max_points=200):
@@ -767,6 +810,9 @@ class Solver:
         n = _lib.ktc_riser_arclength(self._h, key.encode(), float(end), int(max_points),
                                      ctypes.cast(cfun, ctypes.c_void_p), None)
         msg = _s(_lib.ktc_riser_message(self._h))
+        if msg.startswith("sweep.points = "):
+            # the library names riser1d's key; here the budget is this call's argument
+            msg = "max_points=%d reached" % int(max_points) + msg.split(" points reached", 1)[-1]
         if n < 0:
             if -n == 1:
                 raise CaseError(msg, key=key)

@@ -88,7 +88,7 @@ static void json_str(FILE *f, const char *s)
 static const char *jnum(char *buf, size_t n, double v)
 {
     if (isfinite(v))
-        snprintf(buf, n, "%.6g", v);
+        snprintf(buf, n, "%.10g", v);
     else
         snprintf(buf, n, "null");
     return buf;

@@ -493,5 +493,53 @@ def _model():
     return "%d model choices in 3 cases equal riser1d's summary.json; the block follows set() and sweeps" % n
 
 
+@check("validity_warnings_and_energy_budget")
+def _validity():
+    import warnings as _w
+    with _w.catch_warnings(record=True) as caught:
+        _w.simplefilter("always")
+        r = ktc.solve(R=0.027, Vs=10, Gs=300)
+    checks = [w["check"] for w in r.warnings]
+    # the default set's gas source exceeds what the gas supplies (the energy-consistency issue)
+    assert "energy" in checks, r.warnings
+    assert any(issubclass(c.category, ktc.ValidityWarning) for c in caught), [str(c.message) for c in caught]
+    assert r.source_over_available > 1, r.source_over_available
+    eb = {k.split(".", 1)[1]: v for k, v in r.summary.items() if k.startswith("energy_budget_W_per_m.")}
+    spent = eb["lifting"] + eb["drag_work"] + eb["gas_stress_work"] + eb["solids_shear"] + eb["solids_wall_work"]
+    assert abs(eb["pressure_work"] - spent) <= 1e-9 * eb["pressure_work"], (eb["pressure_work"], spent)
+    split = r.dpdz_weight + r.dpdz_solids_wall + r.dpdz_gas_wall
+    assert abs(split - r.dpdz) <= 1e-9 * r.dpdz, (split, r.dpdz)
+    # below the terminal velocity of 300 um glass: flagged, not a plain success
+    r2 = ktc.solve(R=0.027, Vs=0.5, Gs=1000, d=300e-6)
+    c2 = [w["check"] for w in r2.warnings]
+    assert "terminalVelocity" in c2 and "packing" in c2, r2.warnings
+    return "paper case: %s; 300 um at V_s 0.5: %s" % (", ".join(checks), ", ".join(c2))
+
+
+@check("failed_solve_reason_in_engineering_terms")
+def _reason():
+    try:
+        ktc.solve(R=0.027, Vs=0.5, Gs=5000)
+        raise AssertionError("G_s = 5000 at V_s = 0.5 converged")
+    except ktc.SolveError as e:
+        assert "\n" not in e.reason and len(e.reason) < 300, e.reason
+        assert "pack" in e.reason and "G_s = 5000" in e.reason and "V_s = 0.5" in e.reason, e.reason
+        assert e.details in str(e) and str(e).startswith(e.reason), str(e)
+        return e.reason
+
+
+@check("preset_defaults_listed")
+def _preset_defaults():
+    rows = {k["name"]: k for k in ktc.keys()}
+    pd = {n: k["preset_defaults"] for n, k in rows.items() if "preset_defaults" in k}
+    assert set(pd) == {"wall.model", "model.psi", "model.eddyViscosity", "model.freePath"}, sorted(pd)
+    c = ktc.Case(R=0.027, Vs=10, Gs=300)
+    aw = ktc.Case(R=0.027, Vs=10, Gs=300, preset="asWritten")
+    for n, d in pd.items():
+        assert c.get(n) == d["recommended"] == rows[n]["default"], (n, c.get(n), d)
+        assert aw.get(n) == d["asWritten"], (n, aw.get(n), d)
+    return ", ".join("%s %s/%s" % (n, d["recommended"], d["asWritten"]) for n, d in sorted(pd.items()))
+
+
 shutil.rmtree(WORK, ignore_errors=True)
 sys.exit(1 if failures else 0)
