@@ -793,12 +793,14 @@ class Solver:
                 raise SolveError(r.message, result=r, status=_status(st), reason=r.reason)
             yield r
 
-    def arclength(self, name, end, max_points=200):
+    def arclength(self, name, end, max_points=400):
         """Pseudo-arclength continuation of the branch in G_s or V_s (name
         "Gs"/"operating.Gs" or "Vs"/"operating.Vs") from the case's value
         toward `end` (same unit), up to max_points points; follows the branch
-        around folds (the choking transition in V_s). Returns a Branch; the
-        solver's next solve starts cold."""
+        around folds (turning points), which it can step over where they are
+        narrower than its step. Returns a Branch (its message says why it
+        stopped, e.g. "max_points=200 reached at p = ..."); the solver's next
+        solve starts cold."""
         key = _resolve(name)
         pts = []
 

@@ -281,7 +281,7 @@ def _predicted():
 
 @check("arclength_same_as_riser1d")
 def _arc():
-    # the paper as written: its branch has the two choking folds (the recommended set has none above 0.5 m/s)
+    # the paper as written: its branch has two folds near 2.1 and 2.3 m/s, reached in 151 of the 200 points
     p, d = run_cli("paper_Vs10_Gs300", ["model.preset=asWritten", "sweep.key=operating.Vs", "sweep.from=10",
                                          "sweep.to=0.5", "sweep.points=200", "sweep.method=arclength"], sweep=True)
     assert p.returncode == 0, p.stderr
