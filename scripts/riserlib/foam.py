@@ -99,3 +99,37 @@ def window_mean(rows, col, t0):
     """Mean of column col over the rows with time >= t0; nan if none."""
     vals = [r[col] for r in rows if r[0] >= t0]
     return sum(vals) / len(vals) if vals else float("nan")
+
+
+def twin_grid(nr, wall_grading, R):
+    """The 1D twin's radial grid for a CFD riser mesh: (grid.cells,
+    grid.clustering) that put riser1d's wall cell at the CFD's wall-cell
+    distance. The CFD radial grid is geometric with last/first cell size
+    wall_grading over nr cells (blockMesh's simpleGrading); the 1D grid
+    (faces at R tanh(B xi)/tanh(B)) gets the same number of cells and the
+    clustering B in [0, 8] with the same wall-cell size (bisection; B = 0,
+    uniform, if the CFD's wall cell is not smaller than R/nr). Raises
+    FoamError if nr < 4 or the wall cell is finer than B = 8 gives."""
+    n, g = int(nr), float(wall_grading)
+    if n < 4:
+        raise FoamError("nr = %d < 4 (riser1d's least grid.cells)" % n)
+    # CFD: geometric sizes s0 q^i, q^(n-1) = g, sum R
+    q = g ** (1.0 / (n - 1))
+    s0 = R / n if abs(q - 1.0) < 1e-12 else R * (1.0 - q) / (1.0 - q ** n)
+    target = s0 * q ** (n - 1) / R  # wall-cell size / R
+
+    def wall_size(b):
+        return 1.0 / n if b < 1e-6 else 1.0 - math.tanh(b * (1.0 - 1.0 / n)) / math.tanh(b)
+
+    if target >= wall_size(0.0):
+        return n, 0.0
+    lo, hi = 0.0, 8.0
+    if wall_size(hi) > target:
+        raise FoamError("the CFD wall cell (%.3g R) is finer than riser1d's clustering 8 gives" % target)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if wall_size(mid) > target:
+            lo = mid
+        else:
+            hi = mid
+    return n, 0.5 * (lo + hi)

@@ -39,6 +39,9 @@ r = open(d + "/riserDict").read()
 r = r.replace("    dragFluctuations off;", "    dragFluctuations off;\n    eddyViscosity    kl;\n    klParticleSink   off;")
 open(d + "/riserDict", "w").write(r)
 EOF2
+    # the case files were edited by hand to match the edited riserDict
+    # (scripts/foam-case writes ktcMixingLengthPsi cases only)
+    "$KTC_TOP/scripts/foam-case" --restamp "$1" > /dev/null || return 1
     grep -q "ktcOneEquationKL;" "$1/constant/turbulenceProperties.air" \
     && grep -q "kqRWallFunction" "$1/0.orig/k.air" \
     && grep -q "eddyViscosity    kl;" "$1/riserDict"
