@@ -46,6 +46,86 @@ int ktc_drag_wenyu_array(size_t n, const double *eps, double rho_g, double mu, d
     return KTC_OK;
 }
 
+static int ergun_eval(double eps, double rho_g, double mu, double d, double ur, double *beta,
+                      double *beta_over_eps)
+{
+    const double eg = 1.0 - eps;
+    const double bpe = 150.0 * eps * mu / (eg * d * d) + 1.75 * rho_g * ur / d;
+    KTC_RESULT(bpe);
+    ktc_put(beta, bpe * eps);
+    ktc_put(beta_over_eps, bpe);
+    return KTC_OK;
+}
+
+static int syamlal_obrien_eval(double eps, double rho_g, double mu, double d, double ur, double *beta,
+                               double *beta_over_eps)
+{
+    const double eg = 1.0 - eps;
+    const double Re = rho_g * d * ur / mu;
+    const double A = pow(eg, 4.14), B = eg <= 0.85 ? 0.8 * pow(eg, 1.28) : pow(eg, 2.65);
+    const double a = 0.06 * Re;
+    const double Vr = 0.5 * (A - a + sqrt(a * a + 0.12 * Re * (2.0 * B - A) + A * A));
+    KTC_REQUIRE(Vr > 0.0, KTC_ERANGE);
+    /* C_D Re = (0.63 sqrt(Re) + 4.8 sqrt(V_r))^2: finite at Re = 0 */
+    const double sq = 0.63 * sqrt(Re) + 4.8 * sqrt(Vr);
+    const double cdre = sq * sq;
+    /* beta / eps = (3/4) eps_g rho_g C_D |u_r| / (V_r^2 d) = (3/4) eps_g mu C_D Re / (V_r^2 d^2) */
+    const double bpe = 0.75 * eg * mu * cdre / (Vr * Vr * d * d);
+    KTC_RESULT(bpe);
+    ktc_put(beta, bpe * eps);
+    ktc_put(beta_over_eps, bpe);
+    return KTC_OK;
+}
+
+int ktc_drag(ktc_drag_model m, double eps, double rho_g, double mu, double d, double ur, double *beta,
+             double *beta_over_eps)
+{
+    int st;
+    switch (m) {
+    case KTC_DRAG_WEN_YU:
+        return wenyu_eval(eps, rho_g, mu, d, ur, beta, beta_over_eps);
+    case KTC_DRAG_GIDASPOW:
+        /* Wen & Yu where eps_g >= 0.8 (its domain checks apply to both branches) */
+        if ((st = wenyu_eval(eps, rho_g, mu, d, ur, beta, beta_over_eps)))
+            return st;
+        return 1.0 - eps >= 0.8 ? KTC_OK : ergun_eval(eps, rho_g, mu, d, ur, beta, beta_over_eps);
+    case KTC_DRAG_SYAMLAL_OBRIEN:
+        if ((st = ktc_check_eps01(eps)) || (st = ktc_check_pos(rho_g)) || (st = ktc_check_pos(mu)) ||
+            (st = ktc_check_d(d)))
+            return st;
+        KTC_FINITE(ur);
+        KTC_REQUIRE(ur >= 0.0, KTC_EPARAM);
+        return syamlal_obrien_eval(eps, rho_g, mu, d, ur, beta, beta_over_eps);
+    }
+    return KTC_EMODEL;
+}
+
+int ktc_drag_array(ktc_drag_model m, size_t n, const double *eps, double rho_g, double mu, double d,
+                   const double *ur, double *beta, double *beta_over_eps, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (eps && ur), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        int st = ktc_drag(m, eps[i], rho_g, mu, d, ur[i], beta ? beta + i : NULL,
+                          beta_over_eps ? beta_over_eps + i : NULL);
+        if (st)
+            return ktc_array_fail(st, i, ibad);
+    }
+    return KTC_OK;
+}
+
+const char *ktc_drag_model_name(ktc_drag_model m)
+{
+    switch (m) {
+    case KTC_DRAG_WEN_YU:
+        return "wenYu";
+    case KTC_DRAG_GIDASPOW:
+        return "gidaspow";
+    case KTC_DRAG_SYAMLAL_OBRIEN:
+        return "syamlalOBrien";
+    }
+    return NULL;
+}
+
 int ktc_slip_speed(double dU, double T, int fluctuations, double *ur)
 {
     int st;

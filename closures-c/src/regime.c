@@ -268,7 +268,8 @@ int ktc_energy_shares_array(size_t n, const ktc_energy_terms *t, ktc_energy_term
     return KTC_OK;
 }
 
-int ktc_terminal_velocity(double rho_g, double mu, double d, double rho_s, double g, double *vt)
+int ktc_terminal_velocity(ktc_drag_model m, double rho_g, double mu, double d, double rho_s, double g,
+                          double *vt)
 {
     int st;
     KTC_FINITE(rho_g);
@@ -280,6 +281,7 @@ int ktc_terminal_velocity(double rho_g, double mu, double d, double rho_s, doubl
         return st;
     KTC_REQUIRE(rho_g > 0.0 && rho_s > rho_g, KTC_EDENS);
     KTC_REQUIRE(mu > 0.0 && g >= 0.0, KTC_EPARAM);
+    KTC_REQUIRE(ktc_drag_model_name(m) != NULL, KTC_EMODEL);
     const double w = (rho_s - rho_g) * g; /* net weight per unit particle volume */
     if (w == 0.0) {
         ktc_put(vt, 0.0);
@@ -290,7 +292,7 @@ int ktc_terminal_velocity(double rho_g, double mu, double d, double rho_s, doubl
     double lo = 0.0, hi = 1e-3, f;
     for (int k = 0;; ++k) {
         double bpe;
-        if ((st = ktc_drag_wenyu(0.0, rho_g, mu, d, hi, NULL, &bpe)))
+        if ((st = ktc_drag(m, 0.0, rho_g, mu, d, hi, NULL, &bpe)))
             return st;
         f = bpe * hi - w;
         if (f >= 0.0)
@@ -302,7 +304,7 @@ int ktc_terminal_velocity(double rho_g, double mu, double d, double rho_s, doubl
     for (int k = 0; k < 200 && hi - lo > 1e-12 * hi; ++k) {
         const double mid = 0.5 * (lo + hi);
         double bpe;
-        if ((st = ktc_drag_wenyu(0.0, rho_g, mu, d, mid, NULL, &bpe)))
+        if ((st = ktc_drag(m, 0.0, rho_g, mu, d, mid, NULL, &bpe)))
             return st;
         if (bpe * mid < w)
             lo = mid;

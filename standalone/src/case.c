@@ -43,7 +43,10 @@ static const key_spec SPEC[] = {
     {"wall.gas", K_WORD, "resolved", 0, 0, 0, 0, "resolved|wallFunction", OFF(gas_wall), "gas wall treatment"},
     {"wall.A_plus", K_NUM, "26", 1, 100, 0, 0, NULL, OFF(A_plus), "van Driest constant (resolved wall)"},
     {"operating.Vs", K_NUM, NULL, 0.01, 100, 0, 0, NULL, OFF(Vs), "superficial gas velocity, m/s"},
-    {"operating.Gs", K_NUM, NULL, 0, 5000, 1, 0, NULL, OFF(Gs), "solids mass flux, kg/m2/s"},
+    {"operating.Gs", K_NUM, NULL, 0, 5000, 1, 0, NULL, OFF(Gs), "solids mass flux, kg/m2/s (required in flux mode; inventory mode solves for it, a value given is its first estimate)"},
+    {"operating.mode", K_WORD, "flux", 0, 0, 0, 0, "flux|inventory", OFF(mode), "flux: G_s given, -dP/dz and the solids fraction solved; inventory: the mean solids fraction given, G_s and -dP/dz solved (periodic CFD and MFiX cases)"},
+    {"operating.meanSolidsFraction", K_NUM, "0", 0, 0.6, 0, 1, NULL, OFF(mean_eps_target), "mean solids fraction of the cross-section (inventory mode; required there), [0, 0.6)"},
+    {"model.drag", K_WORD, "wenYu", 0, 0, 0, 0, "wenYu|gidaspow|syamlalOBrien", OFF(drag), "drag law: Wen & Yu (1966), Gidaspow (1994: Ergun below a gas fraction of 0.8), Syamlal & O'Brien (1988)"},
     {"model.gasSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(gas_source), "gas-turbulence energy source (10)-(11)"},
     {"model.psi", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(psi), "turbulence modulation psi (13)"},
     {"model.psiInSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(psi_in_source), "the source (10) uses the psi-reduced eddy viscosity"},
@@ -243,11 +246,18 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
             return -1;
     }
     const int preset = c->preset;
+    /* the operating mode next: G_s is required in flux mode only */
+    const dict_entry *me = dict_find(d, "operating.mode");
+    const int inventory = me && !strcmp(me->value, "inventory");
     for (size_t i = 0; i < NSPEC; ++i) {
         const key_spec *s = &SPEC[i];
         dict_entry *e = dict_find(d, s->key);
         if (!e) {
             const char *def = preset_default(preset, s);
+            if (!def && inventory && !strcmp(s->key, "operating.Gs")) {
+                c->Gs = 0.0; /* solved for; 0: the built-in first estimate */
+                continue;
+            }
             if (!def) {
                 snprintf(err, errlen, "%s: missing required key '%s' (%s)", d->file, s->key, s->help);
                 return -1;
@@ -282,6 +292,16 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
         else
             snprintf(err, errlen, "%s: unknown key '%s' (riser1d --keys lists the valid keys)", loc,
                      d->e[i].key);
+        return -1;
+    }
+    if (c->mode == MODE_INVENTORY && !(c->mean_eps_target > 0.0)) {
+        snprintf(err, errlen, "%s: operating.mode inventory needs operating.meanSolidsFraction in (0, 0.6) "
+                 "(the mean solids fraction to hold)", d->file);
+        return -1;
+    }
+    if (c->mode == MODE_INVENTORY && c->mean_eps_target >= c->eps_max) {
+        snprintf(err, errlen, "%s: operating.meanSolidsFraction = %g must be below particles.eps_max = %g", d->file,
+                 c->mean_eps_target, c->eps_max);
         return -1;
     }
     c->cond_scale = 1.0;

@@ -176,6 +176,7 @@ void rs_finish(riser_solver *s, riser_result *res)
         dd += p->diss_drag[i] * s->vol[i];
     }
     const double Vt = s->Vtot;
+    p->Gs = c->Gs;
     res->mean_eps = me / Vt;
     res->flux_error_solids = fabs(ms / Vt - c->Gs) / c->Gs;
     res->flux_error_gas = fabs(mg / Vt - c->Vs) / c->Vs;

@@ -73,7 +73,7 @@ static double local_balance(double lnT, void *ctx)
     double S = 0, gam = 0, beta, bpe, ur;
     const double g0 = g->g0;
     ktc_slip_speed(g->dU, T, c->drag_fluctuations, &ur);
-    ktc_drag_wenyu(s->eps[i], c->rho_g, c->mu, c->d, ur, &beta, &bpe);
+    ktc_drag((ktc_drag_model)c->drag, s->eps[i], c->rho_g, c->mu, c->d, ur, &beta, &bpe);
     double t12x = 1.0;
     ktc_relaxation_time(c->rho_s, bpe, &t12x);
     rs_cell_gas_source(s, &g->gsp, i, s->mutc[i], g->dU * g->dU, T, beta, t12x, &S);
@@ -193,7 +193,7 @@ void riser_reset(riser_solver *s)
     double vt = 0.5;
     for (int k = 0; k < 100; ++k) {
         double bpe;
-        if (ktc_drag_wenyu(0.0, c->rho_g, c->mu, c->d, vt, NULL, &bpe))
+        if (ktc_drag((ktc_drag_model)c->drag, 0.0, c->rho_g, c->mu, c->d, vt, NULL, &bpe))
             break;
         vt = 0.5 * vt + 0.5 * (c->rho_s - c->rho_g) * c->g / bpe;
     }

@@ -132,8 +132,13 @@ static int has_required(const dict *d)
     for (int i = 0; i < n; ++i) {
         const char *k, *def;
         case_key_info((size_t)i, &k, NULL, &def, NULL, 0, NULL);
-        if (!def && !dict_find((dict *)d, k))
+        if (!def && !dict_find((dict *)d, k)) {
+            /* inventory mode solves for G_s */
+            const dict_entry *m = dict_find((dict *)d, "operating.mode");
+            if (!strcmp(k, "operating.Gs") && m && !strcmp(m->value, "inventory"))
+                continue;
             return 0;
+        }
     }
     return 1;
 }
@@ -707,7 +712,11 @@ FIELD(k_prod)
 FIELD(k_diss)
 FIELD(k_sink)
 static double col_r_over_R(const riser_profiles *p, const riser_case *c, int i) { return p->r[i] / c->R; }
-static double col_Gr_over_Gs(const riser_profiles *p, const riser_case *c, int i) { return p->Gr[i] / c->Gs; }
+static double col_Gr_over_Gs(const riser_profiles *p, const riser_case *c, int i)
+{
+    (void)c;
+    return p->Gr[i] / p->Gs;
+}
 static double col_t2c(const riser_profiles *p, const riser_case *c, int i)
 {
     (void)c;
@@ -955,7 +964,11 @@ static const sum_spec SUMS[] = {
     {{"validity.mean_free_path_over_R", "mean_free_path_over_R", "-", "mean free path at the mean solids fraction over R"},
      RD(mfp_over_R)},
     {{"operating.Vs", "Vs", "m/s", "superficial gas velocity"}, CD(Vs)},
-    {{"operating.Gs", "Gs", "kg/m2/s", "solids mass flux"}, CD(Gs)},
+    {{"operating.Gs", "Gs", "kg/m2/s", "solids mass flux (inventory mode: the one solved for)"}, RD(Gs)},
+    {{"operating.meanSolidsFraction", "operating.meanSolidsFraction", "-",
+     "the mean solids fraction of the solution (inventory mode: held at the value given)"}, RD(mean_eps)},
+    {{"operating.inventoryIterations", "inventory_iterations", "-",
+     "inventory mode: flux-mode solves of the G_s iteration (0 in flux mode)"}, RI(inventory_iterations)},
 };
 #define NSUMS ((int)(sizeof SUMS / sizeof SUMS[0]))
 

@@ -167,24 +167,28 @@ static int write_summary(FILE *f, void *v)
     }
     fprintf(f, "]},\n");
     fprintf(f,
-            "  \"operating\": {\"Vs\": %.10g, \"Gs\": %.10g},\n"
+            "  \"operating\": {\"Vs\": %.10g, \"Gs\": %.10g, \"mode\": \"%s\", \"meanSolidsFraction\": %.10g, "
+            "\"inventoryIterations\": %d},\n"
             "  \"model\": {\"geometry\": \"%s\", \"gas_wall\": \"%s\", \"gasSource\": %d, \"psi\": %d, "
             "\"collisionalStresses\": %d, \"collisionalDissipation\": %d, \"dragDissipation\": %d, "
             "\"shearProduction\": %d, \"conduction\": %d, \"dragFluctuations\": %d, "
             "\"sourceFluctuations\": %d, \"psiInSource\": %d, \"gasInStresses\": %d, \"eddyViscosity\": \"%s\", \"reduced\": \"%s\", "
-            "\"cSource\": %.6g, \"radial\": \"%s\", \"drag\": \"WenYu\", "
+            "\"cSource\": %.6g, \"radial\": \"%s\", \"drag\": \"%s\", "
             "\"e\": %.6g, \"e_w\": %.6g, \"specularity\": %.6g, \"d\": %.6g, \"rho_s\": %.6g, "
             "\"eps_max\": %.6g, \"R\": %.6g, \"clustering\": %.6g, \"tolerance\": %.3g, "
             "\"preset\": \"%s\", \"wallModel\": \"%s\", \"friction\": %.6g, \"freePath\": \"%s\", "
             "\"sourceForm\": \"%s\", \"klParticleSink\": %d, \"particleStresses\": %d},\n"
             "  \"closures\": \"ktc %s\"\n}\n",
-            c->Vs, c->Gs, c->geometry == GEOM_PIPE ? "pipe" : "channel",
+            c->Vs, r->Gs, c->mode == MODE_INVENTORY ? "inventory" : "flux",
+            r->mean_eps, r->inventory_iterations,
+            c->geometry == GEOM_PIPE ? "pipe" : "channel",
             c->gas_wall == GASWALL_RESOLVED ? "resolved" : "wallFunction", c->gas_source, c->psi,
             c->collisional_stresses, c->collisional_dissipation, c->drag_dissipation,
             c->shear_production, c->conduction, c->drag_fluctuations, c->source_fluctuations, c->psi_in_source, !c->jr_limit,
             case_word(c, "model.eddyViscosity", w_eddy, sizeof w_eddy),
             case_word(c, "model.reduced", w_red, sizeof w_red),
-            c->c_source, ktc_radial_model_name((ktc_radial_model)c->radial), c->e, c->e_w, c->phi,
+            c->c_source, ktc_radial_model_name((ktc_radial_model)c->radial),
+            ktc_drag_model_name((ktc_drag_model)c->drag), c->e, c->e_w, c->phi,
             c->d, c->rho_s, c->eps_max, c->R, c->clustering, c->tol,
             case_word(c, "model.preset", w_pre, sizeof w_pre), case_word(c, "wall.model", w_wall, sizeof w_wall), c->mu_w,
             case_word(c, "model.freePath", w_fp, sizeof w_fp), case_word(c, "model.sourceForm", w_src, sizeof w_src), c->kl_sink,
@@ -282,7 +286,8 @@ static int run_single(const char *dir, const ktc_riser_case *kc, int recommend, 
     char w[5][32];
     printf("riser1d: converged (%s) in %d Newton iterations, %.2f ms on %d cells\n", r.strategy,
            r.newton_iterations, 1e3 * r.wall_time_s, c->cells);
-    printf("  Vs = %g m/s, Gs = %g kg/m2/s, e = %g\n", c->Vs, c->Gs, c->e);
+    printf("  Vs = %g m/s, Gs = %g kg/m2/s%s, e = %g\n", c->Vs, r.Gs,
+           c->mode == MODE_INVENTORY ? " (inventory mode: solved for the mean solids fraction)" : "", c->e);
     printf("  pressure drop -dP/dz = %.1f Pa/m, mean solids fraction = %.5f\n", r.dpdz, r.mean_eps);
     printf("  flux errors: solids %.1e, gas %.1e; max scaled residual %.1e\n", r.flux_error_solids,
            r.flux_error_gas, r.max_scaled_residual);

@@ -164,7 +164,7 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     s->T[i] = T;
     double ur, beta, bpe;
     if ((st = ktc_slip_speed(U - V, T, c->drag_fluctuations, &ur)) ||
-        (st = ktc_drag_wenyu(eps, c->rho_g, c->mu, c->d, ur, &beta, &bpe)))
+        (st = ktc_drag((ktc_drag_model)c->drag, eps, c->rho_g, c->mu, c->d, ur, &beta, &bpe)))
         return st;
     ktc_pl_result r;
     if ((st = ktc_pl_transport(&e->pl, eps, T, g0, c->jr_limit ? 0.0 : bpe / c->rho_s, 0.0, 0.0, &r)))

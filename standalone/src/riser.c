@@ -267,7 +267,8 @@ static void failure_reason(const riser_solver *s, const riser_case *c, int timed
     }
 }
 
-int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
+/* a solve at the G_s of the case (flux mode) */
+static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
 {
     const double t0 = rs_now_s();
     memset(res, 0, sizeof *res);
@@ -442,6 +443,105 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
     s->have_state = 1;
     res->wall_time_s = rs_now_s() - t0;
     return res->converged ? 0 : KTC_ENOCONV;
+}
+
+/* Inventory mode: the G_s at which the flux-mode solution holds the given
+ * mean solids fraction, by the secant method in (ln G_s, ln mean eps), each
+ * solve starting from the last solution. The first estimate is the G_s of
+ * the case if given, else the solids carried at the terminal slip. */
+static int solve_inventory(riser_solver *s, const riser_case *c, riser_result *res)
+{
+    const double t0 = rs_now_s(), target = c->mean_eps_target;
+    riser_case f = *c;
+    f.mode = MODE_FLUX;
+    if (!(f.Gs > 0.0)) {
+        double vt = 0.0;
+        if (ktc_terminal_velocity((ktc_drag_model)c->drag, c->rho_g, c->mu, c->d, c->rho_s, c->g, &vt))
+            vt = 0.0;
+        f.Gs = target * c->rho_s * fmax(c->Vs - vt, 0.3 * c->Vs);
+    }
+    if (f.Gs > 5000.0)
+        f.Gs = 5000.0;
+    double lg_prev = 0.0, r_prev = 0.0;
+    int its = 0, jacs = 0, st = 0, k;
+    const double tol = fmax(10.0 * c->tol, 1e-12);
+    for (k = 0;; ++k) {
+        f.time_limit = c->time_limit - (rs_now_s() - t0);
+        if (f.time_limit < 0.01) {
+            st = KTC_ENOCONV;
+            snprintf(res->reason, sizeof res->reason,
+                     "inventory mode: no G_s found within solver.timeLimit = %g s for the mean solids fraction %g "
+                     "(last G_s %.6g kg/m2/s, mean solids fraction %.6g)",
+                     c->time_limit, target, f.Gs, res->mean_eps);
+            break;
+        }
+        st = solve_flux(s, &f, res);
+        its += res->newton_iterations;
+        jacs += res->jacobians;
+        if (st) {
+            char why[sizeof res->reason];
+            snprintf(why, sizeof why, "%s", res->reason);
+            snprintf(res->reason, sizeof res->reason,
+                     "inventory mode: the solve at G_s = %.4g kg/m2/s (step %d toward the mean solids fraction %g) "
+                     "failed: %.250s",
+                     f.Gs, k + 1, target, why);
+            break;
+        }
+        const double r = log(res->mean_eps / target), lg = log(f.Gs);
+        if (fabs(res->mean_eps - target) <= tol * target)
+            break;
+        if (k >= 40) {
+            st = KTC_ENOCONV;
+            snprintf(res->reason, sizeof res->reason,
+                     "inventory mode: the G_s iteration did not settle in 40 solves (G_s %.6g kg/m2/s, mean solids "
+                     "fraction %.6g against %g)",
+                     f.Gs, res->mean_eps, target);
+            break;
+        }
+        /* the mean solids fraction grows about linearly with G_s: slope 1
+         * first, then the secant's (kept in [0.2, 5]); steps at most a factor e */
+        double slope = 1.0;
+        if (k > 0 && lg != lg_prev) {
+            slope = (r - r_prev) / (lg - lg_prev);
+            if (!(slope >= 0.2))
+                slope = 0.2;
+            if (slope > 5.0)
+                slope = 5.0;
+        }
+        const double step = fmax(-1.0, fmin(1.0, -r / slope));
+        lg_prev = lg, r_prev = r;
+        f.Gs = exp(lg + step);
+        if (f.Gs > 5000.0) {
+            st = KTC_ENOCONV;
+            snprintf(res->reason, sizeof res->reason,
+                     "inventory mode: the mean solids fraction %g needs G_s above 5000 kg/m2/s (the range of "
+                     "operating.Gs) at V_s = %g m/s",
+                     target, c->Vs);
+            break;
+        }
+    }
+    if (st) {
+        res->converged = 0;
+        /* the message keeps what the last flux solve tried */
+        char tried[sizeof res->message];
+        snprintf(tried, sizeof tried, "%s", res->message);
+        snprintf(res->message, sizeof res->message, "%.390s; %.800s", res->reason, tried);
+    }
+    res->inventory_iterations = k + 1;
+    res->newton_iterations = its;
+    res->jacobians = jacs;
+    res->Gs = f.Gs;
+    res->wall_time_s = rs_now_s() - t0;
+    return st;
+}
+
+int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
+{
+    if (c->mode == MODE_INVENTORY)
+        return solve_inventory(s, c, res);
+    const int st = solve_flux(s, c, res);
+    res->Gs = c->Gs;
+    return st;
 }
 
 const riser_profiles *riser_get_profiles(const riser_solver *s, int *ncells)

@@ -15,6 +15,7 @@ typedef struct riser_profiles {
     double *t_eddy, *stokes, *re_p, *coll_ratio, *cond;
     /* k-l gas model (zero otherwise): k, its production, dissipation, particle sink */
     double *k, *k_prod, *k_diss, *k_sink;
+    double Gs; /* the solids mass flux of the solution (kg/m2/s; G_r/G_s is relative to it) */
 } riser_profiles;
 
 typedef struct riser_result {
@@ -28,6 +29,8 @@ typedef struct riser_result {
     double max_scaled_residual;
     double flux_error_solids, flux_error_gas; /* relative */
     double dpdz;            /* -dP/dz, Pa/m (pressure drop per length) */
+    double Gs;              /* solids mass flux, kg/m2/s: the case's, or in inventory mode the one solved for */
+    int inventory_iterations; /* inventory mode: flux-mode solves of the G_s iteration (0 in flux mode) */
     double P0;              /* particle pressure level, Pa */
     double u_tau;
     double mean_eps;

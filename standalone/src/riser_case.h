@@ -13,6 +13,7 @@ typedef enum { WALL_JOHNSON_JACKSON = 0, WALL_JENKINS_LOUGE = 1 } wall_kind;
 typedef enum { SOURCE_PAPER = 0, SOURCE_KOCH = 1, SOURCE_SIMONIN = 2 } source_kind;
 typedef enum { GUESS_UNIFORM_T = 0, GUESS_CORE_ANNULUS = 1 } guess_kind;
 typedef enum { PRESET_AS_WRITTEN = 0, PRESET_RECOMMENDED = 1 } preset_kind;
+typedef enum { MODE_FLUX = 0, MODE_INVENTORY = 1 } mode_kind;
 
 typedef struct riser_case {
     geometry_kind geometry;
@@ -23,7 +24,11 @@ typedef struct riser_case {
     double phi, e_w;   /* Johnson-Jackson wall */
     gas_wall_kind gas_wall;
     double A_plus;     /* van Driest constant */
-    double Vs, Gs;     /* superficial gas velocity m/s, solids mass flux kg/m2/s */
+    double Vs, Gs;     /* superficial gas velocity m/s, solids mass flux kg/m2/s (inventory mode: its
+                        * first estimate, 0 for the built-in one) */
+    int mode;          /* MODE_*: operating.mode: G_s given (flux) or the mean solids fraction (inventory) */
+    double mean_eps_target; /* operating.meanSolidsFraction (inventory mode) */
+    int drag;          /* ktc_drag_model (model.drag) */
     /* model switches (1 = on) */
     int gas_source, psi, collisional_stresses, collisional_dissipation, drag_dissipation,
         shear_production, conduction, drag_fluctuations, source_fluctuations;

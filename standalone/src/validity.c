@@ -28,7 +28,7 @@ static const struct {
     double R_lo, R_hi, d_lo, d_hi, rho_lo, rho_hi, load_lo, load_hi;
 } VALIDATED = {0.01525, 0.027, 129e-6, 200e-6, 1020, 2540, 1.0, 33.4};
 
-static double loading(const riser_case *c) { return c->Gs / (c->rho_g * c->Vs); }
+static double loading(const riser_case *c, double Gs) { return Gs / (c->rho_g * c->Vs); }
 
 static int in(double x, double lo, double hi) { return x >= lo * (1 - 1e-9) && x <= hi * (1 + 1e-9); }
 
@@ -36,7 +36,7 @@ unsigned riser_validity(const riser_case *c, const riser_profiles *p, int ncells
 {
     unsigned v = 0;
     double vt = NAN;
-    if (ktc_terminal_velocity(c->rho_g, c->mu, c->d, c->rho_s, c->g, &vt) == 0 && c->Vs < vt)
+    if (ktc_terminal_velocity((ktc_drag_model)c->drag, c->rho_g, c->mu, c->d, c->rho_s, c->g, &vt) == 0 && c->Vs < vt)
         v |= RISER_VALID_TERMINAL;
     res->terminal_velocity = vt;
     int im = 0;
@@ -60,7 +60,7 @@ unsigned riser_validity(const riser_case *c, const riser_profiles *p, int ncells
     if (res->source_over_available > 1.0 + 1e-6)
         v |= RISER_VALID_ENERGY;
     if (!in(c->R, VALIDATED.R_lo, VALIDATED.R_hi) || !in(c->d, VALIDATED.d_lo, VALIDATED.d_hi) ||
-        !in(c->rho_s, VALIDATED.rho_lo, VALIDATED.rho_hi) || !in(loading(c), VALIDATED.load_lo, VALIDATED.load_hi))
+        !in(c->rho_s, VALIDATED.rho_lo, VALIDATED.rho_hi) || !in(loading(c, c->Gs), VALIDATED.load_lo, VALIDATED.load_hi))
         v |= RISER_VALID_RANGE;
     res->validity = v;
     return v;
@@ -117,7 +117,7 @@ const char *riser_validity_check(int k, const riser_case *c, const riser_result 
                  "R = %.4g m, d = %.3g um, rho_s = %.4g kg/m3, loading G_s/(rho_g V_s) = %.3g: outside the "
                  "validated range (R %.4g-%.3g m, d %.0f-%.0f um, rho_s %.0f-%.0f kg/m3, loading %.0f-%.0f; "
                  "docs/guide.md)",
-                 c->R, 1e6 * c->d, c->rho_s, loading(c), VALIDATED.R_lo, VALIDATED.R_hi, 1e6 * VALIDATED.d_lo,
+                 c->R, 1e6 * c->d, c->rho_s, loading(c, r->Gs), VALIDATED.R_lo, VALIDATED.R_hi, 1e6 * VALIDATED.d_lo,
                  1e6 * VALIDATED.d_hi, VALIDATED.rho_lo, VALIDATED.rho_hi, VALIDATED.load_lo, VALIDATED.load_hi);
         break;
     default:

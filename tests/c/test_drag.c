@@ -108,5 +108,46 @@ int main(void)
     ktc_foam_drag_model dm;
     check_status("name_lookup", ktc_foam_drag_model_from_name("GidaspowErgunWenYu", &dm), KTC_OK);
     check_status("name_unknown", ktc_foam_drag_model_from_name("x", &dm), KTC_EMODEL);
+    /* ktc_drag: Gidaspow (Ergun below a gas fraction of 0.8, Wen & Yu above) and
+     * Syamlal-O'Brien against their formulas evaluated independently (double
+     * precision, the formulas as drag.h writes them) */
+    ktc_drag(KTC_DRAG_GIDASPOW, 0.3, 1.2, 1.8e-05, 0.000129, 0.8, &b, NULL);
+    check_rel("gidaspow_0", b, 24767.673645986251, 1e-12);
+    ktc_drag(KTC_DRAG_SYAMLAL_OBRIEN, 0.3, 1.2, 1.8e-05, 0.000129, 0.8, &b, NULL);
+    check_rel("syamlal_obrien_0", b, 25601.268746029291, 1e-12);
+    ktc_drag(KTC_DRAG_GIDASPOW, 0.05, 1.2, 1.8e-05, 0.000129, 0.8, &b, NULL);
+    check_rel("gidaspow_1", b, 1722.7845455549741, 1e-12);
+    ktc_drag(KTC_DRAG_SYAMLAL_OBRIEN, 0.05, 1.2, 1.8e-05, 0.000129, 0.8, &b, NULL);
+    check_rel("syamlal_obrien_1", b, 2030.8029037708363, 1e-12);
+    ktc_drag(KTC_DRAG_GIDASPOW, 0.1, 1.2, 1.8e-05, 0.0003, 2, &b, NULL);
+    check_rel("gidaspow_2", b, 1313.1516704920541, 1e-12);
+    ktc_drag(KTC_DRAG_SYAMLAL_OBRIEN, 0.1, 1.2, 1.8e-05, 0.0003, 2, &b, NULL);
+    check_rel("syamlal_obrien_2", b, 1653.7091112313055, 1e-12);
+    ktc_drag(KTC_DRAG_GIDASPOW, 0.4, 1.2, 1.8e-05, 0.001, 5, &b, NULL);
+    check_rel("gidaspow_3", b, 4920, 1e-12);
+    ktc_drag(KTC_DRAG_SYAMLAL_OBRIEN, 0.4, 1.2, 1.8e-05, 0.001, 5, &b, NULL);
+    check_rel("syamlal_obrien_3", b, 4093.1361659719009, 1e-12);
+    ktc_drag(KTC_DRAG_WEN_YU, 0.3, 1.2, 1.8e-5, 129e-6, 5.0, &b, NULL);
+    check_rel("drag_wenyu_is_ktc_drag_wenyu", b, 38410.569663053400817, 1e-13);
+    {
+        double b1, b2;
+        ktc_drag(KTC_DRAG_GIDASPOW, 0.1999, 1.2, 1.8e-5, 129e-6, 0.8, &b1, NULL);
+        ktc_drag_wenyu(0.1999, 1.2, 1.8e-5, 129e-6, 0.8, &b2, NULL);
+        check_true("gidaspow_dilute_branch_bitwise_wenyu", b1 == b2);
+        /* Syamlal-O'Brien at zero slip: finite, Dalla Valle's Stokes-like limit
+         * (3/4) eps eps_g mu 4.8^2 / (V_r d^2) with V_r = A = eps_g^4.14 */
+        ktc_drag(KTC_DRAG_SYAMLAL_OBRIEN, 0.1, 1.2, 1.8e-5, 129e-6, 0.0, &b1, NULL);
+        check_rel("syamlal_obrien_zero_slip", b1, 0.75 * 0.1 * 0.9 * 1.8e-5 * 4.8 * 4.8 / (pow(0.9, 4.14) * 129e-6 * 129e-6), 1e-13);
+        double A[3], B[3];
+        const double ea[3] = {0.01, 0.25, 0.5}, ua[3] = {0.5, 1.0, 3.0};
+        ktc_drag_array(KTC_DRAG_SYAMLAL_OBRIEN, 3, ea, 1.2, 1.8e-5, 129e-6, ua, A, NULL, NULL);
+        for (int i = 0; i < 3; ++i)
+            ktc_drag(KTC_DRAG_SYAMLAL_OBRIEN, ea[i], 1.2, 1.8e-5, 129e-6, ua[i], B + i, NULL);
+        check_bits("drag_array_equals_scalar", A, B, 3);
+        check_status("drag_unknown_model", ktc_drag((ktc_drag_model)9, 0.1, 1.2, 1.8e-5, 129e-6, 1, &b1, NULL), KTC_EMODEL);
+        check_status("drag_so_bad_eps", ktc_drag(KTC_DRAG_SYAMLAL_OBRIEN, 1.0, 1.2, 1.8e-5, 129e-6, 1, &b1, NULL), KTC_EEPS);
+        check_true("drag_names", !strcmp(ktc_drag_model_name(KTC_DRAG_GIDASPOW), "gidaspow") &&
+                                     ktc_drag_model_name((ktc_drag_model)9) == NULL);
+    }
     return ktc_test_done();
 }

@@ -293,22 +293,36 @@ static void validity(void)
 {
     double vt = -1;
     /* the paper's glass beads, 129 um: about 0.8 m/s (model notes) */
-    check_status("terminal_velocity_status", ktc_terminal_velocity(1.2, 1.8e-5, 129e-6, 2540, 9.81, &vt), KTC_OK);
+    check_status("terminal_velocity_status", ktc_terminal_velocity(KTC_DRAG_WEN_YU, 1.2, 1.8e-5, 129e-6, 2540, 9.81, &vt), KTC_OK);
     check_true("terminal_velocity_paper_beads_near_0.8", vt > 0.7 && vt < 0.9);
     check_true("terminal_velocity_force_balance_129um", sn_balance(1.2, 1.8e-5, 129e-6, 2540, 9.81, vt) < 1e-10);
-    ktc_terminal_velocity(1.2, 1.8e-5, 300e-6, 2500, 9.81, &vt);
+    ktc_terminal_velocity(KTC_DRAG_WEN_YU, 1.2, 1.8e-5, 300e-6, 2500, 9.81, &vt);
     check_true("terminal_velocity_force_balance_300um", sn_balance(1.2, 1.8e-5, 300e-6, 2500, 9.81, vt) < 1e-10);
     /* Stokes limit, 10 um: v = (rho_s - rho_g) g d^2 / (18 mu) within 0.5 % */
-    ktc_terminal_velocity(1.2, 1.8e-5, 10e-6, 2540, 9.81, &vt);
+    ktc_terminal_velocity(KTC_DRAG_WEN_YU, 1.2, 1.8e-5, 10e-6, 2540, 9.81, &vt);
     check_rel("terminal_velocity_stokes_limit", vt, 2538.8 * 9.81 * 1e-10 / (18 * 1.8e-5), 5e-3);
     /* Newton regime, 5 mm: v = sqrt((4/3) g d (rho_s - rho_g) / (0.44 rho_g)) */
-    ktc_terminal_velocity(1.2, 1.8e-5, 5e-3, 2540, 9.81, &vt);
+    ktc_terminal_velocity(KTC_DRAG_WEN_YU, 1.2, 1.8e-5, 5e-3, 2540, 9.81, &vt);
     check_rel("terminal_velocity_newton_regime", vt, sqrt(4.0 / 3.0 * 9.81 * 5e-3 * 2538.8 / (0.44 * 1.2)), 1e-10);
-    check_status("terminal_velocity_no_gravity", ktc_terminal_velocity(1.2, 1.8e-5, 1e-4, 2540, 0.0, &vt), KTC_OK);
+    check_status("terminal_velocity_no_gravity", ktc_terminal_velocity(KTC_DRAG_WEN_YU, 1.2, 1.8e-5, 1e-4, 2540, 0.0, &vt), KTC_OK);
     check_rel("terminal_velocity_no_gravity_zero", vt, 0.0, 0);
-    check_status("terminal_velocity_light_particle", ktc_terminal_velocity(1.2, 1.8e-5, 1e-4, 1.0, 9.81, &vt), KTC_EDENS);
-    check_status("terminal_velocity_bad_d", ktc_terminal_velocity(1.2, 1.8e-5, 0.0, 2540, 9.81, &vt), KTC_EDIAM);
-    check_status("terminal_velocity_nan", ktc_terminal_velocity(NAN, 1.8e-5, 1e-4, 2540, 9.81, &vt), KTC_ENAN);
+    check_status("terminal_velocity_light_particle", ktc_terminal_velocity(KTC_DRAG_WEN_YU, 1.2, 1.8e-5, 1e-4, 1.0, 9.81, &vt), KTC_EDENS);
+    check_status("terminal_velocity_bad_d", ktc_terminal_velocity(KTC_DRAG_WEN_YU, 1.2, 1.8e-5, 0.0, 2540, 9.81, &vt), KTC_EDIAM);
+    check_status("terminal_velocity_nan", ktc_terminal_velocity(KTC_DRAG_WEN_YU, NAN, 1.8e-5, 1e-4, 2540, 9.81, &vt), KTC_ENAN);
+    check_status("terminal_velocity_bad_model", ktc_terminal_velocity((ktc_drag_model)7, 1.2, 1.8e-5, 1e-4, 2540, 9.81, &vt),
+                 KTC_EMODEL);
+    /* Gidaspow is Wen & Yu at eps -> 0; Syamlal-O'Brien is Dalla Valle's C_D there:
+     * (4/3) g d (rho_s - rho_g) / rho_g = C_D v^2, written out here */
+    double vg = -1, vso = -1;
+    ktc_terminal_velocity(KTC_DRAG_WEN_YU, 1.2, 1.8e-5, 129e-6, 2540, 9.81, &vt);
+    ktc_terminal_velocity(KTC_DRAG_GIDASPOW, 1.2, 1.8e-5, 129e-6, 2540, 9.81, &vg);
+    check_rel("terminal_velocity_gidaspow_is_wenyu_dilute", vg, vt, 0);
+    ktc_terminal_velocity(KTC_DRAG_SYAMLAL_OBRIEN, 1.2, 1.8e-5, 129e-6, 2540, 9.81, &vso);
+    {
+        const double Re = 1.2 * vso * 129e-6 / 1.8e-5, cd = pow(0.63 + 4.8 / sqrt(Re), 2);
+        check_rel("terminal_velocity_syamlal_obrien_dalla_valle", cd * vso * vso,
+                  4.0 / 3.0 * 9.81 * 129e-6 * 2538.8 / 1.2, 1e-10);
+    }
     double l = -1;
     check_status("mean_free_path_status", ktc_mean_free_path(0.01, 129e-6, &l), KTC_OK);
     check_rel("mean_free_path_value", l, 129e-6 / (6 * sqrt(2.0) * 0.01), 1e-15);

@@ -51,6 +51,43 @@ int ktc_drag_wenyu_array(size_t n, const double *eps, double rho_g, double mu, d
  */
 int ktc_slip_speed(double dU, double T, int fluctuations, double *ur);
 
+/**
+ * The drag laws of the 1D solver, a named choice (riser1d's model.drag).
+ * Each gives beta (kg/(m3 s)) and beta/eps (finite at eps = 0) from eps, the
+ * gas density rho_g, viscosity mu, diameter d and relative speed |u_r|:
+ *  - KTC_DRAG_WEN_YU: Wen & Yu (1966), ktc_drag_wenyu above.
+ *  - KTC_DRAG_GIDASPOW: Gidaspow (1994, Multiphase Flow and Fluidization,
+ *    eqs. 5.58-5.59; MFiX's DRAG_GIDASPOW): Wen & Yu where eps_g >= 0.8,
+ *    Ergun (1952) below it:
+ *      beta = 150 eps^2 mu / (eps_g d^2) + 1.75 eps rho_g |u_r| / d.
+ *    The switch is discontinuous in eps (as published).
+ *  - KTC_DRAG_SYAMLAL_OBRIEN: Syamlal & O'Brien (1988; Syamlal, Rogers &
+ *    O'Brien 1993, MFIX documentation, eqs. 5.16-5.19, MFiX's
+ *    DRAG_SYAM_OBRIEN with its default constants C1 = 0.8, D1 = 2.65):
+ *      Re = rho_g d |u_r| / mu,  A = eps_g^4.14,
+ *      B = 0.8 eps_g^1.28 (eps_g <= 0.85), eps_g^2.65 (eps_g > 0.85),
+ *      V_r = 0.5 (A - 0.06 Re + sqrt((0.06 Re)^2 + 0.12 Re (2B - A) + A^2)),
+ *      C_D = (0.63 + 4.8 sqrt(V_r / Re))^2   (Dalla Valle 1948),
+ *      beta = (3/4) eps eps_g rho_g C_D |u_r| / (V_r^2 d);
+ *    at Re -> 0 it is evaluated as C_D Re = (0.63 sqrt(Re) + 4.8 sqrt(V_r))^2,
+ *    finite (Stokes-like) at |u_r| = 0.
+ * Domain: 0 <= eps < 1, rho_g > 0, mu > 0, d > 0, |u_r| >= 0.
+ */
+typedef enum ktc_drag_model {
+    KTC_DRAG_WEN_YU = 0,
+    KTC_DRAG_GIDASPOW = 1,
+    KTC_DRAG_SYAMLAL_OBRIEN = 2
+} ktc_drag_model;
+
+/** beta (may be NULL) and beta/eps (may be NULL) of the drag law m. Status
+ * as ktc_drag_wenyu; KTC_EMODEL for an unknown m. */
+int ktc_drag(ktc_drag_model m, double eps, double rho_g, double mu, double d, double ur, double *beta,
+             double *beta_over_eps);
+int ktc_drag_array(ktc_drag_model m, size_t n, const double *eps, double rho_g, double mu, double d,
+                   const double *ur, double *beta, double *beta_over_eps, size_t *ibad);
+/** "wenYu", "gidaspow", "syamlalOBrien" (riser1d's model.drag words); NULL if unknown. */
+const char *ktc_drag_model_name(ktc_drag_model m);
+
 typedef enum ktc_foam_drag_model {
     KTC_FOAM_DRAG_SCHILLER_NAUMANN = 0,
     KTC_FOAM_DRAG_WEN_YU = 1,

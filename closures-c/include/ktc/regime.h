@@ -42,6 +42,7 @@
 #include <stddef.h>
 #include "ktc/status.h"
 #include "ktc/energy.h" /* ktc_energy_terms */
+#include "ktc/drag.h"   /* ktc_drag_model */
 
 #ifdef __cplusplus
 extern "C" {
@@ -158,17 +159,19 @@ int ktc_energy_shares_array(size_t n, const ktc_energy_terms *t, ktc_energy_term
 
 /**
  * Single-particle terminal velocity v_t (m/s) of a sphere falling in still
- * gas under the Wen & Yu (1966) drag at eps -> 0 (there it is the
- * Schiller-Naumann C_D = 24/Re (1 + 0.15 Re^0.687), Re < 1000, 0.44 above):
- * the root of (rho_s - rho_g) g = (beta/eps)(v_t) v_t, with beta/eps from
- * ktc_drag_wenyu (the same drag the 1D solver uses), found by bisection to a
- * relative 1e-12 (the drag force is increasing in v_t, so the root is unique).
+ * gas under the drag law m (drag.h) at eps -> 0 (for Wen & Yu and Gidaspow
+ * it is the Schiller-Naumann C_D = 24/Re (1 + 0.15 Re^0.687), Re < 1000, 0.44
+ * above; for Syamlal-O'Brien Dalla Valle's): the root of (rho_s - rho_g) g =
+ * (beta/eps)(v_t) v_t, with beta/eps from ktc_drag (the same drag the 1D
+ * solver uses), found by bisection to a relative 1e-12 (the drag force is
+ * increasing in v_t, so the root is unique).
  * Used for the validity check "V_s below the terminal velocity": below it a
  * dilute suspension cannot be carried up (Kunii & Levenspiel 1991, ch. 3).
  * Domain: rho_g > 0, mu > 0, d > 0, rho_s > rho_g (KTC_EDENS), g >= 0
- * (KTC_EPARAM); g = 0 gives 0.
+ * (KTC_EPARAM), m a ktc_drag_model (KTC_EMODEL); g = 0 gives 0.
  */
-int ktc_terminal_velocity(double rho_g, double mu, double d, double rho_s, double g, double *vt);
+int ktc_terminal_velocity(ktc_drag_model m, double rho_g, double mu, double d, double rho_s, double g,
+                          double *vt);
 
 /**
  * Mean free path of the particles (m), lambda_mfp = d / (6 sqrt(2) eps), the
