@@ -129,12 +129,15 @@ static int key_index(const char *key)
 static int has_required(const dict *d)
 {
     const int n = ktc_riser_key_count();
+    /* inventory mode: its mean solids fraction instead of G_s */
+    const dict_entry *m = dict_find((dict *)d, "operating.mode");
+    if (m && !strcmp(m->value, "inventory") && !dict_find((dict *)d, "operating.meanSolidsFraction"))
+        return 0;
     for (int i = 0; i < n; ++i) {
         const char *k, *def;
         case_key_info((size_t)i, &k, NULL, &def, NULL, 0, NULL);
         if (!def && !dict_find((dict *)d, k)) {
             /* inventory mode solves for G_s */
-            const dict_entry *m = dict_find((dict *)d, "operating.mode");
             if (!strcmp(k, "operating.Gs") && m && !strcmp(m->value, "inventory"))
                 continue;
             return 0;
@@ -263,7 +266,8 @@ int ktc_riser_case_set(ktc_riser_case *kc, const char *key, const char *value)
     int bad = dict_override(t, kv, err, sizeof err);
     /* stand-ins: the paper's case (only to check this key's own value) */
     static const char *const standin[][2] = {{"R", "R=0.027"}, {"operating.Vs", "operating.Vs=10"},
-                                             {"operating.Gs", "operating.Gs=300"}};
+                                             {"operating.Gs", "operating.Gs=300"},
+                                             {"operating.meanSolidsFraction", "operating.meanSolidsFraction=0.01"}};
     for (size_t j = 0; j < sizeof standin / sizeof standin[0]; ++j)
         if (!bad && strcmp(key, standin[j][0]))
             bad = dict_override(t, standin[j][1], err, sizeof err);
