@@ -46,6 +46,7 @@ static const key_spec SPEC[] = {
     {"operating.Gs", K_NUM, NULL, 0, 5000, 1, 0, NULL, OFF(Gs), "solids mass flux, kg/m2/s (required in flux mode; inventory mode solves for it, a value given is its first estimate)"},
     {"operating.mode", K_WORD, "flux", 0, 0, 0, 0, "flux|inventory", OFF(mode), "flux: G_s given, -dP/dz and the solids fraction solved; inventory: the mean solids fraction given, G_s and -dP/dz solved (periodic CFD and MFiX cases)"},
     {"operating.meanSolidsFraction", K_NUM, "0", 0, 0.6, 0, 1, NULL, OFF(mean_eps_target), "mean solids fraction of the cross-section (inventory mode; required there), [0, 0.6)"},
+    {"model.radialMomentum", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(radial_momentum), "radial solids momentum (a uniform particle pressure sets the solids fraction profile); off: the solids fraction uniform across the section, its level set by G_s or the inventory (the code-to-code mode of MFiX's fully developed tutorials, MOMENTUM_X_EQ .FALSE.)"},
     {"model.drag", K_WORD, "wenYu", 0, 0, 0, 0, "wenYu|gidaspow|syamlalOBrien", OFF(drag), "drag law: Wen & Yu (1966), Gidaspow (1994: Ergun below a gas fraction of 0.8), Syamlal & O'Brien (1988)"},
     {"model.gasSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(gas_source), "gas-turbulence energy source (10)-(11)"},
     {"model.psi", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(psi), "turbulence modulation psi (13)"},

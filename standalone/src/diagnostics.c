@@ -181,7 +181,9 @@ void rs_finish(riser_solver *s, riser_result *res)
     res->flux_error_solids = fabs(ms / Vt - c->Gs) / c->Gs;
     res->flux_error_gas = fabs(mg / Vt - c->Vs) / c->Vs;
     res->dpdz = -s->x[s->n];
-    res->P0 = exp(s->x[s->n + 1]);
+    /* the particle pressure level: uniform, or with a uniform solids fraction
+     * (no radial momentum) the wall cell's */
+    res->P0 = c->radial_momentum ? exp(s->x[s->n + 1]) : s->pc[N - 1] * s->T[N - 1];
     res->u_tau = s->x[s->n + 2];
     res->first_cell_yplus = fabs(res->u_tau) * s->delta_w * c->rho_g / c->mu;
     res->wall_shear_gas = s->tauw_g;

@@ -231,6 +231,12 @@ void riser_reset(riser_solver *s)
     ktc_particle_pressure(&rp, eps0, T0, c->rho_s, c->e, &P0, NULL, NULL);
     s->x[s->n + 1] = log(P0);
     s->x[s->n + 2] = s->u_ref;
+    if (!c->radial_momentum) {
+        /* a uniform solids fraction: its logit is the global unknown, ln T the cells' */
+        s->x[s->n + 1] = log(eps0 / (c->eps_max - eps0));
+        for (int i = 0; i < N; ++i)
+            s->x[NV * i + 2] = log(T0);
+    }
     /* Better start: the local algebraic granular energy balance of each cell
      * (gas source = collisional + drag dissipation, no transport) on the
      * evaluated eddy viscosity, then P0 chosen so that the solids flux matches.
@@ -259,6 +265,23 @@ void riser_reset(riser_solver *s)
             if (T < 1e-6)
                 T = 1e-6;
             s->T[i] = T;
+        }
+        if (!c->radial_momentum) {
+            /* a uniform solids fraction: the one that carries G_s at the guessed U */
+            double flux = 0.0;
+            for (int i = 0; i < N; ++i) {
+                flux += c->rho_s * s->x[NV * i] * s->vol[i];
+                s->x[NV * i + 2] = log(s->T[i]);
+            }
+            double eu = flux > 0.0 ? c->Gs * s->Vtot / flux : eps0;
+            if (!(eu > 1e-12))
+                eu = 1e-12;
+            if (eu > 0.5 * c->eps_max)
+                eu = 0.5 * c->eps_max;
+            s->x[s->n + 1] = log(eu / (c->eps_max - eu));
+            for (int i = 0; i < N; ++i)
+                s->eps_guess[i] = eu;
+            break;
         }
         /* P0 from the solids flux: first Newton's method on every ln eps_i and
          * ln P0 together (joint_p0), else Newton in ln P0 inside a bracket with

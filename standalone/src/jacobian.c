@@ -192,7 +192,8 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
         const int j = n + g;
         if (global_is_analytic(s, g))
             continue;
-        const int whole = g == 3 && s->arc_key != 0; /* the case itself moves */
+        /* the case itself moves; or with a uniform solids fraction, every eps */
+        const int whole = (g == 3 && s->arc_key != 0) || (g == 1 && !s->c.radial_momentum);
         const unsigned char *cm = g == 1 ? all : none, *fm = g == 2 ? all : none;
         s->xt[j] = x[j] + s->h[j];
         int st = whole ? rs_evaluate(s, s->xt, s->Ft, NULL, s->contribt)

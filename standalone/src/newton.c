@@ -38,7 +38,9 @@ static void mass_matrix(const riser_solver *s, double *M)
         ktc_radial_g0(&rp, e, &g0, &g0p);
         ktc_pressure_coeff(KTC_PRESSURE_LUN, e, g0, g0p, s->c.rho_s, s->c.e, &co, &dco);
         const double deps_dq = e * (1.0 - e / s->c.eps_max);
-        M[NV * i + 2] = 1.5 * e * s->c.rho_s * s->vol[i] * (-s->T[i] * dco / co * deps_dq);
+        /* with a uniform solids fraction the unknown is ln T: dT/d ln T = T */
+        M[NV * i + 2] = 1.5 * e * s->c.rho_s * s->vol[i] *
+                        (s->c.radial_momentum ? -s->T[i] * dco / co * deps_dq : s->T[i]);
         if (NV > 3) /* k = exp(z): dk/dz = k */
             M[NV * i + 3] = (1.0 - e) * s->c.rho_g * s->vol[i] * s->kk[i];
     }

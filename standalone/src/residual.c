@@ -134,8 +134,9 @@ static int cell_state(riser_solver *s, const eval_ctx *e, const double *x, int i
 {
     const riser_case *c = e->c;
     int st;
-    /* eps = eps_max / (1 + exp(-q)) stays in (0, eps_max) */
-    const double q = x[NV * i + 2];
+    /* eps = eps_max / (1 + exp(-q)) stays in (0, eps_max); q is the cell's
+     * unknown, or with a uniform solids fraction the global one */
+    const double q = c->radial_momentum ? x[NV * i + 2] : x[s->n + 1];
     const double eps = c->eps_max / (1.0 + exp(-q));
     double g0, pc;
     if (!(eps > 0.0))
@@ -157,8 +158,9 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     int st;
     const double U = x[NV * i], V = x[NV * i + 1];
     const double eps = s->eps[i], g0 = s->g0[i];
-    /* T from the constant particle pressure, T = P0 / coeff(eps) (eq. 4), is > 0 */
-    const double T = e->P0 / s->pc[i];
+    /* T from the constant particle pressure, T = P0 / coeff(eps) (eq. 4), is > 0;
+     * with a uniform solids fraction T is the cell's unknown (ln T) */
+    const double T = c->radial_momentum ? e->P0 / s->pc[i] : exp(x[NV * i + 2]);
     if (!isfinite(T) || T <= 0)
         return KTC_ETEMP;
     s->T[i] = T;
@@ -295,8 +297,11 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
         const ktc_jl_params jlp = {c->mu_w, c->e_w};
         double qg, qd;
         const double UN = x[NV * L];
-        if ((st = ktc_jl_wall(&jlp, e->P0, s->T[L], NULL, &qg, &qd)) ||
-            (st = ktc_jl_wall_shear(&jlp, e->P0, s->T[L], UN, 1e-6 * e->Vs, &s->tauw_s, NULL)))
+        /* the particle pressure at the wall: P0, or with a uniform solids
+         * fraction the wall cell's own */
+        const double Pw = c->radial_momentum ? e->P0 : s->pc[L] * s->T[L];
+        if ((st = ktc_jl_wall(&jlp, Pw, s->T[L], NULL, &qg, &qd)) ||
+            (st = ktc_jl_wall_shear(&jlp, Pw, s->T[L], UN, 1e-6 * e->Vs, &s->tauw_s, NULL)))
             return st;
         s->Uw = s->mus[L] > 0.0 ? UN - s->tauw_s * dw / s->mus[L] : UN;
         s->cs_w = s->Uw != 0.0 ? s->tauw_s / s->Uw : 0.0;

@@ -29,6 +29,9 @@ typedef struct riser_case {
     int mode;          /* MODE_*: operating.mode: G_s given (flux) or the mean solids fraction (inventory) */
     double mean_eps_target; /* operating.meanSolidsFraction (inventory mode) */
     int drag;          /* ktc_drag_model (model.drag) */
+    int radial_momentum; /* 0: solids fraction uniform across the section (no radial solids
+                          * momentum; the per-cell unknown is ln T and the global one the logit of
+                          * that fraction instead of ln P0) */
     /* model switches (1 = on) */
     int gas_source, psi, collisional_stresses, collisional_dissipation, drag_dissipation,
         shear_production, conduction, drag_fluctuations, source_fluctuations;

@@ -48,7 +48,12 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
         ktc_radial_params rp;
         rs_radial_params(c, &rp);
         double P0;
-        if (!ktc_particle_pressure(&rp, eps0, Th, c->rho_s, c->e, &P0, NULL, NULL)) {
+        if (!c->radial_momentum) {
+            /* a uniform solids fraction: its logit global, ln T in every cell */
+            s->x[s->n + 1] = log(eps0 / (c->eps_max - eps0));
+            for (int i = 0; i < N; ++i)
+                s->x[NV * i + 2] = log(Th);
+        } else if (!ktc_particle_pressure(&rp, eps0, Th, c->rho_s, c->e, &P0, NULL, NULL)) {
             s->x[s->n + 1] = log(P0);
             for (int i = 0; i < N; ++i)
                 s->x[NV * i + 2] = log(eps0 / (c->eps_max - eps0));
