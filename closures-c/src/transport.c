@@ -504,3 +504,37 @@ int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_pl_foam_options *o,
     }
     return KTC_OK;
 }
+
+int ktc_simonin_t12t(double t_L, double ur2, double k, double cos_theta, double *t12t)
+{
+    KTC_FINITE(t_L);
+    KTC_FINITE(ur2);
+    KTC_FINITE(k);
+    KTC_FINITE(cos_theta);
+    KTC_REQUIRE(t_L >= 0.0 && ur2 >= 0.0 && k >= 0.0 && fabs(cos_theta) <= 1.0, KTC_EPARAM);
+    if (k == 0.0) {
+        ktc_put(t12t, 0.0);
+        return KTC_OK;
+    }
+    const double cb = 1.8 - 1.35 * cos_theta * cos_theta;
+    const double v = t_L / sqrt(1.0 + cb * 1.5 * ur2 / k);
+    KTC_RESULT(v);
+    ktc_put(t12t, v);
+    return KTC_OK;
+}
+
+int ktc_simonin_k12(double k, double T, double eta_r, double X21, double *k12)
+{
+    KTC_FINITE(k);
+    KTC_FINITE(T);
+    KTC_FINITE(eta_r);
+    KTC_FINITE(X21);
+    KTC_REQUIRE(k >= 0.0 && T >= 0.0 && eta_r >= 0.0 && X21 >= 0.0, KTC_EPARAM);
+    double v = eta_r / (1.0 + eta_r * (1.0 + X21)) * (2.0 * k + 3.0 * X21 * T);
+    const double cap = sqrt(6.0 * k * T);
+    if (v > cap)
+        v = cap;
+    KTC_RESULT(v);
+    ktc_put(k12, v);
+    return KTC_OK;
+}

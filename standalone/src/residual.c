@@ -13,34 +13,54 @@ void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp)
     gsp->form = c->source_form == SOURCE_KOCH ? KTC_SOURCE_KOCH : KTC_SOURCE_PAPER;
 }
 
-/* The gas source beta <u'.v'> of cell i (W/m3) at temperature T, with the
- * eddy viscosity mut (Pa s) the source sees, the drag coefficient beta and
- * t12x of that state: eq. (10)-(11) (paper or Koch constant), or Simonin's
- * beta k12 with k the k-l unknown or, for an algebraic gas model, the k its
- * eddy viscosity implies. */
-int rs_cell_gas_source(const riser_solver *s, const ktc_gas_source_params *gsp, int i, double mut, double slip2,
-                    double T, double beta, double t12x, double *S)
+/* Simonin's gas-particle covariance of cell i: k the k-l unknown or, for an
+ * algebraic gas model, the k its eddy viscosity mut implies; the fluid
+ * Lagrangian time of the k-l model; the eddy-particle interaction time t12_t
+ * with Csanady's correction for the mean slip (slip2 = (U - V)^2, slip and
+ * particles both axial: cos theta = 1); k12 with the cell's mass loading
+ * (ktc_simonin_k12, transport.h). */
+int rs_simonin_covariance(const riser_solver *s, int i, double mut, double slip2, double T, double t12x,
+                          double *k_out, double *k12, double *t12t)
 {
     const riser_case *c = &s->c;
-    if (c->source_form != SOURCE_SIMONIN)
-        return ktc_gas_source(gsp, s->eps[i], c->mu + mut, c->rho_s, c->d, slip2, T, S, NULL);
     ktc_kl_params kp;
     ktc_kl_params_default(&kp);
     double l, k, tL;
     int st;
+    *k12 = *t12t = 0.0;
     if ((st = ktc_mixing_length_nikuradse(c->R - s->rc[i], c->R, &l)))
         return st;
     if (c->eddy_model == EDDY_KL)
         k = s->kk[i];
     else if ((st = ktc_kl_k_from_viscosity(&kp, c->rho_g, l, mut, &k)))
         return st;
-    if (!(k > 0.0)) {
-        *S = 0.0;
+    if (k_out)
+        *k_out = k;
+    if (!(k > 0.0))
         return KTC_OK;
-    }
-    if ((st = ktc_kl_lagrangian_time(&kp, l, k, &tL)))
+    const double eps = s->eps[i], X21 = eps * c->rho_s / ((1.0 - eps) * c->rho_g);
+    if ((st = ktc_kl_lagrangian_time(&kp, l, k, &tL)) || (st = ktc_simonin_t12t(tL, slip2, k, 1.0, t12t)) ||
+        (st = ktc_simonin_k12(k, T, *t12t / t12x, X21, k12)))
         return st;
-    return ktc_gas_source_simonin(beta, k, tL, t12x, S);
+    return KTC_OK;
+}
+
+/* The gas source beta <u'.v'> of cell i (W/m3) at temperature T, with the
+ * eddy viscosity mut (Pa s) the source sees, the drag coefficient beta and
+ * t12x of that state: eq. (10)-(11) (paper or Koch constant), or Simonin's
+ * beta k12 (rs_simonin_covariance). */
+int rs_cell_gas_source(const riser_solver *s, const ktc_gas_source_params *gsp, int i, double mut, double slip2,
+                    double T, double beta, double t12x, double *S)
+{
+    const riser_case *c = &s->c;
+    if (c->source_form != SOURCE_SIMONIN)
+        return ktc_gas_source(gsp, s->eps[i], c->mu + mut, c->rho_s, c->d, slip2, T, S, NULL);
+    double k12, t12t;
+    int st;
+    if ((st = rs_simonin_covariance(s, i, mut, slip2, T, t12x, NULL, &k12, &t12t)))
+        return st;
+    *S = beta * k12;
+    return KTC_OK;
 }
 
 /* k-l constants; the near-wall damping only when the wall is resolved */
@@ -151,6 +171,19 @@ static int cell_state(riser_solver *s, const eval_ctx *e, const double *x, int i
     return KTC_OK;
 }
 
+/* the solids viscosity and conductivity of cell i from the Peirano-Leckner
+ * coefficients r (the model switches applied) */
+static void store_transport(riser_solver *s, const riser_case *c, int i, const ktc_pl_result *r)
+{
+    const double eps = s->eps[i];
+    s->nus[i] = c->particle_stresses ? r->nu_t + (c->collisional_stresses ? r->nu_c : 0.0) : 0.0;
+    s->nut_s[i] = r->nu_t;
+    s->nuc_s[i] = c->collisional_stresses ? r->nu_c : 0.0;
+    s->kap[i] = c->conduction ? c->cond_scale * (r->kappa_t + (c->collisional_stresses ? r->kappa_c : 0.0)) : 0.0;
+    s->mus[i] = eps * c->rho_s * s->nus[i];
+    s->Kt[i] = ktc_pl_conductivity(eps, c->rho_s, s->kap[i]);
+}
+
 /* the closures of cell i at its eps, g0 (cell_state), its U, V and P0 */
 static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i)
 {
@@ -171,17 +204,12 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     ktc_pl_result r;
     if ((st = ktc_pl_transport(&e->pl, eps, T, g0, c->jr_limit ? 0.0 : bpe / c->rho_s, 0.0, 0.0, &r)))
         return st;
+    store_transport(s, c, i, &r);
     s->beta[i] = beta;
     s->kk[i] = e->kl ? exp(x[NV * i + 3]) : 0.0;
     if (e->kl && !(s->kk[i] > 0.0 && isfinite(s->kk[i])))
         return KTC_ERANGE;
-    s->nus[i] = c->particle_stresses ? r.nu_t + (c->collisional_stresses ? r.nu_c : 0.0) : 0.0;
-    s->nut_s[i] = r.nu_t;
-    s->nuc_s[i] = c->collisional_stresses ? r.nu_c : 0.0;
     s->ur[i] = ur;
-    s->kap[i] = c->conduction ? c->cond_scale * (r.kappa_t + (c->collisional_stresses ? r.kappa_c : 0.0)) : 0.0;
-    s->mus[i] = eps * c->rho_s * s->nus[i];
-    s->Kt[i] = ktc_pl_conductivity(eps, c->rho_s, s->kap[i]);
     /* time scales (A4), (A5) (regime.h); no collisions (1/t2_c = 0): infinite */
     if ((st = ktc_relaxation_time(c->rho_s, bpe, &s->t12x[i])))
         return st;
@@ -252,7 +280,29 @@ static int source_stage(riser_solver *s, const eval_ctx *e, const double *x, int
     int st;
     s->mutc[i] = 0.5 * (s->mutf[i] + s->mutf[i + 1]);
     s->S[i] = 0.0;
-    if (c->gas_source) {
+    double k12 = 0.0, t12t = 0.0;
+    if (c->source_form == SOURCE_SIMONIN) {
+        /* Simonin's model in full: the covariance k12 and t12_t in the
+         * stresses (A3), (A7) too, and the same k12 in the source and in the
+         * k equation's particle term */
+        const double dU = x[NV * i] - x[NV * i + 1];
+        const double mut_src = c->psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
+        if ((st = rs_simonin_covariance(s, i, mut_src, dU * dU, s->T[i], s->t12x[i], NULL, &k12, &t12t)))
+            return st;
+        /* (with a transported k only: there k12 is local to the cell; from an
+         * algebraic eddy viscosity it would depend on the faces' velocities,
+         * and the solids viscosity in the fluxes would reach two cells on
+         * either side, beyond the Jacobian's band: that set keeps k12 out of
+         * (A3), (A7), as docs/model.md says) */
+        if (!c->jr_limit && k12 > 0.0 && e->kl) {
+            ktc_pl_result r;
+            if ((st = ktc_pl_transport(&e->pl, s->eps[i], s->T[i], s->g0[i], 1.0 / s->t12x[i], k12, t12t, &r)))
+                return st;
+            store_transport(s, c, i, &r);
+        }
+        if (c->gas_source)
+            s->S[i] = s->beta[i] * k12;
+    } else if (c->gas_source) {
         const double dU = x[NV * i] - x[NV * i + 1];
         /* the source's eddy viscosity: psi-reduced (mu_t*) or not (model.psiInSource) */
         const double mut_src = c->psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
@@ -268,8 +318,10 @@ static int source_stage(riser_solver *s, const eval_ctx *e, const double *x, int
         return st;
     s->Dk[i] *= 1.0 - s->eps[i];
     s->Sk[i] = 0.0;
-    if (c->kl_sink &&
-        (st = ktc_kl_particle_sink(&e->klp, s->beta[i], 1.0 / s->t12x[i], l, s->kk[i], &s->Sk[i])))
+    if (c->kl_sink && c->source_form == SOURCE_SIMONIN)
+        s->Sk[i] = s->beta[i] * (2.0 * s->kk[i] - k12); /* Simonin: beta (2k - k12), k12 as in the source */
+    else if (c->kl_sink &&
+             (st = ktc_kl_particle_sink(&e->klp, s->beta[i], 1.0 / s->t12x[i], l, s->kk[i], &s->Sk[i])))
         return st;
     return KTC_OK;
 }

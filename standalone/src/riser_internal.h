@@ -116,6 +116,8 @@ void rs_set_grid(riser_solver *s, double R);
 /* residual.c */
 int rs_cell_gas_source(const riser_solver *s, const ktc_gas_source_params *gsp, int i, double mut, double slip2,
     double T, double beta, double t12x, double *S);
+int rs_simonin_covariance(const riser_solver *s, int i, double mut, double slip2, double T, double t12x,
+    double *k_out, double *k12, double *t12t);
 int rs_evaluate(riser_solver *s, const double *x, double *F, double *absF, double *contrib);
 /* whether the stage arrays are those of state x at the current case (the last evaluation's) */
 int rs_stages_of(const riser_solver *s, const double *x);

@@ -173,5 +173,28 @@ int main(void)
     ktc_foam_transport_model fm;
     check_status("name_lookup", ktc_foam_transport_model_from_name("HrenyaSinclair", &fm), KTC_OK);
     check_status("name_unknown", ktc_foam_transport_model_from_name("Gidaspov", &fm), KTC_EMODEL);
+    /* Simonin's t12_t (Csanady) and k12 (algebraic, with the realizability
+     * cap), against the formulas written out here */
+    {
+        double t = -1, q = -1;
+        check_status("simonin_t12t_status", ktc_simonin_t12t(0.05, 4.0, 0.5, 1.0, &t), KTC_OK);
+        check_rel("simonin_t12t_parallel", t, 0.019764235376052371, 1e-15);
+        ktc_simonin_t12t(0.05, 4.0, 0.5, 0.0, &t);
+        check_rel("simonin_t12t_perpendicular", t, 0.010517579047791782, 1e-15);
+        ktc_simonin_t12t(0.05, 4.0, 0.0, 1.0, &t);
+        check_rel("simonin_t12t_no_k", t, 0.0, 0);
+        check_status("simonin_t12t_bad_cos", ktc_simonin_t12t(0.05, 4.0, 0.5, 1.5, &t), KTC_EPARAM);
+        ktc_simonin_k12(0.3, 0.01, 10.0, 0.0, &q);
+        check_rel("simonin_k12_capped", q, 0.13416407864998739, 1e-15);
+        check_true("simonin_k12_cap_binds_here", 0.54545454545454541 > 0.13416407864998739);
+        ktc_simonin_k12(0.3, 0.02, 0.8, 25.0, &q);
+        check_rel("simonin_k12_mass_loading", q, 0.077064220183486243, 1e-15);
+        ktc_simonin_k12(0.3, 1.0, 0.5, 0.0, &q);
+        check_rel("simonin_k12_tchen_hinze_limit", q, 0.19999999999999998, 1e-15);
+        ktc_simonin_k12(0.3, 0.0, 0.5, 3.0, &q);
+        check_rel("simonin_k12_no_T_capped_to_0", q, 0.0, 0);
+        check_status("simonin_k12_negative_k", ktc_simonin_k12(-1.0, 0.1, 0.5, 3.0, &q), KTC_EPARAM);
+        check_status("simonin_k12_nan", ktc_simonin_k12(0.3, NAN, 0.5, 3.0, &q), KTC_ENAN);
+    }
     return ktc_test_done();
 }

@@ -87,6 +87,8 @@ int main(int argc, char **argv)
                              {"grid.cells=40", "model.radialMomentum=off", "wall.model=johnsonJackson"},
                              {"grid.cells=30", "model.radialMomentum=off", "model.eddyViscosity=kl"},
                              {"grid.cells=30", "model.drag=syamlalOBrien", "model.psi=on"},
+                             {"grid.cells=30", "model.sourceForm=simonin", "model.eddyViscosity=kl"},
+                             {"grid.cells=30", "model.sourceForm=simonin", "model.radialMomentum=off"},
                              {"grid.cells=5", "", ""}};
     int nfail = 0;
     for (size_t k = 0; k < sizeof opts / sizeof opts[0]; ++k) {

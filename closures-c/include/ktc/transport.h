@@ -223,6 +223,35 @@ int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_pl_foam_options *o,
                            const double *eps, const double *T, const double *g0,
                            const double *beta, const ktc_pl_foam_fields *out, size_t *ibad);
 
+/**
+ * Simonin's eddy-particle interaction time (Simonin 1996, VKI Lecture Series
+ * 1996-02; Peirano & Leckner 1998, Prog. Energy Combust. Sci. 24; as MFiX
+ * 21.3.2 implements it, calc_mu_s.f GT_PDE_SIMONIN), the fluid Lagrangian
+ * time seen by the particles with Csanady's (1963) crossing-trajectory
+ * correction:
+ *   t12_t = t_L / sqrt(1 + C_beta xi_r),  xi_r = 3 |u_r|^2 / (2 k),
+ *   C_beta = 1.8 - 1.35 cos^2(theta),
+ * theta the angle between the mean slip and the particle velocity (in
+ * fully developed upflow both are axial: cos theta = 1, C_beta = 0.45).
+ * t_L s >= 0, ur2 = |u_r|^2 m2/s2 >= 0, k m2/s2 >= 0 (k = 0: t12_t = 0),
+ * |cos theta| <= 1 (KTC_EPARAM). t12t in s.
+ */
+int ktc_simonin_t12t(double t_L, double ur2, double k, double cos_theta, double *t12t);
+
+/**
+ * Simonin's gas-particle velocity covariance k12 = <u'_g . u'_p> (m2/s2) in
+ * its local-equilibrium (algebraic) form (Simonin 1996; Peirano & Leckner
+ * 1998; MFiX 21.3.2 calc_mu_s.f GT_PDE_SIMONIN), with the realizability cap:
+ *   k12 = eta_r / (1 + eta_r (1 + X21)) (2 k + 3 X21 T),   k12 <= sqrt(6 k T),
+ * eta_r = t12_t / t12_x, X21 = eps rho_s / (eps_g rho_g) the mass loading of
+ * the cell. The cap keeps the mixture's fluctuating-energy exchange
+ * dissipative: beta (2 k12 - 2 k - 3 T) <= 0 (by sqrt(6 k T) <= k + 3T/2).
+ * Its source of granular energy is beta k12 and the gas k equation's particle
+ * term beta (k12 - 2 k) (the same k12 in both).
+ * k, T m2/s2 >= 0, eta_r >= 0, X21 >= 0 (KTC_EPARAM).
+ */
+int ktc_simonin_k12(double k, double T, double eta_r, double X21, double *k12);
+
 #ifdef __cplusplus
 }
 #endif
