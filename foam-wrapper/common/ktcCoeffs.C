@@ -115,7 +115,7 @@ bool Foam::ktcFoam::readSwitch
     const bool deflt
 )
 {
-    return dict.lookupOrDefault<Switch>(key, Switch(deflt));
+    return dict.getOrDefault<Switch>(key, Switch(deflt));
 }
 
 
@@ -127,7 +127,7 @@ Foam::word Foam::ktcFoam::readChoice
     const wordList& allowed
 )
 {
-    const word value(dict.lookupOrDefault<word>(key, deflt));
+    const word value(dict.getOrDefault<word>(key, deflt));
     if (!allowed.found(value))
     {
         OStringStream os;

@@ -31,7 +31,7 @@ void Foam::ktcFoam::PeiranoLecknerTransport::read(const dictionary& coeffDict)
         readChoice(coeffDict, "relaxationTime", "drag", {"drag", "none"}) == "drag"
       ? relaxation::drag
       : relaxation::none;
-    phaseName_ = coeffDict.lookupOrDefault<word>("phase", word::null);
+    phaseName_ = coeffDict.getOrDefault<word>("phase", word::null);
 }
 
 

@@ -64,7 +64,7 @@ void Foam::RASModels::ktcMixingLengthPsi::readCoeffs()
 
     const word model
     (
-        coeffDict_.lookupOrDefault<word>("eddyViscosity", "mixingLength")
+        coeffDict_.getOrDefault<word>("eddyViscosity", "mixingLength")
     );
     if (model == "mixingLength")
     {

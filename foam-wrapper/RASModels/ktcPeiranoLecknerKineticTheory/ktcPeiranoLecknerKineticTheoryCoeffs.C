@@ -46,7 +46,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::readCoeffs()
       : 0;
     thetaPressureGradient_ = readSwitch(d, "thetaPressureGradient", true);
 
-    const word radialName(d.lookupOrDefault<word>("radialModel", "LunSavage"));
+    const word radialName(d.getOrDefault<word>("radialModel", "LunSavage"));
     if (ktc_radial_model_from_name(radialName.c_str(), &radial_) != KTC_OK)
     {
         FatalIOErrorInFunction(d)
@@ -75,7 +75,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::readCoeffs()
 
     readReducedModel(d);
 
-    const word friction(d.lookupOrDefault<word>("frictionalStressModel", "none"));
+    const word friction(d.getOrDefault<word>("frictionalStressModel", "none"));
     if (friction == "none")
     {
         frictionalStressModel_.clear();

@@ -31,7 +31,7 @@ void Foam::ktcJenkinsLougeParticleSlipFvPatchVectorField::readCoeffs
 )
 {
     frictionCoefficient_ = dict.get<scalar>("frictionCoefficient");
-    uSmall_ = dict.lookupOrDefault<scalar>("uSmall", 1e-6);
+    uSmall_ = dict.getOrDefault<scalar>("uSmall", 1e-6);
 
     if (!(frictionCoefficient_ >= 0 && frictionCoefficient_ <= 1))
     {

@@ -242,8 +242,8 @@ bool Foam::fv::ktcMeanSuperficialVelocityForce::read(const dictionary& dict)
     phaseName_ = coeffs_.get<word>("phase");
     Vs_ = coeffs_.get<scalar>("Vs");
     tau_ = coeffs_.get<scalar>("tau");
-    gradPI_ = coeffs_.lookupOrDefault<scalar>("gradP0", 0);
-    g_ = coeffs_.lookupOrDefault<vector>("g", Zero);
+    gradPI_ = coeffs_.getOrDefault<scalar>("gradP0", 0);
+    g_ = coeffs_.getOrDefault<vector>("g", Zero);
 
     const vector dir(coeffs_.get<vector>("flowDir"));
     if (!(mag(dir) > SMALL))
