@@ -47,6 +47,7 @@ static const key_spec SPEC[] = {
     {"operating.mode", K_WORD, "flux", 0, 0, 0, 0, "flux|inventory", OFF(mode), "flux: G_s given, -dP/dz and the solids fraction solved; inventory: the mean solids fraction given, G_s and -dP/dz solved (periodic CFD and MFiX cases)"},
     {"operating.meanSolidsFraction", K_NUM, "0", 0, 0.6, 0, 1, NULL, OFF(mean_eps_target), "mean solids fraction of the cross-section (inventory mode; required there), [0, 0.6)"},
     {"model.radialMomentum", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(radial_momentum), "radial solids momentum (a uniform particle pressure sets the solids fraction profile); off: the solids fraction uniform across the section, its level set by G_s or the inventory (the code-to-code mode of MFiX's fully developed tutorials, MOMENTUM_X_EQ .FALSE.)"},
+    {"model.gasWeight", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(gas_weight), "the gas weight eps_g rho_g g in the gas momentum (about 1 % of -dP/dz in the paper's riser; off keeps the published results, MFiX includes it)"},
     {"model.drag", K_WORD, "wenYu", 0, 0, 0, 0, "wenYu|gidaspow|syamlalOBrien", OFF(drag), "drag law: Wen & Yu (1966), Gidaspow (1994: Ergun below a gas fraction of 0.8), Syamlal & O'Brien (1988)"},
     {"model.gasSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(gas_source), "gas-turbulence energy source (10)-(11)"},
     {"model.psi", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(psi), "turbulence modulation psi (13)"},
@@ -61,7 +62,7 @@ static const key_spec SPEC[] = {
     {"model.gasInStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(jr_limit), "1/t12_x from the drag in (A3), (A7); off: Jenkins-Richman / Lun limit"},
     {"model.reduced", K_WORD, "full", 0, 0, 0, 0, "full|jenkinsRichman|kineticStresses|algebraicT|noGasSource", OFF(reduced), "named reduced model (sets the switches, see docs)"},
     {"model.cSource", K_NUM, "1", 0, 100, 0, 0, NULL, OFF(c_source), "multiplier of the paper's source constant"},
-    {"model.eddyViscosity", K_WORD, "mixingLengthFloor", 0, 0, 0, 0, "mixingLength|reichardt|mixingLengthFloor|kl", OFF(eddy_model), "gas eddy viscosity: Nikuradse mixing length, Reichardt (u_tau), mixing length with Reichardt floor, one-equation k-l"},
+    {"model.eddyViscosity", K_WORD, "mixingLengthFloor", 0, 0, 0, 0, "mixingLength|reichardt|mixingLengthFloor|kl|kEpsilon", OFF(eddy_model), "gas eddy viscosity: Nikuradse mixing length, Reichardt (u_tau), mixing length with Reichardt floor, one-equation k-l, standard k-epsilon with wall functions (Launder-Spalding; needs wall.gas wallFunction)"},
     {"model.klParticleSink", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(kl_sink), "particle sink 2 beta k/(1+eta) in the k equation (kl)"},
     {"model.freePath", K_WORD, "hrenyaSinclair", 0, 0, 0, 0, "unbounded|hrenyaSinclair", OFF(free_path), "kinetic stresses: as (A3), (A7), or bounded by the mean free path over R (Hrenya-Sinclair 1997)"},
     {"model.sourceForm", K_WORD, "paper", 0, 0, 0, 0, "paper|koch|simonin", OFF(source_form), "gas source beta <u'.v'>: eq. (10) as printed, its Koch (9) limit (paper / (2 sqrt(pi))), or Simonin's beta k12"},
@@ -305,7 +306,13 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
                  c->mean_eps_target, c->eps_max);
         return -1;
     }
+    if (c->eddy_model == EDDY_KEPS && c->gas_wall != GASWALL_FUNCTION) {
+        snprintf(err, errlen, "%s: model.eddyViscosity kEpsilon needs wall.gas wallFunction (its wall functions; "
+                 "a low-Reynolds form for the resolved wall is not implemented)", d->file);
+        return -1;
+    }
     c->cond_scale = 1.0;
+    c->sink_scale = 1.0;
     c->jr_limit = !c->jr_limit; /* the key says "gas in stresses on" */
     switch (c->reduced) {
     case 1: /* jenkinsRichman: the gas leaves the stresses, 1/t12_x = 0 in (A3), (A7) */

@@ -57,8 +57,8 @@ static double t2c_over_t12x(double t2c, double t12x)
  *                   + solids wall work
  * up to sum_i (U_i F_U,i + V_i F_V,i), which the tolerance bounds. The wall
  * cell's half-face (first centre to wall) counts as shear of its phase; the
- * solids wall work is the wall shear times the solids slip velocity U_w. The
- * gas has no gravity term in this model, so lifting is the solids'. */
+ * solids wall work is the wall shear times the solids slip velocity U_w.
+ * Lifting is the solids', and the gas's with model.gasWeight on. */
 static void mechanical_budget(const riser_solver *s, riser_result *res)
 {
     const riser_case *c = &s->c;
@@ -68,7 +68,7 @@ static void mechanical_budget(const riser_solver *s, riser_result *res)
     for (int i = 0; i < N; ++i) {
         const double U = s->x[NV * i], V = s->x[NV * i + 1], eps = s->eps[i], vol = s->vol[i];
         pw += vol * (-G) * (eps * U + (1.0 - eps) * V);
-        lift += vol * eps * c->rho_s * c->g * U;
+        lift += vol * eps * c->rho_s * c->g * U + (c->gas_weight ? vol * (1.0 - eps) * c->rho_g * c->g * V : 0.0);
         drag += vol * s->beta[i] * (V - U) * (V - U);
         me += vol * eps;
         resid_abs += fabs(U) * s->absF[NV * i] + fabs(V) * s->absF[NV * i + 1];
@@ -94,7 +94,7 @@ static void mechanical_budget(const riser_solver *s, riser_result *res)
     const double spent = lift + drag + shg + shs + wallw;
     res->mech_imbalance = fabs(pw - spent) / (fabs(pw) + fabs(spent) + 1e-300);
     res->mech_imbalance_bound = c->tol * resid_abs / (fabs(pw) + fabs(spent) + 1e-300);
-    res->dpdz_weight = c->rho_s * c->g * me / s->Vtot;
+    res->dpdz_weight = c->rho_s * c->g * me / s->Vtot + (c->gas_weight ? c->rho_g * c->g * (1.0 - me / s->Vtot) : 0.0);
     res->dpdz_solids_wall = aw * s->tauw_s / s->Vtot;
     res->dpdz_gas_wall = aw * s->tauw_g / s->Vtot;
 }
@@ -148,6 +148,7 @@ void rs_finish(riser_solver *s, riser_result *res)
         p->k_prod[i] = NV > 3 ? s->Pk[i] : 0.0;
         p->k_diss[i] = NV > 3 ? s->Dk[i] : 0.0;
         p->k_sink[i] = NV > 3 ? s->Sk[i] : 0.0;
+        p->epsk[i] = NV > 4 ? s->ee[i] : 0.0;
         /* regime diagnostics: eddy time 1/|dV/dr| (mixing-length turnover time),
          * Stokes number t12_x / t_eddy, particle Reynolds number, ratio of
          * collisional to kinetic viscosity, conduction (W/m3) */
@@ -209,7 +210,8 @@ void rs_finish(riser_solver *s, riser_result *res)
      * the first cell with the wall function, whose k is set by u_tau), with the
      * diffusive flux through the last face of that region */
     if (NV > 3) {
-        const int last = c->gas_wall == GASWALL_FUNCTION ? N - 2 : N - 1;
+        /* (k-epsilon: every cell, its wall functions in the wall cell's terms, no wall flux) */
+        const int last = c->gas_wall == GASWALL_FUNCTION && NV < 5 ? N - 2 : N - 1;
         double kp = 0, kd = 0, ks = 0, kabs = 0;
         for (int i = 0; i <= last; ++i) {
             kp += s->Pk[i] * s->vol[i];
@@ -225,6 +227,8 @@ void rs_finish(riser_solver *s, riser_result *res)
             const double dr = s->rc[N - 1] - s->rc[N - 2], epsf = 0.5 * (s->eps[N - 2] + s->eps[N - 1]);
             kflux = s->af[N - 1] * (1.0 - epsf) * (c->mu + s->mutf[N - 1] / klp.sigma_k) *
                     (s->kk[N - 1] - s->kk[N - 2]) / dr;
+        } else if (NV > 4) {
+            kflux = 0.0; /* k-epsilon wall functions: no flux of k through the wall */
         } else {
             kflux = -s->af[N] * (1.0 - s->eps[N - 1]) * c->mu * s->kk[N - 1] / s->delta_w;
         }
@@ -240,8 +244,15 @@ void rs_finish(riser_solver *s, riser_result *res)
     /* what the gas can give the particles' fluctuations: the particle sink of
      * a transported k, else all the mechanical energy the gas dissipates */
     res->gas_available = NV > 3 ? res->k_particle_sink : res->mech_drag_work + res->mech_gas_stress_work;
-    res->source_over_available = res->energy_source == 0.0 ? 0.0
-                                 : res->gas_available > 0.0 ? res->energy_source / res->gas_available
+    /* Simonin's exchange with a transported k: the gas loses beta (2k - k12)
+     * (its k equation's particle term) and the particles gain beta (k12 - 3T),
+     * the source less the drag dissipation; the rest of beta k12 is the
+     * particles' own fluctuation energy returned by the drag. What must not
+     * exceed the gas's loss is that net gain. Otherwise the source itself. */
+    const int simonin_pair = c->source_form == SOURCE_SIMONIN && NV > 3;
+    res->granular_gain = simonin_pair ? fmax(0.0, res->energy_source - res->energy_diss_drag) : res->energy_source;
+    res->source_over_available = res->granular_gain == 0.0 ? 0.0
+                                 : res->gas_available > 0.0 ? res->granular_gain / res->gas_available
                                                             : INFINITY;
     /* regime diagnostics */
     {

@@ -223,6 +223,15 @@ void riser_reset(riser_solver *s)
             const double yw = (c->R - s->rc[i]) / c->R;
             s->x[NV * i + 3] = log(s->u_ref * s->u_ref * (1.0 + 2.3 * exp(-yw / 0.1)));
         }
+        if (NV > 4) {
+            /* epsilon in local equilibrium with that k on the mixing length:
+             * C_mu^(3/4) k^(3/2) / l */
+            double l = 0.0;
+            const double kq = exp(s->x[NV * i + 3]);
+            if (ktc_mixing_length_nikuradse(c->R - s->rc[i], c->R, &l) || !(l > 0.0))
+                l = 0.4 * (c->R - s->rc[i]) + 1e-6;
+            s->x[NV * i + 4] = log(pow(0.09, 0.75) * kq * sqrt(kq) / l);
+        }
         s->eps_guess[i] = eps0;
     }
     ktc_radial_params rp;

@@ -128,8 +128,8 @@ static void stages_copy(riser_solver *s, int save)
     memcpy(save ? fb : s->mutf, save ? s->mutf : fb, (N + 1) * sizeof(double));
     memcpy(save ? fb + N + 1 : s->mutf_raw, save ? s->mutf_raw : fb + N + 1, (N + 1) * sizeof(double));
     double *w = fb + 2 * (N + 1);
-    double *sc[] = {&s->Uw, &s->cs_w, &s->qgen_w, &s->qdiss_w, &s->tauw_g, &s->tauw_s};
-    for (int k = 0; k < 6; ++k) {
+    double *sc[] = {&s->Uw, &s->cs_w, &s->qgen_w, &s->qdiss_w, &s->tauw_g, &s->tauw_s, &s->Pk_w, &s->Dk_w, &s->eps_w};
+    for (int k = 0; k < 9; ++k) {
         if (save)
             w[k] = *sc[k];
         else
@@ -156,7 +156,7 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
             global_column_analytic(s, g);
     stages_copy(s, 1);
     for (int v = 0; v < NV; ++v) {
-        const int moves_faces = v == 1 || v == 3 || (v == 2 && s->c.psi);
+        const int moves_faces = v == 1 || v >= 3 || (v == 2 && s->c.psi); /* V, k, epsilon: the eddy viscosity */
         const unsigned char *sm = v == 2 ? cells : none; /* q moves eps */
         for (int r = 0; r < 3; ++r) {
             memset(cells, 0, (size_t)N);

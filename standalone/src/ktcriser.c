@@ -692,6 +692,7 @@ typedef double (*col_fn)(const riser_profiles *p, const riser_case *c, int i);
         return p->f[i];                                                                                        \
     }
 FIELD(r)
+FIELD(epsk)
 FIELD(eps)
 FIELD(U)
 FIELD(V)
@@ -804,10 +805,11 @@ static const col_spec COLS[] = {
     {{"Re_p", "Re_p", "-", "particle Reynolds number"}, col_re_p},
     {{"nu_c_over_nu_t", "nu_c_over_nu_t", "-", "collisional over kinetic viscosity"}, col_coll_ratio},
     {{"conduction_W_per_m3", "conduction", "W/m3", "conduction of granular energy"}, col_cond},
-    {{"k_m2_per_s2", "k", "m2/s2", "gas turbulent kinetic energy (k-l model; 0 otherwise)"}, col_k},
+    {{"k_m2_per_s2", "k", "m2/s2", "gas turbulent kinetic energy (k-l or k-epsilon model; 0 otherwise)"}, col_k},
     {{"k_production_W_per_m3", "k_production", "W/m3", "production of k by the mean shear"}, col_k_prod},
     {{"k_dissipation_W_per_m3", "k_dissipation", "W/m3", "dissipation of k"}, col_k_diss},
     {{"k_particle_sink_W_per_m3", "k_particle_sink", "W/m3", "particle sink of k"}, col_k_sink},
+    {{"epsilon_m2_per_s3", "epsilon", "m2/s3", "gas turbulence dissipation rate (k-epsilon model; 0 otherwise)"}, col_epsk},
 };
 #define NCOLS ((int)(sizeof COLS / sizeof COLS[0]))
 
@@ -952,8 +954,11 @@ static const sum_spec SUMS[] = {
     {{"energy_budget_W_per_m.gas_available", "energy_budget.gas_available", "W/m",
      "what the gas can give the particles' fluctuations: the k equation's particle sink (k-l), else drag work + gas-stress work"},
      RD(gas_available)},
+    {{"energy_budget_W_per_m.granular_gain", "energy_budget.granular_gain", "W/m",
+     "what the particles' fluctuations gain from the gas: the source; with Simonin's pair (a transported k) the source less the drag dissipation"},
+     RD(granular_gain)},
     {{"energy_budget_W_per_m.source_over_available", "source_over_available", "-",
-     "granular source / gas available (> 1: the model set creates energy)"}, RD(source_over_available)},
+     "granular gain / gas available (> 1: the model set creates energy)"}, RD(source_over_available)},
     {{"dpdz_split_Pa_per_m.weight", "dpdz_weight", "Pa/m", "-dP/dz: suspension weight, rho_s g mean(eps)"}, RD(dpdz_weight)},
     {{"dpdz_split_Pa_per_m.solids_wall_friction", "dpdz_solids_wall", "Pa/m", "-dP/dz: solids wall friction, perimeter x shear / area"},
      RD(dpdz_solids_wall)},

@@ -136,7 +136,7 @@ static int write_summary(FILE *f, void *v)
     /* the budget and validity numbers as JSON (null where not finite) */
     const double jv[] = {r->mech_pressure_work, r->mech_lifting, r->mech_drag_work, r->mech_gas_stress_work,
                          r->mech_solids_shear, r->mech_solids_wall_work, r->mech_imbalance,
-                         r->mech_imbalance_bound, r->energy_source, r->gas_available,
+                         r->mech_imbalance_bound, r->energy_source, r->gas_available, r->granular_gain,
                          r->source_over_available, r->dpdz_weight, r->dpdz_solids_wall, r->dpdz_gas_wall,
                          r->terminal_velocity, r->max_eps_over_packing, r->mfp_over_R};
     char jb[sizeof jv / sizeof jv[0]][32];
@@ -146,15 +146,15 @@ static int write_summary(FILE *f, void *v)
             "  \"energy_budget_W_per_m\": {\"pressure_work\": %s, \"lifting\": %s, \"drag_work\": %s, "
             "\"gas_stress_work\": %s, \"solids_shear\": %s, \"solids_wall_work\": %s, "
             "\"relative_imbalance\": %s, \"imbalance_bound_from_tolerance\": %s, \"granular_source\": %s, "
-            "\"gas_available\": %s, \"source_over_available\": %s},\n"
+            "\"gas_available\": %s, \"granular_gain\": %s, \"source_over_available\": %s},\n"
             "  \"dpdz_split_Pa_per_m\": {\"weight\": %s, \"solids_wall_friction\": %s, \"gas_wall_friction\": %s},\n",
             jb[0], jb[1], jb[2], jb[3], jb[4],
             jb[5], jb[6], jb[7], jb[8], jb[9],
-            jb[10], jb[11], jb[12], jb[13]);
+            jb[10], jb[11], jb[12], jb[13], jb[14]);
     fprintf(f,
             "  \"validity\": {\"flags\": %u, \"terminal_velocity_m_per_s\": %s, \"max_eps_over_packing\": %s, "
             "\"mean_free_path_over_R\": %s, \"warnings\": [",
-            r->validity, jb[14], jb[15], jb[16]);
+            r->validity, jb[15], jb[16], jb[17]);
     for (int k = 0, first = 1; k < ktc_riser_check_count(); ++k) {
         char msg[600];
         const char *name = ktc_riser_check(o->s, k, msg, sizeof msg);
@@ -301,9 +301,10 @@ static int run_single(const char *dir, const ktc_riser_case *kc, int recommend, 
     printf("  -dP/dz split: weight %.1f, solids wall friction %.1f, gas wall friction %.1f Pa/m\n", r.dpdz_weight,
            r.dpdz_solids_wall, r.dpdz_gas_wall);
     printf("  energy budget: pressure work %.3g W/m = lifting %.3g + drag %.3g + gas stress %.3g + solids shear "
-           "%.3g + solids wall %.3g; granular source %.3g of %.3g available (ratio %.2f)\n",
+           "%.3g + solids wall %.3g; granular %s %.3g of %.3g available (ratio %.2f)\n",
            r.mech_pressure_work, r.mech_lifting, r.mech_drag_work, r.mech_gas_stress_work, r.mech_solids_shear,
-           r.mech_solids_wall_work, r.energy_source, r.gas_available, r.source_over_available);
+           r.mech_solids_wall_work, r.granular_gain != r.energy_source ? "net gain" : "source", r.granular_gain,
+           r.gas_available, r.source_over_available);
     for (int k = 0; k < ktc_riser_check_count(); ++k) {
         char msg[600];
         ktc_riser_check(s, k, msg, sizeof msg);

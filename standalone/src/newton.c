@@ -43,6 +43,8 @@ static void mass_matrix(const riser_solver *s, double *M)
                         (s->c.radial_momentum ? -s->T[i] * dco / co * deps_dq : s->T[i]);
         if (NV > 3) /* k = exp(z): dk/dz = k */
             M[NV * i + 3] = (1.0 - e) * s->c.rho_g * s->vol[i] * s->kk[i];
+        if (NV > 4) /* epsilon = exp(z_e), its equation divided by nothing: d epsilon / d z_e = epsilon */
+            M[NV * i + 4] = (1.0 - e) * s->c.rho_g * s->vol[i] * s->ee[i];
     }
 }
 

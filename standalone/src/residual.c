@@ -30,7 +30,7 @@ int rs_simonin_covariance(const riser_solver *s, int i, double mut, double slip2
     *k12 = *t12t = 0.0;
     if ((st = ktc_mixing_length_nikuradse(c->R - s->rc[i], c->R, &l)))
         return st;
-    if (c->eddy_model == EDDY_KL)
+    if (c->eddy_model == EDDY_KL || c->eddy_model == EDDY_KEPS)
         k = s->kk[i];
     else if ((st = ktc_kl_k_from_viscosity(&kp, c->rho_g, l, mut, &k)))
         return st;
@@ -39,7 +39,14 @@ int rs_simonin_covariance(const riser_solver *s, int i, double mut, double slip2
     if (!(k > 0.0))
         return KTC_OK;
     const double eps = s->eps[i], X21 = eps * c->rho_s / ((1.0 - eps) * c->rho_g);
-    if ((st = ktc_kl_lagrangian_time(&kp, l, k, &tL)) || (st = ktc_simonin_t12t(tL, slip2, k, 1.0, t12t)) ||
+    if (c->eddy_model == EDDY_KEPS) {
+        ktc_ke_params kep;
+        ktc_ke_params_default(&kep);
+        st = ktc_ke_lagrangian_time(&kep, k, s->ee[i], &tL);
+    } else {
+        st = ktc_kl_lagrangian_time(&kp, l, k, &tL);
+    }
+    if (st || (st = ktc_simonin_t12t(tL, slip2, k, 1.0, t12t)) ||
         (st = ktc_simonin_k12(k, T, *t12t / t12x, X21, k12)))
         return st;
     return KTC_OK;
@@ -113,7 +120,8 @@ void rs_radial_params(const riser_case *c, ktc_radial_params *rp)
 typedef struct eval_ctx {
     const riser_case *c;
     double G, P0, ut, Gs, Vs, nu_g;
-    int kl;
+    int kl, ke, tk; /* k-l, k-epsilon, either (k transported) */
+    ktc_ke_params kep;
     ktc_radial_params rp;
     ktc_pl_params pl;
     ktc_gas_source_params gsp;
@@ -143,6 +151,9 @@ static int eval_context(riser_solver *s, const double *x, eval_ctx *e)
     rs_source_params(c, &e->gsp);
     rs_kl_params(c, &e->klp);
     e->kl = c->eddy_model == EDDY_KL;
+    e->ke = c->eddy_model == EDDY_KEPS;
+    e->tk = e->kl || e->ke;
+    ktc_ke_params_default(&e->kep);
     ktc_loglaw_params_default(&e->lp_w);
     rs_energy_options(c, &e->eo);
     rs_particle(c, &e->part);
@@ -206,8 +217,11 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
         return st;
     store_transport(s, c, i, &r);
     s->beta[i] = beta;
-    s->kk[i] = e->kl ? exp(x[NV * i + 3]) : 0.0;
-    if (e->kl && !(s->kk[i] > 0.0 && isfinite(s->kk[i])))
+    s->kk[i] = e->tk ? exp(x[NV * i + 3]) : 0.0;
+    if (e->tk && !(s->kk[i] > 0.0 && isfinite(s->kk[i])))
+        return KTC_ERANGE;
+    s->ee[i] = e->ke ? exp(x[NV * i + 4]) : 0.0;
+    if (e->ke && !(s->ee[i] > 0.0 && isfinite(s->ee[i])))
         return KTC_ERANGE;
     s->ur[i] = ur;
     /* time scales (A4), (A5) (regime.h); no collisions (1/t2_c = 0): infinite */
@@ -233,12 +247,17 @@ static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f
     double l, fvd = 1.0, mut, psi = 1.0;
     if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)))
         return st;
-    if (c->gas_wall == GASWALL_RESOLVED && !e->kl &&
+    if (c->gas_wall == GASWALL_RESOLVED && !e->tk &&
         (st = ktc_van_driest(y * fabs(e->ut) / e->nu_g, c->A_plus, &fvd)))
         return st;
     l *= fvd;
     const double dVdr = (x[NV * f + 1] - x[NV * (f - 1) + 1]) / (s->rc[f] - s->rc[f - 1]);
-    if (e->kl) {
+    if (e->ke) {
+        /* k and epsilon at the face: arithmetic means of the cells */
+        if ((st = ktc_ke_viscosity(&e->kep, c->rho_g, 0.5 * (s->kk[f - 1] + s->kk[f]),
+                                   0.5 * (s->ee[f - 1] + s->ee[f]), &mut)))
+            return st;
+    } else if (e->kl) {
         /* k at the face: arithmetic mean of the cells */
         if ((st = ktc_kl_viscosity(&e->klp, c->rho_g, e->nu_g, l, y, 0.5 * (s->kk[f - 1] + s->kk[f]), &mut,
                                    NULL)))
@@ -294,7 +313,7 @@ static int source_stage(riser_solver *s, const eval_ctx *e, const double *x, int
          * and the solids viscosity in the fluxes would reach two cells on
          * either side, beyond the Jacobian's band: that set keeps k12 out of
          * (A3), (A7), as docs/model.md says) */
-        if (!c->jr_limit && k12 > 0.0 && e->kl) {
+        if (!c->jr_limit && k12 > 0.0 && e->tk) {
             ktc_pl_result r;
             if ((st = ktc_pl_transport(&e->pl, s->eps[i], s->T[i], s->g0[i], 1.0 / s->t12x[i], k12, t12t, &r)))
                 return st;
@@ -309,20 +328,33 @@ static int source_stage(riser_solver *s, const eval_ctx *e, const double *x, int
         if ((st = rs_cell_gas_source(s, &e->gsp, i, mut_src, dU * dU, s->T[i], s->beta[i], s->t12x[i], &s->S[i])))
             return st;
     }
-    if (!e->kl)
+    if (!e->tk)
         return KTC_OK;
     const double y = c->R - s->rc[i];
     double l;
-    if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)) ||
-        (st = ktc_kl_dissipation(&e->klp, c->rho_g, e->nu_g, l, y, s->kk[i], &s->Dk[i], NULL)))
+    if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)))
+        return st;
+    if (e->ke)
+        s->Dk[i] = c->rho_g * s->ee[i];
+    else if ((st = ktc_kl_dissipation(&e->klp, c->rho_g, e->nu_g, l, y, s->kk[i], &s->Dk[i], NULL)))
         return st;
     s->Dk[i] *= 1.0 - s->eps[i];
     s->Sk[i] = 0.0;
-    if (c->kl_sink && c->source_form == SOURCE_SIMONIN)
+    if (e->ke && c->kl_sink && c->source_form != SOURCE_SIMONIN) {
+        /* Tchen-Hinze's covariance 2k eta/(1 + eta), eta = t_L/t12_x: the
+         * sink 2 beta k - beta k12 */
+        double tL, Sth;
+        if ((st = ktc_ke_lagrangian_time(&e->kep, s->kk[i], s->ee[i], &tL)) ||
+            (st = ktc_gas_source_simonin(s->beta[i], s->kk[i], tL, s->t12x[i], &Sth)))
+            return st;
+        s->Sk[i] = 2.0 * s->beta[i] * s->kk[i] - Sth;
+    } else if (c->kl_sink && c->source_form == SOURCE_SIMONIN)
         s->Sk[i] = s->beta[i] * (2.0 * s->kk[i] - k12); /* Simonin: beta (2k - k12), k12 as in the source */
     else if (c->kl_sink &&
              (st = ktc_kl_particle_sink(&e->klp, s->beta[i], 1.0 / s->t12x[i], l, s->kk[i], &s->Sk[i])))
         return st;
+    if (c->sink_scale != 1.0)
+        s->Sk[i] *= c->sink_scale; /* a continuation path toward the particle term */
     return KTC_OK;
 }
 
@@ -377,6 +409,12 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
     const double VN = x[NV * L + 1];
     if (c->gas_wall == GASWALL_RESOLVED) {
         s->tauw_g = (1.0 - s->eps[L]) * c->mu * VN / dw;
+    } else if (e->ke) {
+        double tw;
+        if ((st = ktc_ke_wall(&e->kep, c->rho_g, e->nu_g, dw, VN, s->kk[L], &tw, &s->Pk_w, &s->Dk_w, &s->eps_w,
+                              NULL)))
+            return st;
+        s->tauw_g = (1.0 - s->eps[L]) * tw;
     } else {
         double us;
         ktc_loglaw_params lp;
@@ -394,10 +432,10 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
                          double *absF, double *contrib)
 {
     const riser_case *c = e->c;
-    const int N = s->N, kl = e->kl;
+    const int N = s->N, kl = e->tk, ke = e->ke;
     const double dw = s->delta_w;
-    double FU_r, FV_r, FT_r, FK_r = 0, gU_r, gV_r;
-    const double FU_l = Fl[0], FV_l = Fl[1], FT_l = Fl[2], FK_l = Fl[3], gU_l = Fl[4], gV_l = Fl[5];
+    double FU_r, FV_r, FT_r, FK_r = 0, FE_r = 0, gU_r, gV_r;
+    const double FU_l = Fl[0], FV_l = Fl[1], FT_l = Fl[2], FK_l = Fl[3], gU_l = Fl[4], gV_l = Fl[5], FE_l = Fl[6];
     if (i < N - 1) {
         const double dr = s->rc[i + 1] - s->rc[i], a = s->af[i + 1];
         gU_r = (x[NV * (i + 1)] - x[NV * i]) / dr;
@@ -407,13 +445,17 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
         FV_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1]) * (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
         FT_r = a * 0.5 * (s->Kt[i] + s->Kt[i + 1]) * (s->T[i + 1] - s->T[i]) / dr;
         if (kl)
-            FK_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1] / e->klp.sigma_k) * (s->kk[i + 1] - s->kk[i]) / dr;
+            FK_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1] / (ke ? e->kep.sigma_k : e->klp.sigma_k)) *
+                   (s->kk[i + 1] - s->kk[i]) / dr;
+        if (ke)
+            FE_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1] / e->kep.sigma_eps) * (s->ee[i + 1] - s->ee[i]) / dr;
     } else {
         const double a = s->af[N];
         gU_r = (s->Uw - x[NV * i]) / dw;
         gV_r = -x[NV * i + 1] / dw;
         /* resolved wall: k = 0 on the wall (only the wall-function row is replaced below) */
-        if (kl)
+        /* (k-epsilon: wall functions, no flux of k or epsilon through the wall) */
+        if (kl && !ke)
             FK_r = -a * (1.0 - s->eps[i]) * c->mu * s->kk[i] / dw;
         FU_r = -a * s->tauw_s;
         FV_r = -a * s->tauw_g;
@@ -422,7 +464,8 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     const double U = x[NV * i], V = x[NV * i + 1], eps = s->eps[i], T = s->T[i];
     const double vol = s->vol[i];
     const double drag = s->beta[i] * (V - U);
-    const double wU = -eps * e->G, wg = eps * c->rho_s * c->g, wV = -(1.0 - eps) * e->G;
+    const double wU = -eps * e->G, wg = eps * c->rho_s * c->g;
+    const double wV = -(1.0 - eps) * e->G - (c->gas_weight ? (1.0 - eps) * c->rho_g * c->g : 0.0);
     F[NV * i] = FU_r - FU_l + vol * (wU + drag - wg);
     if (absF)
         absF[NV * i] = fabs(FU_r) + fabs(FU_l) + vol * (fabs(wU) + fabs(drag) + fabs(wg));
@@ -457,12 +500,34 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     }
     if (kl) {
         /* k equation: diffusion + eps_g mu_t* |dV/dr|^2 - eps_g rho_g eps_k - Pi_k */
-        const double Pk = (1.0 - eps) * s->mutc[i] * 0.5 * (gV_l * gV_l + gV_r * gV_r);
+        double Pk = (1.0 - eps) * s->mutc[i] * 0.5 * (gV_l * gV_l + gV_r * gV_r);
+        if (ke && i == N - 1) {
+            /* the wall functions replace the wall cell's production and
+             * dissipation, and drop its particle term (MFiX's form) */
+            Pk = (1.0 - eps) * s->Pk_w;
+            s->Dk[i] = (1.0 - eps) * s->Dk_w;
+            s->Sk[i] = 0.0;
+        }
         s->Pk[i] = Pk;
         F[NV * i + 3] = FK_r - FK_l + vol * (Pk - s->Dk[i] - s->Sk[i]);
         if (absF)
-            absF[NV * i + 3] = fabs(FK_r) + fabs(FK_l) + vol * (Pk + s->Dk[i] + s->Sk[i]);
-        if (i == N - 1 && c->gas_wall == GASWALL_FUNCTION) {
+            absF[NV * i + 3] = fabs(FK_r) + fabs(FK_l) + vol * (Pk + s->Dk[i] + fabs(s->Sk[i]));
+        if (ke) {
+            /* epsilon equation: (epsilon/k)(C1 P - C2 rho eps_g epsilon + C3 Pi_k), Pi_k = -Sk */
+            const double r = s->ee[i] / s->kk[i];
+            F[NV * i + 4] = FE_r - FE_l +
+                            vol * r * (e->kep.C_eps1 * Pk - e->kep.C_eps2 * s->Dk[i] - e->kep.C_eps3 * s->Sk[i]);
+            if (absF)
+                absF[NV * i + 4] = fabs(FE_r) + fabs(FE_l) +
+                                   vol * r * (e->kep.C_eps1 * Pk + e->kep.C_eps2 * s->Dk[i] +
+                                              e->kep.C_eps3 * fabs(s->Sk[i]));
+            if (i == N - 1) {
+                /* the wall cell's epsilon from its k (wall function) */
+                F[NV * i + 4] = x[NV * i + 4] - log(s->eps_w);
+                if (absF)
+                    absF[NV * i + 4] = 1.0;
+            }
+        } else if (i == N - 1 && c->gas_wall == GASWALL_FUNCTION) {
             /* wall function: k of the first cell from u_tau */
             double kw;
             int st;
@@ -479,6 +544,7 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     Fl[3] = FK_r;
     Fl[4] = gU_r;
     Fl[5] = gV_r;
+    Fl[6] = FE_r;
     /* contributions to the global constraints */
     contrib[RISER_NG * i + 0] = eps * c->rho_s * U * vol / (s->Vtot * e->Gs);
     contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->Vtot * e->Vs);
@@ -495,7 +561,7 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
 {
     const int N = s->N, L = N - 1;
     int st;
-    double Fl[6] = {0, 0, 0, 0, 0, 0}; /* axis: no flux, no gradient */
+    double Fl[7] = {0, 0, 0, 0, 0, 0, 0}; /* axis: no flux, no gradient */
     for (int i = 0; i < N; ++i)
         if ((st = assemble_cell(s, e, x, i, Fl, F, absF, contrib)))
             return st;
@@ -504,6 +570,8 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
         double target;
         if (e->c->gas_wall == GASWALL_RESOLVED) {
             target = sqrt(fabs(e->nu_g * VN / s->delta_w));
+        } else if (e->ke) {
+            target = pow(e->kep.C_mu, 0.25) * sqrt(s->kk[L]); /* the k-epsilon wall function's u_tau */
         } else {
             ktc_loglaw_params lp;
             ktc_loglaw_params_default(&lp);

@@ -22,7 +22,7 @@ riser_solver *riser_create(const riser_case *c)
     s->c = *c;
     const int N = c->cells;
     s->N = N;
-    s->nv = c->eddy_model == EDDY_KL ? 4 : 3;
+    s->nv = c->eddy_model == EDDY_KEPS ? 5 : c->eddy_model == EDDY_KL ? 4 : 3;
     s->lb = s->ub = 2 * s->nv - 1;
     s->n = NV * N;
     s->nt = s->n + RISER_NG;
@@ -34,7 +34,7 @@ riser_solver *riser_create(const riser_case *c)
     s->contribt = dalloc(Nz * RISER_NG);
     double **carr[] = {&s->rc, &s->vol, &s->eps_guess, &s->eps, &s->T, &s->g0, &s->beta, &s->mus,
                        &s->Kt, &s->gam, &s->S, &s->mutc, &s->prod, &s->nus, &s->kap, &s->t12x,
-                       &s->t2c, &s->nut_s, &s->nuc_s, &s->cond, &s->ur, &s->kk, &s->Pk, &s->Dk, &s->Sk, &s->pc, &s->gcoll};
+                       &s->t2c, &s->nut_s, &s->nuc_s, &s->cond, &s->ur, &s->kk, &s->Pk, &s->Dk, &s->Sk, &s->pc, &s->gcoll, &s->ee};
     for (size_t k = 0; k < sizeof carr / sizeof carr[0]; ++k)
         *carr[k] = dalloc(Nz);
     s->rf = dalloc(Nz + 1);
@@ -58,17 +58,18 @@ riser_solver *riser_create(const riser_case *c)
     double **parr[] = {&p->r, &p->eps, &p->U, &p->V, &p->T, &p->Ps, &p->nu_s, &p->kappa, &p->mu_t,
                        &p->beta, &p->Gr, &p->prod, &p->src, &p->diss_coll, &p->diss_drag,
                        &p->t12x, &p->t2c, &p->t_eddy, &p->stokes, &p->re_p, &p->coll_ratio,
-                       &p->cond, &p->k, &p->k_prod, &p->k_diss, &p->k_sink};
+                       &p->cond, &p->k, &p->k_prod, &p->k_diss, &p->k_sink, &p->epsk};
     for (size_t k = 0; k < sizeof parr / sizeof parr[0]; ++k)
         *parr[k] = dalloc(Nz);
     double **stage[NSTAGE_CELL] = {&s->eps, &s->T,  &s->g0,  &s->beta, &s->kk,   &s->nus, &s->nut_s, &s->nuc_s,
                                    &s->ur,  &s->kap, &s->mus, &s->Kt,   &s->gam,  &s->t12x, &s->t2c, &s->mutc,
-                                   &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk,  &s->pc, &s->gcoll};
+                                   &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk,  &s->pc, &s->gcoll,
+                                   &s->ee};
     memcpy(s->stage_cell, stage, sizeof stage);
     s->x_stages = dalloc(nt);
     for (int j = 0; j < RISER_PRED_MAX; ++j)
         s->pred_x[j] = dalloc(nt);
-    s->stage_save = dalloc((size_t)NSTAGE_CELL * Nz + 2 * (Nz + 1) + 6);
+    s->stage_save = dalloc((size_t)NSTAGE_CELL * Nz + 2 * (Nz + 1) + 9);
     s->mask = calloc(4 * Nz + 4, 1); /* cells, faces, none, all */
     rs_set_grid(s, c->R);
     s->need_guess = 1; /* computed by the first solve (inside its timing) */

@@ -15,6 +15,7 @@ typedef struct riser_profiles {
     double *t_eddy, *stokes, *re_p, *coll_ratio, *cond;
     /* k-l gas model (zero otherwise): k, its production, dissipation, particle sink */
     double *k, *k_prod, *k_diss, *k_sink;
+    double *epsk; /* k-epsilon: epsilon (0 otherwise) */
     double Gs; /* the solids mass flux of the solution (kg/m2/s; G_r/G_s is relative to it) */
 } riser_profiles;
 
@@ -69,8 +70,12 @@ typedef struct riser_result {
     /* what the gas can pass to the particles' fluctuations (W/m): with the
      * transported k (k-l) the particle sink of the k equation, else the drag
      * work plus the gas-stress work; source_over_available = energy_source /
-     * gas_available (> 1: the gas source creates energy) */
+     * gas_available, with granular_gain for energy_source (> 1: the gas
+     * source creates energy) */
     double gas_available, source_over_available;
+    /* what the particles' fluctuations gain from the gas (W/m): the source;
+     * with Simonin's pair (a transported k) its net, source - drag dissipation */
+    double granular_gain;
     /* -dP/dz split (Pa/m): suspension weight, solids wall friction, gas wall
      * friction (they add up to dpdz: the axial momentum of the mixture) */
     double dpdz_weight, dpdz_solids_wall, dpdz_gas_wall;

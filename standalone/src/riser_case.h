@@ -8,7 +8,7 @@
 
 typedef enum { GEOM_PIPE = 0, GEOM_CHANNEL = 1 } geometry_kind;
 typedef enum { GASWALL_RESOLVED = 0, GASWALL_FUNCTION = 1 } gas_wall_kind;
-typedef enum { EDDY_MIXING_LENGTH = 0, EDDY_REICHARDT = 1, EDDY_MIXING_LENGTH_FLOOR = 2, EDDY_KL = 3 } eddy_kind;
+typedef enum { EDDY_MIXING_LENGTH = 0, EDDY_REICHARDT = 1, EDDY_MIXING_LENGTH_FLOOR = 2, EDDY_KL = 3, EDDY_KEPS = 4 } eddy_kind;
 typedef enum { WALL_JOHNSON_JACKSON = 0, WALL_JENKINS_LOUGE = 1 } wall_kind;
 typedef enum { SOURCE_PAPER = 0, SOURCE_KOCH = 1, SOURCE_SIMONIN = 2 } source_kind;
 typedef enum { GUESS_UNIFORM_T = 0, GUESS_CORE_ANNULUS = 1 } guess_kind;
@@ -39,6 +39,8 @@ typedef struct riser_case {
     int jr_limit;      /* 1: 1/t12_x = 0 in (A3), (A7): Jenkins-Richman / Lun limit of the stresses */
     int reduced;       /* named reduced model (model.reduced), informational */
     double cond_scale; /* internal (continuation): multiplies the conductivity; 1 */
+    double sink_scale; /* internal (continuation): multiplies the k equation's particle term; 1 */
+    int gas_weight;    /* 1: the gas weight eps_g rho_g g in the gas momentum (model.gasWeight) */
     int psi_in_source; /* 1: the source (10) uses mu_t* = psi mu_t; 0: mu_t */
     int eddy_model;    /* EDDY_*: gas eddy viscosity (model.eddyViscosity) */
     int wall_model;    /* WALL_*: particle-wall condition (wall.model) */

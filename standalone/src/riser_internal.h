@@ -27,19 +27,22 @@
 
 #include "ktc/ktc.h"
 
-/* unknowns per cell: U, V, q = logit(eps/eps_max), and z = ln k with the k-l
- * gas model; band widths: cells i-1..i+1 */
+/* unknowns per cell: U, V, q = logit(eps/eps_max), z = ln k with the k-l
+ * or k-epsilon gas model, and ln epsilon with k-epsilon; band widths: cells
+ * i-1..i+1 */
 #define NV (s->nv)
 #define LB (s->lb)
 #define UB (s->ub)
 /* per-cell arrays written by the stages of one evaluation */
-#define NSTAGE_CELL 24
+#define NSTAGE_CELL 25
 
 struct riser_solver {
     riser_case c;
     int N, n, nt; /* cells, band unknowns (NV N), total (n + NG) */
     int nv, lb, ub; /* unknowns per cell (3, or 4 with k), band widths (2 nv - 1) */
-    double *kk, *Pk, *Dk, *Sk; /* k-l model: k, its production, dissipation, particle sink */
+    double *kk, *Pk, *Dk, *Sk; /* k-l or k-epsilon model: k, its production, dissipation, particle sink */
+    double *ee;                /* k-epsilon: epsilon */
+    double Pk_w, Dk_w, eps_w;  /* k-epsilon wall functions: the wall cell's k production, dissipation, epsilon */
     double *rf, *rc, *vol, *af, Vtot, delta_w;
     double *x, *xt, *F, *Ft, *absF, *w, *contrib, *contribt, *dx, *h;
     double *newton_w, *newton_m; /* rs_newton: merit weights, pseudo-time mass matrix */

@@ -173,6 +173,7 @@ static void blend_raw(const riser_case *a, const riser_case *b, double lam, int 
         out->c_source = fmax(0.0, a->c_source + lam * ((b->gas_source ? b->c_source : 0.0) - a->c_source));
     out->conduction = a->conduction;
     out->cond_scale = fmax(0.0, a->cond_scale + lam * ((b->conduction ? b->cond_scale : 0.0) - a->cond_scale));
+    out->sink_scale = clampd(a->sink_scale + lam * (b->sink_scale - a->sink_scale), 0.0, 1.0);
 }
 
 static void blend(const riser_case *a, const riser_case *b, double lam, riser_case *out)
@@ -183,14 +184,15 @@ static void blend(const riser_case *a, const riser_case *b, double lam, riser_ca
 }
 
 /* number of continuation parameters, their names */
-#define NCONT 13
+#define NCONT 14
 static const char *const cont_names[NCONT] = {"e", "G_s", "V_s", "specularity", "e_w", "d", "cSource", "conduction",
+                                              "k particle term",
                                               "R", "rho_s", "rho_g", "mu", "eps_max"};
 
 static void cont_values(const riser_case *c, double *v)
 {
     const double vv[NCONT] = {c->e, c->Gs, c->Vs, c->phi, c->e_w, c->d, c->gas_source ? c->c_source : 0.0,
-                              c->conduction ? c->cond_scale : 0.0, c->R, c->rho_s, c->rho_g, c->mu, c->eps_max};
+                              c->conduction ? c->cond_scale : 0.0, c->kl_sink ? c->sink_scale : 0.0, c->R, c->rho_s, c->rho_g, c->mu, c->eps_max};
     memcpy(v, vv, sizeof vv);
 }
 
@@ -231,6 +233,9 @@ static void anchor_case(const riser_case *target, int which, riser_case *anchor)
     anchor->gas_source = 1;
     anchor->conduction = 1;
     anchor->cond_scale = 1.0;
+    /* with a transported gas k, the anchor without the particle term of its
+     * equation (it converges there; the path switches the term on) */
+    anchor->sink_scale = (target->eddy_model == EDDY_KL || target->eddy_model == EDDY_KEPS) && target->kl_sink ? 0.0 : 1.0;
 }
 
 /* arclength along the path: the case at lam with the solver controls kept */

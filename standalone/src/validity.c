@@ -107,10 +107,11 @@ const char *riser_validity_check(int k, const riser_case *c, const riser_result 
         break;
     case RISER_VALID_ENERGY:
         snprintf(buf, n,
-                 "the gas-turbulence source gives the particles' fluctuations %.3g W/m, %.2f times the %.3g "
+                 "the gas-turbulence source gives the particles' fluctuations %.3g W/m%s, %.2f times the %.3g "
                  "W/m the gas has to give (%s): this model set creates energy",
-                 r->energy_source, r->source_over_available, r->gas_available,
-                 c->eddy_model == EDDY_KL ? "the particle sink of its k equation" : "drag work + gas-stress work");
+                 r->granular_gain, r->granular_gain != r->energy_source ? " net of their drag dissipation" : "",
+                 r->source_over_available, r->gas_available,
+                 c->eddy_model == EDDY_KL || c->eddy_model == EDDY_KEPS ? "the particle sink of its k equation" : "drag work + gas-stress work");
         break;
     case RISER_VALID_RANGE:
         snprintf(buf, n,

@@ -71,25 +71,27 @@ int main(int argc, char **argv)
     ktc_riser_init(); /* GSL's error handler off, as every user of riser.c needs */
     if (check_band_lu())
         return 1;
-    const char *opts[][3] = {{"grid.cells=8", "", ""},
-                             {"grid.cells=50", "", ""},
-                             {"grid.cells=200", "", ""},
-                             {"grid.cells=100", "wall.gas=wallFunction", "grid.clustering=0"},
-                             {"grid.cells=60", "model.gasSource=off", "particles.e=1"},
-                             {"grid.cells=60", "geometry=channel", "model.psi=off"},
-                             {"grid.cells=40", "model.eddyViscosity=kl", ""},
-                             {"grid.cells=40", "model.eddyViscosity=kl", "wall.gas=wallFunction"},
-                             {"grid.cells=40", "wall.model=johnsonJackson", "model.preset=asWritten"},
-                             {"grid.cells=40", "model.psi=on", "model.eddyViscosity=kl"},
-                             {"grid.cells=30", "model.sourceForm=simonin", "model.psi=on"},
-                             {"grid.cells=30", "model.eddyViscosity=reichardt", "model.klParticleSink=on"},
-                             {"grid.cells=40", "model.radialMomentum=off", ""},
-                             {"grid.cells=40", "model.radialMomentum=off", "wall.model=johnsonJackson"},
-                             {"grid.cells=30", "model.radialMomentum=off", "model.eddyViscosity=kl"},
-                             {"grid.cells=30", "model.drag=syamlalOBrien", "model.psi=on"},
-                             {"grid.cells=30", "model.sourceForm=simonin", "model.eddyViscosity=kl"},
-                             {"grid.cells=30", "model.sourceForm=simonin", "model.radialMomentum=off"},
-                             {"grid.cells=5", "", ""}};
+    const char *opts[][4] = {{"grid.cells=8", "", "", ""},
+                             {"grid.cells=50", "", "", ""},
+                             {"grid.cells=200", "", "", ""},
+                             {"grid.cells=100", "wall.gas=wallFunction", "grid.clustering=0", ""},
+                             {"grid.cells=60", "model.gasSource=off", "particles.e=1", ""},
+                             {"grid.cells=60", "geometry=channel", "model.psi=off", ""},
+                             {"grid.cells=40", "model.eddyViscosity=kl", "", ""},
+                             {"grid.cells=40", "model.eddyViscosity=kl", "wall.gas=wallFunction", ""},
+                             {"grid.cells=40", "wall.model=johnsonJackson", "model.preset=asWritten", ""},
+                             {"grid.cells=40", "model.psi=on", "model.eddyViscosity=kl", ""},
+                             {"grid.cells=30", "model.sourceForm=simonin", "model.psi=on", ""},
+                             {"grid.cells=30", "model.eddyViscosity=reichardt", "model.klParticleSink=on", ""},
+                             {"grid.cells=40", "model.radialMomentum=off", "", ""},
+                             {"grid.cells=40", "model.radialMomentum=off", "wall.model=johnsonJackson", ""},
+                             {"grid.cells=30", "model.radialMomentum=off", "model.eddyViscosity=kl", ""},
+                             {"grid.cells=30", "model.drag=syamlalOBrien", "model.psi=on", ""},
+                             {"grid.cells=30", "model.sourceForm=simonin", "model.eddyViscosity=kl", ""},
+                             {"grid.cells=30", "model.sourceForm=simonin", "model.radialMomentum=off", ""},
+                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", ""},
+                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.sourceForm=simonin"},
+                             {"grid.cells=5", "", "", ""}};
     int nfail = 0;
     for (size_t k = 0; k < sizeof opts / sizeof opts[0]; ++k) {
         static dict d;
@@ -99,7 +101,7 @@ int main(int argc, char **argv)
             printf("FAIL standalone/jacobian: %s\n", err);
             return 1;
         }
-        for (int j = 0; j < 3; ++j)
+        for (int j = 0; j < 4; ++j)
             if (opts[k][j][0] && dict_override(&d, opts[k][j], err, sizeof err))
                 return 1;
         if (case_from_dict(&c, &d, err, sizeof err)) {
@@ -115,11 +117,11 @@ int main(int argc, char **argv)
         /* FD noise with t = 1e-6 is O(1e-6); a wrong colouring gives O(1) */
         int ok = e < 1e-4;
         nfail += !ok;
-        printf("%s standalone/jacobian_%s_%s_%s%s: relative error %.2e\n", ok ? "PASS" : "FAIL",
-               opts[k][0], opts[k][1], opts[k][2], "", e);
+        printf("%s standalone/jacobian_%s_%s_%s%s%s: relative error %.2e\n", ok ? "PASS" : "FAIL",
+               opts[k][0], opts[k][1], opts[k][2], opts[k][3][0] ? "_" : "", opts[k][3], e);
         nfail += nd != 0;
-        printf("%s standalone/jacobian_local_equals_full_%s_%s_%s: %ld entries differ\n", nd == 0 ? "PASS" : "FAIL",
-               opts[k][0], opts[k][1], opts[k][2], nd);
+        printf("%s standalone/jacobian_local_equals_full_%s_%s_%s%s%s: %ld entries differ\n", nd == 0 ? "PASS" : "FAIL",
+               opts[k][0], opts[k][1], opts[k][2], opts[k][3][0] ? "_" : "", opts[k][3], nd);
     }
     return nfail ? 1 : 0;
 }

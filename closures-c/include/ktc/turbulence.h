@@ -201,6 +201,56 @@ int ktc_kl_k_from_viscosity(const ktc_kl_params *p, double rho, double l, double
 /** Wall-function value of k in the first cell, u_tau^2 / sqrt(C_mu) (m2/s2); u_tau >= 0. */
 int ktc_kl_wall_k(const ktc_kl_params *p, double u_tau, double *k);
 
+/**
+ * The standard k-epsilon model of the gas (Launder & Spalding 1974, Comput.
+ * Methods Appl. Mech. Eng. 3) with the two-way particle coupling of Simonin
+ * (1996, VKI LS 1996-02; Elghobashi & Abou-Arab 1983 for the epsilon term),
+ * in the form MFiX 21.3.2 solves with KT_TYPE SIMONIN and K_EPSILON
+ * (docs/mfix-forms.md, section 6):
+ *   mu_t = rho C_mu k^2 / epsilon,
+ *   k:       div(eps_g (mu + mu_t/sigma_k) grad k) + eps_g P - eps_g rho epsilon + Pi_k = 0,
+ *   epsilon: div(eps_g (mu + mu_t/sigma_eps) grad epsilon)
+ *            + epsilon/k (C_eps1 eps_g P - C_eps2 eps_g rho epsilon + C_eps3 Pi_k) = 0,
+ * P = mu_t |dV/dy|^2 the shear production, Pi_k = beta (k12 - 2 k) the
+ * particle term (transport.h ktc_simonin_k12), and standard wall functions in
+ * the first cell (centre at y_P):
+ *   y+ = C_mu^(1/4) sqrt(k_P) y_P / nu,
+ *   tau_w = rho C_mu^(1/4) sqrt(k_P) kappa V_P / ln(E y+),
+ *   k equation of the wall cell: production rho sqrt(C_mu) k_P |V_P| /
+ *     (y_P ln(E y+)) (= tau_w times the log-law shear u_tau / (kappa y_P)),
+ *     dissipation rho C_mu^(3/4) k_P^(3/2) / (kappa y_P) (both replace P and
+ *     rho epsilon; the particle term is dropped there, as MFiX does),
+ *   epsilon_P = C_mu^(3/4) k_P^(3/2) / (kappa y_P) (fixed).
+ * Constants (defaults): C_mu 0.09, sigma_k 1.0, sigma_eps 1.3, C_eps1 1.44,
+ * C_eps2 1.92 (Launder & Spalding), C_eps3 1.2 (Simonin; MFiX
+ * k_epsilon_prop.f:130), kappa 0.42 and E 9.81 (MFiX's log law).
+ */
+typedef struct ktc_ke_params {
+    double C_mu, sigma_k, sigma_eps, C_eps1, C_eps2, C_eps3, kappa, E;
+} ktc_ke_params;
+
+/** The defaults above. */
+void ktc_ke_params_default(ktc_ke_params *p);
+
+/** mu_t = rho C_mu k^2 / epsilon (Pa s). rho > 0 (KTC_EDENS), k >= 0,
+ * epsilon > 0 (KTC_EPARAM). */
+int ktc_ke_viscosity(const ktc_ke_params *p, double rho, double k, double epsilon, double *mu_t);
+
+/** Fluid Lagrangian time t_L = (3/2) C_mu k / epsilon (s), the eddy time of
+ * Simonin's covariance (MFiX's Tau_1). k >= 0, epsilon > 0. */
+int ktc_ke_lagrangian_time(const ktc_ke_params *p, double k, double epsilon, double *t_L);
+
+/**
+ * The wall functions of the first cell (centre at y_P m > 0, gas velocity
+ * V_P m/s, k_P m2/s2 > 0, rho kg/m3, nu m2/s): the wall shear tau_w (Pa, with
+ * the sign of V_P), the k production and dissipation of that cell (W/m3,
+ * per unit gas volume: multiply by eps_g) and its fixed epsilon_P (m2/s3).
+ * y+ <= 1/E (ln(E y+) <= 0, the first cell inside the viscous sublayer):
+ * KTC_ERANGE, the wall function does not apply. Any output may be NULL.
+ */
+int ktc_ke_wall(const ktc_ke_params *p, double rho, double nu, double y_P, double V_P, double k_P,
+                double *tau_w, double *P_w, double *D_w, double *eps_P, double *yplus);
+
 #ifdef __cplusplus
 }
 #endif
