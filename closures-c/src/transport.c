@@ -538,3 +538,59 @@ int ktc_simonin_k12(double k, double T, double eta_r, double X21, double *k12)
     ktc_put(k12, v);
     return KTC_OK;
 }
+
+int ktc_ahmadi_transport(double eps, double T, double g0, double d, double rho_s, double e, double eps_max,
+                         double tau_1, double t12x, double *mu_s, double *kappa_s, double *pcoeff)
+{
+    int st;
+    KTC_FINITE(eps);
+    KTC_FINITE(g0);
+    KTC_FINITE(eps_max);
+    KTC_FINITE(tau_1);
+    KTC_FINITE(t12x);
+    if ((st = ktc_check_T(T)) || (st = ktc_check_d(d)) || (st = ktc_check_pos(rho_s)) || (st = ktc_check_e(e)))
+        return st;
+    KTC_REQUIRE(eps > 0.0 && eps < 1.0, KTC_EEPS);
+    KTC_REQUIRE(g0 > 0.0 && eps_max > 0.0 && eps_max < 1.0 && tau_1 >= 0.0 && t12x > 0.0, KTC_EPARAM);
+    const double sT = sqrt(T);
+    const double a = eps < eps_max ? 1.0 - eps / eps_max : 0.0;
+    const double fA = 1.0 / (1.0 + tau_1 / t12x * a * a * a);
+    const double mu = fA * 0.1045 * (1.0 / g0 + 3.2 * eps + 12.1824 * g0 * eps * eps) * d * rho_s * sT;
+    const double ka = 0.1306 * rho_s * d * (1.0 + e * e) * (1.0 / g0 + 4.8 * eps + 12.1184 * eps * eps * g0) * sT;
+    const double pc = eps * rho_s * ((1.0 + 4.0 * eps * g0) + 0.5 * (1.0 - e * e));
+    KTC_RESULT(mu);
+    KTC_RESULT(ka);
+    KTC_RESULT(pc);
+    ktc_put(mu_s, mu);
+    ktc_put(kappa_s, ka);
+    ktc_put(pcoeff, pc);
+    return KTC_OK;
+}
+
+int ktc_ahmadi_source(double beta, double k, double tau_1, double t12x, double *S)
+{
+    KTC_FINITE(beta);
+    KTC_FINITE(k);
+    KTC_FINITE(tau_1);
+    KTC_FINITE(t12x);
+    KTC_REQUIRE(beta >= 0.0 && k >= 0.0 && tau_1 >= 0.0 && t12x > 0.0, KTC_EPARAM);
+    const double v = tau_1 > 0.0 ? 2.0 * beta * k / (1.0 + t12x / tau_1) : 0.0;
+    KTC_RESULT(v);
+    ktc_put(S, v);
+    return KTC_OK;
+}
+
+int ktc_ahmadi_cmu(double C_mu, double eps, double eps_max, double tau_1, double t12x, double *cmu)
+{
+    KTC_FINITE(C_mu);
+    KTC_FINITE(eps);
+    KTC_FINITE(eps_max);
+    KTC_FINITE(tau_1);
+    KTC_FINITE(t12x);
+    KTC_REQUIRE(C_mu > 0.0 && eps >= 0.0 && eps_max > 0.0 && tau_1 > 0.0 && t12x >= 0.0, KTC_EPARAM);
+    const double r = eps / eps_max;
+    const double v = C_mu / (1.0 + t12x / tau_1 * r * r * r);
+    KTC_RESULT(v);
+    ktc_put(cmu, v);
+    return KTC_OK;
+}

@@ -48,6 +48,7 @@ static const key_spec SPEC[] = {
     {"operating.meanSolidsFraction", K_NUM, "0", 0, 0.6, 0, 1, NULL, OFF(mean_eps_target), "mean solids fraction of the cross-section (inventory mode; required there), [0, 0.6)"},
     {"model.radialMomentum", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(radial_momentum), "radial solids momentum (a uniform particle pressure sets the solids fraction profile); off: the solids fraction uniform across the section, its level set by G_s or the inventory (the code-to-code mode of MFiX's fully developed tutorials, MOMENTUM_X_EQ .FALSE.)"},
     {"model.gasWeight", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(gas_weight), "the gas weight eps_g rho_g g in the gas momentum (about 1 % of -dP/dz in the paper's riser; off keeps the published results, MFiX includes it)"},
+    {"model.kineticTheory", K_WORD, "peiranoLeckner", 0, 0, 0, 0, "peiranoLeckner|ahmadi", OFF(kinetic_theory), "particle stresses and their exchange with the gas: the paper's Peirano-Leckner (A1)-(A7), or Cao & Ahmadi (1995) as MFiX implements it (its own pressure, viscosity, conductivity and source; needs model.eddyViscosity kEpsilon)"},
     {"model.drag", K_WORD, "wenYu", 0, 0, 0, 0, "wenYu|gidaspow|syamlalOBrien", OFF(drag), "drag law: Wen & Yu (1966), Gidaspow (1994: Ergun below a gas fraction of 0.8), Syamlal & O'Brien (1988)"},
     {"model.gasSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(gas_source), "gas-turbulence energy source (10)-(11)"},
     {"model.psi", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(psi), "turbulence modulation psi (13)"},
@@ -309,6 +310,11 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
     if (c->eddy_model == EDDY_KEPS && c->gas_wall != GASWALL_FUNCTION) {
         snprintf(err, errlen, "%s: model.eddyViscosity kEpsilon needs wall.gas wallFunction (its wall functions; "
                  "a low-Reynolds form for the resolved wall is not implemented)", d->file);
+        return -1;
+    }
+    if (c->kinetic_theory == KT_AHMADI && c->eddy_model != EDDY_KEPS) {
+        snprintf(err, errlen, "%s: model.kineticTheory ahmadi needs model.eddyViscosity kEpsilon (its gas eddy time "
+                 "3/2 C_mu k/epsilon)", d->file);
         return -1;
     }
     c->cond_scale = 1.0;

@@ -249,7 +249,7 @@ void rs_finish(riser_solver *s, riser_result *res)
      * the source less the drag dissipation; the rest of beta k12 is the
      * particles' own fluctuation energy returned by the drag. What must not
      * exceed the gas's loss is that net gain. Otherwise the source itself. */
-    const int simonin_pair = c->source_form == SOURCE_SIMONIN && NV > 3;
+    const int simonin_pair = (c->source_form == SOURCE_SIMONIN || c->kinetic_theory == KT_AHMADI) && NV > 3;
     res->granular_gain = simonin_pair ? fmax(0.0, res->energy_source - res->energy_diss_drag) : res->energy_source;
     res->source_over_available = res->granular_gain == 0.0 ? 0.0
                                  : res->gas_available > 0.0 ? res->granular_gain / res->gas_available

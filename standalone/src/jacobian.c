@@ -156,7 +156,9 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
             global_column_analytic(s, g);
     stages_copy(s, 1);
     for (int v = 0; v < NV; ++v) {
-        const int moves_faces = v == 1 || v >= 3 || (v == 2 && s->c.psi); /* V, k, epsilon: the eddy viscosity */
+        /* V, k, epsilon move the eddy viscosity; with Cao & Ahmadi's reduced
+         * C_mu every unknown does (through t12_x and eps) */
+        const int moves_faces = v == 1 || v >= 3 || (v == 2 && s->c.psi) || s->c.kinetic_theory == KT_AHMADI;
         const unsigned char *sm = v == 2 ? cells : none; /* q moves eps */
         for (int r = 0; r < 3; ++r) {
             memset(cells, 0, (size_t)N);
@@ -194,7 +196,9 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
             continue;
         /* the case itself moves; or with a uniform solids fraction, every eps */
         const int whole = (g == 3 && s->arc_key != 0) || (g == 1 && !s->c.radial_momentum);
-        const unsigned char *cm = g == 1 ? all : none, *fm = g == 2 ? all : none;
+        /* (ln P0 moves T, so t12_x, and with Cao & Ahmadi's C_mu the faces too) */
+        const unsigned char *cm = g == 1 ? all : none,
+                            *fm = g == 2 || (g == 1 && s->c.kinetic_theory == KT_AHMADI) ? all : none;
         s->xt[j] = x[j] + s->h[j];
         int st = whole ? rs_evaluate(s, s->xt, s->Ft, NULL, s->contribt)
                        : rs_evaluate_masked(s, s->xt, s->Ft, NULL, s->contribt, none, cm, fm);

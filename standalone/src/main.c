@@ -177,7 +177,8 @@ static int write_summary(FILE *f, void *v)
             "\"e\": %.6g, \"e_w\": %.6g, \"specularity\": %.6g, \"d\": %.6g, \"rho_s\": %.6g, "
             "\"eps_max\": %.6g, \"R\": %.6g, \"clustering\": %.6g, \"tolerance\": %.3g, "
             "\"preset\": \"%s\", \"wallModel\": \"%s\", \"friction\": %.6g, \"freePath\": \"%s\", "
-            "\"sourceForm\": \"%s\", \"klParticleSink\": %d, \"particleStresses\": %d, \"radialMomentum\": %d},\n"
+            "\"sourceForm\": \"%s\", \"klParticleSink\": %d, \"particleStresses\": %d, \"radialMomentum\": %d, "
+            "\"kineticTheory\": \"%s\", \"gasWeight\": %d},\n"
             "  \"closures\": \"ktc %s\"\n}\n",
             c->Vs, r->Gs, c->mode == MODE_INVENTORY ? "inventory" : "flux",
             r->mean_eps, r->inventory_iterations,
@@ -192,7 +193,8 @@ static int write_summary(FILE *f, void *v)
             c->d, c->rho_s, c->eps_max, c->R, c->clustering, c->tol,
             case_word(c, "model.preset", w_pre, sizeof w_pre), case_word(c, "wall.model", w_wall, sizeof w_wall), c->mu_w,
             case_word(c, "model.freePath", w_fp, sizeof w_fp), case_word(c, "model.sourceForm", w_src, sizeof w_src), c->kl_sink,
-            c->particle_stresses, c->radial_momentum, ktc_version());
+            c->particle_stresses, c->radial_momentum, c->kinetic_theory == KT_AHMADI ? "ahmadi" : "peiranoLeckner",
+            c->gas_weight, ktc_version());
     return ferror(f) ? -1 : 0;
 }
 

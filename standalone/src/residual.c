@@ -173,8 +173,13 @@ static int cell_state(riser_solver *s, const eval_ctx *e, const double *x, int i
     if (!(eps > 0.0))
         return KTC_EEPS;
     /* (the coefficient alone reads no g0': not evaluated, one pow less per cell) */
-    if ((st = ktc_radial_g0(&e->rp, eps, &g0, NULL)) ||
-        (st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, 0.0, c->rho_s, c->e, &pc, NULL)))
+    if ((st = ktc_radial_g0(&e->rp, eps, &g0, NULL)))
+        return st;
+    if (c->kinetic_theory == KT_AHMADI)
+        st = ktc_ahmadi_transport(eps, 0.0, g0, c->d, c->rho_s, c->e, c->eps_max, 0.0, 1.0, NULL, NULL, &pc);
+    else
+        st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, 0.0, c->rho_s, c->e, &pc, NULL);
+    if (st)
         return st;
     s->eps[i] = eps;
     s->g0[i] = g0;
@@ -227,6 +232,20 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     /* time scales (A4), (A5) (regime.h); no collisions (1/t2_c = 0): infinite */
     if ((st = ktc_relaxation_time(c->rho_s, bpe, &s->t12x[i])))
         return st;
+    if (c->kinetic_theory == KT_AHMADI) {
+        /* Cao & Ahmadi's viscosity and conductivity in place of (A1)-(A7) */
+        double tau1, mu, ka;
+        if ((st = ktc_ke_lagrangian_time(&e->kep, s->kk[i], s->ee[i], &tau1)) ||
+            (st = ktc_ahmadi_transport(eps, T, g0, c->d, c->rho_s, c->e, c->eps_max, tau1, s->t12x[i], &mu, &ka,
+                                       NULL)))
+            return st;
+        s->mus[i] = c->particle_stresses ? mu : 0.0;
+        s->nus[i] = s->mus[i] / (eps * c->rho_s);
+        s->nut_s[i] = s->nus[i];
+        s->nuc_s[i] = 0.0;
+        s->Kt[i] = c->conduction ? c->cond_scale * ka : 0.0;
+        s->kap[i] = s->Kt[i] / (1.5 * eps * c->rho_s);
+    }
     /* the collisional coefficient of (7) (0 when off or elastic: the balance
      * then evaluates it, to the same 0) */
     s->gcoll[i] = 0.0;
@@ -253,9 +272,18 @@ static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f
     l *= fvd;
     const double dVdr = (x[NV * f + 1] - x[NV * (f - 1) + 1]) / (s->rc[f] - s->rc[f - 1]);
     if (e->ke) {
-        /* k and epsilon at the face: arithmetic means of the cells */
-        if ((st = ktc_ke_viscosity(&e->kep, c->rho_g, 0.5 * (s->kk[f - 1] + s->kk[f]),
-                                   0.5 * (s->ee[f - 1] + s->ee[f]), &mut)))
+        /* k and epsilon at the face: arithmetic means of the cells; Cao &
+         * Ahmadi's C_mu reduced by the particles (their t12_x and eps, means too) */
+        const double kf = 0.5 * (s->kk[f - 1] + s->kk[f]), ef = 0.5 * (s->ee[f - 1] + s->ee[f]);
+        ktc_ke_params kp = e->kep;
+        if (c->kinetic_theory == KT_AHMADI) {
+            double tau1;
+            if ((st = ktc_ke_lagrangian_time(&e->kep, kf, ef, &tau1)) ||
+                (st = ktc_ahmadi_cmu(e->kep.C_mu, 0.5 * (s->eps[f - 1] + s->eps[f]), c->eps_max, tau1,
+                                     0.5 * (s->t12x[f - 1] + s->t12x[f]), &kp.C_mu)))
+                return st;
+        }
+        if ((st = ktc_ke_viscosity(&kp, c->rho_g, kf, ef, &mut)))
             return st;
     } else if (e->kl) {
         /* k at the face: arithmetic mean of the cells */
@@ -300,7 +328,14 @@ static int source_stage(riser_solver *s, const eval_ctx *e, const double *x, int
     s->mutc[i] = 0.5 * (s->mutf[i] + s->mutf[i + 1]);
     s->S[i] = 0.0;
     double k12 = 0.0, t12t = 0.0;
-    if (c->source_form == SOURCE_SIMONIN) {
+    if (c->kinetic_theory == KT_AHMADI) {
+        /* Cao & Ahmadi's exchange: 2 beta k / (1 + t12_x/tau_1) */
+        double tau1;
+        if ((st = ktc_ke_lagrangian_time(&e->kep, s->kk[i], s->ee[i], &tau1)))
+            return st;
+        if (c->gas_source && (st = ktc_ahmadi_source(s->beta[i], s->kk[i], tau1, s->t12x[i], &s->S[i])))
+            return st;
+    } else if (c->source_form == SOURCE_SIMONIN) {
         /* Simonin's model in full: the covariance k12 and t12_t in the
          * stresses (A3), (A7) too, and the same k12 in the source and in the
          * k equation's particle term */
@@ -340,7 +375,10 @@ static int source_stage(riser_solver *s, const eval_ctx *e, const double *x, int
         return st;
     s->Dk[i] *= 1.0 - s->eps[i];
     s->Sk[i] = 0.0;
-    if (e->ke && c->kl_sink && c->source_form != SOURCE_SIMONIN) {
+    if (c->kinetic_theory == KT_AHMADI && c->kl_sink) {
+        /* its k equation's particle term 3 beta T - 2 beta k */
+        s->Sk[i] = s->beta[i] * (2.0 * s->kk[i] - 3.0 * s->T[i]);
+    } else if (e->ke && c->kl_sink && c->source_form != SOURCE_SIMONIN) {
         /* Tchen-Hinze's covariance 2k eta/(1 + eta), eta = t_L/t12_x: the
          * sink 2 beta k - beta k12 */
         double tL, Sth;
@@ -515,12 +553,11 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
         if (ke) {
             /* epsilon equation: (epsilon/k)(C1 P - C2 rho eps_g epsilon + C3 Pi_k), Pi_k = -Sk */
             const double r = s->ee[i] / s->kk[i];
-            F[NV * i + 4] = FE_r - FE_l +
-                            vol * r * (e->kep.C_eps1 * Pk - e->kep.C_eps2 * s->Dk[i] - e->kep.C_eps3 * s->Sk[i]);
+            const double C3 = c->kinetic_theory == KT_AHMADI ? 0.0 : e->kep.C_eps3; /* Ahmadi: no particle term */
+            F[NV * i + 4] = FE_r - FE_l + vol * r * (e->kep.C_eps1 * Pk - e->kep.C_eps2 * s->Dk[i] - C3 * s->Sk[i]);
             if (absF)
                 absF[NV * i + 4] = fabs(FE_r) + fabs(FE_l) +
-                                   vol * r * (e->kep.C_eps1 * Pk + e->kep.C_eps2 * s->Dk[i] +
-                                              e->kep.C_eps3 * fabs(s->Sk[i]));
+                                   vol * r * (e->kep.C_eps1 * Pk + e->kep.C_eps2 * s->Dk[i] + C3 * fabs(s->Sk[i]));
             if (i == N - 1) {
                 /* the wall cell's epsilon from its k (wall function) */
                 F[NV * i + 4] = x[NV * i + 4] - log(s->eps_w);

@@ -14,6 +14,7 @@ typedef enum { SOURCE_PAPER = 0, SOURCE_KOCH = 1, SOURCE_SIMONIN = 2 } source_ki
 typedef enum { GUESS_UNIFORM_T = 0, GUESS_CORE_ANNULUS = 1 } guess_kind;
 typedef enum { PRESET_AS_WRITTEN = 0, PRESET_RECOMMENDED = 1 } preset_kind;
 typedef enum { MODE_FLUX = 0, MODE_INVENTORY = 1 } mode_kind;
+typedef enum { KT_PEIRANO_LECKNER = 0, KT_AHMADI = 1 } kinetic_theory_kind;
 
 typedef struct riser_case {
     geometry_kind geometry;
@@ -29,6 +30,7 @@ typedef struct riser_case {
     int mode;          /* MODE_*: operating.mode: G_s given (flux) or the mean solids fraction (inventory) */
     double mean_eps_target; /* operating.meanSolidsFraction (inventory mode) */
     int drag;          /* ktc_drag_model (model.drag) */
+    int kinetic_theory; /* KT_*: the paper's Peirano-Leckner stresses, or Cao & Ahmadi's (model.kineticTheory) */
     int radial_momentum; /* 0: solids fraction uniform across the section (no radial solids
                           * momentum; the per-cell unknown is ln T and the global one the logit of
                           * that fraction instead of ln P0) */

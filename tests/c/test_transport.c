@@ -196,5 +196,23 @@ int main(void)
         check_status("simonin_k12_negative_k", ktc_simonin_k12(-1.0, 0.1, 0.5, 3.0, &q), KTC_EPARAM);
         check_status("simonin_k12_nan", ktc_simonin_k12(0.3, NAN, 0.5, 3.0, &q), KTC_ENAN);
     }
+    /* Cao & Ahmadi as MFiX writes it, against the formulas written out here */
+    {
+        double mu = -1, ka = -1, pc = -1, S = -1, cm = -1;
+        check_status("ahmadi_status", ktc_ahmadi_transport(0.03, 0.05, 1.1, 120e-6, 2400, 0.95, 0.64, 0.02, 0.3, &mu, &ka, &pc), KTC_OK);
+        check_rel("ahmadi_mu_s", mu, 0.0064715297974275703, 1e-14);
+        check_rel("ahmadi_kappa_s", ka, 0.017042404733038231, 1e-14);
+        check_rel("ahmadi_pressure_coeff", pc, 85.01400000000001, 1e-14);
+        ktc_ahmadi_source(500, 0.4, 0.02, 0.3, &S);
+        check_rel("ahmadi_source", S, 25, 1e-14);
+        ktc_ahmadi_cmu(0.09, 0.03, 0.64, 0.02, 0.3, &cm);
+        check_rel("ahmadi_cmu", cm, 0.089861168772305364, 1e-14);
+        check_status("ahmadi_bad_eps", ktc_ahmadi_transport(0.0, 0.05, 1.1, 120e-6, 2400, 0.95, 0.64, 0.02, 0.3, &mu, &ka, &pc), KTC_EEPS);
+        check_status("ahmadi_bad_T", ktc_ahmadi_transport(0.03, -1, 1.1, 120e-6, 2400, 0.95, 0.64, 0.02, 0.3, &mu, &ka, &pc), KTC_ETEMP);
+        ktc_ahmadi_transport(0.7, 0.05, 1.1, 120e-6, 2400, 0.95, 0.64, 0.02, 0.3, &mu, NULL, NULL);
+        check_rel("ahmadi_fA_1_above_packing", mu, 0.1045 * (1 / 1.1 + 3.2 * 0.7 + 12.1824 * 1.1 * 0.49) * 120e-6 * 2400 * sqrt(0.05), 1e-14);
+        ktc_ahmadi_source(500, 0.4, 0.0, 0.3, &S);
+        check_rel("ahmadi_source_no_eddies", S, 0.0, 0);
+    }
     return ktc_test_done();
 }

@@ -252,6 +252,40 @@ int ktc_simonin_t12t(double t_L, double ur2, double k, double cos_theta, double 
  */
 int ktc_simonin_k12(double k, double T, double eta_r, double X21, double *k12);
 
+/**
+ * The kinetic theory of Cao & Ahmadi (1995, Int. J. Multiphase Flow 21, 1203)
+ * for gas-solid flows with turbulence-particle interaction, in the form
+ * MFiX 21.3.2 implements it (calc_mu_s.f GT_PDE_AHMADI; docs/mfix-forms.md
+ * section 5), for a cell at eps, T, g0 with the gas eddy time tau_1 =
+ * (3/2) C_mu k/epsilon and the relaxation time t12_x (both s):
+ *   P_s     = eps rho_s T [ (1 + 4 eps g0) + (1 - e^2)/2 ]          -> *pcoeff = P_s / T
+ *   f_A     = 1 / (1 + tau_1/t12_x (1 - eps/eps_max)^3)             (1 at or above eps_max)
+ *   mu_s    = f_A 0.1045 (1/g0 + 3.2 eps + 12.1824 g0 eps^2) d rho_s sqrt(T)      (Pa s)
+ *   kappa_s = 0.1306 rho_s d (1 + e^2) (1/g0 + 4.8 eps + 12.1184 eps^2 g0) sqrt(T) (kg/(m s);
+ *             the flux of T is -kappa_s grad T)
+ * (the constants as MFiX writes them: 12.1824 in mu_s, 12.1184 in kappa_s).
+ * Domain: 0 < eps < 1, T >= 0, g0 > 0, d > 0, rho_s > 0, 0 < e <= 1,
+ * 0 < eps_max < 1, tau_1 >= 0, t12x > 0. Any output may be NULL.
+ */
+int ktc_ahmadi_transport(double eps, double T, double g0, double d, double rho_s, double e, double eps_max,
+                         double tau_1, double t12x, double *mu_s, double *kappa_s, double *pcoeff);
+
+/**
+ * Cao & Ahmadi's gas-particle exchange of fluctuation energy as MFiX writes
+ * it (source_granular_energy.f, KT_TYPE AHMADI): the source of granular
+ * energy 2 beta k / (1 + t12_x/tau_1) (W/m3); the gas k equation's particle
+ * term is 3 beta T - 2 beta k and the epsilon equation has none (C_eps3 = 0).
+ * beta >= 0, k >= 0, tau_1 >= 0, t12x > 0.
+ */
+int ktc_ahmadi_source(double beta, double k, double tau_1, double t12x, double *S);
+
+/**
+ * Cao & Ahmadi's reduced C_mu of the gas k-epsilon model (MFiX calc_mu_g.f):
+ * C_mu / (1 + t12_x/tau_1 (eps/eps_max)^3). C_mu > 0, eps >= 0, eps_max > 0,
+ * tau_1 > 0, t12x >= 0.
+ */
+int ktc_ahmadi_cmu(double C_mu, double eps, double eps_max, double tau_1, double t12x, double *cmu);
+
 #ifdef __cplusplus
 }
 #endif
