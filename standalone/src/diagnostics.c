@@ -177,9 +177,12 @@ void rs_finish(riser_solver *s, riser_result *res)
         dd += p->diss_drag[i] * s->vol[i];
     }
     const double Vt = s->Vtot;
-    p->Gs = c->Gs;
+    /* inventory mode with a uniform solids fraction: G_s is the solution's */
+    const int held = c->mode == MODE_INVENTORY && !c->radial_momentum;
+    p->Gs = held ? ms / Vt : c->Gs;
     res->mean_eps = me / Vt;
-    res->flux_error_solids = fabs(ms / Vt - c->Gs) / c->Gs;
+    res->flux_error_solids = held ? fabs(me / Vt - c->mean_eps_target) / c->mean_eps_target
+                                  : fabs(ms / Vt - c->Gs) / c->Gs;
     res->flux_error_gas = fabs(mg / Vt - c->Vs) / c->Vs;
     res->dpdz = -s->x[s->n];
     /* the particle pressure level: uniform, or with a uniform solids fraction

@@ -583,7 +583,10 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     Fl[5] = gV_r;
     Fl[6] = FE_r;
     /* contributions to the global constraints */
-    contrib[RISER_NG * i + 0] = eps * c->rho_s * U * vol / (s->Vtot * e->Gs);
+    /* (inventory mode with a uniform solids fraction holds the fraction
+     * itself: its row has no cell contributions) */
+    contrib[RISER_NG * i + 0] =
+        c->mode == MODE_INVENTORY && !c->radial_momentum ? 0.0 : eps * c->rho_s * U * vol / (s->Vtot * e->Gs);
     contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->Vtot * e->Vs);
     contrib[RISER_NG * i + 2] = 0.0;
     contrib[RISER_NG * i + 3] = 0.0;
@@ -622,6 +625,10 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
         for (int i = 0; i < N; ++i)
             sum += contrib[RISER_NG * i + g];
         F[s->n + g] = g < 2 ? sum - 1.0 : sum;
+        if (g == 0 && e->c->mode == MODE_INVENTORY && !e->c->radial_momentum)
+            /* the uniform solids fraction held at the inventory's (its logit
+             * is the global unknown): G_s follows from the solution */
+            F[s->n] = x[s->n + 1] - log(e->c->mean_eps_target / (e->c->eps_max - e->c->mean_eps_target));
         if (absF)
             absF[s->n + g] = 1.0;
     }

@@ -538,6 +538,21 @@ static int solve_inventory(riser_solver *s, const riser_case *c, riser_result *r
 
 int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
 {
+    if (c->mode == MODE_INVENTORY && !c->radial_momentum) {
+        /* a uniform solids fraction is held directly (one solve); G_s is the
+         * solution's, the case's G_s only the guess's (estimated if not given) */
+        riser_case f = *c;
+        if (!(f.Gs > 0.0)) {
+            double vt = 0.0;
+            if (ktc_terminal_velocity((ktc_drag_model)c->drag, c->rho_g, c->mu, c->d, c->rho_s, c->g, &vt))
+                vt = 0.0;
+            f.Gs = fmin(5000.0, c->mean_eps_target * c->rho_s * fmax(c->Vs - vt, 0.3 * c->Vs));
+        }
+        const int st = solve_flux(s, &f, res);
+        res->Gs = s->prof.Gs;
+        res->inventory_iterations = 1;
+        return st;
+    }
     if (c->mode == MODE_INVENTORY)
         return solve_inventory(s, c, res);
     const int st = solve_flux(s, c, res);

@@ -54,13 +54,16 @@ unsigned riser_validity(const riser_case *c, const riser_profiles *p, int ncells
         res->mfp_over_R = NAN;
     if (res->mfp_over_R > 1.0)
         v |= RISER_VALID_FREE_PATH;
-    if (c->gas_wall == GASWALL_FUNCTION && res->first_cell_yplus < RISER_LOG_LAYER_YPLUS)
+    /* Spalding's law holds at any y+; the k-l and k-epsilon wall functions
+     * (k from u_tau, the log law) need the log layer */
+    if (c->gas_wall == GASWALL_FUNCTION && (c->eddy_model == EDDY_KL || c->eddy_model == EDDY_KEPS) &&
+        res->first_cell_yplus < RISER_LOG_LAYER_YPLUS)
         v |= RISER_VALID_LOG_LAYER;
     /* (1e-6: above the budget closure of a converged state) */
     if (res->source_over_available > 1.0 + 1e-6)
         v |= RISER_VALID_ENERGY;
     if (!in(c->R, VALIDATED.R_lo, VALIDATED.R_hi) || !in(c->d, VALIDATED.d_lo, VALIDATED.d_hi) ||
-        !in(c->rho_s, VALIDATED.rho_lo, VALIDATED.rho_hi) || !in(loading(c, c->Gs), VALIDATED.load_lo, VALIDATED.load_hi))
+        !in(c->rho_s, VALIDATED.rho_lo, VALIDATED.rho_hi) || !in(loading(c, p->Gs), VALIDATED.load_lo, VALIDATED.load_hi))
         v |= RISER_VALID_RANGE;
     res->validity = v;
     return v;
@@ -101,7 +104,7 @@ const char *riser_validity_check(int k, const riser_case *c, const riser_result 
     case RISER_VALID_LOG_LAYER:
         snprintf(buf, n,
                  "wall.gas wallFunction with the first cell centre at y+ = %.3g, below the log layer "
-                 "(y+ >= %.0f): the wall function does not hold on this grid; use wall.gas resolved or "
+                 "(y+ >= %.0f): the k-l / k-epsilon wall function does not hold on this grid; use wall.gas resolved or "
                  "fewer wall cells",
                  r->first_cell_yplus, RISER_LOG_LAYER_YPLUS);
         break;
