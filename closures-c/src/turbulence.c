@@ -240,6 +240,128 @@ int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, d
     return KTC_OK;
 }
 
+/* ---- Spalding's continuous law of the wall -------------------------------- */
+
+void ktc_spalding_params_default(ktc_spalding_params *p)
+{
+    if (!p)
+        return;
+    p->kappa = 0.41;
+    p->E = 9.8;
+}
+
+static int spalding_check(const ktc_spalding_params *p)
+{
+    KTC_REQUIRE(p != NULL, KTC_EARG);
+    KTC_FINITE(p->kappa);
+    KTC_FINITE(p->E);
+    KTC_REQUIRE(p->kappa > 0.0 && p->kappa < 1.0 && p->E > 1.0, KTC_EPARAM);
+    return KTC_OK;
+}
+
+/* e^k - 1 - k - k^2/2 - k^3/6 (>= 0) and its derivative e^k - 1 - k - k^2/2;
+ * the Taylor series below k = 2 (no cancellation) */
+static void spalding_tail(double k, double *f, double *df)
+{
+    if (k < 2.0) {
+        double t = k * k * k / 6.0, sf = 0.0, sd = t; /* t = k^n/n!, n = 3 */
+        for (int n = 4; n < 60; ++n) {
+            t *= k / n;
+            sf += t;
+            sd += t;
+            if (t < 1e-17 * sd)
+                break;
+        }
+        *f = sf;
+        *df = sd;
+    } else {
+        const double e = exp(k);
+        *f = e - 1.0 - k - 0.5 * k * k - k * k * k / 6.0;
+        *df = e - 1.0 - k - 0.5 * k * k;
+    }
+}
+
+/* y+(u+) and dy+/du+ with OpenFOAM's cap k <= 50 */
+static void spalding_eval(const ktc_spalding_params *p, double up, double *yp, double *dyp)
+{
+    const double k = p->kappa * up;
+    double f, df;
+    if (k < 50.0) {
+        spalding_tail(k, &f, &df);
+        df *= p->kappa;
+    } else {
+        spalding_tail(50.0, &f, &df);
+        df = 0.0;
+    }
+    *yp = up + f / p->E;
+    *dyp = 1.0 + df / p->E;
+}
+
+int ktc_spalding_yplus(const ktc_spalding_params *p, double uplus, double *yplus, double *dyplus_duplus)
+{
+    int st = spalding_check(p);
+    if (st)
+        return st;
+    KTC_FINITE(uplus);
+    KTC_REQUIRE(uplus >= 0.0, KTC_EPARAM);
+    double yp, dyp;
+    spalding_eval(p, uplus, &yp, &dyp);
+    KTC_RESULT(yp);
+    ktc_put(yplus, yp);
+    ktc_put(dyplus_duplus, dyp);
+    return KTC_OK;
+}
+
+int ktc_spalding_utau(const ktc_spalding_params *p, double V, double y, double nu, double *utau,
+                      double *yplus, double *dutau_dV)
+{
+    int st = spalding_check(p);
+    if (st)
+        return st;
+    KTC_FINITE(V);
+    KTC_REQUIRE(V >= 0.0, KTC_EPARAM);
+    if ((st = ktc_check_pos(y)) || (st = ktc_check_pos(nu)))
+        return st;
+    if (V == 0.0) {
+        ktc_put(utau, 0.0);
+        ktc_put(yplus, 0.0);
+        ktc_put(dutau_dV, 0.0);
+        return KTC_OK;
+    }
+    /* h(u+) = u+ y+(u+) - Re, Re = V y / nu: increasing, h(0) < 0 <= h(sqrt(Re)) (y+ >= u+) */
+    const double Re = V * y / nu;
+    KTC_RESULT(Re);
+    double lo = 0.0, hi = sqrt(Re), up = hi, yp = 0.0, dyp = 1.0;
+    int it = 0, done = 0;
+    for (; it < 200 && !done; ++it) {
+        spalding_eval(p, up, &yp, &dyp);
+        const double h = up * yp - Re, dh = yp + up * dyp;
+        if (h == 0.0)
+            break;
+        if (h > 0.0)
+            hi = up;
+        else
+            lo = up;
+        double un = up - h / dh;
+        if (!(un > lo && un < hi))
+            un = 0.5 * (lo + hi); /* Newton left the bracket: bisect */
+        done = fabs(un - up) <= 1e-15 * un || hi - lo <= 1e-15 * hi;
+        up = un;
+    }
+    if (!done && it >= 200)
+        return KTC_ENOCONV;
+    spalding_eval(p, up, &yp, &dyp);
+    const double ut = V / up;
+    /* u_tau = V/u+(Re): du_tau/dV = y+'/(y+ + u+ y+') at the root */
+    const double dut = dyp / (yp + up * dyp);
+    KTC_RESULT(ut);
+    KTC_RESULT(dut);
+    ktc_put(utau, ut);
+    ktc_put(yplus, ut * y / nu);
+    ktc_put(dutau_dV, dut);
+    return KTC_OK;
+}
+
 /* ---- Zero-equation eddy viscosities: per cell, Reichardt, the floor ------- */
 
 /* a wall distance of a per-cell form: finite, >= 0, clipped to the radius R */
@@ -295,10 +417,10 @@ int ktc_eddy_viscosity_reichardt(double rho, double kappa, double u_tau, double 
     return KTC_OK;
 }
 
-int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y, double R,
-                                 double kappa, const double *rho, const double *strain,
-                                 const double *u_tau, const double *eps_s, double *mu_t,
-                                 size_t *ibad)
+/* the per-cell composition of both array forms; A_plus <= 0: no damping */
+static int gas_eddy_viscosity(ktc_eddy_model model, size_t n, const double *y, double R, double kappa,
+                              double A_plus, const double *rho, const double *nu, const double *strain,
+                              const double *u_tau, const double *eps_s, double *mu_t, size_t *ibad)
 {
     KTC_REQUIRE(model == KTC_EDDY_MIXING_LENGTH || model == KTC_EDDY_MIXING_LENGTH_FLOOR ||
                     model == KTC_EDDY_REICHARDT,
@@ -313,17 +435,25 @@ int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y
         const int sy = wall_distance(y[i], R, &yc);
         if (sy)
             return ktc_array_fail(sy, i, ibad);
-        double m = 0.0, psi = 1.0;
+        double m = 0.0, psi = 1.0, f = 1.0;
         int st = 0;
-        if (model != KTC_EDDY_REICHARDT) {
+        if (A_plus > 0.0) {
+            st = ktc_check_pos(nu[i]);
+            if (!st)
+                st = ktc_van_driest(yc * fabs(u_tau[i]) / nu[i], A_plus, &f);
+        }
+        if (!st && model != KTC_EDDY_REICHARDT) {
             double l;
             st = ktc_mixing_length_nikuradse(yc, R, &l);
             if (!st)
-                st = ktc_mixing_length_viscosity(rho[i], l, strain[i], &m);
+                st = ktc_mixing_length_viscosity(rho[i], l * f, strain[i], &m);
         }
         if (!st && model != KTC_EDDY_MIXING_LENGTH) {
             double mR;
             st = ktc_eddy_viscosity_reichardt(rho[i], kappa, u_tau[i], R, yc, &mR);
+            /* (riser1d's face stage: mu_R f^2 as (mu_R f) f in the floor, mu_R (f f) alone) */
+            if (!st && A_plus > 0.0)
+                mR = model == KTC_EDDY_REICHARDT ? mR * (f * f) : mR * f * f;
             if (!st)
                 st = model == KTC_EDDY_REICHARDT ? (m = mR, 0) : ktc_eddy_viscosity_floor(m, mR, &m);
         }
@@ -334,6 +464,25 @@ int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y
         mu_t[i] = psi * m;
     }
     return KTC_OK;
+}
+
+int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y, double R,
+                                 double kappa, const double *rho, const double *strain,
+                                 const double *u_tau, const double *eps_s, double *mu_t,
+                                 size_t *ibad)
+{
+    return gas_eddy_viscosity(model, n, y, R, kappa, 0.0, rho, NULL, strain, u_tau, eps_s, mu_t, ibad);
+}
+
+int ktc_gas_eddy_viscosity_vd_array(ktc_eddy_model model, size_t n, const double *y, double R,
+                                    double kappa, double A_plus, const double *rho, const double *nu,
+                                    const double *strain, const double *u_tau, const double *eps_s,
+                                    double *mu_t, size_t *ibad)
+{
+    KTC_FINITE(A_plus);
+    KTC_REQUIRE(A_plus > 0.0, KTC_EPARAM);
+    KTC_REQUIRE(n == 0 || (nu && u_tau), KTC_EARG);
+    return gas_eddy_viscosity(model, n, y, R, kappa, A_plus, rho, nu, strain, u_tau, eps_s, mu_t, ibad);
 }
 
 int ktc_eddy_viscosity_floor(double mu_ml, double mu_R, double *mu_t)

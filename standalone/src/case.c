@@ -41,7 +41,7 @@ static const key_spec SPEC[] = {
     {"wall.model", K_WORD, "jenkinsLouge", 0, 0, 0, 0, "johnsonJackson|jenkinsLouge", OFF(wall_model), "particle wall: Johnson-Jackson (specularity, e_w) or Jenkins-Louge flat frictional wall, sliding (friction, e_w)"},
     {"wall.friction", K_NUM, "0.092", 0, 0.5, 0, 0, NULL, OFF(mu_w), "particle-wall friction coefficient (jenkinsLouge), [0, 0.5]"},
     {"wall.gas", K_WORD, "resolved", 0, 0, 0, 0, "resolved|wallFunction", OFF(gas_wall), "gas wall treatment"},
-    {"wall.A_plus", K_NUM, "26", 1, 100, 0, 0, NULL, OFF(A_plus), "van Driest constant (resolved wall)"},
+    {"wall.A_plus", K_NUM, "26", 1, 100, 0, 0, NULL, OFF(A_plus), "van Driest constant (resolved wall and wallFunction)"},
     {"operating.Vs", K_NUM, NULL, 0.01, 100, 0, 0, NULL, OFF(Vs), "superficial gas velocity, m/s"},
     {"operating.Gs", K_NUM, NULL, 0, 5000, 1, 0, NULL, OFF(Gs), "solids mass flux, kg/m2/s (required in flux mode; inventory mode solves for it, a value given is its first estimate)"},
     {"operating.mode", K_WORD, "flux", 0, 0, 0, 0, "flux|inventory", OFF(mode), "flux: G_s given, -dP/dz and the solids fraction solved; inventory: the mean solids fraction given, G_s and -dP/dz solved (periodic CFD and MFiX cases)"},

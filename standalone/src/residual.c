@@ -266,7 +266,10 @@ static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f
     double l, fvd = 1.0, mut, psi = 1.0;
     if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)))
         return st;
-    if (c->gas_wall == GASWALL_RESOLVED && !e->tk &&
+    /* van Driest damping for the resolved wall and for Spalding's wall
+     * function (continuous to the wall, it needs the damped length in the
+     * buffer layer); not for k-l and k-epsilon (their own damping or wall functions) */
+    if (!e->tk &&
         (st = ktc_van_driest(y * fabs(e->ut) / e->nu_g, c->A_plus, &fvd)))
         return st;
     l *= fvd;
@@ -454,10 +457,11 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
             return st;
         s->tauw_g = (1.0 - s->eps[L]) * tw;
     } else {
+        /* Spalding's continuous law of the wall (OpenFOAM's nutUSpaldingWallFunction) */
         double us;
-        ktc_loglaw_params lp;
-        ktc_loglaw_params_default(&lp);
-        if ((st = ktc_loglaw_utau(&lp, fabs(VN), dw, e->nu_g, &us, NULL, NULL)))
+        ktc_spalding_params sp;
+        ktc_spalding_params_default(&sp);
+        if ((st = ktc_spalding_utau(&sp, fabs(VN), dw, e->nu_g, &us, NULL, NULL)))
             return st;
         s->tauw_g = (1.0 - s->eps[L]) * c->rho_g * us * us * (VN >= 0 ? 1.0 : -1.0);
     }
@@ -613,9 +617,9 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
         } else if (e->ke) {
             target = pow(e->kep.C_mu, 0.25) * sqrt(s->kk[L]); /* the k-epsilon wall function's u_tau */
         } else {
-            ktc_loglaw_params lp;
-            ktc_loglaw_params_default(&lp);
-            if ((st = ktc_loglaw_utau(&lp, fabs(VN), s->delta_w, e->nu_g, &target, NULL, NULL)))
+            ktc_spalding_params sp;
+            ktc_spalding_params_default(&sp);
+            if ((st = ktc_spalding_utau(&sp, fabs(VN), s->delta_w, e->nu_g, &target, NULL, NULL)))
                 return st;
         }
         contrib[RISER_NG * L + 2] = (e->ut - target) / s->u_ref;

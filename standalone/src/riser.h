@@ -93,7 +93,7 @@ enum {
     RISER_VALID_TERMINAL = 1u << 0,  /* V_s below the single-particle terminal velocity */
     RISER_VALID_PACKING = 1u << 1,   /* eps above RISER_FRICTION_ONSET of packing */
     RISER_VALID_FREE_PATH = 1u << 2, /* mean free path beyond R */
-    RISER_VALID_LOG_LAYER = 1u << 3, /* gas wall function with the first cell below y+ 30 */
+    RISER_VALID_LOG_LAYER = 1u << 3, /* k-l/k-epsilon wall function, first cell below y+ 30 */
     RISER_VALID_ENERGY = 1u << 4,    /* granular source above what the gas supplies */
     RISER_VALID_RANGE = 1u << 5,     /* R, d, rho_s or loading outside the validated range */
     RISER_VALID_NCHECKS = 6

@@ -319,6 +319,18 @@ static int kc_utau(const double *a, int m, double *o)
     ktc_loglaw_params p = {a[0], a[1]};
     return ktc_loglaw_utau(&p, a[2], a[3], a[4], &o[0], &o[1], &o[2]);
 }
+static int kc_sputau(const double *a, int m, double *o)
+{
+    (void)m;
+    ktc_spalding_params p = {a[0], a[1]};
+    return ktc_spalding_utau(&p, a[2], a[3], a[4], &o[0], &o[1], &o[2]);
+}
+static int kc_spyplus(const double *a, int m, double *o)
+{
+    (void)m;
+    ktc_spalding_params p = {a[0], a[1]};
+    return ktc_spalding_yplus(&p, a[2], &o[0], &o[1]);
+}
 static int kc_mlpsi_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     return ktc_mixing_length_psi_array(KC_N, c[1], a[0], c[2], c[3], m == 0 ? c[4] : NULL, o,
@@ -543,6 +555,9 @@ static const kc_case kc_cases[] = {
     {"loglaw_yplus_lam", 2, {"kappa", "B"}, {0.41, 5.2}, 1, 1, {0}, kc_ylam, NULL, 0, 0},
     {"loglaw_utau", 5, {"kappa", "B", "V", "y", "nu"}, {0.41, 5.2, 10.0, 1e-3, 1.5e-5}, 1, 3,
      {0}, kc_utau, NULL, 0, 0},
+    {"spalding_utau", 5, {"kappa", "E", "V", "y", "nu"}, {0.41, 9.8, 10.0, 1e-3, 1.5e-5}, 1, 3,
+     {0}, kc_sputau, NULL, 0, 0},
+    {"spalding_yplus", 3, {"kappa", "E", "uplus"}, {0.41, 9.8, 10.0}, 1, 2, {0}, kc_spyplus, NULL, 0, 0},
     {"mixing_length_psi_array", 5, {"R", "y", "rho", "strain", "eps_s"},
      {0.027, 0.005, 1.2, 300, 0.05}, 2, 3, {0, B(4)}, NULL, kc_mlpsi_a,
      B(1) | B(2) | B(3) | B(4), 1},

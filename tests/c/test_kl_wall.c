@@ -221,6 +221,41 @@ int main(void)
         check_true("gev_err_index", ib == 1);
         check_status("gev_err_utau_null", ktc_gas_eddy_viscosity_array(KTC_EDDY_REICHARDT, 2, y, R, kap, rho, S, NULL, NULL, a, NULL), KTC_EARG);
         check_status("gev_err_kappa", ktc_gas_eddy_viscosity_array(KTC_EDDY_MIXING_LENGTH_FLOOR, 2, y, R, 1.2, rho, S, ut, NULL, a, NULL), KTC_EPARAM);
+        /* van Driest-damped form: riser1d's face composition (f l, f^2 mu_R), bit for bit */
+        const double nu[4] = {1.5e-5, 1.5e-5, 1.5e-5, 1.5e-5}, Ap = 26.0;
+        const ktc_eddy_model models[3] = {KTC_EDDY_MIXING_LENGTH, KTC_EDDY_MIXING_LENGTH_FLOOR, KTC_EDDY_REICHARDT};
+        for (int k = 0; k < 3; ++k) {
+            check_status("gev_vd_status", ktc_gas_eddy_viscosity_vd_array(models[k], 4, y, R, kap, Ap, rho, nu, S, ut, es, m, NULL), KTC_OK);
+            int okv = 1;
+            for (int i = 0; i < 4; ++i) {
+                const double yc = y[i] < R ? y[i] : R;
+                double l, ml = 0, mR, fv, w, psi;
+                ktc_van_driest(yc * ut[i] / nu[i], Ap, &fv);
+                ktc_mixing_length_nikuradse(yc, R, &l);
+                l *= fv;
+                ktc_mixing_length_viscosity(rho[i], l, S[i], &ml);
+                ktc_eddy_viscosity_reichardt(rho[i], kap, ut[i], R, yc, &mR);
+                if (models[k] == KTC_EDDY_MIXING_LENGTH)
+                    w = ml;
+                else if (models[k] == KTC_EDDY_REICHARDT)
+                    w = mR * (fv * fv);
+                else
+                    ktc_eddy_viscosity_floor(ml, mR * fv * fv, &w);
+                ktc_psi(es[i], &psi, NULL);
+                okv = okv && m[i] == psi * w;
+            }
+            check_true(k == 0 ? "gev_vd_ml_bitwise" : k == 1 ? "gev_vd_floor_bitwise" : "gev_vd_reichardt_bitwise", okv);
+        }
+        /* damping at the first point (y+ = 3.3): mu_t well below the undamped value */
+        ktc_gas_eddy_viscosity_vd_array(KTC_EDDY_MIXING_LENGTH, 1, y, R, kap, Ap, rho, nu, S, ut, NULL, a, NULL);
+        ktc_gas_eddy_viscosity_array(KTC_EDDY_MIXING_LENGTH, 1, y, R, kap, rho, S, NULL, NULL, b, NULL);
+        check_rel("gev_vd_damped_wall_point", a[0] / b[0], pow(-expm1(-1e-4 * 0.5 / 1.5e-5 / 26.0), 2), 1e-14);
+        check_true("gev_vd_damped_below", a[0] < 0.05 * b[0]);
+        check_status("gev_vd_err_Aplus", ktc_gas_eddy_viscosity_vd_array(KTC_EDDY_MIXING_LENGTH, 2, y, R, kap, 0.0, rho, nu, S, ut, NULL, a, NULL), KTC_EPARAM);
+        check_status("gev_vd_err_nu_null", ktc_gas_eddy_viscosity_vd_array(KTC_EDDY_MIXING_LENGTH, 2, y, R, kap, Ap, rho, NULL, S, ut, NULL, a, NULL), KTC_EARG);
+        const double nub[2] = {1.5e-5, 0.0};
+        check_status("gev_vd_err_nu", ktc_gas_eddy_viscosity_vd_array(KTC_EDDY_MIXING_LENGTH, 2, y, R, kap, Ap, rho, nub, S, ut, NULL, a, &ib), KTC_EDENS);
+        check_true("gev_vd_err_index", ib == 1);
     }
     return ktc_test_done();
 }

@@ -12,6 +12,8 @@
  * Eddy viscosity:    mu_t = rho_g l^2 |dV/dy|.
  * Log law:           V/u_tau = (1/kappa) ln(y+) + B,  y+ = y u_tau / nu, kappa = 0.41, B = 5.2,
  *                    and V/u_tau = y+ below the intersection y+_lam (about 11.1).
+ * Spalding (1961):   y+ = u+ + (1/E)[e^k - 1 - k - k^2/2 - k^3/6], k = kappa u+, u+ = V/u_tau
+ *                    (continuous through the buffer layer; kappa = 0.41, E = 9.8).
  * Units: lengths m, rho kg/m3, mu Pa s, nu m2/s, velocities m/s.
  */
 #ifndef KTC_TURBULENCE_H
@@ -104,6 +106,20 @@ int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y
                                  const double *u_tau, const double *eps_s, double *mu_t,
                                  size_t *ibad);
 
+/**
+ * The same with van Driest's damping of the mixing length (a resolved wall, or
+ * a continuous wall function such as Spalding's whose first cell may lie in
+ * the buffer layer), as the 1D solver composes it at its faces:
+ *   f = 1 - exp(-y+/A+),  y+ = y u_tau / nu         (ktc_van_driest)
+ *   mu_ml = rho (f l)^2 |S|,  mu_R -> f^2 mu_R,  then as above.
+ * nu (m2/s, > 0) and u_tau (m/s) per cell are required for every model.
+ * Domain: A_plus > 0; the others as ktc_gas_eddy_viscosity_array.
+ */
+int ktc_gas_eddy_viscosity_vd_array(ktc_eddy_model model, size_t n, const double *y, double R,
+                                    double kappa, double A_plus, const double *rho, const double *nu,
+                                    const double *strain, const double *u_tau, const double *eps_s,
+                                    double *mu_t, size_t *ibad);
+
 /* ---- Wall law (log law) -------------------------------------------------- */
 
 /** Log-law constants. */
@@ -130,6 +146,43 @@ int ktc_loglaw_yplus_lam(const ktc_loglaw_params *p, double *yplus_lam);
  */
 int ktc_loglaw_utau(const ktc_loglaw_params *p, double V, double y, double nu, double *utau,
                     double *yplus, double *dutau_dV);
+
+/* ---- Continuous law of the wall (Spalding 1961) --------------------------- */
+
+/**
+ * Spalding's (1961) single formula for the law of the wall, valid through the
+ * viscous sublayer, the buffer layer and the log layer (D. B. Spalding, "A
+ * single formula for the law of the wall", J. Appl. Mech. 28, 455-458, 1961):
+ *   y+ = u+ + (1/E) [exp(k) - 1 - k - k^2/2 - k^3/6],  k = kappa u+,
+ * with 1/E = exp(-kappa B). It tends to u+ = y+ as y+ -> 0 and to the log law
+ * u+ = ln(E y+)/kappa for large y+. As OpenFOAM v1912's
+ * nutUSpaldingWallFunction (nutUSpaldingWallFunctionFvPatchScalarField.C,
+ * calcUTau) k is capped at 50 (u+ = 122 for kappa 0.41), and its defaults
+ * (nutWallFunction) are kappa = 0.41, E = 9.8 (B = ln(E)/kappa = 5.57).
+ */
+typedef struct ktc_spalding_params {
+    double kappa; /**< von Karman constant, (0, 1); 0.41 */
+    double E;     /**< wall roughness parameter, > 1; 9.8 */
+} ktc_spalding_params;
+
+/** Defaults: kappa 0.41, E 9.8 (OpenFOAM v1912's nutWallFunction). */
+void ktc_spalding_params_default(ktc_spalding_params *p);
+
+/** y+ of Spalding's law at u+ (>= 0) and dy+/du+ (either output may be NULL). */
+int ktc_spalding_yplus(const ktc_spalding_params *p, double uplus, double *yplus, double *dyplus_duplus);
+
+/**
+ * Friction velocity (m/s) from the velocity V (m/s, >= 0) at the distance
+ * y (m, > 0) from the wall, nu (m2/s, > 0): the root of Spalding's law with
+ * u+ = V/u_tau, y+ = y u_tau/nu. Solved for u+ from u+ y+(u+) = V y/nu
+ * (increasing in u+, bracketed by [0, sqrt(V y/nu)]) by Newton's method
+ * safeguarded by bisection, to 1e-15 relative. Also y+ and du_tau/dV
+ * (dimensionless; 0 at V = 0, where it is unbounded); outputs may be NULL.
+ * Errors: KTC_ENAN, KTC_EPARAM, KTC_EDENS on bad arguments; KTC_ENOCONV if
+ * not converged in 200 steps (not expected).
+ */
+int ktc_spalding_utau(const ktc_spalding_params *p, double V, double y, double nu, double *utau,
+                      double *yplus, double *dutau_dV);
 
 /* ---- One-equation (k-l) gas turbulence ----------------------------------- */
 
