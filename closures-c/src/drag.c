@@ -126,6 +126,51 @@ const char *ktc_drag_model_name(ktc_drag_model m)
     return NULL;
 }
 
+int ktc_filtered_drag_factor(double eps, double delta_star, double y_star, int wall, double *F)
+{
+    int st;
+    if ((st = ktc_check_eps01(eps)))
+        return st;
+    KTC_FINITE(delta_star);
+    KTC_FINITE(y_star);
+    KTC_REQUIRE(delta_star >= 0.0 && y_star >= 0.0, KTC_EPARAM);
+    double h;
+    if (eps < 0.0012)
+        h = 2.7 * pow(eps, 0.234);
+    else if (eps < 0.014)
+        h = -0.019 / pow(eps, 0.455) + 0.963;
+    else if (eps < 0.25)
+        h = 0.868 * exp(-0.38 * eps) - 0.176 * exp(-119.2 * eps);
+    else if (eps < 0.455)
+        h = -4.59e-5 * exp(19.75 * eps) + 0.852 * exp(-0.268 * eps);
+    else if (eps <= 0.59)
+        h = (eps - 0.59) * (-1501.0 * eps * eps * eps + 2203.0 * eps * eps - 1054.0 * eps + 162.0);
+    else
+        h = 0.0;
+    const double G = eps < 0.18 ? pow(eps, 0.24) * (1.48 + exp(-18.0 * eps)) : 1.0;
+    const double d16 = pow(delta_star, 1.6), f = d16 / (d16 + 0.4);
+    const double Fw = wall ? 1.0 / (1.0 + 6.0 * exp(-0.295 * y_star)) : 1.0;
+    const double v = (1.0 - f * h * G) * Fw;
+    KTC_RESULT(v);
+    ktc_put(F, v);
+    return KTC_OK;
+}
+
+int ktc_stokes_settling_velocity(double g, double d, double rho_s, double rho_g, double mu, double *v)
+{
+    int st;
+    KTC_FINITE(g);
+    KTC_FINITE(rho_s);
+    KTC_FINITE(rho_g);
+    if ((st = ktc_check_d(d)) || (st = ktc_check_pos(mu)))
+        return st;
+    KTC_REQUIRE(g >= 0.0 && rho_s >= rho_g, KTC_EPARAM);
+    const double x = g * d * d * (rho_s - rho_g) / (18.0 * mu);
+    KTC_RESULT(x);
+    ktc_put(v, x);
+    return KTC_OK;
+}
+
 int ktc_slip_speed(double dU, double T, int fluctuations, double *ur)
 {
     int st;

@@ -217,6 +217,18 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     if ((st = ktc_slip_speed(U - V, T, c->drag_fluctuations, &ur)) ||
         (st = ktc_drag((ktc_drag_model)c->drag, eps, c->rho_g, c->mu, c->d, ur, &beta, &bpe)))
         return st;
+    if (c->filtered_drag) {
+        /* the clusters below the filter size lower the drag (Igci & Sundaresan) */
+        double vt, Fd;
+        const double delta = c->filter_size > 0.0 ? c->filter_size : 2.0 * c->R;
+        if ((st = ktc_stokes_settling_velocity(c->g, c->d, c->rho_s, c->rho_g, c->mu, &vt)))
+            return st;
+        const double lg = vt > 0.0 ? c->g / (vt * vt) : 0.0;
+        if ((st = ktc_filtered_drag_factor(eps, delta * lg, (c->R - s->rc[i]) * lg, 1, &Fd)))
+            return st;
+        beta *= Fd;
+        bpe *= Fd;
+    }
     ktc_pl_result r;
     if ((st = ktc_pl_transport(&e->pl, eps, T, g0, c->jr_limit ? 0.0 : bpe / c->rho_s, 0.0, 0.0, &r)))
         return st;

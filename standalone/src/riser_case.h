@@ -30,6 +30,8 @@ typedef struct riser_case {
     int mode;          /* MODE_*: operating.mode: G_s given (flux) or the mean solids fraction (inventory) */
     double mean_eps_target; /* operating.meanSolidsFraction (inventory mode) */
     int drag;          /* ktc_drag_model (model.drag) */
+    int filtered_drag; /* 1: Igci-Sundaresan's filtered (mesoscale) drag correction (model.filteredDrag) */
+    double filter_size; /* its filter size, m (model.filterSize; 0: the pipe diameter or channel width) */
     int kinetic_theory; /* KT_*: the paper's Peirano-Leckner stresses, or Cao & Ahmadi's (model.kineticTheory) */
     int radial_momentum; /* 0: solids fraction uniform across the section (no radial solids
                           * momentum; the per-cell unknown is ln T and the global one the logit of

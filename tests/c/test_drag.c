@@ -149,5 +149,41 @@ int main(void)
         check_true("drag_names", !strcmp(ktc_drag_model_name(KTC_DRAG_GIDASPOW), "gidaspow") &&
                                      ktc_drag_model_name((ktc_drag_model)9) == NULL);
     }
+    /* Igci-Sundaresan filtered drag factor against its formulas evaluated
+     * independently; its piecewise h is continuous at the breaks to 2.5e-3 */
+    {
+        double F = -1, a, b;
+    ktc_filtered_drag_factor(0.001, 0.3, 0, 0, &F);
+    check_rel("filtered_drag_0", F, 0.93283581168051777, 1e-13);
+    ktc_filtered_drag_factor(0.01, 0.3, 0, 0, &F);
+    check_rel("filtered_drag_1", F, 0.83450965079189376, 1e-13);
+    ktc_filtered_drag_factor(0.05, 2, 0, 0, &F);
+    check_rel("filtered_drag_2", F, 0.30875082877292681, 1e-13);
+    ktc_filtered_drag_factor(0.3, 5, 0, 0, &F);
+    check_rel("filtered_drag_3", F, 0.25372905420620306, 1e-13);
+    ktc_filtered_drag_factor(0.5, 5, 0, 0, &F);
+    check_rel("filtered_drag_4", F, 0.83623794062933121, 1e-13);
+    ktc_filtered_drag_factor(0.05, 0.3, 0, 1, &F);
+    check_rel("filtered_drag_5", F, 0.11301557178120954, 1e-13);
+    ktc_filtered_drag_factor(0.05, 0.3, 10, 1, &F);
+    check_rel("filtered_drag_6", F, 0.60204412701331977, 1e-13);
+        const double br[4] = {0.0012, 0.014, 0.25, 0.455};
+        int cont = 1;
+        for (int i = 0; i < 4; ++i) {
+            ktc_filtered_drag_factor(br[i] * (1 - 1e-9), 1e3, 0, 0, &a);
+            ktc_filtered_drag_factor(br[i] * (1 + 1e-9), 1e3, 0, 0, &b);
+            cont = cont && fabs(a - b) < 2.5e-3; /* the published fit jumps by up to 1.9e-3 */
+        }
+        check_true("filtered_drag_continuous_at_breaks", cont);
+        ktc_filtered_drag_factor(0.05, 0.0, 0, 0, &F);
+        check_rel("filtered_drag_no_filter_is_micro", F, 1.0, 0);
+        ktc_filtered_drag_factor(0.05, 0.0, 0.0, 1, &F);
+        check_rel("filtered_drag_wall_factor_at_wall", F, 1.0 / 7.0, 1e-15);
+        check_status("filtered_drag_bad_eps", ktc_filtered_drag_factor(1.0, 1, 0, 0, &F), KTC_EEPS);
+        check_status("filtered_drag_bad_delta", ktc_filtered_drag_factor(0.1, -1, 0, 0, &F), KTC_EPARAM);
+        double v = -1;
+        ktc_stokes_settling_velocity(9.81, 129e-6, 2540, 1.2, 1.8e-5, &v);
+        check_rel("stokes_settling_velocity", v, 9.81 * 129e-6 * 129e-6 * 2538.8 / (18 * 1.8e-5), 1e-14);
+    }
     return ktc_test_done();
 }

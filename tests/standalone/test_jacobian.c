@@ -92,6 +92,7 @@ int main(int argc, char **argv)
                              {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", ""},
                              {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.sourceForm=simonin"},
                              {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.kineticTheory=ahmadi"},
+                             {"grid.cells=40", "model.filteredDrag=igciSundaresan", "model.preset=asWritten", ""},
                              {"grid.cells=5", "", "", ""}};
     int nfail = 0;
     for (size_t k = 0; k < sizeof opts / sizeof opts[0]; ++k) {

@@ -88,6 +88,33 @@ int ktc_drag_array(ktc_drag_model m, size_t n, const double *eps, double rho_g, 
 /** "wenYu", "gidaspow", "syamlalOBrien" (riser1d's model.drag words); NULL if unknown. */
 const char *ktc_drag_model_name(ktc_drag_model m);
 
+/**
+ * The filtered (mesoscale) drag correction of Igci & Sundaresan (2011, Ind.
+ * Eng. Chem. Res. 50, 13190) with the wall correction of Igci, Pannala,
+ * Benyahia & Sundaresan (2012, Ind. Eng. Chem. Res. 51, 2094), as MFiX
+ * 21.3.2 implements it (drag_gs.f SUBGRID_DRAG_IGCI, SUBGRID_DRAG_WALL): the
+ * drag of a suspension whose clusters are not resolved, below the filter
+ * size Delta, is F beta of the homogeneous (microscopic) drag, with
+ *   F = (1 - f h G) F_w,   Delta* = Delta g / v_t^2,  v_t = g d^2 (rho_s - rho_g) / (18 mu),
+ *   f = Delta*^1.6 / (Delta*^1.6 + 0.4),
+ *   h = 2.7 eps^0.234                                 eps < 0.0012
+ *       -0.019 / eps^0.455 + 0.963                    eps < 0.014
+ *       0.868 exp(-0.38 eps) - 0.176 exp(-119.2 eps)  eps < 0.25
+ *       -4.59e-5 exp(19.75 eps) + 0.852 exp(-0.268 eps)  eps < 0.455
+ *       (eps - 0.59)(-1501 eps^3 + 2203 eps^2 - 1054 eps + 162)  eps <= 0.59, else 0,
+ *   G = eps^0.24 (1.48 + exp(-18 eps)) (eps < 0.18), 1 otherwise,
+ *   F_w = 1 / (1 + 6 exp(-0.295 y*)),  y* = y g / v_t^2, y the distance from the wall
+ *         (wall = 1; 1 otherwise).
+ * delta_star = Delta*, y_star = y* (dimensionless, >= 0). F in (0, 1].
+ * Domain: 0 <= eps < 1 (KTC_EEPS), delta_star >= 0, y_star >= 0 (KTC_EPARAM).
+ */
+int ktc_filtered_drag_factor(double eps, double delta_star, double y_star, int wall, double *F);
+
+/** The Stokes settling velocity g d^2 (rho_s - rho_g) / (18 mu) (m/s) that
+ * scales the filtered drag's lengths (Igci & Sundaresan 2011). d > 0, mu > 0,
+ * rho_s >= rho_g, g >= 0. */
+int ktc_stokes_settling_velocity(double g, double d, double rho_s, double rho_g, double mu, double *v);
+
 typedef enum ktc_foam_drag_model {
     KTC_FOAM_DRAG_SCHILLER_NAUMANN = 0,
     KTC_FOAM_DRAG_WEN_YU = 1,
