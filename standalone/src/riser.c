@@ -243,8 +243,8 @@ static void failure_reason(const riser_solver *s, const riser_case *c, int timed
     }
     case DIAG_FOLD:
         snprintf(buf, n,
-                 "no fully developed flow at V_s = %g m/s, G_s = %g kg/m2/s: the solution branch folds back "
-                 "before this point (choking)",
+                 "no fully developed flow at V_s = %g m/s, G_s = %g kg/m2/s: the solution branch followed toward "
+                 "it turns back before reaching it (a fold; in V_s or G_s, the choking transition)",
                  c->Vs, c->Gs);
         break;
     case DIAG_NO_T:

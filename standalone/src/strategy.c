@@ -203,6 +203,12 @@ static void cont_values(const riser_case *c, double *v)
 static void anchor_case(const riser_case *target, int which, riser_case *anchor)
 {
     *anchor = *target;
+    if (which == 2) {
+        /* a transported gas k with its particle term: the target itself
+         * without that term (the path then only switches it on) */
+        anchor->sink_scale = 0.0;
+        return;
+    }
     if (which == 0) {
         anchor->e = clampd(target->e, 0.98, 1.0);
         anchor->Gs = clampd(target->Gs, 100.0, 400.0);
@@ -525,7 +531,11 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
                  double t_diag, int *damp, int *ptc, char *what, size_t whatlen, double *lam_reached)
 {
     riser_case anchor;
-    anchor_case(target, 0, &anchor);
+    /* first, where the target has a transported k with its particle term, the
+     * target without that term (one parameter to continue in) */
+    const int sink_first = (target->eddy_model == EDDY_KL || target->eddy_model == EDDY_KEPS) && target->kl_sink &&
+                           target->sink_scale > 0.0;
+    anchor_case(target, sink_first ? 2 : 0, &anchor);
     what[0] = 0;
     double da[NCONT], dt[NCONT];
     cont_values(&anchor, da);
@@ -537,9 +547,9 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
     if (!what[0])
         return KTC_ENOCONV; /* nothing to continue in */
     int st = KTC_ENOCONV;
-    for (int which = 0; which < 2 && st && rs_now_s() < t_end; ++which) {
-        if (which == 1) {
-            anchor_case(target, 1, &anchor);
+    for (int which = sink_first ? -1 : 0; which < 2 && st && rs_now_s() < t_end; ++which) {
+        if (which >= 0 && (which == 1 || sink_first)) {
+            anchor_case(target, which, &anchor);
             cont_values(&anchor, da);
             what[0] = 0;
             for (int k = 0; k < NCONT; ++k)
