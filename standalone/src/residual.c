@@ -469,11 +469,15 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
             return st;
         s->tauw_g = (1.0 - s->eps[L]) * tw;
     } else {
-        /* Spalding's continuous law of the wall (OpenFOAM's nutUSpaldingWallFunction) */
+        /* Spalding's continuous law of the wall (OpenFOAM's nutUSpaldingWallFunction);
+         * k-l keeps the log law of its k wall function (k = u_tau^2/sqrt(C_mu)) */
         double us;
         ktc_spalding_params sp;
         ktc_spalding_params_default(&sp);
-        if ((st = ktc_spalding_utau(&sp, fabs(VN), dw, e->nu_g, &us, NULL, NULL)))
+        ktc_loglaw_params lp;
+        ktc_loglaw_params_default(&lp);
+        if ((st = e->kl ? ktc_loglaw_utau(&lp, fabs(VN), dw, e->nu_g, &us, NULL, NULL)
+                        : ktc_spalding_utau(&sp, fabs(VN), dw, e->nu_g, &us, NULL, NULL)))
             return st;
         s->tauw_g = (1.0 - s->eps[L]) * c->rho_g * us * us * (VN >= 0 ? 1.0 : -1.0);
     }
@@ -631,7 +635,10 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
         } else {
             ktc_spalding_params sp;
             ktc_spalding_params_default(&sp);
-            if ((st = ktc_spalding_utau(&sp, fabs(VN), s->delta_w, e->nu_g, &target, NULL, NULL)))
+            ktc_loglaw_params lp;
+            ktc_loglaw_params_default(&lp);
+            if ((st = e->kl ? ktc_loglaw_utau(&lp, fabs(VN), s->delta_w, e->nu_g, &target, NULL, NULL)
+                            : ktc_spalding_utau(&sp, fabs(VN), s->delta_w, e->nu_g, &target, NULL, NULL)))
                 return st;
         }
         contrib[RISER_NG * L + 2] = (e->ut - target) / s->u_ref;

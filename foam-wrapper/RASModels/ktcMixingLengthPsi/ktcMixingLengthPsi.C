@@ -44,7 +44,9 @@ Foam::RASModels::ktcMixingLengthPsi::ktcMixingLengthPsi
     R_("R", dimLength, 1),
     psi_(true),
     model_(KTC_EDDY_MIXING_LENGTH),
-    kappa_(0.41)
+    kappa_(0.41),
+    vanDriest_(false),
+    Aplus_(26)
 {
     readCoeffs();
 
@@ -92,7 +94,13 @@ void Foam::RASModels::ktcMixingLengthPsi::readCoeffs()
         coeffDict_, "kappa", dimless, 0.41, ktcFoam::openUnit()
     ).value();
 
-    if (model_ != KTC_EDDY_MIXING_LENGTH)
+    vanDriest_ = ktcFoam::readSwitch(coeffDict_, "vanDriest", false);
+    Aplus_ = ktcFoam::readCoeffOrDefault
+    (
+        coeffDict_, "Aplus", dimless, 26, ktcFoam::positive()
+    ).value();
+
+    if (model_ != KTC_EDDY_MIXING_LENGTH || vanDriest_)
     {
         bool anyWall = false;
         forAll(mesh_.boundary(), patchi)
@@ -180,7 +188,34 @@ void Foam::RASModels::ktcMixingLengthPsi::correctNut()
     const double R = R_.value();
     const bool usePsi = psi_;
 
-    if (model_ == KTC_EDDY_MIXING_LENGTH)
+    if (vanDriest_)
+    {
+        const volScalarField uTau(nearestWallUTau());
+        const volScalarField nu(this->nu());
+        const ktc_eddy_model model = ktc_eddy_model(model_);
+        const double kappa = kappa_;
+        const double Aplus = Aplus_;
+        ktcFoam::evaluate
+        (
+            typeName + "::eddyViscosityVanDriest",
+            {&y, &rho_, &nu, &strain, &uTau, &alphaS},
+            {},
+            {&mut},
+            [R, usePsi, model, kappa, Aplus]
+            (
+                std::size_t n, const double* const* in, const double*,
+                double* const* out, std::size_t* ibad
+            )
+            {
+                return ktc_gas_eddy_viscosity_vd_array
+                (
+                    model, n, in[0], R, kappa, Aplus, in[1], in[2], in[3],
+                    in[4], usePsi ? in[5] : nullptr, out[0], ibad
+                );
+            }
+        );
+    }
+    else if (model_ == KTC_EDDY_MIXING_LENGTH)
     {
         ktcFoam::evaluate
         (

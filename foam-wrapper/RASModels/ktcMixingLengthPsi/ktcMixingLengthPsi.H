@@ -23,6 +23,12 @@ Description
     vanishes there). All from ktc_gas_eddy_viscosity_array (mixingLength:
     ktc_mixing_length_psi_array), closures-c turbulence.h; nut = mu_t/rho.
 
+    vanDriest on (default off) damps the mixing length by van Driest's
+    f = 1 - exp(-y+/A+), y+ = y u_tau/nu (A+ = Aplus, 26), as riser1d does
+    for a resolved wall or Spalding's wall function: l -> f l and
+    mu_R -> f^2 mu_R (ktc_gas_eddy_viscosity_vd_array). With it, the wall
+    may be resolved (nut calculated, 0) or carry nutUSpaldingWallFunction.
+
     u_tau, the friction velocity, is local: on every wall face
     u_tau = sqrt((nu + nut_w) |dU/dn|) (the wall shear stress over the
     gas density, with the wall function's nut_w), carried to every cell
@@ -97,6 +103,12 @@ class ktcMixingLengthPsi
 
         //- von Karman constant of Reichardt's distribution
         scalar kappa_;
+
+        //- van Driest damping of the mixing length (and of mu_R)
+        bool vanDriest_;
+
+        //- van Driest's constant A+
+        scalar Aplus_;
 
 
     // Private Member Functions

@@ -8,13 +8,18 @@
 #     Tolerances: those of the periodic check (50-riser-tutorials.sh):
 #     relative L2 of U < 0.03, V < 0.05, Theta < 0.06, eps < 0.35, -dP/dz
 #     within 5 % (measured 0.005, 0.002, 0.029, 0.011 and -0.02 %).
-#     Also: a bad Cmu stops with the key and range.
+#     Also: a bad Cmu stops with the key and range. The mesh keeps
+#     wallGrading 0.25 (wall cells at y+ about 12, the log layer's edge).
 #------------------------------------------------------------------------------
 
 # ktcKlVariant dest: the periodic slice with ktcOneEquationKL
 ktcKlVariant()
 {
     ktcRiserCopy periodic "$1"
+    # the k-l model's wall functions (nutkWallFunction, the 1D k wall
+    # function) need the wall cell in the log layer: the former uniform-ish
+    # mesh, not the tutorials' wall-graded one
+    sed -i "s/^wallGrading .*/wallGrading     0.25;/" "$1/system/caseSize.small"
     python3 - "$1" << 'EOF2'
 import re, sys
 d = sys.argv[1]
