@@ -96,6 +96,8 @@ void riser_free(riser_solver *s)
     free(s->stage_save);
     free(s->pc);
     free(s->gcoll);
+    free(s->ee);
+    free(s->prof.epsk);
     free(s->mask);
     gsl_matrix_free(s->AB);
     gsl_matrix_free(s->Bm);
