@@ -557,12 +557,24 @@ int ktc_ahmadi_transport(double eps, double T, double g0, double d, double rho_s
     const double fA = 1.0 / (1.0 + tau_1 / t12x * a * a * a);
     const double mu = fA * 0.1045 * (1.0 / g0 + 3.2 * eps + 12.1824 * g0 * eps * eps) * d * rho_s * sT;
     const double ka = 0.1306 * rho_s * d * (1.0 + e * e) * (1.0 / g0 + 4.8 * eps + 12.1184 * eps * eps * g0) * sT;
-    const double pc = eps * rho_s * ((1.0 + 4.0 * eps * g0) + 0.5 * (1.0 - e * e));
     KTC_RESULT(mu);
     KTC_RESULT(ka);
-    KTC_RESULT(pc);
     ktc_put(mu_s, mu);
     ktc_put(kappa_s, ka);
+    return pcoeff ? ktc_ahmadi_pressure_coeff(eps, g0, rho_s, e, pcoeff) : KTC_OK;
+}
+
+int ktc_ahmadi_pressure_coeff(double eps, double g0, double rho_s, double e, double *pcoeff)
+{
+    int st;
+    KTC_FINITE(eps);
+    KTC_FINITE(g0);
+    if ((st = ktc_check_pos(rho_s)) || (st = ktc_check_e(e)))
+        return st;
+    KTC_REQUIRE(eps > 0.0 && eps < 1.0, KTC_EEPS);
+    KTC_REQUIRE(g0 > 0.0, KTC_EPARAM);
+    const double pc = eps * rho_s * ((1.0 + 4.0 * eps * g0) + 0.5 * (1.0 - e * e));
+    KTC_RESULT(pc);
     ktc_put(pcoeff, pc);
     return KTC_OK;
 }

@@ -121,6 +121,7 @@ typedef struct eval_ctx {
     const riser_case *c;
     double G, P0, ut, Gs, Vs, nu_g;
     int kl, ke, tk; /* k-l, k-epsilon, either (k transported) */
+    double fd_lg, fd_delta; /* filtered drag: g / v_t^2 (1/m) and the filter size (m) */
     ktc_ke_params kep;
     ktc_radial_params rp;
     ktc_pl_params pl;
@@ -153,6 +154,15 @@ static int eval_context(riser_solver *s, const double *x, eval_ctx *e)
     e->kl = c->eddy_model == EDDY_KL;
     e->ke = c->eddy_model == EDDY_KEPS;
     e->tk = e->kl || e->ke;
+    e->fd_lg = e->fd_delta = 0.0;
+    if (c->filtered_drag) {
+        double vt;
+        int st;
+        if ((st = ktc_stokes_settling_velocity(c->g, c->d, c->rho_s, c->rho_g, c->mu, &vt)))
+            return st;
+        e->fd_lg = vt > 0.0 ? c->g / (vt * vt) : 0.0;
+        e->fd_delta = c->filter_size > 0.0 ? c->filter_size : 2.0 * c->R;
+    }
     ktc_ke_params_default(&e->kep);
     ktc_loglaw_params_default(&e->lp_w);
     rs_energy_options(c, &e->eo);
@@ -176,7 +186,7 @@ static int cell_state(riser_solver *s, const eval_ctx *e, const double *x, int i
     if ((st = ktc_radial_g0(&e->rp, eps, &g0, NULL)))
         return st;
     if (c->kinetic_theory == KT_AHMADI)
-        st = ktc_ahmadi_transport(eps, 0.0, g0, c->d, c->rho_s, c->e, c->eps_max, 0.0, 1.0, NULL, NULL, &pc);
+        st = ktc_ahmadi_pressure_coeff(eps, g0, c->rho_s, c->e, &pc);
     else
         st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, 0.0, c->rho_s, c->e, &pc, NULL);
     if (st)
@@ -219,20 +229,12 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
         return st;
     if (c->filtered_drag) {
         /* the clusters below the filter size lower the drag (Igci & Sundaresan) */
-        double vt, Fd;
-        const double delta = c->filter_size > 0.0 ? c->filter_size : 2.0 * c->R;
-        if ((st = ktc_stokes_settling_velocity(c->g, c->d, c->rho_s, c->rho_g, c->mu, &vt)))
-            return st;
-        const double lg = vt > 0.0 ? c->g / (vt * vt) : 0.0;
-        if ((st = ktc_filtered_drag_factor(eps, delta * lg, (c->R - s->rc[i]) * lg, 1, &Fd)))
+        double Fd;
+        if ((st = ktc_filtered_drag_factor(eps, e->fd_delta * e->fd_lg, (c->R - s->rc[i]) * e->fd_lg, 1, &Fd)))
             return st;
         beta *= Fd;
         bpe *= Fd;
     }
-    ktc_pl_result r;
-    if ((st = ktc_pl_transport(&e->pl, eps, T, g0, c->jr_limit ? 0.0 : bpe / c->rho_s, 0.0, 0.0, &r)))
-        return st;
-    store_transport(s, c, i, &r);
     s->beta[i] = beta;
     s->kk[i] = e->tk ? exp(x[NV * i + 3]) : 0.0;
     if (e->tk && !(s->kk[i] > 0.0 && isfinite(s->kk[i])))
@@ -244,6 +246,19 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     /* time scales (A4), (A5) (regime.h); no collisions (1/t2_c = 0): infinite */
     if ((st = ktc_relaxation_time(c->rho_s, bpe, &s->t12x[i])))
         return st;
+    /* Simonin's covariance in (A3), (A7) with a transported k: local to the
+     * cell (from an algebraic eddy viscosity it would depend on the faces'
+     * velocities, and the solids viscosity in the fluxes would reach two cells
+     * on either side, beyond the Jacobian's band: that set keeps k12 out of
+     * (A3), (A7), as docs/model.md says) */
+    double k12 = 0.0, t12t = 0.0;
+    if (c->source_form == SOURCE_SIMONIN && e->tk && !c->jr_limit &&
+        (st = rs_simonin_covariance(s, i, 0.0, (U - V) * (U - V), T, s->t12x[i], NULL, &k12, &t12t)))
+        return st;
+    ktc_pl_result r;
+    if ((st = ktc_pl_transport(&e->pl, eps, T, g0, c->jr_limit ? 0.0 : bpe / c->rho_s, k12, t12t, &r)))
+        return st;
+    store_transport(s, c, i, &r);
     if (c->kinetic_theory == KT_AHMADI) {
         /* Cao & Ahmadi's viscosity and conductivity in place of (A1)-(A7) */
         double tau1, mu, ka;
@@ -351,24 +366,12 @@ static int source_stage(riser_solver *s, const eval_ctx *e, const double *x, int
         if (c->gas_source && (st = ktc_ahmadi_source(s->beta[i], s->kk[i], tau1, s->t12x[i], &s->S[i])))
             return st;
     } else if (c->source_form == SOURCE_SIMONIN) {
-        /* Simonin's model in full: the covariance k12 and t12_t in the
-         * stresses (A3), (A7) too, and the same k12 in the source and in the
-         * k equation's particle term */
+        /* Simonin's model in full: the same k12 as the stresses' (cell stage)
+         * in the source and in the k equation's particle term */
         const double dU = x[NV * i] - x[NV * i + 1];
         const double mut_src = c->psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
         if ((st = rs_simonin_covariance(s, i, mut_src, dU * dU, s->T[i], s->t12x[i], NULL, &k12, &t12t)))
             return st;
-        /* (with a transported k only: there k12 is local to the cell; from an
-         * algebraic eddy viscosity it would depend on the faces' velocities,
-         * and the solids viscosity in the fluxes would reach two cells on
-         * either side, beyond the Jacobian's band: that set keeps k12 out of
-         * (A3), (A7), as docs/model.md says) */
-        if (!c->jr_limit && k12 > 0.0 && e->tk) {
-            ktc_pl_result r;
-            if ((st = ktc_pl_transport(&e->pl, s->eps[i], s->T[i], s->g0[i], 1.0 / s->t12x[i], k12, t12t, &r)))
-                return st;
-            store_transport(s, c, i, &r);
-        }
         if (c->gas_source)
             s->S[i] = s->beta[i] * k12;
     } else if (c->gas_source) {

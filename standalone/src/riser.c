@@ -448,6 +448,18 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
     return res->converged ? 0 : KTC_ENOCONV;
 }
 
+/* inventory mode's first G_s: the case's if given, else the solids carried
+ * at the terminal slip at the mean solids fraction held (at most 5000) */
+static double inventory_first_gs(const riser_case *c)
+{
+    if (c->Gs > 0.0)
+        return fmin(5000.0, c->Gs);
+    double vt = 0.0;
+    if (ktc_terminal_velocity((ktc_drag_model)c->drag, c->rho_g, c->mu, c->d, c->rho_s, c->g, &vt))
+        vt = 0.0;
+    return fmin(5000.0, c->mean_eps_target * c->rho_s * fmax(c->Vs - vt, 0.3 * c->Vs));
+}
+
 /* Inventory mode: the G_s at which the flux-mode solution holds the given
  * mean solids fraction, by the secant method in (ln G_s, ln mean eps), each
  * solve starting from the last solution. The first estimate is the G_s of
@@ -457,14 +469,7 @@ static int solve_inventory(riser_solver *s, const riser_case *c, riser_result *r
     const double t0 = rs_now_s(), target = c->mean_eps_target;
     riser_case f = *c;
     f.mode = MODE_FLUX;
-    if (!(f.Gs > 0.0)) {
-        double vt = 0.0;
-        if (ktc_terminal_velocity((ktc_drag_model)c->drag, c->rho_g, c->mu, c->d, c->rho_s, c->g, &vt))
-            vt = 0.0;
-        f.Gs = target * c->rho_s * fmax(c->Vs - vt, 0.3 * c->Vs);
-    }
-    if (f.Gs > 5000.0)
-        f.Gs = 5000.0;
+    f.Gs = inventory_first_gs(c);
     double lg_prev = 0.0, r_prev = 0.0;
     int its = 0, jacs = 0, st = 0, k;
     const double tol = fmax(10.0 * c->tol, 1e-12);
@@ -544,12 +549,7 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
         /* a uniform solids fraction is held directly (one solve); G_s is the
          * solution's, the case's G_s only the guess's (estimated if not given) */
         riser_case f = *c;
-        if (!(f.Gs > 0.0)) {
-            double vt = 0.0;
-            if (ktc_terminal_velocity((ktc_drag_model)c->drag, c->rho_g, c->mu, c->d, c->rho_s, c->g, &vt))
-                vt = 0.0;
-            f.Gs = fmin(5000.0, c->mean_eps_target * c->rho_s * fmax(c->Vs - vt, 0.3 * c->Vs));
-        }
+        f.Gs = inventory_first_gs(c);
         const int st = solve_flux(s, &f, res);
         res->Gs = s->prof.Gs;
         res->inventory_iterations = 1;

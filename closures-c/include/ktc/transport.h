@@ -270,6 +270,11 @@ int ktc_simonin_k12(double k, double T, double eta_r, double X21, double *k12);
 int ktc_ahmadi_transport(double eps, double T, double g0, double d, double rho_s, double e, double eps_max,
                          double tau_1, double t12x, double *mu_s, double *kappa_s, double *pcoeff);
 
+/** Cao & Ahmadi's particle pressure over T (kg/m3), eps rho_s [(1 + 4 eps g0)
+ * + (1 - e^2)/2] (the P_s of ktc_ahmadi_transport). 0 < eps < 1, g0 > 0,
+ * rho_s > 0, 0 < e <= 1. */
+int ktc_ahmadi_pressure_coeff(double eps, double g0, double rho_s, double e, double *pcoeff);
+
 /**
  * Cao & Ahmadi's gas-particle exchange of fluctuation energy as MFiX writes
  * it (source_granular_energy.f, KT_TYPE AHMADI): the source of granular
