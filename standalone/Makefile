@@ -11,7 +11,8 @@ ifeq ($(SAN),1)
 CFLAGS += -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 endif
 PKG    := PKG_CONFIG_PATH=$(BUILD)/lib/pkgconfig pkg-config
-KTC_CFLAGS := $(shell $(PKG) --cflags ktc) -Iinclude
+# the source tree's riser1d.h first: the installed copy may be older (it is copied after the objects)
+KTC_CFLAGS := -Iinclude $(shell $(PKG) --cflags ktc)
 GSL_LIBS := $(shell pkg-config --libs gsl)
 LIBS   := $(BUILD)/lib/libktc.a $(GSL_LIBS) -lm -pthread
 HDRS   := $(wildcard src/*.h) include/ktc/riser1d.h

@@ -4,6 +4,7 @@
  * validation, messages and the cross-key rules applied after every key
  * (model.reduced, gasInStresses). No global mutable state except GSL's error
  * handler, switched off once (pthread_once). */
+#include "alloc.h"
 #include "ktcriser_internal.h"
 
 #include <math.h>
@@ -49,6 +50,8 @@ static void init_gsl(void) { gsl_set_error_handler_off(); }
 void ktc_riser_init(void) { pthread_once(&init_once, init_gsl); }
 
 const char *ktc_riser_version(void) { return "0.1.0"; }
+
+long ktc_riser_test_fail_allocation(long n) { return rs_alloc_fail_nth(n); }
 
 const char *ktc_riser_status_name(int st)
 {

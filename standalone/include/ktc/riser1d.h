@@ -329,6 +329,15 @@ KTC_RISER_API int ktc_riser_check_count(void);
  * (1 << k). */
 KTC_RISER_API const char *ktc_riser_check(const ktc_riser *s, int k, char *buf, size_t len);
 
+/** Test aid (failure injection): the n-th allocation the library makes from
+ * now on (n >= 1; the calling thread's) fails, as if memory had run out, and
+ * the ones after it succeed again; n <= 0 disarms. Returns the number of
+ * allocations the thread made since the previous call, so that a test can
+ * count an operation's allocations and then fail each in turn. Every
+ * function must then return KTC_RISER_ENOMEM (or its documented error),
+ * leak nothing, and leave its handles usable or freeable. */
+KTC_RISER_API long ktc_riser_test_fail_allocation(long n);
+
 #ifdef __cplusplus
 }
 #endif
