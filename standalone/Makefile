@@ -88,7 +88,8 @@ TEST_JAC := $(BUILD)/tests/standalone_test_jacobian
 BIN_DYN := $(BUILD)/tests/riser1d_dynamic
 TEST_NUMFMT := $(BUILD)/tests/standalone_test_numfmt
 TEST_DEF := $(BUILD)/tests/standalone_test_defaults
-tests: $(TEST_JAC) $(TEST_NUMFMT) $(TEST_DEF) $(BIN_DYN)
+TEST_ALLOC := $(BUILD)/tests/standalone_test_alloc
+tests: $(TEST_JAC) $(TEST_NUMFMT) $(TEST_DEF) $(TEST_ALLOC) $(BIN_DYN)
 $(BIN_DYN): $(MAIN_OBJ) $(LIBA)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -o $@ $(MAIN_OBJ) $(LIBA) $(LIBS)
@@ -99,6 +100,9 @@ $(TEST_NUMFMT): $(TOP)/tests/standalone/test_numfmt.c src/numfmt.c src/numfmt.h
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -Isrc $< src/numfmt.c -o $@ -lm
 $(TEST_DEF): $(TOP)/tests/standalone/test_defaults.c $(LIBA)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(KTC_CFLAGS) -I include $< -o $@ $(LIBA) $(LIBS)
+$(TEST_ALLOC): $(TOP)/tests/standalone/test_alloc.c $(LIBA)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(KTC_CFLAGS) -I include $< -o $@ $(LIBA) $(LIBS)
 .PHONY: tests

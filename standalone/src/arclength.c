@@ -15,7 +15,7 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
                    int *ptc, double *lam_fold, int *nfolds, double *lam_max)
 {
     const int n = s->n, nt = s->nt;
-    double *xa = malloc((size_t)nt * sizeof(double)), *xb = malloc((size_t)nt * sizeof(double));
+    double *xa = s->work.parc_xa, *xb = s->work.parc_xb;
     memcpy(xa, xa_in, (size_t)nt * sizeof(double));
     memcpy(xb, xb_in, (size_t)nt * sizeof(double));
     xa[n + 3] = la;
@@ -83,8 +83,6 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
         rc = rs_newton(s, res, t_end, damp, ptc, 0.0) ? 2 : 0;
     }
     s->x[n + 3] = 1.0;
-    free(xa);
-    free(xb);
     return rc;
 }
 
@@ -118,14 +116,14 @@ int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end,
     riser_result res;
     snprintf(msg, msglen, "end of the range reached");
     s->arc_key = 0;
-    if (riser_solve(s, c, &res)) {
+    int st = riser_solve(s, c, &res);
+    if (st) {
         snprintf(msg, msglen, "start point did not converge: %s", res.message);
-        return -1;
+        return st == RISER_ENOMEM ? -RISER_ENOMEM : -1;
     }
     const double p0 = key == 1 ? c->Gs : c->Vs;
     const int n = s->n, nt = s->nt;
-    double *xa = malloc((size_t)nt * sizeof(double)), *xb = malloc((size_t)nt * sizeof(double));
-    double *xs = malloc((size_t)nt * sizeof(double));
+    double *xa = s->work.barc_xa, *xb = s->work.barc_xb, *xs = s->work.barc_xs;
     riser_branch_point bp = {p0, res.dpdz, res.mean_eps, 0.0, res.newton_iterations, 0};
     memcpy(xa, s->x, (size_t)nt * sizeof(double));
     /* second point by a natural-parameter step of 2 % */
@@ -135,12 +133,9 @@ int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end,
         c1.Gs = p0 * (1.0 + 0.02 * dir);
     else
         c1.Vs = p0 * (1.0 + 0.02 * dir);
-    if (riser_solve(s, &c1, &res)) {
+    if ((st = riser_solve(s, &c1, &res))) {
         snprintf(msg, msglen, "second point did not converge: %s", res.message);
-        free(xa);
-        free(xb);
-        free(xs);
-        return -1;
+        return st == RISER_ENOMEM ? -RISER_ENOMEM : -1;
     }
     memcpy(xb, s->x, (size_t)nt * sizeof(double));
     s->p_ref = p0;
@@ -171,7 +166,7 @@ int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end,
         riser_result r2;
         memset(&r2, 0, sizeof r2);
         int damp = 0, ptc = 0;
-        int st = rs_newton(s, &r2, rs_now_s() + c->time_limit, &damp, &ptc, 0.0);
+        st = rs_newton(s, &r2, rs_now_s() + c->time_limit, &damp, &ptc, 0.0);
         if (st) {
             ds *= 0.5;
             if (ds < ds_min) {
@@ -208,8 +203,5 @@ int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end,
         snprintf(msg, msglen, "sweep.points = %d points reached at p = %.6g", max_points, xb[n + 3] * s->p_ref);
     s->arc_key = 0;
     s->c = *c;
-    free(xa);
-    free(xb);
-    free(xs);
     return npts;
 }

@@ -259,7 +259,7 @@ void rs_finish(riser_solver *s, riser_result *res)
                                                             : INFINITY;
     /* regime diagnostics */
     {
-        double *tmp = malloc((size_t)N * sizeof(double));
+        double *tmp = s->work.diag_tmp;
         double wsum = 0, wjr = 0, wkin = 0, acond = 0;
         for (int i = 0; i < N; ++i) {
             const double w = s->eps[i] * s->vol[i];
@@ -299,6 +299,5 @@ void rs_finish(riser_solver *s, riser_result *res)
         res->re_p_max = max_of(tmp, N);
         KTC_MEDIAN(p->coll_ratio[k], res->coll_ratio_median);
 #undef KTC_MEDIAN
-        free(tmp);
     }
 }

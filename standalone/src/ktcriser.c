@@ -556,6 +556,10 @@ static int solve(ktc_riser *s, int fresh)
         s->have_profiles = 0;
         s->warm = 0;
         riser_reset(s->rs); /* the next solve starts fresh */
+        if (st == RISER_ENOMEM) {
+            snprintf(s->msg, sizeof s->msg, "%s", s->res.message);
+            return KTC_RISER_ENOMEM;
+        }
         snprintf(s->msg, sizeof s->msg, "no converged solution for Vs = %g m/s, Gs = %g kg/m2/s: %s (tried %s, %d "
                  "Newton iterations, %.3g s)", s->kc->c.Vs, s->kc->c.Gs, s->res.message, s->res.strategy,
                  s->res.newton_iterations, s->res.wall_time_s);
@@ -669,7 +673,7 @@ int ktc_riser_arclength(ktc_riser *s, const char *key, double p_end, int max_poi
     s->have_profiles = 0;
     s->have_result = 0;
     riser_reset(s->rs);
-    return n < 0 ? -KTC_RISER_ENOCONV : n;
+    return n == -RISER_ENOMEM ? -KTC_RISER_ENOMEM : n < 0 ? -KTC_RISER_ENOCONV : n;
 }
 
 const char *ktc_riser_message(const ktc_riser *s) { return s->msg; }

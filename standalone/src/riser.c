@@ -3,6 +3,8 @@
  * from the anchor case and the homotopy at the target, and the result message. */
 #include "riser_internal.h"
 
+#include "alloc.h"
+
 double rs_now_s(void)
 {
     struct timespec ts;
@@ -10,13 +12,63 @@ double rs_now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static double *dalloc(size_t n) { return calloc(n ? n : 1, sizeof(double)); }
+/* Every double array of the solver with its length: the one list that
+ * riser_create allocates and riser_free frees. Returns the count (at most
+ * RS_MAX_ARRAYS). */
+enum { RS_MAX_ARRAYS = 128 };
+typedef struct {
+    double **p;
+    size_t n;
+} rs_array;
 
+static size_t solver_arrays(riser_solver *s, rs_array *a)
+{
+    const size_t nt = (size_t)s->nt, N = (size_t)s->N;
+    size_t k = 0;
+    double **vec_nt[] = {&s->x, &s->xt, &s->F, &s->Ft, &s->absF, &s->w, &s->dx, &s->h, &s->newton_w, &s->newton_m,
+                         &s->arc_t, &s->arc_x0, &s->arc_w, &s->x_stages, &s->work.solve_x0, &s->work.hom_xs,
+                         &s->work.fade_xs, &s->work.fade_xp, &s->work.fade_xl, &s->work.cont_xs,
+                         &s->work.cont_xp, &s->work.parc_xa, &s->work.parc_xb, &s->work.barc_xa,
+                         &s->work.barc_xb, &s->work.barc_xs};
+    double **vec_N[] = {&s->rc, &s->vol, &s->eps_guess, &s->eps, &s->T, &s->g0, &s->beta, &s->mus, &s->Kt,
+                        &s->gam, &s->S, &s->mutc, &s->prod, &s->nus, &s->kap, &s->t12x, &s->t2c, &s->nut_s,
+                        &s->nuc_s, &s->cond, &s->ur, &s->kk, &s->Pk, &s->Dk, &s->Sk, &s->pc, &s->gcoll, &s->ee,
+                        &s->wT, &s->lnTref, &s->work.diag_tmp};
+    double **vec_faces[] = {&s->rf, &s->af, &s->mutf, &s->mutf_raw};
+    riser_profiles *p = &s->prof;
+    double **vec_prof[] = {&p->r, &p->eps, &p->U, &p->V, &p->T, &p->Ps, &p->nu_s, &p->kappa, &p->mu_t,
+                           &p->beta, &p->Gr, &p->prod, &p->src, &p->diss_coll, &p->diss_drag,
+                           &p->t12x, &p->t2c, &p->t_eddy, &p->stokes, &p->re_p, &p->coll_ratio,
+                           &p->cond, &p->k, &p->k_prod, &p->k_diss, &p->k_sink, &p->epsk};
+#define RS_ADD(list, len)                                                                                         \
+    for (size_t j = 0; j < sizeof list / sizeof list[0]; ++j, ++k)                                                 \
+        if (a)                                                                                                     \
+            a[k] = (rs_array){list[j], len};
+    RS_ADD(vec_nt, nt)
+    RS_ADD(vec_N, N)
+    RS_ADD(vec_faces, N + 1)
+    RS_ADD(vec_prof, N)
+#undef RS_ADD
+    for (int j = 0; j < RISER_PRED_MAX; ++j, ++k)
+        if (a)
+            a[k] = (rs_array){&s->pred_x[j], nt};
+    if (a) {
+        a[k++] = (rs_array){&s->contrib, N * RISER_NG};
+        a[k++] = (rs_array){&s->contribt, N * RISER_NG};
+        a[k++] = (rs_array){&s->stage_save, (size_t)NSTAGE_CELL * N + 2 * (N + 1) + 9};
+    } else {
+        k += 3;
+    }
+    return k;
+}
+
+/* Allocate everything in one place; any failure frees what was allocated
+ * (riser_free copes with a partly built solver) and returns NULL. */
 riser_solver *riser_create(const riser_case *c)
 {
     if (c->cells < 4)
         return NULL;
-    riser_solver *s = calloc(1, sizeof *s);
+    riser_solver *s = rs_calloc(1, sizeof *s);
     if (!s)
         return NULL;
     s->c = *c;
@@ -26,51 +78,26 @@ riser_solver *riser_create(const riser_case *c)
     s->lb = s->ub = 2 * s->nv - 1;
     s->n = NV * N;
     s->nt = s->n + RISER_NG;
-    size_t nt = (size_t)s->nt, Nz = (size_t)N;
-    double **arrs[] = {&s->x, &s->xt, &s->F, &s->Ft, &s->absF, &s->w, &s->dx, &s->h, &s->newton_w, &s->newton_m};
-    for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; ++k)
-        *arrs[k] = dalloc(nt);
-    s->contrib = dalloc(Nz * RISER_NG);
-    s->contribt = dalloc(Nz * RISER_NG);
-    double **carr[] = {&s->rc, &s->vol, &s->eps_guess, &s->eps, &s->T, &s->g0, &s->beta, &s->mus,
-                       &s->Kt, &s->gam, &s->S, &s->mutc, &s->prod, &s->nus, &s->kap, &s->t12x,
-                       &s->t2c, &s->nut_s, &s->nuc_s, &s->cond, &s->ur, &s->kk, &s->Pk, &s->Dk, &s->Sk, &s->pc, &s->gcoll, &s->ee};
-    for (size_t k = 0; k < sizeof carr / sizeof carr[0]; ++k)
-        *carr[k] = dalloc(Nz);
-    s->rf = dalloc(Nz + 1);
-    s->wT = dalloc(Nz);
-    s->lnTref = dalloc(Nz);
+    rs_array arrays[RS_MAX_ARRAYS];
+    const size_t na = solver_arrays(s, arrays);
+    int ok = 1;
+    for (size_t k = 0; k < na && ok; ++k)
+        ok = (*arrays[k].p = rs_dalloc(arrays[k].n)) != NULL;
+    const size_t Nz = (size_t)N;
+    ok = ok && (s->AB = rs_matrix_alloc((size_t)s->n, 2 * LB + UB + 1)) && (s->Bm = rs_matrix_alloc((size_t)s->n, RISER_NG)) &&
+         (s->Cm = rs_matrix_alloc(RISER_NG, (size_t)s->n)) && (s->Dm = rs_matrix_alloc(RISER_NG, RISER_NG)) &&
+         (s->Sm = rs_matrix_alloc(RISER_NG, RISER_NG)) && (s->piv = rs_vector_uint_alloc((size_t)s->n)) &&
+         (s->perm = rs_permutation_alloc(RISER_NG)) && (s->mask = rs_calloc(4 * Nz + 4, 1)); /* cells, faces, none, all */
+    if (!ok) {
+        riser_free(s);
+        return NULL;
+    }
     s->theta = 1.0;
-    s->arc_t = dalloc(nt);
-    s->arc_x0 = dalloc(nt);
-    s->arc_w = dalloc(nt);
-    s->af = dalloc(Nz + 1);
-    s->mutf = dalloc(Nz + 1);
-    s->mutf_raw = dalloc(Nz + 1);
-    s->AB = gsl_matrix_alloc((size_t)s->n, 2 * LB + UB + 1);
-    s->Bm = gsl_matrix_alloc((size_t)s->n, RISER_NG);
-    s->Cm = gsl_matrix_alloc(RISER_NG, (size_t)s->n);
-    s->Dm = gsl_matrix_alloc(RISER_NG, RISER_NG);
-    s->Sm = gsl_matrix_alloc(RISER_NG, RISER_NG);
-    s->piv = gsl_vector_uint_alloc((size_t)s->n);
-    s->perm = gsl_permutation_alloc(RISER_NG);
-    riser_profiles *p = &s->prof;
-    double **parr[] = {&p->r, &p->eps, &p->U, &p->V, &p->T, &p->Ps, &p->nu_s, &p->kappa, &p->mu_t,
-                       &p->beta, &p->Gr, &p->prod, &p->src, &p->diss_coll, &p->diss_drag,
-                       &p->t12x, &p->t2c, &p->t_eddy, &p->stokes, &p->re_p, &p->coll_ratio,
-                       &p->cond, &p->k, &p->k_prod, &p->k_diss, &p->k_sink, &p->epsk};
-    for (size_t k = 0; k < sizeof parr / sizeof parr[0]; ++k)
-        *parr[k] = dalloc(Nz);
     double **stage[NSTAGE_CELL] = {&s->eps, &s->T,  &s->g0,  &s->beta, &s->kk,   &s->nus, &s->nut_s, &s->nuc_s,
                                    &s->ur,  &s->kap, &s->mus, &s->Kt,   &s->gam,  &s->t12x, &s->t2c, &s->mutc,
                                    &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk,  &s->pc, &s->gcoll,
                                    &s->ee};
     memcpy(s->stage_cell, stage, sizeof stage);
-    s->x_stages = dalloc(nt);
-    for (int j = 0; j < RISER_PRED_MAX; ++j)
-        s->pred_x[j] = dalloc(nt);
-    s->stage_save = dalloc((size_t)NSTAGE_CELL * Nz + 2 * (Nz + 1) + 9);
-    s->mask = calloc(4 * Nz + 4, 1); /* cells, faces, none, all */
     rs_set_grid(s, c->R);
     s->need_guess = 1; /* computed by the first solve (inside its timing) */
     return s;
@@ -80,24 +107,10 @@ void riser_free(riser_solver *s)
 {
     if (!s)
         return;
-    double *all[] = {s->x, s->xt, s->F, s->Ft, s->absF, s->w, s->dx, s->h, s->newton_w, s->newton_m, s->contrib,
-                     s->contribt, s->rc, s->vol, s->eps_guess, s->eps, s->T, s->g0, s->beta,
-                     s->mus, s->Kt, s->gam, s->S, s->mutc, s->prod, s->nus, s->kap, s->t12x,
-                     s->t2c, s->nut_s, s->nuc_s, s->cond, s->ur, s->kk, s->Pk, s->Dk, s->Sk, s->prof.k, s->prof.k_prod, s->prof.k_diss, s->prof.k_sink, s->arc_t, s->arc_x0, s->arc_w, s->rf, s->af, s->mutf, s->mutf_raw, s->wT, s->lnTref, s->prof.r, s->prof.eps, s->prof.U,
-                     s->prof.V, s->prof.T, s->prof.Ps, s->prof.nu_s, s->prof.kappa, s->prof.mu_t,
-                     s->prof.beta, s->prof.Gr, s->prof.prod, s->prof.src, s->prof.diss_coll,
-                     s->prof.diss_drag, s->prof.t12x, s->prof.t2c, s->prof.t_eddy, s->prof.stokes,
-                     s->prof.re_p, s->prof.coll_ratio, s->prof.cond};
-    for (size_t k = 0; k < sizeof all / sizeof all[0]; ++k)
-        free(all[k]);
-    free(s->x_stages);
-    for (int j = 0; j < RISER_PRED_MAX; ++j)
-        free(s->pred_x[j]);
-    free(s->stage_save);
-    free(s->pc);
-    free(s->gcoll);
-    free(s->ee);
-    free(s->prof.epsk);
+    rs_array arrays[RS_MAX_ARRAYS];
+    const size_t na = solver_arrays(s, arrays);
+    for (size_t k = 0; k < na; ++k)
+        free(*arrays[k].p);
     free(s->mask);
     gsl_matrix_free(s->AB);
     gsl_matrix_free(s->Bm);
@@ -166,7 +179,7 @@ const double *riser_state(const riser_solver *s, int *n)
  * through the last two coarse cells there.
  * The globals (dP/dz, ln P0, u_tau) are the coarse ones. Returns 1 with s->x
  * so set (the coarse solve's Newton iterations and Jacobians in *its, *jac),
- * else 0 with the reason in fail. */
+ * else 0 with the reason in fail (-1: out of memory). */
 enum { SEQ_MIN = 25 };
 
 static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac, int *ncoarse, char *fail,
@@ -179,8 +192,8 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
     *ncoarse = cc.cells;
     riser_solver *cs = riser_create(&cc);
     if (!cs) {
-        snprintf(fail, len, "cannot allocate the coarse solver");
-        return 0;
+        snprintf(fail, len, "out of memory: cannot allocate the solver of the coarse grid (%d cells)", cc.cells);
+        return -1;
     }
     riser_result cr;
     const int st = riser_solve(cs, &cc, &cr);
@@ -189,7 +202,7 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
     if (st) {
         snprintf(fail, len, "the solve on %d cells failed: %.200s", cc.cells, cr.message);
         riser_free(cs);
-        return 0;
+        return st == RISER_ENOMEM ? -1 : 0;
     }
     const int N = s->N, Nc = cs->N, nv = NV, L = Nc - 1;
     int i = 0; /* the coarse interval of r: both grids run from the axis out */
@@ -280,6 +293,11 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
     char seq_fail[300] = "";
     if (!s->have_state && !c->newton_only && c->grid_seq && c->cells >= 4 * SEQ_MIN)
         seq = coarse_start(s, c, &seq_its, &seq_jac, &seq_n, seq_fail, sizeof seq_fail);
+    if (seq < 0) {
+        snprintf(res->message, sizeof res->message, "%s", seq_fail);
+        snprintf(res->reason, sizeof res->reason, "%s", seq_fail);
+        return RISER_ENOMEM;
+    }
     if (s->need_guess && !seq)
         riser_reset(s);
     s->theta = 1.0;
@@ -293,7 +311,7 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
     const double t_end = t0 + c->time_limit - fmin(0.02 * c->time_limit, 0.2), t_cont = t0 + 0.55 * c->time_limit,
                  t_diag = t0 + 0.85 * c->time_limit;
     int damp = 0, ptc = 0, hom = 0;
-    double *x0 = malloc((size_t)s->nt * sizeof(double));
+    double *x0 = s->work.solve_x0;
     memcpy(x0, s->x, (size_t)s->nt * sizeof(double));
     /* From a previous solution (sweeps, continuation): Newton directly. From the
      * built-in guess: the homotopy from a uniform-T solution, which is what
@@ -392,7 +410,6 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
         snprintf(s->fail, sizeof s->fail, "%s", tmp);
     }
     s->c = *c;
-    free(x0);
     char seq_tag[48] = "";
     if (seq && !st && !hom && !cont[0])
         snprintf(seq_tag, sizeof seq_tag, "+grid-sequencing-from-%d-cells", seq_n);

@@ -7,6 +7,10 @@
 
 #define RISER_NG 4 /* global unknowns: dP/dz, ln P0, u_tau, continuation parameter */
 
+/* out of memory (riser_solve's status, riser_arclength's -RISER_ENOMEM): a
+ * status beyond the closures' KTC_* */
+#define RISER_ENOMEM 100
+
 typedef struct riser_profiles {
     /* per cell */
     double *r, *eps, *U, *V, *T, *Ps, *nu_s, *kappa, *mu_t, *beta, *Gr;
@@ -118,7 +122,9 @@ riser_solver *riser_create(const riser_case *c);
 void riser_free(riser_solver *s);
 
 /* Solve from the current state (initial guess on first call, else the last
- * solution, for continuation). Returns 0 if converged. */
+ * solution, for continuation). Returns 0 if converged, RISER_ENOMEM when the
+ * coarse grid's solver (solver.gridSequencing) cannot be allocated, else the
+ * failure's status (res says why). */
 int riser_solve(riser_solver *s, const riser_case *c, riser_result *res);
 
 /* Profiles of the current state (valid after riser_solve). */
@@ -153,7 +159,8 @@ typedef struct riser_branch_point {
 /* Pseudo-arclength continuation of the solution branch in G_s (key 1) or V_s
  * (key 2) from the case's value toward p_end, up to max_points points; folds
  * (turning points of the branch) are flagged. Calls cb for every point; returns
- * the number of points, or -1 if the start point does not converge. msg says why
+ * the number of points, -1 if the start point does not converge, or
+ * -RISER_ENOMEM if a solve ran out of memory. msg says why
  * it stopped. */
 int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end, int max_points,
                     void (*cb)(const riser_branch_point *, void *), void *ctx, char *msg, size_t msglen);

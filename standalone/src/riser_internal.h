@@ -102,6 +102,18 @@ struct riser_solver {
     double diag_r_over_R; /* DIAG_PACKING: where the solids packed */
     riser_profiles prof;
     char fail[1024];
+    /* work vectors of the strategies, one per use (none is in use by two
+     * functions at once), allocated with the solver: a solve allocates
+     * nothing but the coarse grid's solver */
+    struct {
+        double *solve_x0;                   /* riser.c: the start of the solve */
+        double *hom_xs;                     /* strategy.c: rs_homotopy */
+        double *fade_xs, *fade_xp, *fade_xl; /* strategy.c: fade_source */
+        double *cont_xs, *cont_xp;          /* strategy.c: rs_continuation */
+        double *parc_xa, *parc_xb;          /* arclength.c: rs_path_arclength */
+        double *barc_xa, *barc_xb, *barc_xs; /* arclength.c: riser_arclength */
+        double *diag_tmp;                   /* diagnostics.c: medians (N) */
+    } work;
 };
 
 enum { DIAG_NONE = 0, DIAG_FOLD = 1, DIAG_NO_T = 2, DIAG_PACKING = 3 };

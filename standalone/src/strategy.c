@@ -59,7 +59,7 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
                 s->x[NV * i + 2] = log(eps0 / (c->eps_max - eps0));
         }
     }
-    double *xs = malloc((size_t)s->nt * sizeof(double));
+    double *xs = s->work.hom_xs;
     /* first try the whole way at once (theta 0 -> 1, pseudo-transient from the
      * uniform-T solution), then smaller steps in theta. The problems with
      * theta < 1 are only starts: solved to HOMOTOPY_TOL, not the target's
@@ -124,7 +124,6 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
             theta = done + dth > 1.0 ? 1.0 : done + dth;
         }
     }
-    free(xs);
     s->theta = 1.0;
     *theta_reached = done;
     return done >= 1.0 ? KTC_OK : (st ? st : KTC_ENOCONV);
@@ -306,7 +305,7 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
 {
     const double c0 = goal->c_source;
     const size_t bytes = (size_t)s->nt * sizeof(double);
-    double *xs = malloc(bytes), *xp = malloc(bytes), *xl = malloc(bytes);
+    double *xs = s->work.fade_xs, *xp = s->work.fade_xp, *xl = s->work.fade_xl;
     enum { NH = 64 };
     double hm[NH], hT[NH];
     int nh = 0, rc = KTC_ENOCONV, tried_off_at = -1;
@@ -317,9 +316,6 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
     double m = 0.0, dm = 1.0, m_prev = -1.0;
     char why[300] = "";
     if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib)) {
-        free(xs);
-        free(xp);
-        free(xl);
         return KTC_ENOCONV;
     }
     memcpy(xl, s->x, bytes); /* the last converged state of the fade, at cSource = c_last */
@@ -505,9 +501,6 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
     if (rc)
         snprintf(s->fail, sizeof s->fail, "the source fade-out at the target reached cSource = %.2g (%s)", *c_reached,
                  why[0] ? why : "time limit");
-    free(xs);
-    free(xp);
-    free(xl);
     return rc;
 }
 
@@ -588,7 +581,7 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
     double lam = 0.0, dl = 1.0, lam_prev = -1.0;
     int first = 1;
     const size_t bytes = (size_t)s->nt * sizeof(double);
-    double *xs = malloc(bytes), *xp = malloc(bytes);
+    double *xs = s->work.cont_xs, *xp = s->work.cont_xp;
     riser_case cb, last = anchor;
     while (lam < 1.0 && rs_now_s() < t_end) {
         double next = lam + dl > 1.0 ? 1.0 : lam + dl;
@@ -663,8 +656,6 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
             s->diag_r_over_R = pk.r_over_R;
         }
     }
-    free(xs);
-    free(xp);
     if (lam >= 1.0 && fade) {
         /* the goal is solved: fade the source out at the target's parameters */
         double c_reached;
