@@ -1,6 +1,6 @@
 /* Pseudo-arclength continuation: along the continuation path (around folds)
  * and in G_s or V_s for riser_arclength (turning points of a sweep). */
-#include "riser_internal.h"
+#include "solver.h"
 
 static void arc_weights(riser_solver *s);
 static double arc_norm(const riser_solver *s, const double *a, const double *b);
@@ -45,7 +45,7 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
         for (int k = 0; k < nt; ++k)
             s->x[k] = xb[k] + ds * s->arc_t[k];
         const int it0 = res->newton_iterations;
-        int st = rs_newton(s, res, t_end, damp, ptc, 0.0);
+        int st = rs_newton_case(s, res, t_end, damp, ptc, 0.0);
         if (st) {
             ds *= 0.5;
             if (ds < ds_min)
@@ -80,7 +80,7 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
             s->x[k] = xa[k] + w * (xb[k] - xa[k]);
         s->x[n + 3] = 1.0;
         rs_set_case(s, target);
-        rc = rs_newton(s, res, t_end, damp, ptc, 0.0) ? 2 : 0;
+        rc = rs_newton_case(s, res, t_end, damp, ptc, 0.0) ? 2 : 0;
     }
     s->x[n + 3] = 1.0;
     return rc;
@@ -110,34 +110,15 @@ static double arc_norm(const riser_solver *s, const double *a, const double *b)
     return sqrt(r);
 }
 
-int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end, int max_points,
-                    void (*cb)(const riser_branch_point *, void *), void *ctx, char *msg, size_t msglen)
+/* The branch from its first two points (s->work.barc_xa and barc_xb, at p0
+ * and p0 (1 + 0.02 dir); bp the first's summary): riser_arclength's steps. */
+int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0, double dir, double p_end,
+                        int max_points, riser_branch_point bp, void (*cb)(const riser_branch_point *, void *),
+                        void *ctx, char *msg, size_t msglen)
 {
-    riser_result res;
-    snprintf(msg, msglen, "end of the range reached");
-    s->arc_key = 0;
-    int st = riser_solve(s, c, &res);
-    if (st) {
-        snprintf(msg, msglen, "start point did not converge: %s", res.message);
-        return st == RISER_ENOMEM ? -RISER_ENOMEM : -1;
-    }
-    const double p0 = key == 1 ? c->Gs : c->Vs;
     const int n = s->n, nt = s->nt;
     double *xa = s->work.barc_xa, *xb = s->work.barc_xb, *xs = s->work.barc_xs;
-    riser_branch_point bp = {p0, res.dpdz, res.mean_eps, 0.0, res.newton_iterations, 0};
-    memcpy(xa, s->x, (size_t)nt * sizeof(double));
-    /* second point by a natural-parameter step of 2 % */
-    riser_case c1 = *c;
-    const double dir = p_end > p0 ? 1.0 : -1.0;
-    if (key == 1)
-        c1.Gs = p0 * (1.0 + 0.02 * dir);
-    else
-        c1.Vs = p0 * (1.0 + 0.02 * dir);
-    if ((st = riser_solve(s, &c1, &res))) {
-        snprintf(msg, msglen, "second point did not converge: %s", res.message);
-        return st == RISER_ENOMEM ? -RISER_ENOMEM : -1;
-    }
-    memcpy(xb, s->x, (size_t)nt * sizeof(double));
+    int st;
     s->p_ref = p0;
     xa[n + 3] = 1.0;
     xb[n + 3] = 1.0 + 0.02 * dir;
@@ -166,7 +147,7 @@ int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end,
         riser_result r2;
         memset(&r2, 0, sizeof r2);
         int damp = 0, ptc = 0;
-        st = rs_newton(s, &r2, rs_now_s() + c->time_limit, &damp, &ptc, 0.0);
+        st = rs_newton_case(s, &r2, rs_now_s() + c->time_limit, &damp, &ptc, 0.0);
         if (st) {
             ds *= 0.5;
             if (ds < ds_min) {

@@ -11,7 +11,7 @@
  * 2 kl + ku + 1) per column j of A, with A(i, j) at ab[j ld + kl + ku + i - j]
  * for max(0, j - ku) <= i <= min(n - 1, j + kl); the first kl entries of every
  * row are the fill-in and must be zero on entry. */
-#include "riser_internal.h"
+#include "solver.h"
 
 /* A(i, j) in the band layout */
 #define BA(ab, ld, kv, i, j) ((ab)[(size_t)(j) * (ld) + (size_t)((kv) + (i) - (j))])

@@ -1,6 +1,6 @@
 /* Post-processing of a converged state: profiles, integrated energy and k
  * budgets, flux errors, regime diagnostics (riser_result, riser_profiles). */
-#include "riser_internal.h"
+#include "solver.h"
 
 /* the k-th smallest of a[0..n-1] (0-based; a is reordered), by quickselect:
  * the value a sorted array would hold at k */

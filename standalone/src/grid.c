@@ -1,5 +1,5 @@
 /* The radial grid. */
-#include "riser_internal.h"
+#include "solver.h"
 
 /* The radial grid for radius (half-width) R: faces r_f = R tanh(b xi)/tanh(b),
  * clustered at the wall for b > 0, cell centres, volumes (per radian, or per m

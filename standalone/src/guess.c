@@ -1,7 +1,7 @@
 /* The built-in initial guess (riser_reset): single-phase gas profile, solids
  * at the terminal slip, the local algebraic energy balance and P0 from the
  * solids flux. */
-#include "riser_internal.h"
+#include "solver.h"
 
 static int eps_from_pressure_d(const riser_case *c, const ktc_radial_params *rp, double P0, double T,
                                double guess, double *eps_out, double *dlnp);
@@ -178,7 +178,7 @@ static int joint_p0(riser_solver *s, const ktc_radial_params *rp, double *y_io)
  * Blasius wall shear), the solids at the terminal slip, then the local
  * algebraic energy balance for T and P0 from the solids flux (the homotopy
  * starts from this guess's mean T). */
-void riser_reset(riser_solver *s)
+void rs_guess_reset(riser_solver *s)
 {
     s->fresh = 0;
     s->need_guess = 0;
@@ -356,5 +356,5 @@ void riser_reset(riser_solver *s)
 void rs_reset_if_needed(riser_solver *s)
 {
     if (!(s->fresh && !memcmp(&s->fresh_case, &s->c, sizeof s->c)))
-        riser_reset(s);
+        rs_guess_reset(s);
 }

@@ -1,7 +1,7 @@
 /* The finite-difference Jacobian (local or full, solver.jacobian), its
  * factorisation (GSL banded LU, the global unknowns bordered through a Schur
  * complement) and the solve, and the tests of it. */
-#include "riser_internal.h"
+#include "solver.h"
 
 #include <float.h>
 
@@ -216,12 +216,10 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
     return KTC_OK;
 }
 
-/* Jacobian by finite differences (local or full, solver.jacobian), shifted
- * by the pseudo-time term and factorised; returns 0 or a status. */
-int rs_jacobian(riser_solver *s, const double *x, const double *F, const double *contrib,
-             double ptc_shift, const double *w)
+/* Jacobian by finite differences (local or full, solver.jacobian); returns 0 or a status. */
+int rs_jacobian_assemble(riser_solver *s, const double *x, const double *F, const double *contrib, int full)
 {
-    const int n = s->n, nt = s->nt;
+    const int nt = s->nt;
     s->factor_ok = 0;
     gsl_matrix_set_zero(s->AB);
     memcpy(s->xt, x, (size_t)nt * sizeof(double));
@@ -232,7 +230,7 @@ int rs_jacobian(riser_solver *s, const double *x, const double *F, const double 
     if (!rs_stages_of(s, x))
         if ((st = rs_evaluate(s, x, s->Ft, NULL, s->contribt)))
             return st;
-    if (s->c.jac_full) {
+    if (full) {
         /* the analytic columns first: the differences below leave the stages of perturbed states */
         for (int g = 0; g < RISER_NG; ++g)
             if (global_is_analytic(s, g))
@@ -241,6 +239,16 @@ int rs_jacobian(riser_solver *s, const double *x, const double *F, const double 
     } else {
         st = jacobian_local(s, x, F, contrib);
     }
+    return st;
+}
+
+/* The Jacobian (rs_jacobian_assemble), shifted by the pseudo-time term and
+ * factorised; returns 0 or a status. */
+int rs_jacobian(riser_solver *s, const double *x, const double *F, const double *contrib, double ptc_shift,
+                const double *w, int full)
+{
+    const int n = s->n;
+    int st = rs_jacobian_assemble(s, x, F, contrib, full);
     if (st)
         return st;
     if (ptc_shift > 0) {
@@ -248,8 +256,6 @@ int rs_jacobian(riser_solver *s, const double *x, const double *F, const double 
         for (int i = 0; i < n; ++i)
             *gsl_matrix_ptr(s->AB, (size_t)i, UB + LB) -= ptc_shift * w[i];
     }
-    if (s->skip_factor)
-        return KTC_OK;
     /* GSL's error handler is off process-wide (ktc_riser_init): toggling it
      * here would race with other threads */
     int gst = rs_band_lu(n, LB, UB, s->AB->data, s->AB->tda, s->piv->data);
@@ -342,96 +348,4 @@ int rs_bordered_solve(riser_solver *s, const double *F, double *dx)
         if (!isfinite(dx[k]))
             return KTC_ESINGULAR;
     return st ? KTC_ESINGULAR : KTC_OK;
-}
-
-/* Directional-derivative check of the coloured Jacobian at the current state:
- * returns max_k |(J v)_k - (F(x + t v) - F(x))_k / t| / max_k |(J v)_k|.
- * Used by the tests to prove the coloured Jacobian is the true one. */
-double riser_check_jacobian(riser_solver *s, unsigned seed)
-{
-    const int n = s->n, nt = s->nt;
-    if (s->need_guess)
-        riser_reset(s);
-    if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
-        return INFINITY;
-    memcpy(s->eps_guess, s->eps, (size_t)s->N * sizeof(double));
-    s->skip_factor = 1;
-    int st = rs_jacobian(s, s->x, s->F, s->contrib, 0.0, s->absF);
-    s->skip_factor = 0;
-    if (st)
-        return INFINITY;
-    double *v = malloc((size_t)nt * sizeof(double)), *Jv = calloc((size_t)nt, sizeof(double));
-    srand(seed);
-    for (int k = 0; k < nt; ++k)
-        v[k] = ((double)rand() / RAND_MAX - 0.5) * (k < n ? 0.1 : (k == n ? 10.0 : 0.01));
-    for (int i = 0; i < n; ++i) {
-        for (int j = i - LB; j <= i + UB; ++j)
-            if (j >= 0 && j < n)
-                Jv[i] += gsl_matrix_get(s->AB, (size_t)j, (size_t)(UB + LB + i - j)) * v[j];
-        for (int g = 0; g < RISER_NG; ++g)
-            Jv[i] += gsl_matrix_get(s->Bm, (size_t)i, (size_t)g) * v[n + g];
-    }
-    for (int k = 0; k < RISER_NG; ++k) {
-        for (int j = 0; j < n; ++j)
-            Jv[n + k] += gsl_matrix_get(s->Cm, (size_t)k, (size_t)j) * v[j];
-        for (int g = 0; g < RISER_NG; ++g)
-            Jv[n + k] += gsl_matrix_get(s->Dm, (size_t)k, (size_t)g) * v[n + g];
-    }
-    const double t = 1e-6;
-    for (int k = 0; k < nt; ++k)
-        s->xt[k] = s->x[k] + t * v[k];
-    double err = 0;
-    if (rs_evaluate(s, s->xt, s->Ft, NULL, s->contribt))
-        err = INFINITY;
-    double jmax = 0;
-    for (int k = 0; k < nt; ++k) {
-        double fd = (s->Ft[k] - s->F[k]) / t;
-        double e = fabs(fd - Jv[k]) / (s->absF[k] + 1e-300);
-        if (e > err)
-            err = e;
-        if (fabs(Jv[k]) / (s->absF[k] + 1e-300) > jmax)
-            jmax = fabs(Jv[k]) / (s->absF[k] + 1e-300);
-    }
-    free(v);
-    free(Jv);
-    return err / (jmax + 1e-300);
-}
-
-/* The local and the full finite-difference Jacobians at the current state:
- * the number of entries (band block, B, C, D) in which they differ (as
- * values: +0 and -0 are equal); -1 on a closure error. The test of
- * solver.jacobian local (tests/standalone/test_jacobian.c). */
-long riser_compare_jacobians(riser_solver *s)
-{
-    const int full0 = s->c.jac_full;
-    gsl_matrix *m[4] = {s->AB, s->Bm, s->Cm, s->Dm}, *copy[4];
-    long ndiff = -1;
-    if (s->need_guess)
-        riser_reset(s);
-    if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
-        return -1;
-    s->skip_factor = 1;
-    s->c.jac_full = 0;
-    int st = rs_jacobian(s, s->x, s->F, s->contrib, 0.0, s->absF);
-    for (int k = 0; k < 4; ++k) {
-        copy[k] = gsl_matrix_alloc(m[k]->size1, m[k]->size2);
-        gsl_matrix_memcpy(copy[k], m[k]);
-    }
-    s->c.jac_full = 1;
-    if (!st)
-        st = rs_evaluate(s, s->x, s->F, s->absF, s->contrib);
-    if (!st)
-        st = rs_jacobian(s, s->x, s->F, s->contrib, 0.0, s->absF);
-    if (!st) {
-        ndiff = 0;
-        for (int k = 0; k < 4; ++k)
-            for (size_t i = 0; i < m[k]->size1; ++i)
-                for (size_t j = 0; j < m[k]->size2; ++j)
-                    ndiff += gsl_matrix_get(m[k], i, j) != gsl_matrix_get(copy[k], i, j);
-    }
-    for (int k = 0; k < 4; ++k)
-        gsl_matrix_free(copy[k]);
-    s->skip_factor = 0;
-    s->c.jac_full = full0;
-    return ndiff;
 }

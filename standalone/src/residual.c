@@ -2,7 +2,7 @@
  * state, the cell closures, the face eddy viscosity, the sources, the wall and
  * the assembly of the rows, each re-evaluated only where a perturbation of the
  * local Jacobian reaches. All closures come from closures-c (ktc_*). */
-#include "riser_internal.h"
+#include "solver.h"
 
 /* gas-source options of the case (the constant's form: ktc_source_form) */
 void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp)

@@ -1,16 +1,10 @@
 /* The solver object (create, free, the case it holds) and riser_solve: the
  * strategy that chooses between Newton from a previous state, the continuation
  * from the anchor case and the homotopy at the target, and the result message. */
-#include "riser_internal.h"
+#include "riser.h"
+#include "solver.h"
 
 #include "alloc.h"
-
-double rs_now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* Every double array of the solver with its length: the one list that
  * riser_create allocates and riser_free frees. Returns the count (at most
@@ -324,11 +318,11 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
         predict(s, x0); /* x0: the previous solution, for the fallbacks below */
     s->pred_m = 0;
     if (s->have_state || c->newton_only || seq) {
-        st = rs_newton(s, res, t_end, &damp, &ptc, 0.0);
+        st = rs_newton_case(s, res, t_end, &damp, &ptc, 0.0);
         if (st && predicted) {
             /* the secant prediction failed: Newton from the previous solution itself */
             memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
-            st = rs_newton(s, res, t_end, &damp, &ptc, 0.0);
+            st = rs_newton_case(s, res, t_end, &damp, &ptc, 0.0);
         }
         snprintf(first_fail, sizeof first_fail, "%s%.900s", seq ? "Newton from the coarse grid's solution: " : "",
                  s->fail);
@@ -578,6 +572,37 @@ int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
     res->Gs = c->Gs;
     return st;
 }
+
+int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end, int max_points,
+                    void (*cb)(const riser_branch_point *, void *), void *ctx, char *msg, size_t msglen)
+{
+    riser_result res;
+    snprintf(msg, msglen, "end of the range reached");
+    s->arc_key = 0;
+    int st = riser_solve(s, c, &res);
+    if (st) {
+        snprintf(msg, msglen, "start point did not converge: %s", res.message);
+        return st == RISER_ENOMEM ? -RISER_ENOMEM : -1;
+    }
+    const double p0 = key == 1 ? c->Gs : c->Vs;
+    const riser_branch_point bp = {p0, res.dpdz, res.mean_eps, 0.0, res.newton_iterations, 0};
+    memcpy(s->work.barc_xa, s->x, (size_t)s->nt * sizeof(double));
+    /* second point by a natural-parameter step of 2 % */
+    riser_case c1 = *c;
+    const double dir = p_end > p0 ? 1.0 : -1.0;
+    if (key == 1)
+        c1.Gs = p0 * (1.0 + 0.02 * dir);
+    else
+        c1.Vs = p0 * (1.0 + 0.02 * dir);
+    if ((st = riser_solve(s, &c1, &res))) {
+        snprintf(msg, msglen, "second point did not converge: %s", res.message);
+        return st == RISER_ENOMEM ? -RISER_ENOMEM : -1;
+    }
+    memcpy(s->work.barc_xb, s->x, (size_t)s->nt * sizeof(double));
+    return rs_branch_arclength(s, c, key, p0, dir, p_end, max_points, bp, cb, ctx, msg, msglen);
+}
+
+void riser_reset(riser_solver *s) { rs_guess_reset(s); }
 
 const riser_profiles *riser_get_profiles(const riser_solver *s, int *ncells)
 {

@@ -1,7 +1,7 @@
 /* Globalisation: the homotopy in the energy equation, the natural-parameter
  * continuation from the anchor case with its blend of cases, and the diagnosis
  * of a failed continuation (folds, T vanishing without the gas source). */
-#include "riser_internal.h"
+#include "solver.h"
 
 /* Homotopy from a problem with a prescribed uniform granular temperature
  * (theta = 0: the energy rows are wT (ln T - ln T_h), so eps is uniform and the
@@ -99,7 +99,7 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
         if (try_fast && s->c.max_iter > FAST_ITER)
             s->c.max_iter = FAST_ITER;
         s->ptc_dt_floor = try_fast ? FAST_DT_FLOOR : 0.0;
-        st = rs_newton(s, res, t_end, damp, ptc, theta > 0 ? (try_fast ? 1.0 : 1e-4) : 0.0);
+        st = rs_newton_case(s, res, t_end, damp, ptc, theta > 0 ? (try_fast ? 1.0 : 1e-4) : 0.0);
         s->ptc_dt_floor = 0.0;
         s->c = target;
         if (st && try_fast) {
@@ -344,7 +344,7 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
             tight.c_source = c0 * pow(10.0, -m);
             tight.tol = target->tol;
             rs_set_case(s, &tight);
-            const int st_tight = rs_newton(s, res, t_end, damp, ptc, 0.0);
+            const int st_tight = rs_newton_case(s, res, t_end, damp, ptc, 0.0);
             if (!st_tight) {
                 memcpy(xl, s->x, bytes);
                 c_last = tight.c_source;
@@ -352,7 +352,7 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
                 memcpy(s->x, xs, bytes);
             }
             rs_set_case(s, target);
-            if (!rs_newton(s, res, t_end, damp, ptc, 0.0)) {
+            if (!rs_newton_case(s, res, t_end, damp, ptc, 0.0)) {
                 rc = KTC_OK;
                 break;
             }
@@ -366,7 +366,7 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
         c.c_source = c0 * pow(10.0, -next);
         rs_set_case(s, &c);
         memcpy(xs, s->x, bytes);
-        if (!rs_newton(s, res, t_end, damp, ptc, 0.0)) {
+        if (!rs_newton_case(s, res, t_end, damp, ptc, 0.0)) {
             memcpy(xp, xs, bytes);
             memcpy(xl, s->x, bytes);
             c_last = c.c_source;
@@ -593,7 +593,7 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
         first = 0;
         rs_set_case(s, &cb);
         memcpy(xs, s->x, bytes);
-        st = rs_newton(s, res, t_end, damp, ptc, 0.0);
+        st = rs_newton_case(s, res, t_end, damp, ptc, 0.0);
         if (!st) {
             memcpy(xp, xs, bytes);
             lam_prev = lam;

@@ -7,7 +7,7 @@
 #include <stdio.h>
 
 #include "ktc/regime.h"
-#include "riser.h"
+#include "validity.h"
 
 /* The solids fraction above which frictional (enduring-contact) stresses,
  * absent from this model, matter: a share of the packing limit. Johnson &

@@ -30,7 +30,7 @@ DICT_HDRS := $(TOP)/standalone/src/dict.h $(TOP)/standalone/src/case.h $(TOP)/st
 # the solver's files: every file of standalone/src but the command line and
 # the library API (so that a new file of the solver is fuzzed too)
 RISER_SRCS := $(DICT_SRCS) $(filter-out %/main.c %/ktcriser.c %/dict.c %/case.c,$(wildcard $(TOP)/standalone/src/*.c))
-RISER_HDRS := $(DICT_HDRS) $(TOP)/standalone/src/riser.h $(TOP)/standalone/src/riser_internal.h $(TOP)/standalone/src/riser_case.h
+RISER_HDRS := $(DICT_HDRS) $(wildcard $(TOP)/standalone/src/*.h) $(TOP)/standalone/src/riser_case.h
 
 all: $(OUT)/fuzz_closures $(OUT)/fuzz_dict $(OUT)/fuzz_riser
 

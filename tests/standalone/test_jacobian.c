@@ -4,8 +4,91 @@
 #include <stdio.h>
 #include "case.h"
 #include "riser.h"
-#include "riser_internal.h"
+#include "solver.h"
 #include "ktc/riser1d.h"
+
+/* Directional-derivative check of the coloured Jacobian at the current state:
+ * returns max_k |(J v)_k - (F(x + t v) - F(x))_k / t| / max_k |(J v)_k|.
+ * It proves the coloured Jacobian is the true one. */
+static double check_jacobian(riser_solver *s, unsigned seed)
+{
+    const int n = s->n, nt = s->nt;
+    if (s->need_guess)
+        rs_guess_reset(s);
+    if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
+        return INFINITY;
+    memcpy(s->eps_guess, s->eps, (size_t)s->N * sizeof(double));
+    if (rs_jacobian_assemble(s, s->x, s->F, s->contrib, 0))
+        return INFINITY;
+    double *v = malloc((size_t)nt * sizeof(double)), *Jv = calloc((size_t)nt, sizeof(double));
+    srand(seed);
+    for (int k = 0; k < nt; ++k)
+        v[k] = ((double)rand() / RAND_MAX - 0.5) * (k < n ? 0.1 : (k == n ? 10.0 : 0.01));
+    for (int i = 0; i < n; ++i) {
+        for (int j = i - LB; j <= i + UB; ++j)
+            if (j >= 0 && j < n)
+                Jv[i] += gsl_matrix_get(s->AB, (size_t)j, (size_t)(UB + LB + i - j)) * v[j];
+        for (int g = 0; g < RISER_NG; ++g)
+            Jv[i] += gsl_matrix_get(s->Bm, (size_t)i, (size_t)g) * v[n + g];
+    }
+    for (int k = 0; k < RISER_NG; ++k) {
+        for (int j = 0; j < n; ++j)
+            Jv[n + k] += gsl_matrix_get(s->Cm, (size_t)k, (size_t)j) * v[j];
+        for (int g = 0; g < RISER_NG; ++g)
+            Jv[n + k] += gsl_matrix_get(s->Dm, (size_t)k, (size_t)g) * v[n + g];
+    }
+    const double t = 1e-6;
+    for (int k = 0; k < nt; ++k)
+        s->xt[k] = s->x[k] + t * v[k];
+    double err = 0;
+    if (rs_evaluate(s, s->xt, s->Ft, NULL, s->contribt))
+        err = INFINITY;
+    double jmax = 0;
+    for (int k = 0; k < nt; ++k) {
+        double fd = (s->Ft[k] - s->F[k]) / t;
+        double e = fabs(fd - Jv[k]) / (s->absF[k] + 1e-300);
+        if (e > err)
+            err = e;
+        if (fabs(Jv[k]) / (s->absF[k] + 1e-300) > jmax)
+            jmax = fabs(Jv[k]) / (s->absF[k] + 1e-300);
+    }
+    free(v);
+    free(Jv);
+    return err / (jmax + 1e-300);
+}
+
+/* The local and the full finite-difference Jacobians at the current state:
+ * the number of entries (band block, B, C, D) in which they differ (as
+ * values: +0 and -0 are equal); -1 on a closure error: the test of
+ * solver.jacobian local. */
+static long compare_jacobians(riser_solver *s)
+{
+    gsl_matrix *m[4] = {s->AB, s->Bm, s->Cm, s->Dm}, *copy[4];
+    long ndiff = -1;
+    if (s->need_guess)
+        rs_guess_reset(s);
+    if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
+        return -1;
+    int st = rs_jacobian_assemble(s, s->x, s->F, s->contrib, 0);
+    for (int k = 0; k < 4; ++k) {
+        copy[k] = gsl_matrix_alloc(m[k]->size1, m[k]->size2);
+        gsl_matrix_memcpy(copy[k], m[k]);
+    }
+    if (!st)
+        st = rs_evaluate(s, s->x, s->F, s->absF, s->contrib);
+    if (!st)
+        st = rs_jacobian_assemble(s, s->x, s->F, s->contrib, 1);
+    if (!st) {
+        ndiff = 0;
+        for (int k = 0; k < 4; ++k)
+            for (size_t i = 0; i < m[k]->size1; ++i)
+                for (size_t j = 0; j < m[k]->size2; ++j)
+                    ndiff += gsl_matrix_get(m[k], i, j) != gsl_matrix_get(copy[k], i, j);
+    }
+    for (int k = 0; k < 4; ++k)
+        gsl_matrix_free(copy[k]);
+    return ndiff;
+}
 
 /* The band LU of band.c against GSL's on random band matrices of the
  * solver's widths (nv 3 and 4), weak diagonals so that rows are interchanged:
@@ -111,10 +194,10 @@ int main(int argc, char **argv)
             return 1;
         }
         riser_solver *s = riser_create(&c);
-        double e = riser_check_jacobian(s, 7u + (unsigned)k);
+        double e = check_jacobian(s, 7u + (unsigned)k);
         /* solver.jacobian local re-evaluates the closures only where a
          * perturbation reaches: the same finite differences, entry for entry */
-        long nd = riser_compare_jacobians(s);
+        long nd = compare_jacobians(s);
         riser_free(s);
         /* FD noise with t = 1e-6 is O(1e-6); a wrong colouring gives O(1) */
         int ok = e < 1e-4;

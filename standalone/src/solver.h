@@ -12,10 +12,12 @@
  *   strategy.c     homotopy and continuation from the anchor case
  *   arclength.c    pseudo-arclength continuation
  *   diagnostics.c  profiles, budgets and regime diagnostics of a solution */
-#ifndef RISER_RISER_INTERNAL_H
-#define RISER_RISER_INTERNAL_H
+#ifndef RISER_SOLVER_H
+#define RISER_SOLVER_H
 
-#include "riser.h"
+#include "clock.h"
+#include "result.h"
+#include "riser_case.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
@@ -35,6 +37,8 @@
 #define UB (s->ub)
 /* per-cell arrays written by the stages of one evaluation */
 #define NSTAGE_CELL 25
+
+typedef struct riser_solver riser_solver;
 
 struct riser_solver {
     riser_case c;
@@ -75,7 +79,6 @@ struct riser_solver {
     double *pred_x[RISER_PRED_MAX], pred_w[RISER_PRED_MAX];
     int pred_m;
     riser_case fresh_case;
-    int skip_factor; /* test aid: leave the band matrix unfactorised */
     /* rs_newton stops when its pseudo-time step falls below this (s; 0: no
      * floor): the fast schedule of rs_homotopy gives up early */
     double ptc_dt_floor;
@@ -122,7 +125,6 @@ enum { DIAG_NONE = 0, DIAG_FOLD = 1, DIAG_NO_T = 2, DIAG_PACKING = 3 };
 #define PACKED_FRACTION 0.99
 
 /* riser.c */
-double rs_now_s(void);
 void rs_set_case(riser_solver *s, const riser_case *c);
 
 /* grid.c */
@@ -144,7 +146,9 @@ void rs_energy_options(const riser_case *c, ktc_energy_options *o);
 void rs_particle(const riser_case *c, ktc_particle *p);
 void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp);
 
-/* guess.c */
+/* guess.c: the built-in initial guess into x (riser_reset), and only if x
+ * does not hold it already for the current case */
+void rs_guess_reset(riser_solver *s);
 void rs_reset_if_needed(riser_solver *s);
 
 /* band.c: LU with partial pivoting of a band matrix in GSL's (LAPACK's)
@@ -154,12 +158,35 @@ void rs_band_solve(int n, int kl, int ku, const double *ab, size_t ld, const uns
 
 /* jacobian.c */
 int rs_bordered_solve(riser_solver *s, const double *F, double *dx);
+/* the finite-difference Jacobian at x (full: solver.jacobian full, else
+ * local), unfactorised; rs_jacobian shifts it by ptc_shift w (pseudo-time)
+ * and factorises it */
+int rs_jacobian_assemble(riser_solver *s, const double *x, const double *F, const double *contrib, int full);
 int rs_jacobian(riser_solver *s, const double *x, const double *F, const double *contrib,
-    double ptc_shift, const double *w);
+    double ptc_shift, const double *w, int full);
 
-/* newton.c */
-int rs_newton(riser_solver *s, riser_result *res, double t_end, int *used_damping, int *used_ptc,
-                  double dt_start);
+/* problem.c: Newton's method (newton.h) on the solver's state, with the
+ * controls given (never read from the case) */
+typedef struct rs_controls {
+    double tol;         /* scaled residual to reach */
+    int max_iter;       /* Newton iterations at most */
+    int newton_only;    /* 1: no pseudo-transient phase */
+    int jac_reuse;      /* 1: chord steps while the residual contracts (solver.jacobianReuse) */
+    int verbose;        /* 1: a trace on stderr */
+    int jac_full;       /* 1: the full finite-difference Jacobian (solver.jacobian full) */
+    double t_end;       /* wall-clock deadline (rs_now_s) */
+    double time_limit;  /* the limit it stands for, s (for the message) */
+    double dt_start;    /* 0: Newton first; > 0: the first pseudo-time step, s */
+    double dt_floor;    /* stop below this pseudo-time step, s (0: no floor) */
+} rs_controls;
+/* the controls a case asks for (solver.*), with the deadline t_end */
+rs_controls rs_controls_of(const riser_case *c, double t_end);
+/* 0 when converged (the state in s->x), else a status with s->fail saying
+ * why; res's counters accumulate */
+int rs_newton(riser_solver *s, const rs_controls *ctl, riser_result *res, int *used_damping, int *used_ptc);
+/* rs_newton with the current case's controls and the floor s->ptc_dt_floor */
+int rs_newton_case(riser_solver *s, riser_result *res, double t_end, int *used_damping, int *used_ptc,
+                   double dt_start);
 
 /* diagnostics.c */
 void rs_finish(riser_solver *s, riser_result *res);
@@ -175,6 +202,9 @@ void rs_path_case(riser_solver *s, double lam);
 int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_case *target, const double *xa_in,
     double la, const double *xb_in, double lb, double t_end, riser_result *res, int *damp,
     int *ptc, double *lam_fold, int *nfolds, double *lam_max);
+int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0, double dir, double p_end,
+                        int max_points, riser_branch_point bp, void (*cb)(const riser_branch_point *, void *),
+                        void *ctx, char *msg, size_t msglen);
 
 /* tolerance of the intermediate points of a continuation path (the target
  * itself is solved to solver.tolerance) */
