@@ -26,3 +26,13 @@ void rs_set_grid(riser_solver *s, double R)
     }
     s->delta_w = R - s->rc[N - 1];
 }
+
+/* Set the solver's case to c (a point of a continuation path), with its grid. */
+void rs_set_case(riser_solver *s, const riser_case *c)
+{
+    const double R_old = s->c.R;
+    s->c = *c;
+    s->stages_valid = 0;
+    if (c->R != R_old)
+        rs_set_grid(s, c->R);
+}

@@ -86,12 +86,12 @@ static int jacobian_full(riser_solver *s, const double *x, const double *F, cons
     for (int color = 0; color < ncol; ++color) {
         for (int j = color; j < n; j += ncol)
             s->xt[j] = x[j] + s->h[j];
-        int st = rs_evaluate(s, s->xt, s->Ft, NULL /* no row scales */, s->contribt);
+        int st = rs_evaluate_path(s, s->xt, s->Ft, NULL /* no row scales */, s->contribt);
         if (st) {
             /* try the other side */
             for (int j = color; j < n; j += ncol)
                 s->xt[j] = x[j] - s->h[j], s->h[j] = -s->h[j];
-            st = rs_evaluate(s, s->xt, s->Ft, NULL, s->contribt);
+            st = rs_evaluate_path(s, s->xt, s->Ft, NULL, s->contribt);
             if (st)
                 return st;
         }
@@ -107,7 +107,7 @@ static int jacobian_full(riser_solver *s, const double *x, const double *F, cons
         if (global_is_analytic(s, g))
             continue;
         s->xt[j] = x[j] + s->h[j];
-        int st = rs_evaluate(s, s->xt, s->Ft, NULL, s->contribt);
+        int st = rs_evaluate_path(s, s->xt, s->Ft, NULL, s->contribt);
         s->xt[j] = x[j];
         if (st)
             return st;
@@ -200,7 +200,7 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
         const unsigned char *cm = g == 1 ? all : none,
                             *fm = g == 2 || (g == 1 && s->c.kinetic_theory == KT_AHMADI) ? all : none;
         s->xt[j] = x[j] + s->h[j];
-        int st = whole ? rs_evaluate(s, s->xt, s->Ft, NULL, s->contribt)
+        int st = whole ? rs_evaluate_path(s, s->xt, s->Ft, NULL, s->contribt)
                        : rs_evaluate_masked(s, s->xt, s->Ft, NULL, s->contribt, none, cm, fm);
         s->xt[j] = x[j];
         if (st)
@@ -228,7 +228,7 @@ int rs_jacobian_assemble(riser_solver *s, const double *x, const double *F, cons
     /* the stage arrays must be those of x (the local differences start from
      * them, the analytic columns read them) */
     if (!rs_stages_of(s, x))
-        if ((st = rs_evaluate(s, x, s->Ft, NULL, s->contribt)))
+        if ((st = rs_evaluate_path(s, x, s->Ft, NULL, s->contribt)))
             return st;
     if (full) {
         /* the analytic columns first: the differences below leave the stages of perturbed states */

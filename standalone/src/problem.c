@@ -16,7 +16,7 @@ typedef struct {
 static int p_eval(void *ctx, const double *x, double *F, double *absF, int slot)
 {
     riser_solver *s = ((riser_problem *)ctx)->s;
-    return rs_evaluate(s, x, F, absF, slot ? s->contribt : s->contrib);
+    return rs_evaluate_path(s, x, F, absF, slot ? s->contribt : s->contrib);
 }
 
 static int p_jacobian(void *ctx, const double *x, const double *F, double shift, const double *M)

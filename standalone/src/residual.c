@@ -132,11 +132,9 @@ typedef struct eval_ctx {
     ktc_particle part;
 } eval_ctx;
 
-/* the context of state x (sets the path case first along an arclength path) */
+/* the context of state x */
 static int eval_context(riser_solver *s, const double *x, eval_ctx *e)
 {
-    if (s->arc_key == 3)
-        rs_path_case(s, x[s->n + 3]);
     const riser_case *c = &s->c;
     e->c = c;
     e->G = x[s->n];

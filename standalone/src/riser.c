@@ -116,16 +116,6 @@ void riser_free(riser_solver *s)
     free(s);
 }
 
-/* Set the solver's case to c (a point of a continuation path), with its grid. */
-void rs_set_case(riser_solver *s, const riser_case *c)
-{
-    const double R_old = s->c.R;
-    s->c = *c;
-    s->stages_valid = 0;
-    if (c->R != R_old)
-        rs_set_grid(s, c->R);
-}
-
 /* The predictor of riser_set_predictor: x + sum_j w_j (x - x_j); the state
  * before it is kept in x_unpredicted for the fallback. */
 static void predict(riser_solver *s, double *x_unpredicted)

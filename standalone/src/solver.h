@@ -1,17 +1,22 @@
-/* Internal interface of the riser solver (the files of standalone/src listed below): the
- * solver state and the functions the files share. Not installed; the public
- * interface is riser.h (and ktc/riser1d.h above it). The files:
- *   riser.c        create, free, riser_solve (the strategy) and the result message
- *   grid.c         the radial grid
- *   residual.c     the residual in stages (cell state, cell closures, faces,
- *                  sources, wall, assembly)
+/* Internal interface of the riser solver (the files of standalone/src listed
+ * below, each layer calling only those under it): the solver state and the
+ * functions the files share. Not installed; the solver's interface is
+ * riser.h (and the library's, ktc/riser1d.h, above it). From the top:
+ *   riser.c        create, free, riser_solve (the strategy between Newton,
+ *                  continuation and homotopy), riser_arclength's start
+ *   strategy.c     homotopy and continuation from the anchor case
+ *   arclength.c    pseudo-arclength continuation (along a path, in G_s or V_s)
+ *   problem.c      the riser problem for Newton (newton.h) and rs_newton
+ *   diagnostics.c  profiles, budgets and regime diagnostics of a solution
  *   guess.c        the built-in initial guess
  *   jacobian.c     the finite-difference Jacobian, its factorisation and solve
- *   newton.c       Newton's method with its globalisation by damping, chord
- *                  steps and pseudo-transient continuation
- *   strategy.c     homotopy and continuation from the anchor case
- *   arclength.c    pseudo-arclength continuation
- *   diagnostics.c  profiles, budgets and regime diagnostics of a solution */
+ *   path.c         the case along a continuation path
+ *   residual.c     the residual in stages (cell state, cell closures, faces,
+ *                  sources, wall, assembly)
+ *   grid.c         the case's radial grid
+ *   band.c         band LU
+ * and, under all of them, newton.c (generic: knows no riser), alloc.c,
+ * clock.h, result.h, riser_case.h. validity.c checks a result (riser.c). */
 #ifndef RISER_SOLVER_H
 #define RISER_SOLVER_H
 
@@ -124,11 +129,10 @@ enum { DIAG_NONE = 0, DIAG_FOLD = 1, DIAG_NO_T = 2, DIAG_PACKING = 3 };
  * (the model's edge: g0 diverges at eps_max) in the failure diagnoses */
 #define PACKED_FRACTION 0.99
 
-/* riser.c */
-void rs_set_case(riser_solver *s, const riser_case *c);
-
-/* grid.c */
+/* grid.c: the grid for R; the solver's case set to c (a point of a
+ * continuation path), with its grid when R changes */
 void rs_set_grid(riser_solver *s, double R);
+void rs_set_case(riser_solver *s, const riser_case *c);
 
 /* residual.c */
 int rs_cell_gas_source(const riser_solver *s, const ktc_gas_source_params *gsp, int i, double mut, double slip2,
@@ -196,7 +200,19 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
     double t_diag, int *damp, int *ptc, char *what, size_t whatlen, double *lam_reached);
 int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int *ptc,
     double *theta_reached);
+
+/* path.c: the case at lam of the path from a to b (rs_blend: b itself at lam
+ * >= 1; rs_blend_raw: lam may leave [0, 1] a little in an arclength step,
+ * the bounded parameters clamped; geo_src: the gas source's constant
+ * geometric in lam); rs_path_case sets the solver's case to the arclength
+ * path's at lam (rs_set_case) */
+void rs_blend_raw(const riser_case *a, const riser_case *b, double lam, int geo_src, riser_case *out);
+void rs_blend(const riser_case *a, const riser_case *b, double lam, riser_case *out);
 void rs_path_case(riser_solver *s, double lam);
+/* rs_evaluate at x, on the arclength path (arc_key 3) at its x[n + 3]
+ * first: the evaluation of Newton's problem and of the Jacobian's whole
+ * residuals (a masked evaluation keeps the path's lam, and its case) */
+int rs_evaluate_path(riser_solver *s, const double *x, double *F, double *absF, double *contrib);
 
 /* arclength.c */
 int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_case *target, const double *xa_in,
@@ -205,6 +221,8 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
 int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0, double dir, double p_end,
                         int max_points, riser_branch_point bp, void (*cb)(const riser_branch_point *, void *),
                         void *ctx, char *msg, size_t msglen);
+
+static inline double rs_clampd(double x, double lo, double hi) { return x < lo ? lo : x > hi ? hi : x; }
 
 /* tolerance of the intermediate points of a continuation path (the target
  * itself is solved to solver.tolerance) */

@@ -144,44 +144,6 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
  * adaptive steps (geometric in the dimensional ones, linear in the rest), each
  * a Newton solve (with its pseudo-transient fallback) from the previous one;
  * the grid follows R. */
-static double clampd(double x, double lo, double hi) { return x < lo ? lo : x > hi ? hi : x; }
-
-static double geo(double a, double b, double lam) { return a * pow(b / a, lam); }
-
-/* The case at lam of the path from a to b (lam may leave [0, 1] a little in an
- * arclength step: the bounded parameters are clamped). */
-static void blend_raw(const riser_case *a, const riser_case *b, double lam, int geo_src, riser_case *out)
-{
-    *out = *b;
-    out->e = clampd(a->e + lam * (b->e - a->e), 1e-3, 1.0);
-    out->Gs = geo(a->Gs, b->Gs, lam);
-    out->Vs = geo(a->Vs, b->Vs, lam);
-    out->phi = clampd(a->phi + lam * (b->phi - a->phi), 0.0, 1.0);
-    out->e_w = clampd(a->e_w + lam * (b->e_w - a->e_w), 1e-3, 1.0);
-    out->d = geo(a->d, b->d, lam);
-    out->R = geo(a->R, b->R, lam);
-    out->rho_s = geo(a->rho_s, b->rho_s, lam);
-    out->rho_g = geo(a->rho_g, b->rho_g, lam);
-    out->mu = geo(a->mu, b->mu, lam);
-    out->eps_max = clampd(a->eps_max + lam * (b->eps_max - a->eps_max), 0.05, 0.99);
-    /* model terms switched off at the target fade out along the path */
-    out->gas_source = a->gas_source;
-    if (geo_src && a->c_source > 0.0 && b->gas_source && b->c_source > 0.0)
-        out->c_source = geo(a->c_source, b->c_source, lam);
-    else
-        out->c_source = fmax(0.0, a->c_source + lam * ((b->gas_source ? b->c_source : 0.0) - a->c_source));
-    out->conduction = a->conduction;
-    out->cond_scale = fmax(0.0, a->cond_scale + lam * ((b->conduction ? b->cond_scale : 0.0) - a->cond_scale));
-    out->sink_scale = clampd(a->sink_scale + lam * (b->sink_scale - a->sink_scale), 0.0, 1.0);
-}
-
-static void blend(const riser_case *a, const riser_case *b, double lam, riser_case *out)
-{
-    blend_raw(a, b, lam, 0, out);
-    if (lam >= 1.0)
-        *out = *b;
-}
-
 /* number of continuation parameters, their names */
 #define NCONT 14
 static const char *const cont_names[NCONT] = {"e", "G_s", "V_s", "specularity", "e_w", "d", "cSource", "conduction",
@@ -209,18 +171,18 @@ static void anchor_case(const riser_case *target, int which, riser_case *anchor)
         return;
     }
     if (which == 0) {
-        anchor->e = clampd(target->e, 0.98, 1.0);
-        anchor->Gs = clampd(target->Gs, 100.0, 400.0);
-        anchor->Vs = clampd(target->Vs, 8.0, 15.0);
-        anchor->phi = clampd(target->phi, 0.01, 0.3);
-        anchor->e_w = clampd(target->e_w, 0.8, 1.0);
-        anchor->d = clampd(target->d, 100e-6, 200e-6);
-        anchor->R = clampd(target->R, 0.02, 0.035);
-        anchor->rho_s = clampd(target->rho_s, 2000.0, 3000.0);
-        anchor->rho_g = clampd(target->rho_g, 1.0, 1.5);
-        anchor->mu = clampd(target->mu, 1.5e-5, 2.2e-5);
-        anchor->eps_max = clampd(target->eps_max, 0.6, 0.65);
-        anchor->c_source = target->gas_source ? clampd(target->c_source, 0.5, 2.0) : 1.0;
+        anchor->e = rs_clampd(target->e, 0.98, 1.0);
+        anchor->Gs = rs_clampd(target->Gs, 100.0, 400.0);
+        anchor->Vs = rs_clampd(target->Vs, 8.0, 15.0);
+        anchor->phi = rs_clampd(target->phi, 0.01, 0.3);
+        anchor->e_w = rs_clampd(target->e_w, 0.8, 1.0);
+        anchor->d = rs_clampd(target->d, 100e-6, 200e-6);
+        anchor->R = rs_clampd(target->R, 0.02, 0.035);
+        anchor->rho_s = rs_clampd(target->rho_s, 2000.0, 3000.0);
+        anchor->rho_g = rs_clampd(target->rho_g, 1.0, 1.5);
+        anchor->mu = rs_clampd(target->mu, 1.5e-5, 2.2e-5);
+        anchor->eps_max = rs_clampd(target->eps_max, 0.6, 0.65);
+        anchor->c_source = target->gas_source ? rs_clampd(target->c_source, 0.5, 2.0) : 1.0;
     } else {
         anchor->e = 0.98;
         anchor->Gs = 300.0;
@@ -241,18 +203,6 @@ static void anchor_case(const riser_case *target, int which, riser_case *anchor)
     /* with a transported gas k, the anchor without the particle term of its
      * equation (it converges there; the path switches the term on) */
     anchor->sink_scale = (target->eddy_model == EDDY_KL || target->eddy_model == EDDY_KEPS) && target->kl_sink ? 0.0 : 1.0;
-}
-
-/* arclength along the path: the case at lam with the solver controls kept */
-void rs_path_case(riser_solver *s, double lam)
-{
-    riser_case cb;
-    blend_raw(&s->arc_a, &s->arc_b, lam, s->arc_geo_src, &cb);
-    cb.tol = s->arc_ctl.tol;
-    cb.max_iter = s->arc_ctl.max_iter;
-    cb.newton_only = s->arc_ctl.newton_only;
-    cb.verbose = s->arc_ctl.verbose;
-    rs_set_case(s, &cb);
 }
 
 /* minimum of T over the cells of the last evaluation */
@@ -509,7 +459,7 @@ static void describe_path_point(const riser_case *anchor, const riser_case *targ
                                 size_t len)
 {
     riser_case c;
-    blend_raw(anchor, target, lam, 0, &c);
+    rs_blend_raw(anchor, target, lam, 0, &c);
     snprintf(out, len, "V_s = %.4g m/s, G_s = %.4g kg/m2/s", c.Vs, c.Gs);
     double va[NCONT], vt[NCONT], vc[NCONT];
     cont_values(anchor, va);
@@ -585,7 +535,7 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
     riser_case cb, last = anchor;
     while (lam < 1.0 && rs_now_s() < t_end) {
         double next = lam + dl > 1.0 ? 1.0 : lam + dl;
-        blend(&anchor, &goal, next, &cb);
+        rs_blend(&anchor, &goal, next, &cb);
         if (next < 1.0 || fade)
             cb.tol = rs_path_tol(target);
         if (first && cb.max_iter > JUMP_ITER)
