@@ -10,9 +10,9 @@ static double arc_norm(const riser_solver *s, const double *a, const double *b);
  * the branch around folds of the path. Returns 0 when lam = 1 is reached and
  * the target solved (state in s->x); otherwise nonzero, with the folds met
  * (*nfolds, the first at *lam_fold) and the largest lam reached. */
-int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_case *target, const double *xa_in,
-                   double la, const double *xb_in, double lb, double t_end, riser_result *res, int *damp,
-                   int *ptc, double *lam_fold, int *nfolds, double *lam_max)
+int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_case *target, const rs_controls *final,
+                      const double *xa_in, double la, const double *xb_in, double lb, double t_end,
+                      riser_result *res, int *damp, int *ptc, double *lam_fold, int *nfolds, double *lam_max)
 {
     const int n = s->n, nt = s->nt;
     double *xa = s->work.parc_xa, *xb = s->work.parc_xb;
@@ -22,10 +22,15 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
     xb[n + 3] = lb;
     s->arc_a = *anchor;
     s->arc_b = *target;
-    s->arc_ctl = *target;
-    s->arc_ctl.newton_only = 1;
-    s->arc_ctl.max_iter = 25;
-    s->arc_ctl.tol = rs_path_tol(target);
+    /* the path's points: Newton alone (the arclength step is the globalisation) */
+    rs_controls ctl = *final;
+    ctl.newton_only = 1;
+    ctl.max_iter = 25;
+    ctl.tol = ctl.tol > 1e-7 ? ctl.tol : 1e-7;
+    ctl.t_end = t_end;
+    ctl.dt_start = ctl.dt_floor = 0.0;
+    rs_controls ctl_final = *final;
+    ctl_final.t_end = t_end;
     s->p_ref = 1.0;
     rs_path_case(s, lb);
     arc_weights(s);
@@ -45,7 +50,7 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
         for (int k = 0; k < nt; ++k)
             s->x[k] = xb[k] + ds * s->arc_t[k];
         const int it0 = res->newton_iterations;
-        int st = rs_newton_case(s, res, t_end, damp, ptc, 0.0);
+        int st = rs_newton(s, &ctl, res, damp, ptc);
         if (st) {
             ds *= 0.5;
             if (ds < ds_min)
@@ -80,7 +85,7 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
             s->x[k] = xa[k] + w * (xb[k] - xa[k]);
         s->x[n + 3] = 1.0;
         rs_set_case(s, target);
-        rc = rs_newton_case(s, res, t_end, damp, ptc, 0.0) ? 2 : 0;
+        rc = rs_newton(s, &ctl_final, res, damp, ptc) ? 2 : 0;
     }
     s->x[n + 3] = 1.0;
     return rc;
@@ -129,10 +134,11 @@ int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0
     int npts = 1;
     double ds = arc_norm(s, xb, xa), prev_dp = dir;
     const double ds_min = 1e-6 * ds;
-    riser_case cn = *c;
-    cn.newton_only = 1;
-    cn.max_iter = 20;
-    s->c = cn;
+    /* the branch's points: Newton alone (the arclength step is the globalisation) */
+    rs_controls ctl = rs_controls_of(c, 0.0);
+    ctl.newton_only = 1;
+    ctl.max_iter = 20;
+    s->c = *c;
     s->arc_key = key;
     while (npts < max_points) {
         /* secant tangent, predictor, corrector */
@@ -147,7 +153,8 @@ int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0
         riser_result r2;
         memset(&r2, 0, sizeof r2);
         int damp = 0, ptc = 0;
-        st = rs_newton_case(s, &r2, rs_now_s() + c->time_limit, &damp, &ptc, 0.0);
+        ctl.t_end = rs_now_s() + c->time_limit;
+        st = rs_newton(s, &ctl, &r2, &damp, &ptc);
         if (st) {
             ds *= 0.5;
             if (ds < ds_min) {

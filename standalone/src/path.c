@@ -39,15 +39,11 @@ void rs_blend(const riser_case *a, const riser_case *b, double lam, riser_case *
         *out = *b;
 }
 
-/* arclength along the path: the case at lam with the solver controls kept */
+/* arclength along the path: the case at lam */
 void rs_path_case(riser_solver *s, double lam)
 {
     riser_case cb;
     rs_blend_raw(&s->arc_a, &s->arc_b, lam, s->arc_geo_src, &cb);
-    cb.tol = s->arc_ctl.tol;
-    cb.max_iter = s->arc_ctl.max_iter;
-    cb.newton_only = s->arc_ctl.newton_only;
-    cb.verbose = s->arc_ctl.verbose;
     rs_set_case(s, &cb);
 }
 

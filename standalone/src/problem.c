@@ -168,15 +168,6 @@ rs_controls rs_controls_of(const riser_case *c, double t_end)
                          .dt_floor = 0.0};
 }
 
-int rs_newton_case(riser_solver *s, riser_result *res, double t_end, int *used_damping, int *used_ptc,
-                   double dt_start)
-{
-    rs_controls ctl = rs_controls_of(&s->c, t_end);
-    ctl.dt_start = dt_start;
-    ctl.dt_floor = s->ptc_dt_floor;
-    return rs_newton(s, &ctl, res, used_damping, used_ptc);
-}
-
 int rs_newton(riser_solver *s, const rs_controls *ctl, riser_result *res, int *used_damping, int *used_ptc)
 {
     riser_problem rp = {s, ctl->jac_full};

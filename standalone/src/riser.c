@@ -308,11 +308,12 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
         predict(s, x0); /* x0: the previous solution, for the fallbacks below */
     s->pred_m = 0;
     if (s->have_state || c->newton_only || seq) {
-        st = rs_newton_case(s, res, t_end, &damp, &ptc, 0.0);
+        const rs_controls ctl = rs_controls_of(c, t_end);
+        st = rs_newton(s, &ctl, res, &damp, &ptc);
         if (st && predicted) {
             /* the secant prediction failed: Newton from the previous solution itself */
             memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
-            st = rs_newton_case(s, res, t_end, &damp, &ptc, 0.0);
+            st = rs_newton(s, &ctl, res, &damp, &ptc);
         }
         snprintf(first_fail, sizeof first_fail, "%s%.900s", seq ? "Newton from the coarse grid's solution: " : "",
                  s->fail);

@@ -84,9 +84,6 @@ struct riser_solver {
     double *pred_x[RISER_PRED_MAX], pred_w[RISER_PRED_MAX];
     int pred_m;
     riser_case fresh_case;
-    /* rs_newton stops when its pseudo-time step falls below this (s; 0: no
-     * floor): the fast schedule of rs_homotopy gives up early */
-    double ptc_dt_floor;
     /* homotopy: energy rows are theta F_energy + (1 - theta) wT (ln T - ln Tref) */
     double theta, *wT, *lnTref;
     /* pseudo-arclength continuation: parameter x[n+3] = p / p_ref (key 1: G_s, 2: V_s);
@@ -95,8 +92,8 @@ struct riser_solver {
     double p_ref, arc_ds, *arc_t, *arc_x0, *arc_w;
     double u_ref;
     /* arclength along the continuation path (arc_key 3): the case is
-     * blend(arc_a, arc_b, x[n+3]) with the solver controls of arc_ctl */
-    riser_case arc_a, arc_b, arc_ctl;
+     * blend(arc_a, arc_b, x[n+3]) */
+    riser_case arc_a, arc_b;
     /* the source constant of that path is geometric in lam (the fade-out of
      * the gas source at the target) instead of linear */
     int arc_geo_src;
@@ -188,9 +185,6 @@ rs_controls rs_controls_of(const riser_case *c, double t_end);
 /* 0 when converged (the state in s->x), else a status with s->fail saying
  * why; res's counters accumulate */
 int rs_newton(riser_solver *s, const rs_controls *ctl, riser_result *res, int *used_damping, int *used_ptc);
-/* rs_newton with the current case's controls and the floor s->ptc_dt_floor */
-int rs_newton_case(riser_solver *s, riser_result *res, double t_end, int *used_damping, int *used_ptc,
-                   double dt_start);
 
 /* diagnostics.c */
 void rs_finish(riser_solver *s, riser_result *res);
@@ -215,9 +209,11 @@ void rs_path_case(riser_solver *s, double lam);
 int rs_evaluate_path(riser_solver *s, const double *x, double *F, double *absF, double *contrib);
 
 /* arclength.c */
-int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_case *target, const double *xa_in,
-    double la, const double *xb_in, double lb, double t_end, riser_result *res, int *damp,
-    int *ptc, double *lam_fold, int *nfolds, double *lam_max);
+/* final: the controls of the solve at lam = 1 (the path's points: Newton
+ * alone, to at most max(final tol, 1e-7), 25 iterations) */
+int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_case *target, const rs_controls *final,
+                      const double *xa_in, double la, const double *xb_in, double lb, double t_end,
+                      riser_result *res, int *damp, int *ptc, double *lam_fold, int *nfolds, double *lam_max);
 int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0, double dir, double p_end,
                         int max_points, riser_branch_point bp, void (*cb)(const riser_branch_point *, void *),
                         void *ctx, char *msg, size_t msglen);

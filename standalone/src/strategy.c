@@ -87,6 +87,7 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
      * no point lost) */
     const double HOMOTOPY_TOL = 3e-2;
     const riser_case target = s->c;
+    const rs_controls ctl_target = rs_controls_of(&target, t_end);
     double theta = 0.0, dth = 1.0;
     double done = -1.0;
     int st = KTC_ENOCONV, fast = 1;
@@ -94,14 +95,14 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
         s->theta = theta;
         memcpy(xs, s->x, (size_t)s->nt * sizeof(double));
         const int try_fast = fast && theta >= 1.0;
+        rs_controls ctl = ctl_target;
         if (theta < 1.0)
-            s->c.tol = HOMOTOPY_TOL > target.tol ? HOMOTOPY_TOL : target.tol;
-        if (try_fast && s->c.max_iter > FAST_ITER)
-            s->c.max_iter = FAST_ITER;
-        s->ptc_dt_floor = try_fast ? FAST_DT_FLOOR : 0.0;
-        st = rs_newton_case(s, res, t_end, damp, ptc, theta > 0 ? (try_fast ? 1.0 : 1e-4) : 0.0);
-        s->ptc_dt_floor = 0.0;
-        s->c = target;
+            ctl.tol = HOMOTOPY_TOL > target.tol ? HOMOTOPY_TOL : target.tol;
+        if (try_fast && ctl.max_iter > FAST_ITER)
+            ctl.max_iter = FAST_ITER;
+        ctl.dt_floor = try_fast ? FAST_DT_FLOOR : 0.0;
+        ctl.dt_start = theta > 0 ? (try_fast ? 1.0 : 1e-4) : 0.0;
+        st = rs_newton(s, &ctl, res, damp, ptc);
         if (st && try_fast) {
             /* the fast schedule failed: the same step with the safe one */
             fast = 0;
@@ -260,9 +261,11 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
     double hm[NH], hT[NH];
     int nh = 0, rc = KTC_ENOCONV, tried_off_at = -1;
     riser_case c = *goal, end = *goal;
-    c.tol = rs_path_tol(target);
+    /* the fade's points to the path tolerance, the switch-off to the target's */
+    const rs_controls ctl_target = rs_controls_of(target, t_end);
+    rs_controls ctl_path = ctl_target;
+    ctl_path.tol = rs_path_tol(target);
     end.c_source = c0 * pow(10.0, -FADE_DECADES);
-    end.tol = c.tol;
     double m = 0.0, dm = 1.0, m_prev = -1.0;
     char why[300] = "";
     if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib)) {
@@ -292,9 +295,8 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
              * target's can stall in this regime) */
             riser_case tight = c;
             tight.c_source = c0 * pow(10.0, -m);
-            tight.tol = target->tol;
             rs_set_case(s, &tight);
-            const int st_tight = rs_newton_case(s, res, t_end, damp, ptc, 0.0);
+            const int st_tight = rs_newton(s, &ctl_target, res, damp, ptc);
             if (!st_tight) {
                 memcpy(xl, s->x, bytes);
                 c_last = tight.c_source;
@@ -302,7 +304,7 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
                 memcpy(s->x, xs, bytes);
             }
             rs_set_case(s, target);
-            if (!rs_newton_case(s, res, t_end, damp, ptc, 0.0)) {
+            if (!rs_newton(s, &ctl_target, res, damp, ptc)) {
                 rc = KTC_OK;
                 break;
             }
@@ -316,7 +318,7 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
         c.c_source = c0 * pow(10.0, -next);
         rs_set_case(s, &c);
         memcpy(xs, s->x, bytes);
-        if (!rs_newton_case(s, res, t_end, damp, ptc, 0.0)) {
+        if (!rs_newton(s, &ctl_path, res, damp, ptc)) {
             memcpy(xp, xs, bytes);
             memcpy(xl, s->x, bytes);
             c_last = c.c_source;
@@ -345,8 +347,8 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
         c.c_source = c0 * pow(10.0, -m);
         rs_set_case(s, &c);
         s->arc_geo_src = 1;
-        const int st = rs_path_arclength(s, &a, &end, xp, m_prev / FADE_DECADES, s->x, m / FADE_DECADES, t_end, res,
-                                         damp, ptc, &lam_fold, &nfolds, &lam_max);
+        const int st = rs_path_arclength(s, &a, &end, &ctl_path, xp, m_prev / FADE_DECADES, s->x, m / FADE_DECADES,
+                                         t_end, res, damp, ptc, &lam_fold, &nfolds, &lam_max);
         s->arc_geo_src = 0;
         if (!st) {
             /* the end of the fade (cSource = c0 1e-10) solved: the target next */
@@ -533,17 +535,19 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
     const size_t bytes = (size_t)s->nt * sizeof(double);
     double *xs = s->work.cont_xs, *xp = s->work.cont_xp;
     riser_case cb, last = anchor;
+    const rs_controls ctl_target = rs_controls_of(target, t_end);
     while (lam < 1.0 && rs_now_s() < t_end) {
         double next = lam + dl > 1.0 ? 1.0 : lam + dl;
         rs_blend(&anchor, &goal, next, &cb);
+        rs_controls ctl = ctl_target;
         if (next < 1.0 || fade)
-            cb.tol = rs_path_tol(target);
-        if (first && cb.max_iter > JUMP_ITER)
-            cb.max_iter = JUMP_ITER;
+            ctl.tol = rs_path_tol(target);
+        if (first && ctl.max_iter > JUMP_ITER)
+            ctl.max_iter = JUMP_ITER;
         first = 0;
         rs_set_case(s, &cb);
         memcpy(xs, s->x, bytes);
-        st = rs_newton_case(s, res, t_end, damp, ptc, 0.0);
+        st = rs_newton(s, &ctl, res, damp, ptc);
         if (!st) {
             memcpy(xp, xs, bytes);
             lam_prev = lam;
@@ -569,10 +573,10 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
         const int packed = packed_state(s, &pk);
         double lam_fold, lam_max;
         int nfolds;
-        riser_case goal_ctl = goal;
-        goal_ctl.tol = fade ? rs_path_tol(target) : target->tol;
-        st = rs_path_arclength(s, &anchor, &goal_ctl, xp, lam_prev, xs, lam, t_diag, res, damp, ptc, &lam_fold,
-                               &nfolds, &lam_max);
+        rs_controls ctl_goal = rs_controls_of(target, t_diag);
+        ctl_goal.tol = fade ? rs_path_tol(target) : target->tol;
+        st = rs_path_arclength(s, &anchor, &goal, &ctl_goal, xp, lam_prev, xs, lam, t_diag, res, damp, ptc,
+                               &lam_fold, &nfolds, &lam_max);
         if (!st) {
             snprintf(what + strlen(what), whatlen - strlen(what), "+arclength");
             lam = 1.0;
