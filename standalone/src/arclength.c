@@ -20,8 +20,8 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
     memcpy(xb, xb_in, (size_t)nt * sizeof(double));
     xa[n + 3] = la;
     xb[n + 3] = lb;
-    s->arc_a = *anchor;
-    s->arc_b = *target;
+    s->arc.a = *anchor;
+    s->arc.b = *target;
     /* the path's points: Newton alone (the arclength step is the globalisation) */
     rs_controls ctl = *final;
     ctl.newton_only = 1;
@@ -31,10 +31,10 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
     ctl.dt_start = ctl.dt_floor = 0.0;
     rs_controls ctl_final = *final;
     ctl_final.t_end = t_end;
-    s->p_ref = 1.0;
+    s->arc.p_ref = 1.0;
     rs_path_case(s, lb);
     arc_weights(s);
-    s->arc_key = 3;
+    s->arc.key = 3;
     double ds = arc_norm(s, xb, xa), prev_dl = lb - la;
     const double ds_min = 1e-3 * ds;
     *lam_fold = -1.0;
@@ -44,11 +44,11 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
     for (int npts = 0; npts < 300 && rs_now_s() < t_end; ++npts) {
         const double len = arc_norm(s, xb, xa);
         for (int k = 0; k < nt; ++k)
-            s->arc_t[k] = (xb[k] - xa[k]) / len;
-        memcpy(s->arc_x0, xb, (size_t)nt * sizeof(double));
-        s->arc_ds = ds;
+            s->arc.t[k] = (xb[k] - xa[k]) / len;
+        memcpy(s->arc.x0, xb, (size_t)nt * sizeof(double));
+        s->arc.ds = ds;
         for (int k = 0; k < nt; ++k)
-            s->x[k] = xb[k] + ds * s->arc_t[k];
+            s->x[k] = xb[k] + ds * s->arc.t[k];
         const int it0 = res->newton_iterations;
         int st = rs_newton(s, &ctl, res, damp, ptc);
         if (st) {
@@ -77,7 +77,7 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
         if (res->newton_iterations - it0 <= 4)
             ds *= 1.5;
     }
-    s->arc_key = 0;
+    s->arc.key = 0;
     if (rc == 0) {
         /* the target: Newton from the state interpolated to lam = 1 */
         const double w = (1.0 - xa[n + 3]) / (xb[n + 3] - xa[n + 3]);
@@ -103,7 +103,7 @@ static void arc_weights(riser_solver *s)
             sc = 1000.0;
         else if (k == s->n + 2)
             sc = s->u_ref;
-        s->arc_w[k] = 1.0 / (sc * sc);
+        s->arc.w[k] = 1.0 / (sc * sc);
     }
 }
 
@@ -111,7 +111,7 @@ static double arc_norm(const riser_solver *s, const double *a, const double *b)
 {
     double r = 0;
     for (int k = 0; k < s->nt; ++k)
-        r += s->arc_w[k] * (a[k] - b[k]) * (a[k] - b[k]);
+        r += s->arc.w[k] * (a[k] - b[k]) * (a[k] - b[k]);
     return sqrt(r);
 }
 
@@ -124,7 +124,7 @@ int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0
     const int n = s->n, nt = s->nt;
     double *xa = s->work.barc_xa, *xb = s->work.barc_xb, *xs = s->work.barc_xs;
     int st;
-    s->p_ref = p0;
+    s->arc.p_ref = p0;
     xa[n + 3] = 1.0;
     xb[n + 3] = 1.0 + 0.02 * dir;
     s->c = *c;
@@ -139,16 +139,16 @@ int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0
     ctl.newton_only = 1;
     ctl.max_iter = 20;
     s->c = *c;
-    s->arc_key = key;
+    s->arc.key = key;
     while (npts < max_points) {
         /* secant tangent, predictor, corrector */
         const double len = arc_norm(s, xb, xa);
         for (int k = 0; k < nt; ++k)
-            s->arc_t[k] = (xb[k] - xa[k]) / len;
-        memcpy(s->arc_x0, xb, (size_t)nt * sizeof(double));
-        s->arc_ds = ds;
+            s->arc.t[k] = (xb[k] - xa[k]) / len;
+        memcpy(s->arc.x0, xb, (size_t)nt * sizeof(double));
+        s->arc.ds = ds;
         for (int k = 0; k < nt; ++k)
-            s->x[k] = xb[k] + ds * s->arc_t[k];
+            s->x[k] = xb[k] + ds * s->arc.t[k];
         memcpy(xs, s->x, (size_t)nt * sizeof(double));
         riser_result r2;
         memset(&r2, 0, sizeof r2);
@@ -159,12 +159,12 @@ int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0
             ds *= 0.5;
             if (ds < ds_min) {
                 snprintf(msg, msglen, "arclength step fell below %.2g at p = %.6g: %s", ds_min,
-                         xb[n + 3] * s->p_ref, s->fail);
+                         xb[n + 3] * s->arc.p_ref, s->fail);
                 break;
             }
             continue;
         }
-        const double pnew = s->x[n + 3] * s->p_ref;
+        const double pnew = s->x[n + 3] * s->arc.p_ref;
         const double dp_ds = (s->x[n + 3] - xb[n + 3]) / ds;
         memcpy(xa, xb, (size_t)nt * sizeof(double));
         memcpy(xb, s->x, (size_t)nt * sizeof(double));
@@ -188,8 +188,8 @@ int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0
             ds *= 1.5;
     }
     if (npts >= max_points)
-        snprintf(msg, msglen, "sweep.points = %d points reached at p = %.6g", max_points, xb[n + 3] * s->p_ref);
-    s->arc_key = 0;
+        snprintf(msg, msglen, "sweep.points = %d points reached at p = %.6g", max_points, xb[n + 3] * s->arc.p_ref);
+    s->arc.key = 0;
     s->c = *c;
     return npts;
 }

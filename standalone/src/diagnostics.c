@@ -106,7 +106,7 @@ void rs_finish(riser_solver *s, riser_result *res)
     /* the stage arrays, F, absF and contrib are x's when the solve's last
      * evaluation was of x at this case (a Newton iteration's, of the full
      * model: theta = 1, no arclength row); else evaluate again */
-    const int current = s->theta == 1.0 && s->arc_key == 0 && rs_stages_of(s, s->x);
+    const int current = s->hom.theta == 1.0 && s->arc.key == 0 && rs_stages_of(s, s->x);
     if (!current)
         rs_evaluate(s, s->x, s->F, s->absF, s->contrib);
     riser_profiles *p = &s->prof;

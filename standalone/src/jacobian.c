@@ -53,7 +53,7 @@ static void set_global_column(riser_solver *s, int g, const double *F)
  * whether global g is set so (the others are differenced). */
 static int global_is_analytic(const riser_solver *s, int g)
 {
-    return g == 0 || (g == 3 && s->arc_key == 0);
+    return g == 0 || (g == 3 && !rs_augment_parameter_active(s));
 }
 
 static void global_column_analytic(riser_solver *s, int g)
@@ -69,7 +69,7 @@ static void global_column_analytic(riser_solver *s, int g)
         }
         for (int k = 0; k < RISER_NG; ++k)
             gsl_matrix_set(s->Dm, (size_t)k, 0, 0.0);
-    } else if (g == 3 && s->arc_key == 0) {
+    } else if (g == 3 && !rs_augment_parameter_active(s)) {
         for (int i = 0; i < n; ++i)
             gsl_matrix_set(s->Bm, (size_t)i, 3, 0.0);
         for (int k = 0; k < RISER_NG; ++k)
@@ -195,7 +195,7 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
         if (global_is_analytic(s, g))
             continue;
         /* the case itself moves; or with a uniform solids fraction, every eps */
-        const int whole = (g == 3 && s->arc_key != 0) || (g == 1 && !s->c.radial_momentum);
+        const int whole = (g == 3 && rs_augment_parameter_active(s)) || (g == 1 && !s->c.radial_momentum);
         /* (ln P0 moves T, so t12_x, and with Cao & Ahmadi's C_mu the faces too) */
         const unsigned char *cm = g == 1 ? all : none,
                             *fm = g == 2 || (g == 1 && s->c.kinetic_theory == KT_AHMADI) ? all : none;

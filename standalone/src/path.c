@@ -43,14 +43,14 @@ void rs_blend(const riser_case *a, const riser_case *b, double lam, riser_case *
 void rs_path_case(riser_solver *s, double lam)
 {
     riser_case cb;
-    rs_blend_raw(&s->arc_a, &s->arc_b, lam, s->arc_geo_src, &cb);
+    rs_blend_raw(&s->arc.a, &s->arc.b, lam, s->arc.geo_src, &cb);
     rs_set_case(s, &cb);
 }
 
 
 int rs_evaluate_path(riser_solver *s, const double *x, double *F, double *absF, double *contrib)
 {
-    if (s->arc_key == 3)
+    if (s->arc.key == 3)
         rs_path_case(s, x[s->n + 3]);
     return rs_evaluate(s, x, F, absF, contrib);
 }

@@ -140,8 +140,7 @@ static int eval_context(riser_solver *s, const double *x, eval_ctx *e)
     e->G = x[s->n];
     e->P0 = exp(x[s->n + 1]);
     e->ut = x[s->n + 2];
-    e->Gs = s->arc_key == 1 ? x[s->n + 3] * s->p_ref : c->Gs;
-    e->Vs = s->arc_key == 2 ? x[s->n + 3] * s->p_ref : c->Vs;
+    rs_augment_operating_point(s, x, &e->Gs, &e->Vs);
     if (!(e->Gs > 0.0 && e->Vs > 0.0))
         return KTC_EPARAM;
     e->nu_g = c->mu / c->rho_g;
@@ -551,12 +550,6 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     s->cond[i] = (FT_r - FT_l) / vol;
     if (absF)
         absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * eb.magnitude;
-    if (s->theta < 1.0) {
-        const double hom = s->wT[i] * (log(T) - s->lnTref[i]);
-        F[NV * i + 2] = s->theta * F[NV * i + 2] + (1.0 - s->theta) * hom;
-        if (absF)
-            absF[NV * i + 2] = s->theta * absF[NV * i + 2] + (1.0 - s->theta) * s->wT[i];
-    }
     if (kl) {
         /* k equation: diffusion + eps_g mu_t* |dV/dr|^2 - eps_g rho_g eps_k - Pi_k */
         double Pk = (1.0 - eps) * s->mutc[i] * 0.5 * (gV_l * gV_l + gV_r * gV_r);
@@ -610,10 +603,7 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
         c->mode == MODE_INVENTORY && !c->radial_momentum ? 0.0 : eps * c->rho_s * U * vol / (s->Vtot * e->Gs);
     contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->Vtot * e->Vs);
     contrib[RISER_NG * i + 2] = 0.0;
-    contrib[RISER_NG * i + 3] = 0.0;
-    if (s->arc_key)
-        for (int a = 0; a < NV; ++a)
-            contrib[RISER_NG * i + 3] += s->arc_w[NV * i + a] * s->arc_t[NV * i + a] * (x[NV * i + a] - s->arc_x0[NV * i + a]);
+    contrib[RISER_NG * i + 3] = 0.0; /* (the continuation parameter's row: augment.c) */
     return KTC_OK;
 }
 
@@ -626,6 +616,7 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
     for (int i = 0; i < N; ++i)
         if ((st = assemble_cell(s, e, x, i, Fl, F, absF, contrib)))
             return st;
+    rs_augment_contrib(s, x, contrib);
     {
         const double VN = x[NV * L + 1];
         double target;
@@ -656,13 +647,7 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
         if (absF)
             absF[s->n + g] = 1.0;
     }
-    if (s->arc_key) {
-        for (int k = s->n; k < s->nt; ++k)
-            F[s->n + 3] += s->arc_w[k] * s->arc_t[k] * (x[k] - s->arc_x0[k]);
-        F[s->n + 3] -= s->arc_ds;
-    } else {
-        F[s->n + 3] = x[s->n + 3] - 1.0;
-    }
+    rs_augment_rows(s, x, F, absF);
     if (!absF) {
         for (int k = 0; k < s->nt; ++k)
             if (!isfinite(F[k]))

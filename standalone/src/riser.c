@@ -20,14 +20,14 @@ static size_t solver_arrays(riser_solver *s, rs_array *a)
     const size_t nt = (size_t)s->nt, N = (size_t)s->N;
     size_t k = 0;
     double **vec_nt[] = {&s->x, &s->xt, &s->F, &s->Ft, &s->absF, &s->w, &s->dx, &s->h, &s->newton_w, &s->newton_m,
-                         &s->arc_t, &s->arc_x0, &s->arc_w, &s->x_stages, &s->work.solve_x0, &s->work.hom_xs,
+                         &s->arc.t, &s->arc.x0, &s->arc.w, &s->x_stages, &s->work.solve_x0, &s->work.hom_xs,
                          &s->work.fade_xs, &s->work.fade_xp, &s->work.fade_xl, &s->work.cont_xs,
                          &s->work.cont_xp, &s->work.parc_xa, &s->work.parc_xb, &s->work.barc_xa,
                          &s->work.barc_xb, &s->work.barc_xs};
     double **vec_N[] = {&s->rc, &s->vol, &s->eps_guess, &s->eps, &s->T, &s->g0, &s->beta, &s->mus, &s->Kt,
                         &s->gam, &s->S, &s->mutc, &s->prod, &s->nus, &s->kap, &s->t12x, &s->t2c, &s->nut_s,
                         &s->nuc_s, &s->cond, &s->ur, &s->kk, &s->Pk, &s->Dk, &s->Sk, &s->pc, &s->gcoll, &s->ee,
-                        &s->wT, &s->lnTref, &s->work.diag_tmp};
+                        &s->hom.wT, &s->hom.lnTref, &s->work.diag_tmp};
     double **vec_faces[] = {&s->rf, &s->af, &s->mutf, &s->mutf_raw};
     riser_profiles *p = &s->prof;
     double **vec_prof[] = {&p->r, &p->eps, &p->U, &p->V, &p->T, &p->Ps, &p->nu_s, &p->kappa, &p->mu_t,
@@ -86,7 +86,7 @@ riser_solver *riser_create(const riser_case *c)
         riser_free(s);
         return NULL;
     }
-    s->theta = 1.0;
+    s->hom.theta = 1.0;
     double **stage[NSTAGE_CELL] = {&s->eps, &s->T,  &s->g0,  &s->beta, &s->kk,   &s->nus, &s->nut_s, &s->nuc_s,
                                    &s->ur,  &s->kap, &s->mus, &s->Kt,   &s->gam,  &s->t12x, &s->t2c, &s->mutc,
                                    &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk,  &s->pc, &s->gcoll,
@@ -284,7 +284,7 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
     }
     if (s->need_guess && !seq)
         riser_reset(s);
-    s->theta = 1.0;
+    s->hom.theta = 1.0;
     s->diag_kind = DIAG_NONE;
     s->diag[0] = 0;
     /* time: the continuation's natural steps until t_cont, its diagnosis
@@ -569,7 +569,7 @@ int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end,
 {
     riser_result res;
     snprintf(msg, msglen, "end of the range reached");
-    s->arc_key = 0;
+    s->arc.key = 0;
     int st = riser_solve(s, c, &res);
     if (st) {
         snprintf(msg, msglen, "start point did not converge: %s", res.message);

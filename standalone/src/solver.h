@@ -84,19 +84,23 @@ struct riser_solver {
     double *pred_x[RISER_PRED_MAX], pred_w[RISER_PRED_MAX];
     int pred_m;
     riser_case fresh_case;
-    /* homotopy: energy rows are theta F_energy + (1 - theta) wT (ln T - ln Tref) */
-    double theta, *wT, *lnTref;
-    /* pseudo-arclength continuation: parameter x[n+3] = p / p_ref (key 1: G_s, 2: V_s);
-     * row n+3 is sum_k wk tk (x_k - x0_k) - ds, or x[n+3] - 1 when inactive */
-    int arc_key;
-    double p_ref, arc_ds, *arc_t, *arc_x0, *arc_w;
     double u_ref;
-    /* arclength along the continuation path (arc_key 3): the case is
-     * blend(arc_a, arc_b, x[n+3]) */
-    riser_case arc_a, arc_b;
-    /* the source constant of that path is geometric in lam (the fade-out of
-     * the gas source at the target) instead of linear */
-    int arc_geo_src;
+    /* the augmentations of the problem (augment.c), which the strategies set
+     * and the residual applies after its own rows: the homotopy, whose
+     * energy rows are theta F_energy + (1 - theta) wT (ln T - ln Tref) */
+    struct {
+        double theta, *wT, *lnTref;
+    } hom;
+    /* and the pseudo-arclength continuation: parameter x[n+3] = p / p_ref
+     * (key 1: G_s, 2: V_s; key 3: along the continuation path, whose case is
+     * blend(a, b, x[n+3]), with the gas source's constant geometric in lam
+     * when geo_src, the fade-out of the source at the target); row n+3 is
+     * sum_k w_k t_k (x_k - x0_k) - ds, or x[n+3] - 1 when inactive (key 0) */
+    struct {
+        int key, geo_src;
+        double p_ref, ds, *t, *x0, *w;
+        riser_case a, b;
+    } arc;
     /* the continuation toward a target without the gas source fades the
      * source along the path from the anchor case (the second attempt) instead
      * of at the target's parameters */
@@ -146,6 +150,16 @@ void rs_radial_params(const riser_case *c, ktc_radial_params *rp);
 void rs_energy_options(const riser_case *c, ktc_energy_options *o);
 void rs_particle(const riser_case *c, ktc_particle *p);
 void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp);
+
+/* augment.c: the augmented problem. The operating point of state x (G_s,
+ * V_s: the case's, or the arclength parameter's); whether the continuation
+ * parameter x[n+3] is an unknown (arclength); the arclength row's cell
+ * contributions (added to contrib); the parameter's row and the homotopy's
+ * energy rows (F and, if not NULL, absF, before their scaling) */
+void rs_augment_operating_point(const riser_solver *s, const double *x, double *Gs, double *Vs);
+int rs_augment_parameter_active(const riser_solver *s);
+void rs_augment_contrib(const riser_solver *s, const double *x, double *contrib);
+void rs_augment_rows(const riser_solver *s, const double *x, double *F, double *absF);
 
 /* guess.c: the built-in initial guess into x (riser_reset), and only if x
  * does not hold it already for the current case */

@@ -12,12 +12,12 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
 {
     s->fresh = 0; /* x is about to move */
     const int N = s->N;
-    s->theta = 1.0;
+    s->hom.theta = 1.0;
     if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
         return KTC_ENOCONV;
     double Tmean = 0;
     for (int i = 0; i < N; ++i) {
-        s->wT[i] = s->absF[NV * i + 2];
+        s->hom.wT[i] = s->absF[NV * i + 2];
         Tmean += s->T[i] * s->vol[i];
     }
     Tmean /= s->Vtot;
@@ -28,12 +28,12 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
     double shape_mean = 0.0;
     for (int i = 0; i < N; ++i) {
         const double xi = s->rc[i] / s->c.R;
-        s->lnTref[i] = s->c.guess == GUESS_CORE_ANNULUS ? log(0.1 + 0.9 * (1.0 - xi * xi)) : 0.0;
-        shape_mean += exp(s->lnTref[i]) * s->vol[i];
+        s->hom.lnTref[i] = s->c.guess == GUESS_CORE_ANNULUS ? log(0.1 + 0.9 * (1.0 - xi * xi)) : 0.0;
+        shape_mean += exp(s->hom.lnTref[i]) * s->vol[i];
     }
     shape_mean /= s->Vtot;
     for (int i = 0; i < N; ++i)
-        s->lnTref[i] += log(Th / shape_mean);
+        s->hom.lnTref[i] += log(Th / shape_mean);
     /* start the theta = 0 problem from its own consistent state: uniform T = Th,
      * eps uniform with the particle pressure that gives the solids flux */
     {
@@ -92,7 +92,7 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
     double done = -1.0;
     int st = KTC_ENOCONV, fast = 1;
     while (rs_now_s() < t_end) {
-        s->theta = theta;
+        s->hom.theta = theta;
         memcpy(xs, s->x, (size_t)s->nt * sizeof(double));
         const int try_fast = fast && theta >= 1.0;
         rs_controls ctl = ctl_target;
@@ -125,7 +125,7 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
             theta = done + dth > 1.0 ? 1.0 : done + dth;
         }
     }
-    s->theta = 1.0;
+    s->hom.theta = 1.0;
     *theta_reached = done;
     return done >= 1.0 ? KTC_OK : (st ? st : KTC_ENOCONV);
 }
@@ -346,10 +346,10 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
         int nfolds;
         c.c_source = c0 * pow(10.0, -m);
         rs_set_case(s, &c);
-        s->arc_geo_src = 1;
+        s->arc.geo_src = 1;
         const int st = rs_path_arclength(s, &a, &end, &ctl_path, xp, m_prev / FADE_DECADES, s->x, m / FADE_DECADES,
                                          t_end, res, damp, ptc, &lam_fold, &nfolds, &lam_max);
-        s->arc_geo_src = 0;
+        s->arc.geo_src = 0;
         if (!st) {
             /* the end of the fade (cSource = c0 1e-10) solved: the target next */
             m = FADE_DECADES;
