@@ -82,7 +82,7 @@ static int line_search(const nl_problem *p, nl_work *w, int chord, double *dt, d
     return 0;
 }
 
-/* (96 lines: one iteration's decisions read as one sequence: convergence,
+/* (long: one iteration's decisions read as one sequence: convergence,
  * limits, the Jacobian or a chord step, the step, its acceptance, the
  * switch between Newton and pseudo-time) */
 int nl_solve(const nl_problem *p, const nl_controls *ctl, nl_work *w, nl_stats *stats, int noconv)
