@@ -89,7 +89,8 @@ BIN_DYN := $(BUILD)/tests/riser1d_dynamic
 TEST_NUMFMT := $(BUILD)/tests/standalone_test_numfmt
 TEST_DEF := $(BUILD)/tests/standalone_test_defaults
 TEST_ALLOC := $(BUILD)/tests/standalone_test_alloc
-tests: $(TEST_JAC) $(TEST_NUMFMT) $(TEST_DEF) $(TEST_ALLOC) $(BIN_DYN)
+TEST_NEWTON := $(BUILD)/tests/standalone_test_newton
+tests: $(TEST_JAC) $(TEST_NUMFMT) $(TEST_DEF) $(TEST_ALLOC) $(TEST_NEWTON) $(BIN_DYN)
 $(BIN_DYN): $(MAIN_OBJ) $(LIBA)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -o $@ $(MAIN_OBJ) $(LIBA) $(LIBS)
@@ -102,6 +103,9 @@ $(TEST_NUMFMT): $(TOP)/tests/standalone/test_numfmt.c src/numfmt.c src/numfmt.h
 $(TEST_DEF): $(TOP)/tests/standalone/test_defaults.c $(LIBA)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(KTC_CFLAGS) -I include $< -o $@ $(LIBA) $(LIBS)
+$(TEST_NEWTON): $(TOP)/tests/standalone/test_newton.c src/newton.c src/newton.h src/clock.h
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -Isrc $< src/newton.c -o $@ -lm
 $(TEST_ALLOC): $(TOP)/tests/standalone/test_alloc.c $(LIBA)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(KTC_CFLAGS) -I include $< -o $@ $(LIBA) $(LIBS)

@@ -4,15 +4,6 @@
  * local Jacobian reaches. All closures come from closures-c (ktc_*). */
 #include "solver.h"
 
-/* gas-source options of the case (the constant's form: ktc_source_form) */
-void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp)
-{
-    ktc_gas_source_params_default(gsp);
-    gsp->c_source = c->c_source;
-    gsp->fluctuations = c->source_fluctuations;
-    gsp->form = c->source_form == SOURCE_KOCH ? KTC_SOURCE_KOCH : KTC_SOURCE_PAPER;
-}
-
 /* Simonin's gas-particle covariance of cell i: k the k-l unknown or, for an
  * algebraic gas model, the k its eddy viscosity mut implies; the fluid
  * Lagrangian time of the k-l model; the eddy-particle interaction time t12_t
@@ -70,38 +61,6 @@ int rs_cell_gas_source(const riser_solver *s, const ktc_gas_source_params *gsp, 
     return KTC_OK;
 }
 
-/* k-l constants; the near-wall damping only when the wall is resolved */
-void rs_kl_params(const riser_case *c, ktc_kl_params *kp)
-{
-    ktc_kl_params_default(kp);
-    if (c->gas_wall == GASWALL_FUNCTION)
-        kp->A_mu = kp->A_eps = 0.0;
-}
-
-/* the terms of eq. (5) in the balance (closures-c): the conduction enters the
- * residual as the flux difference, there is no pressure work (div U = 0) */
-void rs_energy_options(const riser_case *c, ktc_energy_options *o)
-{
-    ktc_energy_options_default(o);
-    o->shear_production = c->shear_production;
-    o->gas_source = c->gas_source;
-    o->conduction = c->conduction;
-    o->pressure_work = 0;
-    o->collisional_dissipation = c->collisional_dissipation;
-    o->drag_dissipation = c->drag_dissipation;
-}
-
-void rs_particle(const riser_case *c, ktc_particle *p)
-{
-    *p = (ktc_particle){c->d, c->rho_s, c->e, c->eps_max};
-}
-
-void rs_radial_params(const riser_case *c, ktc_radial_params *rp)
-{
-    ktc_radial_params_default(rp);
-    rp->model = (ktc_radial_model)c->radial;
-    rp->eps_max = c->eps_max;
-}
 /* Residual evaluation in stages. Each stage depends only on the state of the
  * cells it is given (and the global unknowns), which is what lets the
  * Jacobian (rs_jacobian() below) re-evaluate the closures only where a

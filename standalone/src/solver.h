@@ -11,8 +11,10 @@
  *   guess.c        the built-in initial guess
  *   jacobian.c     the finite-difference Jacobian, its factorisation and solve
  *   path.c         the case along a continuation path
+ *   augment.c      the homotopy and arclength augmentations of the problem
  *   residual.c     the residual in stages (cell state, cell closures, faces,
  *                  sources, wall, assembly)
+ *   model.c        closures-c's parameter structs from the case
  *   grid.c         the case's radial grid
  *   band.c         band LU
  * and, under all of them, newton.c (generic: knows no riser), alloc.c,
@@ -135,6 +137,13 @@ enum { DIAG_NONE = 0, DIAG_FOLD = 1, DIAG_NO_T = 2, DIAG_PACKING = 3 };
 void rs_set_grid(riser_solver *s, double R);
 void rs_set_case(riser_solver *s, const riser_case *c);
 
+/* model.c: closures-c's parameters from the case */
+void rs_kl_params(const riser_case *c, ktc_kl_params *kp);
+void rs_radial_params(const riser_case *c, ktc_radial_params *rp);
+void rs_energy_options(const riser_case *c, ktc_energy_options *o);
+void rs_particle(const riser_case *c, ktc_particle *p);
+void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp);
+
 /* residual.c */
 int rs_cell_gas_source(const riser_solver *s, const ktc_gas_source_params *gsp, int i, double mut, double slip2,
     double T, double beta, double t12x, double *S);
@@ -145,11 +154,6 @@ int rs_evaluate(riser_solver *s, const double *x, double *F, double *absF, doubl
 int rs_stages_of(const riser_solver *s, const double *x);
 int rs_evaluate_masked(riser_solver *s, const double *x, double *F, double *absF, double *contrib,
     const unsigned char *states, const unsigned char *cells, const unsigned char *faces);
-void rs_kl_params(const riser_case *c, ktc_kl_params *kp);
-void rs_radial_params(const riser_case *c, ktc_radial_params *rp);
-void rs_energy_options(const riser_case *c, ktc_energy_options *o);
-void rs_particle(const riser_case *c, ktc_particle *p);
-void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp);
 
 /* augment.c: the augmented problem. The operating point of state x (G_s,
  * V_s: the case's, or the arclength parameter's); whether the continuation

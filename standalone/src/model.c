@@ -1,0 +1,45 @@
+/* The closure parameters of a case: the closures-c parameter structs the
+ * residual, the guess and the diagnostics build from the case's keys. */
+#include "solver.h"
+
+/* gas-source options of the case (the constant's form: ktc_source_form) */
+void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp)
+{
+    ktc_gas_source_params_default(gsp);
+    gsp->c_source = c->c_source;
+    gsp->fluctuations = c->source_fluctuations;
+    gsp->form = c->source_form == SOURCE_KOCH ? KTC_SOURCE_KOCH : KTC_SOURCE_PAPER;
+}
+
+/* k-l constants; the near-wall damping only when the wall is resolved */
+void rs_kl_params(const riser_case *c, ktc_kl_params *kp)
+{
+    ktc_kl_params_default(kp);
+    if (c->gas_wall == GASWALL_FUNCTION)
+        kp->A_mu = kp->A_eps = 0.0;
+}
+
+/* the terms of eq. (5) in the balance (closures-c): the conduction enters the
+ * residual as the flux difference, there is no pressure work (div U = 0) */
+void rs_energy_options(const riser_case *c, ktc_energy_options *o)
+{
+    ktc_energy_options_default(o);
+    o->shear_production = c->shear_production;
+    o->gas_source = c->gas_source;
+    o->conduction = c->conduction;
+    o->pressure_work = 0;
+    o->collisional_dissipation = c->collisional_dissipation;
+    o->drag_dissipation = c->drag_dissipation;
+}
+
+void rs_particle(const riser_case *c, ktc_particle *p)
+{
+    *p = (ktc_particle){c->d, c->rho_s, c->e, c->eps_max};
+}
+
+void rs_radial_params(const riser_case *c, ktc_radial_params *rp)
+{
+    ktc_radial_params_default(rp);
+    rp->model = (ktc_radial_model)c->radial;
+    rp->eps_max = c->eps_max;
+}
