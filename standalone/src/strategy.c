@@ -7,10 +7,11 @@
  * (theta = 0: the energy rows are wT (ln T - ln T_h), so eps is uniform and the
  * rest is an ordinary two-fluid pipe flow) to the full model (theta = 1), with
  * adaptive steps in theta. Returns 0 when theta = 1 is reached. */
-int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int *ptc,
-             double *theta_reached)
+/* The theta = 0 problem: its weights (the energy rows' scales at x), its
+ * prescribed temperature profile, and x moved to its own consistent state.
+ * Returns 0, or KTC_ENOCONV if x cannot be evaluated. */
+static int homotopy_start(riser_solver *s)
 {
-    s->fresh = 0; /* x is about to move */
     const int N = s->N;
     s->hom.theta = 1.0;
     if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
@@ -59,6 +60,15 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
                 s->x[NV * i + 2] = log(eps0 / (c->eps_max - eps0));
         }
     }
+    return KTC_OK;
+}
+
+int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int *ptc,
+             double *theta_reached)
+{
+    s->fresh = 0; /* x is about to move */
+    if (homotopy_start(s))
+        return KTC_ENOCONV;
     double *xs = s->work.hom_xs;
     /* first try the whole way at once (theta 0 -> 1, pseudo-transient from the
      * uniform-T solution), then smaller steps in theta. The problems with
@@ -251,208 +261,249 @@ static int packed_state(riser_solver *s, packing *p)
     return s->eps[ip] >= PACKED_FRACTION * s->c.eps_max;
 }
 
+/* The diagnoses of a fade-out of the gas source that failed (fade_source),
+ * each setting s->diag and s->diag_kind when it finds its cause. Does the
+ * source still hold T up somewhere at a millionth of its strength or less
+ * (xl: the last converged state, at cSource = c_last)? */
+static void diagnose_fade_share(riser_solver *s, const riser_case *goal, double c0, double c_last, const double *xl)
+{
+    const size_t bytes = (size_t)s->nt * sizeof(double);
+    /* its share of the energy terms of each cell at the last converged
+     * state: above 1 %, T there lives on the source alone (it vanishes with it) */
+    riser_case cl = *goal;
+    cl.c_source = c_last;
+    rs_set_case(s, &cl);
+    memcpy(s->x, xl, bytes);
+    if (!rs_evaluate(s, s->x, s->F, s->absF, s->contrib)) {
+        int im = 0;
+        double sh = 0.0;
+        for (int i = 0; i < s->N; ++i) {
+            const double v = s->vol[i] * s->S[i] / (s->absF[NV * i + 2] + 1e-300);
+            if (v > sh) {
+                sh = v;
+                im = i;
+            }
+        }
+        if (sh > 0.01) {
+            snprintf(s->diag, sizeof s->diag,
+                     "no fully developed solution: without the gas source the granular temperature vanishes "
+                     "near r/R = %.2f (the source faded out at the target's parameters to cSource = %.2g, %.0f "
+                     "decades down, still supplies %.0f %% of the energy terms there, where T = %.3g m2/s2 "
+                     "against %.3g at the wall): shear production and the wall do not sustain T > 0 there on "
+                     "the branch followed from the anchor case",
+                     s->rc[im] / s->c.R, c_last, log10(c0 / c_last), 100.0 * sh, s->T[im], s->T[s->N - 1]);
+            s->diag_kind = DIAG_NO_T;
+        }
+    }
+}
+
+/* does T vanish with the source? (hm, hT: the decades of the fade and the
+ * minimum T at each, nh of them) */
+static void diagnose_fade_power(riser_solver *s, const double *hm, const double *hT, int nh, double c0,
+                                double c_reached)
+{
+    /* min T against cSource over the last three decades or more of the
+     * fade: T ~ cSource^a with a > 0.35
+     * (where T is held up by shear production and the wall, a falls to
+     * zero well before: measured below 0.1 over the last decade) */
+    int j = -1;
+    for (int k = nh - 2; k >= 0; --k)
+        if (hm[nh - 1] - hm[k] >= 3.0 - 1e-9) {
+            j = k; /* the last state at least three decades up */
+            break;
+        }
+    const double span = j >= 0 ? hm[nh - 1] - hm[j] : 0.0;
+    const double a = span >= 3.0 - 1e-9 ? log10(hT[j] / hT[nh - 1]) / span : 0.0;
+    if (a > 0.35) {
+        snprintf(s->diag, sizeof s->diag,
+                 "no fully developed solution: without the gas source the granular temperature vanishes "
+                 "(the source faded out at the target's parameters to cSource = %.2g: min T falls as "
+                 "cSource^%.2f, from %.3g to %.3g m2/s2 as the source constant falls from %.3g to %.3g; shear "
+                 "production and the wall do not sustain T > 0 on their own, on the branch followed from the "
+                 "anchor case)",
+                 c_reached, a, hT[j], hT[nh - 1], c0 * pow(10.0, -hm[j]), c_reached);
+        s->diag_kind = DIAG_NO_T;
+    }
+}
+
+/* has the last converged state of the fade packed somewhere (the model's edge)? */
+static void diagnose_fade_packing(riser_solver *s, const riser_case *goal, double c_last, const double *xl)
+{
+    const size_t bytes = (size_t)s->nt * sizeof(double);
+    riser_case cl = *goal;
+    cl.c_source = c_last;
+    rs_set_case(s, &cl);
+    memcpy(s->x, xl, bytes);
+    packing pk;
+    if (packed_state(s, &pk)) {
+        snprintf(s->diag, sizeof s->diag,
+                 "packed: as the gas source fades out at the target's parameters the solids pack at r/R = "
+                 "%.4g (eps = %.5g of eps_max at cSource = %.2g; T there %.2g m2/s2, at most %.3g): a packed "
+                 "layer needs frictional stresses, which the model does not have",
+                 pk.r_over_R, pk.eps_ratio, c_last, pk.T, pk.T_max);
+        s->diag_kind = DIAG_PACKING;
+        s->diag_r_over_R = pk.r_over_R;
+    }
+}
+
+/* the state of a fade-out: the constant's decades m (next step dm, the
+ * previous m_prev), the last converged constant c_last (state xl), the decade
+ * and min T of each converged point (hm, hT), and the solves' controls */
+enum { FADE_NH = 64 };
+typedef struct {
+    const riser_case *goal, *target;
+    riser_case c, end;
+    rs_controls ctl_target, ctl_path;
+    double c0, m, dm, m_prev, c_last;
+    double hm[FADE_NH], hT[FADE_NH];
+    int nh, tried_off_at;
+    char why[300];
+} fade_state;
+
+static void fade_record(const riser_solver *s, fade_state *f)
+{
+    if (f->nh < FADE_NH) {
+        f->hm[f->nh] = f->m;
+        f->hT[f->nh] = min_T(s);
+        ++f->nh;
+    }
+}
+
+/* T saturated over the last decade (or the fade at its end): try the target.
+ * The state at this cSource to the target's tolerance first: the switch-off
+ * then moves the residual by the source's share alone (a Newton solve from
+ * the path tolerance to the target's can stall in this regime). Returns 1
+ * when the target is solved, -1 when the fade ends unsolved, 0 to go on. */
+static int fade_switch_off(riser_solver *s, fade_state *f, riser_result *res, int *damp, int *ptc)
+{
+    const size_t bytes = (size_t)s->nt * sizeof(double);
+    double *xs = s->work.fade_xs, *xl = s->work.fade_xl;
+    int sat = 0;
+    for (int j = f->nh - 2; j >= 0; --j)
+        if (f->hm[f->nh - 1] - f->hm[j] >= 1.0 - 1e-9) {
+            sat = f->hT[j] / f->hT[f->nh - 1] < 1.25;
+            break;
+        }
+    if (!((sat || f->m >= FADE_DECADES) && f->tried_off_at != f->nh - 1))
+        return 0;
+    f->tried_off_at = f->nh - 1;
+    memcpy(xs, s->x, bytes);
+    riser_case tight = f->c;
+    tight.c_source = f->c0 * pow(10.0, -f->m);
+    rs_set_case(s, &tight);
+    const int st_tight = rs_newton(s, &f->ctl_target, res, damp, ptc);
+    if (!st_tight) {
+        memcpy(xl, s->x, bytes);
+        f->c_last = tight.c_source;
+    } else {
+        memcpy(s->x, xs, bytes);
+    }
+    rs_set_case(s, f->target);
+    if (!rs_newton(s, &f->ctl_target, res, damp, ptc))
+        return 1;
+    snprintf(f->why, sizeof f->why, "the source switched off from cSource = %.2g: %.200s", f->c0 * pow(10.0, -f->m),
+             s->fail);
+    memcpy(s->x, xs, bytes);
+    return f->m >= FADE_DECADES ? -1 : 0;
+}
+
+/* stalled: pseudo-arclength continuation in m from the last two states.
+ * Returns 1 when it reached the end of the fade (the target next), else 0
+ * (the fade ends, with the diagnosis of a fold or the reason in why). */
+static int fade_arclength(riser_solver *s, fade_state *f, riser_result *res, double t_end, int *damp, int *ptc,
+                          double *c_reached)
+{
+    riser_case a = *f->goal;
+    double lam_fold, lam_max;
+    int nfolds;
+    f->c.c_source = f->c0 * pow(10.0, -f->m);
+    rs_set_case(s, &f->c);
+    s->arc.geo_src = 1;
+    const int st = rs_path_arclength(s, &a, &f->end, &f->ctl_path, s->work.fade_xp, f->m_prev / FADE_DECADES, s->x,
+                                     f->m / FADE_DECADES, t_end, res, damp, ptc, &lam_fold, &nfolds, &lam_max);
+    s->arc.geo_src = 0;
+    if (!st) {
+        /* the end of the fade (cSource = c0 1e-10) solved: the target next */
+        f->m = FADE_DECADES;
+        *c_reached = f->end.c_source;
+        fade_record(s, f);
+        rs_set_case(s, &f->end);
+        return 1;
+    }
+    if (nfolds > 0) {
+        snprintf(s->diag, sizeof s->diag,
+                 "no fully developed solution: without the gas source the branch with T > 0 folds at cSource = "
+                 "%.2g (pseudo-arclength continuation of the source fade-out at the target's parameters, %d "
+                 "turning point%s): shear production and the wall do not sustain T > 0 on their own, on the "
+                 "branch followed from the anchor case",
+                 f->c0 * pow(10.0, -FADE_DECADES * lam_fold), nfolds, nfolds > 1 ? "s" : "");
+        s->diag_kind = DIAG_NO_T;
+    } else {
+        snprintf(f->why, sizeof f->why, "stalled at cSource = %.2g, and the pseudo-arclength continuation in the "
+                 "source constant found no turning point (up to cSource = %.2g)", f->c0 * pow(10.0, -f->m),
+                 f->c0 * pow(10.0, -FADE_DECADES * lam_max));
+    }
+    return 0;
+}
+
 static int fade_source(riser_solver *s, const riser_case *goal, const riser_case *target, riser_result *res,
                        double t_end, int *damp, int *ptc, double *c_reached)
 {
-    const double c0 = goal->c_source;
     const size_t bytes = (size_t)s->nt * sizeof(double);
     double *xs = s->work.fade_xs, *xp = s->work.fade_xp, *xl = s->work.fade_xl;
-    enum { NH = 64 };
-    double hm[NH], hT[NH];
-    int nh = 0, rc = KTC_ENOCONV, tried_off_at = -1;
-    riser_case c = *goal, end = *goal;
+    fade_state f = {.goal = goal, .target = target, .c = *goal, .end = *goal, .c0 = goal->c_source, .m = 0.0,
+                    .dm = 1.0, .m_prev = -1.0, .tried_off_at = -1};
+    int rc = KTC_ENOCONV;
     /* the fade's points to the path tolerance, the switch-off to the target's */
-    const rs_controls ctl_target = rs_controls_of(target, t_end);
-    rs_controls ctl_path = ctl_target;
-    ctl_path.tol = rs_path_tol(target);
-    end.c_source = c0 * pow(10.0, -FADE_DECADES);
-    double m = 0.0, dm = 1.0, m_prev = -1.0;
-    char why[300] = "";
-    if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib)) {
+    f.ctl_target = rs_controls_of(target, t_end);
+    f.ctl_path = f.ctl_target;
+    f.ctl_path.tol = rs_path_tol(target);
+    f.end.c_source = f.c0 * pow(10.0, -FADE_DECADES);
+    if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
         return KTC_ENOCONV;
-    }
     memcpy(xl, s->x, bytes); /* the last converged state of the fade, at cSource = c_last */
-    double c_last = c0;
-    hm[0] = 0.0;
-    hT[0] = min_T(s);
-    nh = 1;
+    f.c_last = f.c0;
+    fade_record(s, &f);
     memcpy(xp, s->x, bytes);
-    *c_reached = c0;
+    *c_reached = f.c0;
     while (rs_now_s() < t_end) {
-        /* T saturated over the last decade (or the fade at its end): the target */
-        int sat = 0;
-        for (int j = nh - 2; j >= 0; --j)
-            if (hm[nh - 1] - hm[j] >= 1.0 - 1e-9) {
-                sat = hT[j] / hT[nh - 1] < 1.25;
-                break;
-            }
-        if ((sat || m >= FADE_DECADES) && tried_off_at != nh - 1) {
-            tried_off_at = nh - 1;
-            memcpy(xs, s->x, bytes);
-            /* the state at this cSource to the target's tolerance first: the
-             * switch-off then moves the residual by the source's share alone
-             * (measured: a Newton solve from the path tolerance to the
-             * target's can stall in this regime) */
-            riser_case tight = c;
-            tight.c_source = c0 * pow(10.0, -m);
-            rs_set_case(s, &tight);
-            const int st_tight = rs_newton(s, &ctl_target, res, damp, ptc);
-            if (!st_tight) {
-                memcpy(xl, s->x, bytes);
-                c_last = tight.c_source;
-            } else {
-                memcpy(s->x, xs, bytes);
-            }
-            rs_set_case(s, target);
-            if (!rs_newton(s, &ctl_target, res, damp, ptc)) {
-                rc = KTC_OK;
-                break;
-            }
-            snprintf(why, sizeof why, "the source switched off from cSource = %.2g: %.200s", c0 * pow(10.0, -m),
-                     s->fail);
-            memcpy(s->x, xs, bytes);
-            if (m >= FADE_DECADES)
-                break;
-        }
-        const double next = m + dm > FADE_DECADES ? FADE_DECADES : m + dm;
-        c.c_source = c0 * pow(10.0, -next);
-        rs_set_case(s, &c);
+        const int off = fade_switch_off(s, &f, res, damp, ptc);
+        if (off > 0)
+            rc = KTC_OK;
+        if (off)
+            break;
+        const double next = f.m + f.dm > FADE_DECADES ? FADE_DECADES : f.m + f.dm;
+        f.c.c_source = f.c0 * pow(10.0, -next);
+        rs_set_case(s, &f.c);
         memcpy(xs, s->x, bytes);
-        if (!rs_newton(s, &ctl_path, res, damp, ptc)) {
+        if (!rs_newton(s, &f.ctl_path, res, damp, ptc)) {
             memcpy(xp, xs, bytes);
             memcpy(xl, s->x, bytes);
-            c_last = c.c_source;
-            m_prev = m;
-            m = next;
-            *c_reached = c.c_source;
-            if (nh < NH) {
-                hm[nh] = m;
-                hT[nh] = min_T(s);
-                ++nh;
-            }
-            dm = fmin(2.0 * dm, 3.0);
+            f.c_last = f.c.c_source;
+            f.m_prev = f.m;
+            f.m = next;
+            *c_reached = f.c.c_source;
+            fade_record(s, &f);
+            f.dm = fmin(2.0 * f.dm, 3.0);
             continue;
         }
         memcpy(s->x, xs, bytes);
-        snprintf(why, sizeof why, "stalled at cSource = %.2g: %.200s", c0 * pow(10.0, -m), s->fail);
-        dm *= 0.25;
-        if (dm >= 0.02)
+        snprintf(f.why, sizeof f.why, "stalled at cSource = %.2g: %.200s", f.c0 * pow(10.0, -f.m), s->fail);
+        f.dm *= 0.25;
+        if (f.dm >= 0.02)
             continue;
-        /* stalled: pseudo-arclength continuation in m from the last two states */
-        if (m_prev < 0.0)
+        if (f.m_prev < 0.0 || !fade_arclength(s, &f, res, t_end, damp, ptc, c_reached))
             break;
-        riser_case a = *goal;
-        double lam_fold, lam_max;
-        int nfolds;
-        c.c_source = c0 * pow(10.0, -m);
-        rs_set_case(s, &c);
-        s->arc.geo_src = 1;
-        const int st = rs_path_arclength(s, &a, &end, &ctl_path, xp, m_prev / FADE_DECADES, s->x, m / FADE_DECADES,
-                                         t_end, res, damp, ptc, &lam_fold, &nfolds, &lam_max);
-        s->arc.geo_src = 0;
-        if (!st) {
-            /* the end of the fade (cSource = c0 1e-10) solved: the target next */
-            m = FADE_DECADES;
-            *c_reached = end.c_source;
-            if (nh < NH) {
-                hm[nh] = m;
-                hT[nh] = min_T(s);
-                ++nh;
-            }
-            rs_set_case(s, &end);
-            continue;
-        }
-        if (nfolds > 0) {
-            snprintf(s->diag, sizeof s->diag,
-                     "no fully developed solution: without the gas source the branch with T > 0 folds at cSource = "
-                     "%.2g (pseudo-arclength continuation of the source fade-out at the target's parameters, %d "
-                     "turning point%s): shear production and the wall do not sustain T > 0 on their own, on the "
-                     "branch followed from the anchor case",
-                     c0 * pow(10.0, -FADE_DECADES * lam_fold), nfolds, nfolds > 1 ? "s" : "");
-            s->diag_kind = DIAG_NO_T;
-        } else {
-            snprintf(why, sizeof why, "stalled at cSource = %.2g, and the pseudo-arclength continuation in the "
-                     "source constant found no turning point (up to cSource = %.2g)", c0 * pow(10.0, -m),
-                     c0 * pow(10.0, -FADE_DECADES * lam_max));
-        }
-        break;
     }
-    if (rc && !s->diag_kind && c_last <= 1e-6 * c0) {
-        /* does the source still hold T up somewhere, a millionth of its
-         * strength or less? its share of the energy terms of each cell at the
-         * last converged state: above 1 %, T there lives on the source alone
-         * (it vanishes with it) */
-        riser_case cl = *goal;
-        cl.c_source = c_last;
-        rs_set_case(s, &cl);
-        memcpy(s->x, xl, bytes);
-        if (!rs_evaluate(s, s->x, s->F, s->absF, s->contrib)) {
-            int im = 0;
-            double sh = 0.0;
-            for (int i = 0; i < s->N; ++i) {
-                const double v = s->vol[i] * s->S[i] / (s->absF[NV * i + 2] + 1e-300);
-                if (v > sh) {
-                    sh = v;
-                    im = i;
-                }
-            }
-            if (sh > 0.01) {
-                snprintf(s->diag, sizeof s->diag,
-                         "no fully developed solution: without the gas source the granular temperature vanishes "
-                         "near r/R = %.2f (the source faded out at the target's parameters to cSource = %.2g, %.0f "
-                         "decades down, still supplies %.0f %% of the energy terms there, where T = %.3g m2/s2 "
-                         "against %.3g at the wall): shear production and the wall do not sustain T > 0 there on "
-                         "the branch followed from the anchor case",
-                         s->rc[im] / s->c.R, c_last, log10(c0 / c_last), 100.0 * sh, s->T[im], s->T[s->N - 1]);
-                s->diag_kind = DIAG_NO_T;
-            }
-        }
-    }
-    if (rc && !s->diag_kind && nh >= 2) {
-        /* does T vanish with the source? min T against cSource over the last
-         * three decades or more of the fade: T ~ cSource^a with a > 0.35
-         * (where T is held up by shear production and the wall, a falls to
-         * zero well before: measured below 0.1 over the last decade) */
-        int j = -1;
-        for (int k = nh - 2; k >= 0; --k)
-            if (hm[nh - 1] - hm[k] >= 3.0 - 1e-9) {
-                j = k; /* the last state at least three decades up */
-                break;
-            }
-        const double span = j >= 0 ? hm[nh - 1] - hm[j] : 0.0;
-        const double a = span >= 3.0 - 1e-9 ? log10(hT[j] / hT[nh - 1]) / span : 0.0;
-        if (a > 0.35) {
-            snprintf(s->diag, sizeof s->diag,
-                     "no fully developed solution: without the gas source the granular temperature vanishes "
-                     "(the source faded out at the target's parameters to cSource = %.2g: min T falls as "
-                     "cSource^%.2f, from %.3g to %.3g m2/s2 as the source constant falls from %.3g to %.3g; shear "
-                     "production and the wall do not sustain T > 0 on their own, on the branch followed from the "
-                     "anchor case)",
-                     *c_reached, a, hT[j], hT[nh - 1], c0 * pow(10.0, -hm[j]), *c_reached);
-            s->diag_kind = DIAG_NO_T;
-        }
-    }
-    if (rc && !s->diag_kind) {
-        /* has the last converged state of the fade packed somewhere (the
-         * model's edge)? */
-        riser_case cl = *goal;
-        cl.c_source = c_last;
-        rs_set_case(s, &cl);
-        memcpy(s->x, xl, bytes);
-        packing pk;
-        if (packed_state(s, &pk)) {
-            snprintf(s->diag, sizeof s->diag,
-                     "packed: as the gas source fades out at the target's parameters the solids pack at r/R = "
-                     "%.4g (eps = %.5g of eps_max at cSource = %.2g; T there %.2g m2/s2, at most %.3g): a packed "
-                     "layer needs frictional stresses, which the model does not have",
-                     pk.r_over_R, pk.eps_ratio, c_last, pk.T, pk.T_max);
-            s->diag_kind = DIAG_PACKING;
-            s->diag_r_over_R = pk.r_over_R;
-        }
-    }
+    if (rc && !s->diag_kind && f.c_last <= 1e-6 * f.c0)
+        diagnose_fade_share(s, goal, f.c0, f.c_last, xl);
+    if (rc && !s->diag_kind && f.nh >= 2)
+        diagnose_fade_power(s, f.hm, f.hT, f.nh, f.c0, *c_reached);
+    if (rc && !s->diag_kind)
+        diagnose_fade_packing(s, goal, f.c_last, xl);
     if (rc)
         snprintf(s->fail, sizeof s->fail, "the source fade-out at the target reached cSource = %.2g (%s)", *c_reached,
-                 why[0] ? why : "time limit");
+                 f.why[0] ? f.why : "time limit");
     return rc;
 }
 
@@ -472,40 +523,110 @@ static void describe_path_point(const riser_case *anchor, const riser_case *targ
             snprintf(out + strlen(out), len - strlen(out), ", %s = %.4g", cont_names[k], vc[k]);
 }
 
-int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res, double t_end,
-                 double t_diag, int *damp, int *ptc, char *what, size_t whatlen, double *lam_reached)
+/* The diagnosis of a stalled continuation, by the pseudo-arclength
+ * continuation along the path from the last two states (xp at lam_prev, xs
+ * at *lam, last the case of the latter), around folds: if the branch turns
+ * back, the path folds; else has the last state packed? Sets *lam (and
+ * *lam_reached) to 1 when the arclength reaches the goal (what gains
+ * "+arclength"), else s->diag with its kind when it finds the cause. */
+static void diagnose_path(riser_solver *s, const riser_case *anchor, const riser_case *goal, const riser_case *target,
+                          const riser_case *last, int fade, double lam_prev, double *lam, double t_diag,
+                          riser_result *res, int *damp, int *ptc, char *what, size_t whatlen, double *lam_reached)
 {
-    riser_case anchor;
-    /* first, where the target has a transported k with its particle term, the
-     * target without that term (one parameter to continue in) */
+    const size_t bytes = (size_t)s->nt * sizeof(double);
+    double *xs = s->work.cont_xs, *xp = s->work.cont_xp;
+    memcpy(s->x, xs, bytes);
+    rs_set_case(s, last);
+    /* the last converged state: has it packed? */
+    packing pk;
+    const int packed = packed_state(s, &pk);
+    double lam_fold, lam_max;
+    int nfolds;
+    rs_controls ctl_goal = rs_controls_of(target, t_diag);
+    ctl_goal.tol = fade ? rs_path_tol(target) : target->tol;
+    const int st = rs_path_arclength(s, anchor, goal, &ctl_goal, xp, lam_prev, xs, *lam, t_diag, res, damp, ptc,
+                           &lam_fold, &nfolds, &lam_max);
+    if (!st) {
+        snprintf(what + strlen(what), whatlen - strlen(what), "+arclength");
+        *lam = 1.0;
+        *lam_reached = 1.0;
+    } else if (nfolds > 0 && !goal->gas_source && (1.0 - lam_fold) * anchor->c_source < 0.01 * anchor->c_source) {
+        /* the source faded along the path: the fold is where its constant has almost vanished */
+        snprintf(s->diag, sizeof s->diag,
+                 "no fully developed solution: without the gas source the branch with T > 0 folds at "
+                 "cSource = %.2g (pseudo-arclength continuation along the path from the anchor case, %d "
+                 "turning point%s): shear production does not sustain T > 0 on its own",
+                 (1.0 - lam_fold) * anchor->c_source, nfolds, nfolds > 1 ? "s" : "");
+        s->diag_kind = DIAG_NO_T;
+    } else if (nfolds > 0) {
+        char at[300];
+        describe_path_point(anchor, goal, lam_fold, at, sizeof at);
+        snprintf(s->diag, sizeof s->diag,
+                 "choked: the solution branch on the path from the anchor case folds at %.3g of the way "
+                 "(%s%s); the target lies on the far side of the fold (pseudo-arclength continuation "
+                 "followed the branch around %d turning point%s, up to %.3g of the way)",
+                 lam_fold, at, fade ? ", the gas source on" : "", nfolds, nfolds > 1 ? "s" : "", lam_max);
+        s->diag_kind = DIAG_FOLD;
+    } else if (packed) {
+        char at[300];
+        describe_path_point(anchor, goal, *lam, at, sizeof at);
+        snprintf(s->diag, sizeof s->diag,
+                 "packed: on the path from the anchor case the solids pack at r/R = %.4g (eps = %.5g of "
+                 "eps_max at %.3g of the way, %.150s; T there %.2g m2/s2, at most %.3g): a packed layer needs "
+                 "frictional stresses, which the model does not have (no fold on the path)",
+                 pk.r_over_R, pk.eps_ratio, *lam, at, pk.T, pk.T_max);
+        s->diag_kind = DIAG_PACKING;
+        s->diag_r_over_R = pk.r_over_R;
+    }
+}
+
+/* The anchor of the continuation toward target, solved by the homotopy:
+ * first, where the target has a transported k with its particle term, the
+ * target without that term (one parameter to continue in), then anchor 0,
+ * then 1 (anchor_case). what (whatlen bytes) names the parameters that
+ * differ. Returns the homotopy's status, or KTC_ENOCONV with what empty when
+ * there is nothing to continue in. */
+static int solve_anchor(riser_solver *s, const riser_case *target, riser_case *anchor, riser_result *res,
+                        double t_end, int *damp, int *ptc, char *what, size_t whatlen)
+{
     const int sink_first = (target->eddy_model == EDDY_KL || target->eddy_model == EDDY_KEPS) && target->kl_sink &&
                            target->sink_scale > 0.0;
-    anchor_case(target, sink_first ? 2 : 0, &anchor);
+    anchor_case(target, sink_first ? 2 : 0, anchor);
     what[0] = 0;
     double da[NCONT], dt[NCONT];
-    cont_values(&anchor, da);
+    cont_values(anchor, da);
     cont_values(target, dt);
     for (int k = 0; k < NCONT; ++k)
         if (da[k] != dt[k])
             snprintf(what + strlen(what), whatlen - strlen(what), "%s%s", what[0] ? "," : "", cont_names[k]);
-    *lam_reached = -1.0;
     if (!what[0])
         return KTC_ENOCONV; /* nothing to continue in */
     int st = KTC_ENOCONV;
     for (int which = sink_first ? -1 : 0; which < 2 && st && rs_now_s() < t_end; ++which) {
         if (which >= 0 && (which == 1 || sink_first)) {
-            anchor_case(target, which, &anchor);
-            cont_values(&anchor, da);
+            anchor_case(target, which, anchor);
+            cont_values(anchor, da);
             what[0] = 0;
             for (int k = 0; k < NCONT; ++k)
                 if (da[k] != dt[k])
                     snprintf(what + strlen(what), whatlen - strlen(what), "%s%s", what[0] ? "," : "", cont_names[k]);
         }
-        rs_set_case(s, &anchor);
+        rs_set_case(s, anchor);
         rs_reset_if_needed(s);
         double th;
         st = rs_homotopy(s, res, t_end, damp, ptc, &th);
     }
+    return st;
+}
+
+int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res, double t_end,
+                 double t_diag, int *damp, int *ptc, char *what, size_t whatlen, double *lam_reached)
+{
+    riser_case anchor;
+    *lam_reached = -1.0;
+    int st = solve_anchor(s, target, &anchor, res, t_end, damp, ptc, what, whatlen);
+    if (!what[0])
+        return st;
     if (st) {
         rs_set_case(s, target);
         return st;
@@ -562,54 +683,9 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
                 break;
         }
     }
-    if (lam < 1.0 && lam_prev >= 0.0 && rs_now_s() < t_diag) {
-        /* stalled: the diagnosis, by the pseudo-arclength continuation along
-         * the path from the last two states, around folds; if the branch turns
-         * back, the path folds. */
-        memcpy(s->x, xs, bytes);
-        rs_set_case(s, &last);
-        /* the last converged state: has it packed? */
-        packing pk;
-        const int packed = packed_state(s, &pk);
-        double lam_fold, lam_max;
-        int nfolds;
-        rs_controls ctl_goal = rs_controls_of(target, t_diag);
-        ctl_goal.tol = fade ? rs_path_tol(target) : target->tol;
-        st = rs_path_arclength(s, &anchor, &goal, &ctl_goal, xp, lam_prev, xs, lam, t_diag, res, damp, ptc,
-                               &lam_fold, &nfolds, &lam_max);
-        if (!st) {
-            snprintf(what + strlen(what), whatlen - strlen(what), "+arclength");
-            lam = 1.0;
-            *lam_reached = 1.0;
-        } else if (nfolds > 0 && !goal.gas_source && (1.0 - lam_fold) * anchor.c_source < 0.01 * anchor.c_source) {
-            /* the source faded along the path: the fold is where its constant has almost vanished */
-            snprintf(s->diag, sizeof s->diag,
-                     "no fully developed solution: without the gas source the branch with T > 0 folds at "
-                     "cSource = %.2g (pseudo-arclength continuation along the path from the anchor case, %d "
-                     "turning point%s): shear production does not sustain T > 0 on its own",
-                     (1.0 - lam_fold) * anchor.c_source, nfolds, nfolds > 1 ? "s" : "");
-            s->diag_kind = DIAG_NO_T;
-        } else if (nfolds > 0) {
-            char at[300];
-            describe_path_point(&anchor, &goal, lam_fold, at, sizeof at);
-            snprintf(s->diag, sizeof s->diag,
-                     "choked: the solution branch on the path from the anchor case folds at %.3g of the way "
-                     "(%s%s); the target lies on the far side of the fold (pseudo-arclength continuation "
-                     "followed the branch around %d turning point%s, up to %.3g of the way)",
-                     lam_fold, at, fade ? ", the gas source on" : "", nfolds, nfolds > 1 ? "s" : "", lam_max);
-            s->diag_kind = DIAG_FOLD;
-        } else if (packed) {
-            char at[300];
-            describe_path_point(&anchor, &goal, lam, at, sizeof at);
-            snprintf(s->diag, sizeof s->diag,
-                     "packed: on the path from the anchor case the solids pack at r/R = %.4g (eps = %.5g of "
-                     "eps_max at %.3g of the way, %.150s; T there %.2g m2/s2, at most %.3g): a packed layer needs "
-                     "frictional stresses, which the model does not have (no fold on the path)",
-                     pk.r_over_R, pk.eps_ratio, lam, at, pk.T, pk.T_max);
-            s->diag_kind = DIAG_PACKING;
-            s->diag_r_over_R = pk.r_over_R;
-        }
-    }
+    if (lam < 1.0 && lam_prev >= 0.0 && rs_now_s() < t_diag)
+        diagnose_path(s, &anchor, &goal, target, &last, fade, lam_prev, &lam, t_diag, res, damp, ptc, what, whatlen,
+                      lam_reached);
     if (lam >= 1.0 && fade) {
         /* the goal is solved: fade the source out at the target's parameters */
         double c_reached;
