@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "ktc/radial.h"
+#include "ktc/reduced.h"
 
 _Static_assert(RISER_MAX_KEY == DICT_MAX_KEY, "riser_case.sweep_key holds a dictionary key");
 
@@ -322,22 +323,18 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
     c->cond_scale = 1.0;
     c->sink_scale = 1.0;
     c->jr_limit = !c->jr_limit; /* the key says "gas in stresses on" */
-    switch (c->reduced) {
-    case 1: /* jenkinsRichman: the gas leaves the stresses, 1/t12_x = 0 in (A3), (A7) */
+    /* the switches of the named reduced model: closures-c's table (ktc/reduced.h),
+     * whose order is the order of model.reduced's words */
+    const ktc_reduced_model *red = ktc_reduced_get(c->reduced);
+    const unsigned drops = red ? red->drops : 0u;
+    if (drops & KTC_REDUCED_DROP_GAS_IN_STRESSES)
         c->jr_limit = 1;
-        break;
-    case 2: /* kineticStresses: no collisional viscosity and conductivity (A2), (A6) */
+    if (drops & KTC_REDUCED_DROP_COLLISIONAL_STRESSES)
         c->collisional_stresses = 0;
-        break;
-    case 3: /* algebraicT: no conduction, the local energy balance sets T */
+    if (drops & KTC_REDUCED_DROP_CONDUCTION)
         c->conduction = 0;
-        break;
-    case 4: /* noGasSource */
+    if (drops & KTC_REDUCED_DROP_GAS_SOURCE)
         c->gas_source = 0;
-        break;
-    default:
-        break;
-    }
     if (strcmp(c->sweep_key, "none")) {
         int ok = 0;
         for (size_t j = 0; j < NSPEC; ++j)

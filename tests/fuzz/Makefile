@@ -39,10 +39,13 @@ $(OUT)/fuzz_closures: fuzz_closures.c $(TOP)/tests/c/ktc_calls.h $(KTC_SRCS) $(K
 	$(CC) $(CFLAGS) $(SANF) $(GSL_CFLAGS) -I$(TOP)/closures-c/include -I$(TOP)/closures-c/src \
 	  -I$(TOP)/tests/c fuzz_closures.c $(KTC_SRCS) $(DRIVER) -o $@ $(GSL_LIBS) -lm
 
-$(OUT)/fuzz_dict: fuzz_dict.c $(DICT_SRCS) $(DICT_HDRS) $(DRIVER) Makefile
+# the case reader needs closures-c's reduced-model table and the allocation
+# layer (which wraps GSL's allocators)
+DICT_DEPS := $(TOP)/closures-c/src/reduced.c $(TOP)/standalone/src/alloc.c
+$(OUT)/fuzz_dict: fuzz_dict.c $(DICT_SRCS) $(DICT_HDRS) $(DICT_DEPS) $(DRIVER) Makefile
 	@mkdir -p $(OUT)
-	$(CC) $(CFLAGS) $(SANF) -I$(TOP)/closures-c/include -I$(TOP)/standalone/src \
-	  fuzz_dict.c $(DICT_SRCS) $(DRIVER) -o $@ -lm
+	$(CC) $(CFLAGS) $(SANF) $(GSL_CFLAGS) -I$(TOP)/closures-c/include -I$(TOP)/standalone/src \
+	  fuzz_dict.c $(DICT_SRCS) $(DICT_DEPS) $(DRIVER) -o $@ $(GSL_LIBS) -lm
 
 $(OUT)/fuzz_riser: fuzz_riser.c $(RISER_SRCS) $(RISER_HDRS) $(KTC_SRCS) $(KTC_HDRS) $(DRIVER) Makefile
 	@mkdir -p $(OUT)

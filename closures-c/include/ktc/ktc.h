@@ -6,7 +6,8 @@
  * transport.h (viscosities, conductivities), energy.h (granular energy sources
  * and sinks), drag.h (beta), turbulence.h (psi, mixing length, wall function),
  * wall.h (Johnson-Jackson), regime.h (time scales, Stokes and Reynolds
- * numbers, stress ratios, energy shares). All quantities SI. No global state.
+ * numbers, stress ratios, energy shares), reduced.h (the named reduced
+ * models). All quantities SI. No global state.
  */
 #ifndef KTC_KTC_H
 #define KTC_KTC_H
@@ -21,6 +22,7 @@
 #include "ktc/turbulence.h"
 #include "ktc/wall.h"
 #include "ktc/regime.h"
+#include "ktc/reduced.h"
 
 #define KTC_VERSION_MAJOR 0
 #define KTC_VERSION_MINOR 1
