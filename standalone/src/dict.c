@@ -1,6 +1,8 @@
 /* OpenFOAM-syntax dictionary reader: see dict.h. */
 #include "dict.h"
 
+#include "alloc.h"
+
 #include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -246,11 +248,11 @@ int dict_read_file(dict *d, const char *path, char *err, size_t errlen)
         snprintf(err, errlen, "%s: cannot open", path);
         return -1;
     }
-    char *buf = malloc(DICT_MAX_FILE + 1);
+    char *buf = rs_malloc(DICT_MAX_FILE + 1);
     if (!buf) {
         fclose(f);
         snprintf(err, errlen, "%s: out of memory", path);
-        return -1;
+        return DICT_ENOMEM;
     }
     size_t n = fread(buf, 1, DICT_MAX_FILE + 1, f);
     fclose(f);

@@ -29,7 +29,11 @@ typedef struct dict {
     dict_entry e[DICT_MAX_ENTRIES];
 } dict;
 
-/* Parse a file into d. Returns 0, or -1 with a one-line message in err. */
+/* dict_read_file's status when its buffer cannot be allocated */
+#define DICT_ENOMEM (-2)
+
+/* Parse a file into d. Returns 0, or -1 with a one-line message in err
+ * (DICT_ENOMEM, with the message, if out of memory). */
 int dict_read_file(dict *d, const char *path, char *err, size_t errlen);
 
 /* Parse text (for tests and fuzzing). */
