@@ -449,3 +449,74 @@ const char *case_word(const riser_case *c, const char *key, char *buf, size_t n)
     }
     return buf;
 }
+
+/* (Below: for the library API's one-key updates, ktcriser.c.) */
+
+/* The message of case_from_dict for an unknown key given on the command
+ * line: with the nearest schema key when it is within 3 edits. */
+static void unknown_key_message(const char *key, char *err, size_t errlen)
+{
+    size_t best = 99, bi = 0;
+    for (size_t j = 0; j < NSPEC; ++j) {
+        size_t l = lev(key, SPEC[j].key);
+        if (l < best) {
+            best = l;
+            bi = j;
+        }
+    }
+    if (best <= 3)
+        snprintf(err, errlen, "command line: unknown key '%s' (did you mean '%s'?)", key, SPEC[bi].key);
+    else
+        snprintf(err, errlen, "command line: unknown key '%s' (riser1d --keys lists the valid keys)", key);
+}
+
+int case_check_entry(const char *key, const char *value, char *err, size_t errlen)
+{
+    for (size_t j = 0; j < NSPEC; ++j) {
+        if (strcmp(SPEC[j].key, key))
+            continue;
+        riser_case scratch; /* set_value writes the field; only its verdict is wanted */
+        memset(&scratch, 0, sizeof scratch);
+        if (set_value(&scratch, &SPEC[j], value, "command line", err, errlen))
+            return -1;
+        if (!strcmp(key, "sweep.key") && strcmp(value, "none")) {
+            for (size_t k = 0; k < NSPEC; ++k)
+                if (!strcmp(SPEC[k].key, value) && SPEC[k].type == K_NUM)
+                    return 0;
+            snprintf(err, errlen, "case: sweep.key '%s' is not a numeric case key", value);
+            return -1;
+        }
+        return 0;
+    }
+    unknown_key_message(key, err, errlen);
+    return -1;
+}
+
+int case_check_number(const char *key, double v, char *err, size_t errlen)
+{
+    for (size_t j = 0; j < NSPEC; ++j) {
+        const key_spec *s = &SPEC[j];
+        if (strcmp(s->key, key))
+            continue;
+        if (s->type != K_NUM && s->type != K_INT)
+            return 1;
+        char text[64], rng[96];
+        /* the value's text only for a message, as set_value shows it */
+        if (!isfinite(v) || v < s->lo || v > s->hi || (s->lo_open && v == s->lo) || (s->hi_open && v == s->hi)) {
+            snprintf(text, sizeof text, "%.17g", v);
+            range_text(rng, sizeof rng, s);
+            snprintf(err, errlen, "command line: key '%s' = %s outside the allowed range %s (%s)", s->key, text, rng,
+                     s->help);
+            return -1;
+        }
+        if (s->type == K_INT && v != floor(v)) {
+            snprintf(text, sizeof text, "%.17g", v);
+            range_text(rng, sizeof rng, s);
+            snprintf(err, errlen, "command line: key '%s' = %s must be an integer in %s", s->key, text, rng);
+            return -1;
+        }
+        return 0;
+    }
+    unknown_key_message(key, err, errlen);
+    return -1;
+}

@@ -40,4 +40,18 @@ const char *case_key_preset_note(size_t i);
 /* Write the schema (every key, default and range) as a table to stdout. */
 void case_print_schema(void);
 
+/* One entry on its own, without the rest of a case: key a schema key (else
+ * the unknown-key message, with a did-you-mean) and value valid for its type
+ * and range (sweep.key: a numeric key or none). The messages are
+ * case_from_dict's for a command-line entry ("command line: key ..."). The
+ * cross-key rules (a whole case's) are not applied. 0 or -1. */
+int case_check_entry(const char *key, const char *value, char *err, size_t errlen);
+
+/* The number v for key, without a text round trip: 0 if key is a "number"
+ * or "int" key and v is in its range (and integral for an int), -1 with
+ * case_from_dict's command-line message (the value shown as "%.17g") if
+ * not or if key is unknown, 1 if key is a schema key of another type (the
+ * caller uses the text path). */
+int case_check_number(const char *key, double v, char *err, size_t errlen);
+
 #endif

@@ -5,7 +5,11 @@
  * (model.reduced, gasInStresses). No global mutable state except GSL's error
  * handler, switched off once (pthread_once). */
 #include "alloc.h"
-#include "ktcriser_internal.h"
+#include "case.h"
+#include "ktc/ktc.h"
+#include "ktc/reduced.h"
+#include "ktc/riser1d.h"
+#include "riser.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -81,9 +85,10 @@ static void strip_location(char *m)
     }
 }
 
+/* an empty dictionary (the entries of a case: 400 kB, on the heap) */
 static dict *dict_new(void)
 {
-    dict *d = malloc(sizeof *d);
+    dict *d = rs_malloc(sizeof *d);
     if (d) {
         d->n = 0;
         snprintf(d->file, sizeof d->file, "case");
@@ -166,7 +171,7 @@ int ktc_riser_case_new(ktc_riser_case **out)
 {
     ktc_riser_init();
     *out = NULL;
-    ktc_riser_case *kc = calloc(1, sizeof *kc);
+    ktc_riser_case *kc = rs_calloc(1, sizeof *kc);
     if (!kc)
         return KTC_RISER_ENOMEM;
     kc->d = dict_new();
@@ -193,12 +198,15 @@ int ktc_riser_case_read(ktc_riser_case **out, const char *path, const char *cons
     else
         snprintf(file, sizeof file, "%s", path);
     ktc_riser_case *kc;
-    if (ktc_riser_case_new(&kc))
+    if (ktc_riser_case_new(&kc)) {
+        put(err, errlen, "out of memory");
         return KTC_RISER_ENOMEM;
-    if (dict_read_file(kc->d, file, e, sizeof e)) {
+    }
+    const int rd = dict_read_file(kc->d, file, e, sizeof e);
+    if (rd) {
         put(err, errlen, e);
         ktc_riser_case_free(kc);
-        return KTC_RISER_EIO;
+        return rd == DICT_ENOMEM ? KTC_RISER_ENOMEM : KTC_RISER_EIO;
     }
     for (int i = 0; i < n; ++i)
         if (dict_override(kc->d, overrides[i], e, sizeof e)) {
@@ -225,11 +233,11 @@ int ktc_riser_case_read(ktc_riser_case **out, const char *path, const char *cons
 int ktc_riser_case_copy(ktc_riser_case **out, const ktc_riser_case *c)
 {
     *out = NULL;
-    ktc_riser_case *kc = calloc(1, sizeof *kc);
+    ktc_riser_case *kc = rs_malloc(sizeof *kc);
     if (!kc)
         return KTC_RISER_ENOMEM;
     *kc = *c;
-    kc->d = malloc(sizeof *kc->d);
+    kc->d = rs_malloc(sizeof *kc->d);
     if (!kc->d) {
         free(kc);
         return KTC_RISER_ENOMEM;
@@ -247,52 +255,37 @@ void ktc_riser_case_free(ktc_riser_case *c)
     free(c);
 }
 
-int ktc_riser_case_set(ktc_riser_case *kc, const char *key, const char *value)
+/* 1 (with kc->msg set) if key cannot name a case key at all, or the value
+ * is missing (value_given 0) */
+static int bad_key(ktc_riser_case *kc, const char *key, int value_given)
 {
-    kc->msg[0] = 0;
-    if (!key || !value || !key[0] || strchr(key, '=') || strlen(key) >= DICT_MAX_KEY) {
-        snprintf(kc->msg, sizeof kc->msg, "'%.200s' is not a case key", key ? key : "(null)");
-        return KTC_RISER_EINVAL;
-    }
-    char kv[DICT_MAX_KEY + DICT_MAX_VALUE + 2];
-    if (strlen(value) >= DICT_MAX_VALUE || !value[0]) {
-        snprintf(kc->msg, sizeof kc->msg, "key '%s': %s value", key, value[0] ? "too long a" : "empty");
-        return KTC_RISER_EINVAL;
-    }
+    if (value_given && key && key[0] && !strchr(key, '=') && strlen(key) < DICT_MAX_KEY)
+        return 0;
+    snprintf(kc->msg, sizeof kc->msg, "'%.200s' is not a case key", key ? key : "(null)");
+    return 1;
+}
+
+/* a case reader's message (err) as kc's message, without the location */
+static int rejected(ktc_riser_case *kc, char *err)
+{
+    strip_location(err);
+    snprintf(kc->msg, sizeof kc->msg, "%s", err);
+    return KTC_RISER_EINVAL;
+}
+
+/* A checked value (text) into the case: the entry replaced or added, then,
+ * once the case is complete, the whole case rebuilt (the cross-key rules).
+ * On failure the case is as before. */
+static int store(ktc_riser_case *kc, const char *key, const char *value)
+{
+    char kv[DICT_MAX_KEY + DICT_MAX_VALUE + 2], err[1024];
     snprintf(kv, sizeof kv, "%s=%s", key, value);
-    /* 1. the key on its own, with stand-ins for the required keys, so that
-     *    the message is about this key even while the case is incomplete */
-    dict *t = dict_new();
-    if (!t)
-        return KTC_RISER_ENOMEM;
-    char err[1024];
-    int bad = dict_override(t, kv, err, sizeof err);
-    /* stand-ins: the paper's case (only to check this key's own value) */
-    static const char *const standin[][2] = {{"R", "R=0.027"}, {"operating.Vs", "operating.Vs=10"},
-                                             {"operating.Gs", "operating.Gs=300"},
-                                             {"operating.meanSolidsFraction", "operating.meanSolidsFraction=0.01"}};
-    for (size_t j = 0; j < sizeof standin / sizeof standin[0]; ++j)
-        if (!bad && strcmp(key, standin[j][0]))
-            bad = dict_override(t, standin[j][1], err, sizeof err);
-    riser_case tc;
-    if (!bad && case_from_dict(&tc, t, err, sizeof err))
-        bad = 1;
-    free(t);
-    if (bad) {
-        strip_location(err);
-        snprintf(kc->msg, sizeof kc->msg, "%s", err);
-        return KTC_RISER_EINVAL;
-    }
-    /* 2. into the case; the whole case again once it is complete */
     dict_entry *e = dict_find(kc->d, key), old;
     const int existed = e != NULL;
     if (e)
         old = *e;
-    if (dict_override(kc->d, kv, err, sizeof err)) {
-        strip_location(err);
-        snprintf(kc->msg, sizeof kc->msg, "%s", err);
-        return KTC_RISER_EINVAL;
-    }
+    if (dict_override(kc->d, kv, err, sizeof err))
+        return rejected(kc, err);
     if (has_required(kc->d) && rebuild(kc, err, sizeof err)) {
         if (existed)
             *dict_find(kc->d, key) = old;
@@ -308,11 +301,48 @@ int ktc_riser_case_set(ktc_riser_case *kc, const char *key, const char *value)
     return KTC_RISER_OK;
 }
 
+int ktc_riser_case_set(ktc_riser_case *kc, const char *key, const char *value)
+{
+    kc->msg[0] = 0;
+    if (bad_key(kc, key, value != NULL))
+        return KTC_RISER_EINVAL;
+    if (strlen(value) >= DICT_MAX_VALUE || !value[0]) {
+        snprintf(kc->msg, sizeof kc->msg, "key '%s': %s value", key, value[0] ? "too long a" : "empty");
+        return KTC_RISER_EINVAL;
+    }
+    /* the key and its value on their own first, so that the message is about
+     * this key even while the case is incomplete */
+    char err[1024];
+    if (case_check_entry(key, value, err, sizeof err))
+        return rejected(kc, err);
+    return store(kc, key, value);
+}
+
+/* ktc_riser_case_set_number; *numeric: 1 if key is a number or int key
+ * (then the case holds v exactly) */
+static int set_number_checked(ktc_riser_case *kc, const char *key, double v, int *numeric)
+{
+    kc->msg[0] = 0;
+    *numeric = 0;
+    if (bad_key(kc, key, 1))
+        return KTC_RISER_EINVAL;
+    char err[1024], text[64];
+    /* the case's entries are text (what ktc_riser_case_get and a copy show):
+     * "%.17g" reads back as v exactly */
+    snprintf(text, sizeof text, "%.17g", v);
+    const int st = case_check_number(key, v, err, sizeof err);
+    if (st == 1)
+        return ktc_riser_case_set(kc, key, text); /* a bool or word key: v's text decides ("1" is on) */
+    if (st)
+        return rejected(kc, err);
+    *numeric = 1;
+    return store(kc, key, text);
+}
+
 int ktc_riser_case_set_number(ktc_riser_case *kc, const char *key, double v)
 {
-    char buf[64];
-    snprintf(buf, sizeof buf, "%.17g", v);
-    return ktc_riser_case_set(kc, key, buf);
+    int numeric;
+    return set_number_checked(kc, key, v, &numeric);
 }
 
 int ktc_riser_case_unset(ktc_riser_case *kc, const char *key)
@@ -365,8 +395,6 @@ int ktc_riser_case_check(ktc_riser_case *kc)
 
 const char *ktc_riser_case_message(const ktc_riser_case *c) { return c->msg; }
 
-const riser_case *ktc_riser_case_internal(const ktc_riser_case *c) { return c->complete ? &c->c : NULL; }
-
 /* ----------------------------------------------------------------- solver */
 
 static int same_grid(const riser_case *a, const riser_case *b)
@@ -401,10 +429,13 @@ int ktc_riser_new(ktc_riser **out, const ktc_riser_case *c, char *err, size_t er
 {
     ktc_riser_init();
     *out = NULL;
-    ktc_riser *s = calloc(1, sizeof *s);
-    if (!s)
+    ktc_riser *s = rs_calloc(1, sizeof *s);
+    if (!s) {
+        put(err, errlen, "out of memory");
         return KTC_RISER_ENOMEM;
+    }
     if (ktc_riser_case_copy(&s->kc, c)) {
+        put(err, errlen, "out of memory");
         free(s);
         return KTC_RISER_ENOMEM;
     }
@@ -448,18 +479,11 @@ static double number_of(const ktc_riser_case *kc, const char *key)
     return end != buf && *end == 0 ? v : NAN;
 }
 
-int ktc_riser_set(ktc_riser *s, const char *key, const char *value)
+/* after key changed from old to v (NAN: not a number): the history of the
+ * secant predictor (one numeric key changed, or more) and the grid */
+static void note_change(ktc_riser *s, const char *key, double old, double v)
 {
-    s->msg[0] = 0;
-    const double old = key ? number_of(s->kc, key) : NAN;
-    int st = ktc_riser_case_set(s->kc, key, value);
-    if (st) {
-        snprintf(s->msg, sizeof s->msg, "%s", s->kc->msg);
-        return st;
-    }
-    /* the history of the secant predictor: one numeric key changed, or more */
     const int ki = key_index(key);
-    const double v = number_of(s->kc, key);
     if (s->chg_n == 0 && isfinite(old) && isfinite(v)) {
         s->chg_n = 1, s->chg_key = ki, s->chg_old = old, s->chg_new = v;
     } else if (s->chg_n == 1 && ki == s->chg_key && isfinite(v)) {
@@ -469,14 +493,96 @@ int ktc_riser_set(ktc_riser *s, const char *key, const char *value)
     }
     if (!same_grid(&s->kc->c, &s->grid))
         s->warm = 0; /* a new grid: the next solve starts cold on it */
+}
+
+int ktc_riser_set(ktc_riser *s, const char *key, const char *value)
+{
+    s->msg[0] = 0;
+    const double old = key ? number_of(s->kc, key) : NAN;
+    int st = ktc_riser_case_set(s->kc, key, value);
+    if (st) {
+        snprintf(s->msg, sizeof s->msg, "%s", s->kc->msg);
+        return st;
+    }
+    note_change(s, key, old, number_of(s->kc, key));
     return KTC_RISER_OK;
 }
 
 int ktc_riser_set_number(ktc_riser *s, const char *key, double v)
 {
-    char buf[64];
-    snprintf(buf, sizeof buf, "%.17g", v);
-    return ktc_riser_set(s, key, buf);
+    s->msg[0] = 0;
+    const double old = key ? number_of(s->kc, key) : NAN;
+    int numeric;
+    int st = set_number_checked(s->kc, key, v, &numeric);
+    if (st) {
+        snprintf(s->msg, sizeof s->msg, "%s", s->kc->msg);
+        return st;
+    }
+    /* a numeric key holds v itself; another's value is what its text reads as */
+    note_change(s, key, old, numeric ? v : number_of(s->kc, key));
+    return KTC_RISER_OK;
+}
+
+/* Along a one-key sweep, the extrapolation through the last solutions
+ * predicts the next: Lagrange's polynomial through the current one (at p0)
+ * and the have_prev before it (at p1, p2, p3): the secant, the parabola, or
+ * the cubic when there are three. As x + sum_k w_k (x - x_k): w_k = -L_k(p),
+ * L_k the Lagrange basis polynomials. (Measured on the 100-point G_s sweep
+ * of scripts/bench-standalone: 317 Newton iterations and 29 Jacobians in all
+ * with the cubic; 352 and 37 with the parabola, 423 and 39 with the
+ * secant.) */
+static void set_predictor(ktc_riser *s)
+{
+    double nodes[RISER_PRED_MAX + 1] = {s->cur_val};
+    int m = 0; /* earlier solutions used: the nodes must be distinct */
+    for (int k = 0; k < s->have_prev; ++k) {
+        int distinct = 1;
+        for (int j = 0; j <= m; ++j)
+            distinct = distinct && s->prev_val[k] != nodes[j];
+        if (!distinct)
+            break;
+        nodes[++m] = s->prev_val[k];
+    }
+    double w[RISER_PRED_MAX];
+    for (int k = 1; k <= m; ++k) {
+        double L = 1.0;
+        for (int j = 0; j <= m; ++j)
+            if (j != k)
+                L *= (s->chg_new - nodes[j]) / (nodes[k] - nodes[j]);
+        w[k - 1] = -L;
+    }
+    riser_set_predictor(s->rs, (const double *const *)s->prev_x, w, m);
+}
+
+/* the buffers of the predictor's history (the solution a solve starts from,
+ * and RISER_PRED_MAX earlier ones) for states of n values; 0, or -1 if one
+ * cannot be allocated (those allocated are kept for the next try) */
+static int history_buffers(ktc_riser *s, int n)
+{
+    const size_t bytes = (size_t)n * sizeof(double);
+    if (!s->before && !(s->before = rs_malloc(bytes)))
+        return -1;
+    for (int k = 0; k < RISER_PRED_MAX; ++k)
+        if (!s->prev_x[k] && !(s->prev_x[k] = rs_malloc(bytes)))
+            return -1;
+    return 0;
+}
+
+/* After a converged solve that continued a history of hist solutions:
+ * before (the solution the solve started from) becomes prev_x[0], the
+ * history moves one place, and the buffer that falls off is the next spare. */
+static void push_history(ktc_riser *s, int hist)
+{
+    const int kept = hist < RISER_PRED_MAX ? hist : RISER_PRED_MAX - 1;
+    double *spare = s->prev_x[kept];
+    for (int k = kept; k > 0; --k) {
+        s->prev_x[k] = s->prev_x[k - 1];
+        s->prev_val[k] = s->prev_val[k - 1];
+    }
+    s->prev_x[0] = s->before;
+    s->before = spare;
+    s->prev_key = s->chg_key, s->prev_val[0] = s->chg_old, s->cur_val = s->chg_new;
+    s->have_prev = kept + 1;
 }
 
 /* one solve; fresh: a cold start gets a new riser_solver for the current case
@@ -491,66 +597,27 @@ static int solve(ktc_riser *s, int fresh)
         if (st)
             return st;
     }
-    /* along a one-key sweep, the extrapolation through the last solutions
-     * predicts the next: Lagrange's polynomial through the current one (at p0)
-     * and the have_prev before it (at p1, p2, p3): the secant, the parabola,
-     * or the cubic when there are three. As x + sum_k w_k (x - x_k): w_k =
-     * -L_k(p), L_k the Lagrange basis polynomials. (Measured on the 100-point
-     * G_s sweep of scripts/bench-standalone: 317 Newton iterations and 29
-     * Jacobians in all with the cubic; 352 and 37 with the
-     * parabola, 423 and 39 with the secant.) */
     const int one_key = s->warm && s->chg_n == 1 && s->chg_new != s->chg_old;
     int n = 0;
     const double *x = riser_state(s->rs, &n);
+    const int keep = one_key && x;
+    if (keep && history_buffers(s, n)) {
+        snprintf(s->msg, sizeof s->msg, "out of memory: the predictor's history of %d values", n);
+        return KTC_RISER_ENOMEM; /* nothing changed: a retry solves the same */
+    }
     const int chain = one_key && s->have_prev && s->chg_key == s->prev_key && s->chg_old == s->cur_val &&
                       s->cur_val != s->prev_val[0];
-    if (chain) {
-        double nodes[RISER_PRED_MAX + 1] = {s->cur_val};
-        int m = 0; /* earlier solutions used: the nodes must be distinct */
-        for (int k = 0; k < s->have_prev; ++k) {
-            int distinct = 1;
-            for (int j = 0; j <= m; ++j)
-                distinct = distinct && s->prev_val[k] != nodes[j];
-            if (!distinct)
-                break;
-            nodes[++m] = s->prev_val[k];
-        }
-        double w[RISER_PRED_MAX];
-        for (int k = 1; k <= m; ++k) {
-            double L = 1.0;
-            for (int j = 0; j <= m; ++j)
-                if (j != k)
-                    L *= (s->chg_new - nodes[j]) / (nodes[k] - nodes[j]);
-            w[k - 1] = -L;
-        }
-        riser_set_predictor(s->rs, (const double *const *)s->prev_x, w, m);
-    }
-    const size_t bytes = (size_t)n * sizeof(double);
-    int keep = one_key && x && (s->before || (s->before = malloc(bytes)));
-    for (int k = 0; k < RISER_PRED_MAX && keep; ++k)
-        keep = s->prev_x[k] || (s->prev_x[k] = malloc(bytes));
+    if (chain)
+        set_predictor(s);
     if (keep)
-        memcpy(s->before, x, bytes);
+        memcpy(s->before, x, (size_t)n * sizeof(double));
     const int hist = chain ? s->have_prev : 0; /* the history this solve continues */
     s->have_prev = 0;
     s->pristine = 0;
     int st = riser_solve(s->rs, &s->kc->c, &s->res);
     s->have_result = 1;
-    if (!st && keep) {
-        /* before (the solution this solve started from) becomes prev_x[0],
-         * the history moves one place if it continued, and the buffer that
-         * falls off is the next spare */
-        const int kept = hist < RISER_PRED_MAX ? hist : RISER_PRED_MAX - 1;
-        double *spare = s->prev_x[kept];
-        for (int k = kept; k > 0; --k) {
-            s->prev_x[k] = s->prev_x[k - 1];
-            s->prev_val[k] = s->prev_val[k - 1];
-        }
-        s->prev_x[0] = s->before;
-        s->before = spare;
-        s->prev_key = s->chg_key, s->prev_val[0] = s->chg_old, s->cur_val = s->chg_new;
-        s->have_prev = kept + 1;
-    }
+    if (!st && keep)
+        push_history(s, hist);
     s->chg_n = 0;
     if (st) {
         s->have_profiles = 0;
@@ -681,8 +748,6 @@ const char *ktc_riser_reason(const ktc_riser *s)
 const char *ktc_riser_strategy(const ktc_riser *s) { return s->have_result ? s->res.strategy : ""; }
 int ktc_riser_ncells(const ktc_riser *s) { return s->kc->c.cells; }
 
-const riser_case *ktc_riser_internal_case(const ktc_riser *s) { return &s->kc->c; }
-const riser_result *ktc_riser_internal_result(const ktc_riser *s) { return s->have_result ? &s->res : NULL; }
 
 /* --------------------------------------------------------------- profiles */
 
@@ -864,139 +929,270 @@ int ktc_riser_profile_by_name(const ktc_riser *s, const char *name, double *out,
 
 /* ---------------------------------------------------------------- summary */
 
-typedef enum { S_RD, S_RI, S_CD, S_CI } sum_kind;
+/* Where a summary entry's value is: a field of the result (S_RD double,
+ * S_RI int) or of the case (S_CD, S_CI), the word of a case key (S_WORD), or
+ * a function (S_FN) */
+typedef enum { S_RD, S_RI, S_CD, S_CI, S_WORD, S_FN } sum_kind;
+
+enum {
+    F_PUB = 1,      /* a numeric summary value (ktc_riser_summary()) */
+    F_NULL = 2,     /* JSON null where the value is not finite (a budget, an infinite ratio) */
+    F_BOOL = 4,     /* an int written true / false */
+    F_UNSIGNED = 8, /* an int written with an unsigned format (bit flags) */
+    F_JSON = 16,    /* S_FN writes a JSON value itself (an array) */
+    F_NUMBER = 32   /* S_FN writes a number */
+};
+
+/* an S_FN entry's value as text (raw: summary_entry quotes a text entry) */
+typedef void (*sum_fn)(const ktc_riser *s, char *buf, size_t n);
 
 typedef struct sum_spec {
-    field_names id;
+    field_names id;  /* name: the summary.json key, nested names joined with '.' */
     sum_kind kind;
-    size_t off;
+    size_t off;      /* S_R*, S_C*: offset of the field */
+    const char *fmt; /* printf format of a number as summary.json writes it; NULL: a text */
+    int flags;
+    const char *key; /* S_WORD: the case key */
+    sum_fn fn;       /* S_FN */
 } sum_spec;
 
 #define RD(f) S_RD, offsetof(riser_result, f)
 #define RI(f) S_RI, offsetof(riser_result, f)
 #define CD(f) S_CD, offsetof(riser_case, f)
 #define CI(f) S_CI, offsetof(riser_case, f)
+#define WORD(k) S_WORD, 0, NULL, 0, k, NULL
+#define FN(f) S_FN, 0, NULL, 0, NULL, f
 
-/* the numeric entries of summary.json, in its order */
+static void e_message(const ktc_riser *s, char *b, size_t n) { snprintf(b, n, "%s", s->res.message); }
+static void e_reason(const ktc_riser *s, char *b, size_t n) { snprintf(b, n, "%s", ktc_riser_reason(s)); }
+static void e_strategy(const ktc_riser *s, char *b, size_t n) { snprintf(b, n, "%s", s->res.strategy); }
+static void e_gas_in_stresses(const ktc_riser *s, char *b, size_t n) { snprintf(b, n, "%d", !s->kc->c.jr_limit); }
+static void e_radial(const ktc_riser *s, char *b, size_t n)
+{
+    snprintf(b, n, "%s", ktc_radial_model_name((ktc_radial_model)s->kc->c.radial));
+}
+static void e_drag(const ktc_riser *s, char *b, size_t n)
+{
+    snprintf(b, n, "%s", ktc_drag_model_name((ktc_drag_model)s->kc->c.drag));
+}
+static void e_closures(const ktc_riser *s, char *b, size_t n)
+{
+    (void)s;
+    snprintf(b, n, "ktc %s", ktc_version());
+}
+static void e_warnings(const ktc_riser *s, char *b, size_t n);
+
+/* Every entry of riser1d's summary.json, in its order: the one list of its
+ * keys. The numeric ones marked F_PUB are the summary values of the API
+ * (ktc_riser_summary(), in this order); every entry is readable as text
+ * (ktc_riser_summary_entry()), from which riser1d writes the file. */
 static const sum_spec SUMS[] = {
-    {{"converged", "converged", "-", "1 if converged"}, RI(converged)},
-    {{"dpdz_Pa_per_m", "dpdz", "Pa/m", "pressure drop per length -dP/dz"}, RD(dpdz)},
-    {{"mean_solids_fraction", "mean_eps", "-", "area-mean solids fraction"}, RD(mean_eps)},
-    {{"flux_error_solids_rel", "flux_error_solids", "-", "relative error of the solids flux"}, RD(flux_error_solids)},
-    {{"flux_error_gas_rel", "flux_error_gas", "-", "relative error of the gas flux"}, RD(flux_error_gas)},
-    {{"max_scaled_residual", "max_scaled_residual", "-", "max scaled residual"}, RD(max_scaled_residual)},
-    {{"newton_iterations", "newton_iterations", "-", "Newton iterations (with grid sequencing, those of the coarser grids included)"}, RI(newton_iterations)},
-    {{"jacobians", "jacobians", "-", "Jacobian evaluations (coarser grids included)"}, RI(jacobians)},
-    {{"cells", "cells", "-", "radial cells"}, CI(cells)},
-    {{"wall_time_s", "wall_time", "s", "wall time of the solve"}, RD(wall_time_s)},
-    {{"particle_pressure_Pa", "particle_pressure", "Pa", "particle pressure level P0"}, RD(P0)},
-    {{"u_tau_m_per_s", "u_tau", "m/s", "gas friction velocity"}, RD(u_tau)},
-    {{"first_cell_yplus", "first_cell_yplus", "-", "y+ of the first cell centre"}, RD(first_cell_yplus)},
-    {{"wall_shear_gas_Pa", "wall_shear_gas", "Pa", "gas wall shear stress"}, RD(wall_shear_gas)},
-    {{"wall_shear_solids_Pa", "wall_shear_solids", "Pa", "solids wall shear stress"}, RD(wall_shear_solids)},
+    {{"converged", "converged", "-", "1 if converged"}, RI(converged), "%d", F_PUB | F_BOOL, NULL, NULL},
+    {{"message", "message", "", "why the solve stopped, with what the solver tried"}, FN(e_message)},
+    {{"reason", "reason", "", "a failure in one line of engineering terms (\"\" when converged)"}, FN(e_reason)},
+    {{"strategy", "strategy", "", "globalisation used"}, FN(e_strategy)},
+    {{"dpdz_Pa_per_m", "dpdz", "Pa/m", "pressure drop per length -dP/dz"}, RD(dpdz), "%.10g", F_PUB, NULL, NULL},
+    {{"mean_solids_fraction", "mean_eps", "-", "area-mean solids fraction"}, RD(mean_eps), "%.10g", F_PUB, NULL, NULL},
+    {{"flux_error_solids_rel", "flux_error_solids", "-", "relative error of the solids flux"}, RD(flux_error_solids),
+     "%.3e", F_PUB, NULL, NULL},
+    {{"flux_error_gas_rel", "flux_error_gas", "-", "relative error of the gas flux"}, RD(flux_error_gas), "%.3e", F_PUB, NULL, NULL},
+    {{"max_scaled_residual", "max_scaled_residual", "-", "max scaled residual"}, RD(max_scaled_residual), "%.3e", F_PUB, NULL, NULL},
+    {{"newton_iterations", "newton_iterations", "-", "Newton iterations (with grid sequencing, those of the coarser grids included)"},
+     RI(newton_iterations), "%d", F_PUB, NULL, NULL},
+    {{"jacobians", "jacobians", "-", "Jacobian evaluations (coarser grids included)"}, RI(jacobians), "%d", F_PUB, NULL, NULL},
+    {{"cells", "cells", "-", "radial cells"}, CI(cells), "%d", F_PUB, NULL, NULL},
+    {{"wall_time_s", "wall_time", "s", "wall time of the solve"}, RD(wall_time_s), "%.6f", F_PUB, NULL, NULL},
+    {{"particle_pressure_Pa", "particle_pressure", "Pa", "particle pressure level P0"}, RD(P0), "%.10g", F_PUB, NULL, NULL},
+    {{"u_tau_m_per_s", "u_tau", "m/s", "gas friction velocity"}, RD(u_tau), "%.10g", F_PUB, NULL, NULL},
+    {{"first_cell_yplus", "first_cell_yplus", "-", "y+ of the first cell centre"}, RD(first_cell_yplus), "%.6g", F_PUB, NULL, NULL},
+    {{"wall_shear_gas_Pa", "wall_shear_gas", "Pa", "gas wall shear stress"}, RD(wall_shear_gas), "%.10g", F_PUB, NULL, NULL},
+    {{"wall_shear_solids_Pa", "wall_shear_solids", "Pa", "solids wall shear stress"}, RD(wall_shear_solids), "%.10g",
+     F_PUB, NULL, NULL},
     {{"energy_balance_W_per_m.shear_production", "energy_balance.shear_production", "W/m",
-     "integrated shear production (pipe: per radian)"}, RD(energy_production)},
+     "integrated shear production (pipe: per radian)"}, RD(energy_production), "%.6g", F_PUB, NULL, NULL},
     {{"energy_balance_W_per_m.gas_source", "energy_balance.gas_source", "W/m", "integrated gas-turbulence source"},
-     RD(energy_source)},
+     RD(energy_source), "%.6g", F_PUB, NULL, NULL},
     {{"energy_balance_W_per_m.collisional_dissipation", "energy_balance.collisional_dissipation", "W/m",
-     "integrated collisional dissipation"}, RD(energy_diss_coll)},
+     "integrated collisional dissipation"}, RD(energy_diss_coll), "%.6g", F_PUB, NULL, NULL},
     {{"energy_balance_W_per_m.drag_dissipation", "energy_balance.drag_dissipation", "W/m",
-     "integrated drag dissipation"}, RD(energy_diss_drag)},
+     "integrated drag dissipation"}, RD(energy_diss_drag), "%.6g", F_PUB, NULL, NULL},
     {{"energy_balance_W_per_m.wall_flux_in", "energy_balance.wall_flux_in", "W/m", "granular energy flux in at the wall"},
-     RD(energy_wall_flux)},
+     RD(energy_wall_flux), "%.6g", F_PUB, NULL, NULL},
     {{"energy_balance_W_per_m.relative_imbalance", "energy_balance.relative_imbalance", "-",
-     "relative imbalance of the energy balance"}, RD(energy_imbalance)},
+     "relative imbalance of the energy balance"}, RD(energy_imbalance), "%.3e", F_PUB, NULL, NULL},
     {{"energy_balance_W_per_m.imbalance_bound_from_tolerance", "energy_balance.imbalance_bound_from_tolerance", "-",
-     "imbalance bound implied by the tolerance"}, RD(energy_imbalance_bound)},
-    {{"k_balance_W_per_m.production", "k_balance.production", "W/m", "integrated production of k (k-l)"},
-     RD(k_production)},
-    {{"k_balance_W_per_m.dissipation", "k_balance.dissipation", "W/m", "integrated dissipation of k"}, RD(k_dissipation)},
-    {{"k_balance_W_per_m.particle_sink", "k_balance.particle_sink", "W/m", "integrated particle sink of k"},
-     RD(k_particle_sink)},
-    {{"k_balance_W_per_m.flux_in", "k_balance.flux_in", "W/m", "diffusive flux of k into the transported region"},
-     RD(k_wall_flux)},
-    {{"k_balance_W_per_m.relative_imbalance", "k_balance.relative_imbalance", "-", "relative imbalance of the k budget"},
-     RD(k_imbalance)},
-    {{"k_balance_W_per_m.imbalance_bound_from_tolerance", "k_balance.imbalance_bound_from_tolerance", "-",
-     "imbalance bound implied by the tolerance"}, RD(k_imbalance_bound)},
+     "imbalance bound implied by the tolerance"}, RD(energy_imbalance_bound), "%.3e", F_PUB, NULL, NULL},
     {{"regime.t2c_over_t12x_median", "regime.t2c_over_t12x_median", "-", "median t2_c / t12_x"},
-     RD(t2c_over_t12x_median)},
-    {{"regime.t2c_over_t12x_max", "regime.t2c_over_t12x_max", "-", "max t2_c / t12_x"}, RD(t2c_over_t12x_max)},
-    {{"regime.stokes_median", "regime.stokes_median", "-", "median Stokes number"}, RD(stokes_median)},
-    {{"regime.stokes_max", "regime.stokes_max", "-", "max Stokes number"}, RD(stokes_max)},
-    {{"regime.Re_p_max", "regime.Re_p_max", "-", "max particle Reynolds number"}, RD(re_p_max)},
+     RD(t2c_over_t12x_median), "%.4g", F_PUB, NULL, NULL},
+    {{"regime.t2c_over_t12x_max", "regime.t2c_over_t12x_max", "-", "max t2_c / t12_x"}, RD(t2c_over_t12x_max), "%.4g",
+     F_PUB, NULL, NULL},
+    {{"regime.stokes_median", "regime.stokes_median", "-", "median Stokes number"}, RD(stokes_median), "%.4g", F_PUB, NULL, NULL},
+    {{"regime.stokes_max", "regime.stokes_max", "-", "max Stokes number"}, RD(stokes_max), "%.4g", F_PUB, NULL, NULL},
+    {{"regime.Re_p_max", "regime.Re_p_max", "-", "max particle Reynolds number"}, RD(re_p_max), "%.4g", F_PUB, NULL, NULL},
     {{"regime.nu_c_over_nu_t_median", "regime.nu_c_over_nu_t_median", "-", "median nu_c / nu_t"},
-     RD(coll_ratio_median)},
+     RD(coll_ratio_median), "%.4g", F_PUB, NULL, NULL},
     {{"regime.share_gas_in_stresses", "regime.share_gas_in_stresses", "-", "share of the gas in the stresses"},
-     RD(share_gas_in_stresses)},
+     RD(share_gas_in_stresses), "%.4g", F_PUB, NULL, NULL},
     {{"regime.share_collisional_viscosity", "regime.share_collisional_viscosity", "-",
-     "share of the collisional viscosity"}, RD(share_collisional_viscosity)},
+     "share of the collisional viscosity"}, RD(share_collisional_viscosity), "%.4g", F_PUB, NULL, NULL},
     {{"regime.share_conduction", "regime.share_conduction", "-", "share of conduction in the energy balance"},
-     RD(share_conduction)},
+     RD(share_conduction), "%.4g", F_PUB, NULL, NULL},
     {{"regime.share_gas_source", "regime.share_gas_source", "-", "share of the gas source in the production"},
-     RD(share_gas_source)},
+     RD(share_gas_source), "%.4g", F_PUB, NULL, NULL},
+    {{"k_balance_W_per_m.production", "k_balance.production", "W/m", "integrated production of k (k-l)"},
+     RD(k_production), "%.6g", F_PUB, NULL, NULL},
+    {{"k_balance_W_per_m.dissipation", "k_balance.dissipation", "W/m", "integrated dissipation of k"}, RD(k_dissipation),
+     "%.6g", F_PUB, NULL, NULL},
+    {{"k_balance_W_per_m.particle_sink", "k_balance.particle_sink", "W/m", "integrated particle sink of k"},
+     RD(k_particle_sink), "%.6g", F_PUB, NULL, NULL},
+    {{"k_balance_W_per_m.flux_in", "k_balance.flux_in", "W/m", "diffusive flux of k into the transported region"},
+     RD(k_wall_flux), "%.6g", F_PUB, NULL, NULL},
+    {{"k_balance_W_per_m.relative_imbalance", "k_balance.relative_imbalance", "-", "relative imbalance of the k budget"},
+     RD(k_imbalance), "%.3e", F_PUB, NULL, NULL},
+    {{"k_balance_W_per_m.imbalance_bound_from_tolerance", "k_balance.imbalance_bound_from_tolerance", "-",
+     "imbalance bound implied by the tolerance"}, RD(k_imbalance_bound), "%.3e", F_PUB, NULL, NULL},
     {{"energy_budget_W_per_m.pressure_work", "energy_budget.pressure_work", "W/m",
      "two-phase mechanical energy budget: pressure work supplied, (-dP/dz) integral(eps_g V + eps U) dA"},
-     RD(mech_pressure_work)},
+     RD(mech_pressure_work), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"energy_budget_W_per_m.lifting", "energy_budget.lifting", "W/m", "work lifting the solids, g integral(eps rho_s U) dA"},
-     RD(mech_lifting)},
+     RD(mech_lifting), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"energy_budget_W_per_m.drag_work", "energy_budget.drag_work", "W/m", "drag work, integral(beta (V - U)^2) dA"},
-     RD(mech_drag_work)},
+     RD(mech_drag_work), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"energy_budget_W_per_m.gas_stress_work", "energy_budget.gas_stress_work", "W/m",
-     "gas-stress work, integral(eps_g (mu + mu_t) (dV/dr)^2) dA"}, RD(mech_gas_stress_work)},
+     "gas-stress work, integral(eps_g (mu + mu_t) (dV/dr)^2) dA"}, RD(mech_gas_stress_work), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"energy_budget_W_per_m.solids_shear", "energy_budget.solids_shear", "W/m", "solids shear work, integral(mu_s (dU/dr)^2) dA"},
-     RD(mech_solids_shear)},
+     RD(mech_solids_shear), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"energy_budget_W_per_m.solids_wall_work", "energy_budget.solids_wall_work", "W/m",
-     "solids wall work: wall shear x solids slip x perimeter"}, RD(mech_solids_wall_work)},
+     "solids wall work: wall shear x solids slip x perimeter"}, RD(mech_solids_wall_work), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"energy_budget_W_per_m.relative_imbalance", "energy_budget.relative_imbalance", "-",
-     "|supplied - spent| / (supplied + spent)"}, RD(mech_imbalance)},
+     "|supplied - spent| / (supplied + spent)"}, RD(mech_imbalance), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"energy_budget_W_per_m.imbalance_bound_from_tolerance", "energy_budget.imbalance_bound_from_tolerance", "-",
-     "imbalance bound implied by the tolerance"}, RD(mech_imbalance_bound)},
+     "imbalance bound implied by the tolerance"}, RD(mech_imbalance_bound), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"energy_budget_W_per_m.granular_source", "energy_budget.granular_source", "W/m",
-     "the gas-turbulence source of granular energy (as energy_balance.gas_source)"}, RD(energy_source)},
+     "the gas-turbulence source of granular energy (as energy_balance.gas_source)"}, RD(energy_source), "%.10g",
+     F_PUB | F_NULL, NULL, NULL},
     {{"energy_budget_W_per_m.gas_available", "energy_budget.gas_available", "W/m",
      "what the gas can give the particles' fluctuations: the k equation's particle sink (k-l), else drag work + gas-stress work"},
-     RD(gas_available)},
+     RD(gas_available), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"energy_budget_W_per_m.granular_gain", "energy_budget.granular_gain", "W/m",
      "what the particles' fluctuations gain from the gas: the source; with Simonin's pair (a transported k) the source less the drag dissipation"},
-     RD(granular_gain)},
+     RD(granular_gain), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"energy_budget_W_per_m.source_over_available", "source_over_available", "-",
-     "granular gain / gas available (> 1: the model set creates energy)"}, RD(source_over_available)},
-    {{"dpdz_split_Pa_per_m.weight", "dpdz_weight", "Pa/m", "-dP/dz: suspension weight, rho_s g mean(eps)"}, RD(dpdz_weight)},
+     "granular gain / gas available (> 1: the model set creates energy)"}, RD(source_over_available), "%.10g",
+     F_PUB | F_NULL, NULL, NULL},
+    {{"dpdz_split_Pa_per_m.weight", "dpdz_weight", "Pa/m", "-dP/dz: suspension weight, rho_s g mean(eps)"},
+     RD(dpdz_weight), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"dpdz_split_Pa_per_m.solids_wall_friction", "dpdz_solids_wall", "Pa/m", "-dP/dz: solids wall friction, perimeter x shear / area"},
-     RD(dpdz_solids_wall)},
+     RD(dpdz_solids_wall), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"dpdz_split_Pa_per_m.gas_wall_friction", "dpdz_gas_wall", "Pa/m", "-dP/dz: gas wall friction, perimeter x shear / area"},
-     RD(dpdz_gas_wall)},
+     RD(dpdz_gas_wall), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"validity.flags", "validity_flags", "-", "bits of the validity checks that failed (0: none; ktc_riser_check)"},
-     RI(validity)},
+     RI(validity), "%u", F_PUB | F_UNSIGNED, NULL, NULL},
     {{"validity.terminal_velocity_m_per_s", "terminal_velocity", "m/s", "single-particle terminal velocity"},
-     RD(terminal_velocity)},
+     RD(terminal_velocity), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"validity.max_eps_over_packing", "max_eps_over_packing", "-", "largest solids fraction over eps_max"},
-     RD(max_eps_over_packing)},
+     RD(max_eps_over_packing), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"validity.mean_free_path_over_R", "mean_free_path_over_R", "-", "mean free path at the mean solids fraction over R"},
-     RD(mfp_over_R)},
-    {{"operating.Vs", "Vs", "m/s", "superficial gas velocity"}, CD(Vs)},
-    {{"operating.Gs", "Gs", "kg/m2/s", "solids mass flux (inventory mode: the one solved for)"}, RD(Gs)},
+     RD(mfp_over_R), "%.10g", F_PUB | F_NULL, NULL, NULL},
+    {{"validity.warnings", "warnings", "", "the failed checks: [{\"check\": name, \"message\": warning}, ...]"},
+     S_FN, 0, NULL, F_JSON, NULL, e_warnings},
+    {{"operating.Vs", "Vs", "m/s", "superficial gas velocity"}, CD(Vs), "%.10g", F_PUB, NULL, NULL},
+    {{"operating.Gs", "Gs", "kg/m2/s", "solids mass flux (inventory mode: the one solved for)"}, RD(Gs), "%.10g", F_PUB, NULL, NULL},
+    {{"operating.mode", "mode", "", "flux or inventory"}, WORD("operating.mode")},
     {{"operating.meanSolidsFraction", "operating.meanSolidsFraction", "-",
-     "the mean solids fraction of the solution (inventory mode: held at the value given)"}, RD(mean_eps)},
+     "the mean solids fraction of the solution (inventory mode: held at the value given)"}, RD(mean_eps), "%.10g", F_PUB, NULL, NULL},
     {{"operating.inventoryIterations", "inventory_iterations", "-",
-     "inventory mode: flux-mode solves of the G_s iteration (0 in flux mode)"}, RI(inventory_iterations)},
+     "inventory mode: flux-mode solves of the G_s iteration (0 in flux mode)"}, RI(inventory_iterations), "%d", F_PUB, NULL, NULL},
+    /* the model choices of the case solved (the switches as the reduced model left them) */
+    {{"model.geometry", "model.geometry", "", "geometry"}, WORD("geometry")},
+    {{"model.gas_wall", "model.gas_wall", "", "wall.gas"}, WORD("wall.gas")},
+    {{"model.gasSource", "model.gasSource", "-", "model.gasSource"}, CI(gas_source), "%d", 0, NULL, NULL},
+    {{"model.psi", "model.psi", "-", "model.psi"}, CI(psi), "%d", 0, NULL, NULL},
+    {{"model.collisionalStresses", "model.collisionalStresses", "-", "model.collisionalStresses"},
+     CI(collisional_stresses), "%d", 0, NULL, NULL},
+    {{"model.collisionalDissipation", "model.collisionalDissipation", "-", "model.collisionalDissipation"},
+     CI(collisional_dissipation), "%d", 0, NULL, NULL},
+    {{"model.dragDissipation", "model.dragDissipation", "-", "model.dragDissipation"}, CI(drag_dissipation), "%d", 0, NULL, NULL},
+    {{"model.shearProduction", "model.shearProduction", "-", "model.shearProduction"}, CI(shear_production), "%d", 0, NULL, NULL},
+    {{"model.conduction", "model.conduction", "-", "model.conduction"}, CI(conduction), "%d", 0, NULL, NULL},
+    {{"model.dragFluctuations", "model.dragFluctuations", "-", "model.dragFluctuations"}, CI(drag_fluctuations), "%d", 0, NULL, NULL},
+    {{"model.sourceFluctuations", "model.sourceFluctuations", "-", "model.sourceFluctuations"}, CI(source_fluctuations),
+     "%d", 0, NULL, NULL},
+    {{"model.psiInSource", "model.psiInSource", "-", "model.psiInSource"}, CI(psi_in_source), "%d", 0, NULL, NULL},
+    {{"model.gasInStresses", "model.gasInStresses", "-", "model.gasInStresses"},
+     S_FN, 0, NULL, F_NUMBER, NULL, e_gas_in_stresses},
+    {{"model.eddyViscosity", "model.eddyViscosity", "", "model.eddyViscosity"}, WORD("model.eddyViscosity")},
+    {{"model.reduced", "model.reduced", "", "model.reduced"}, WORD("model.reduced")},
+    {{"model.cSource", "model.cSource", "-", "model.cSource"}, CD(c_source), "%.6g", 0, NULL, NULL},
+    {{"model.radial", "model.radial", "", "model.radial (closures-c's name)"}, FN(e_radial)},
+    {{"model.drag", "model.drag", "", "model.drag (closures-c's name)"}, FN(e_drag)},
+    {{"model.e", "model.e", "-", "particles.e"}, CD(e), "%.6g", 0, NULL, NULL},
+    {{"model.e_w", "model.e_w", "-", "wall.e_w"}, CD(e_w), "%.6g", 0, NULL, NULL},
+    {{"model.specularity", "model.specularity", "-", "wall.specularity"}, CD(phi), "%.6g", 0, NULL, NULL},
+    {{"model.d", "model.d", "m", "particles.d"}, CD(d), "%.6g", 0, NULL, NULL},
+    {{"model.rho_s", "model.rho_s", "kg/m3", "particles.rho"}, CD(rho_s), "%.6g", 0, NULL, NULL},
+    {{"model.eps_max", "model.eps_max", "-", "particles.eps_max"}, CD(eps_max), "%.6g", 0, NULL, NULL},
+    {{"model.R", "model.R", "m", "R"}, CD(R), "%.6g", 0, NULL, NULL},
+    {{"model.clustering", "model.clustering", "-", "grid.clustering"}, CD(clustering), "%.6g", 0, NULL, NULL},
+    {{"model.tolerance", "model.tolerance", "-", "solver.tolerance"}, CD(tol), "%.3g", 0, NULL, NULL},
+    {{"model.preset", "model.preset", "", "model.preset"}, WORD("model.preset")},
+    {{"model.wallModel", "model.wallModel", "", "wall.model"}, WORD("wall.model")},
+    {{"model.friction", "model.friction", "-", "wall.friction"}, CD(mu_w), "%.6g", 0, NULL, NULL},
+    {{"model.freePath", "model.freePath", "", "model.freePath"}, WORD("model.freePath")},
+    {{"model.sourceForm", "model.sourceForm", "", "model.sourceForm"}, WORD("model.sourceForm")},
+    {{"model.klParticleSink", "model.klParticleSink", "-", "model.klParticleSink"}, CI(kl_sink), "%d", 0, NULL, NULL},
+    {{"model.particleStresses", "model.particleStresses", "-", "model.particleStresses"}, CI(particle_stresses), "%d", 0, NULL, NULL},
+    {{"model.radialMomentum", "model.radialMomentum", "-", "model.radialMomentum"}, CI(radial_momentum), "%d", 0, NULL, NULL},
+    {{"model.kineticTheory", "model.kineticTheory", "", "model.kineticTheory"}, WORD("model.kineticTheory")},
+    {{"model.gasWeight", "model.gasWeight", "-", "model.gasWeight"}, CI(gas_weight), "%d", 0, NULL, NULL},
+    {{"closures", "closures", "", "the closures library and its version"}, FN(e_closures)},
 };
 #define NSUMS ((int)(sizeof SUMS / sizeof SUMS[0]))
 
-int ktc_riser_summary_count(void) { return NSUMS; }
-const char *ktc_riser_summary_name(int i) { return i >= 0 && i < NSUMS ? SUMS[i].id.name : NULL; }
+/* the i-th numeric summary value's entry (F_PUB), or NULL */
+static const sum_spec *pub_entry(int i)
+{
+    for (int k = 0; i >= 0 && k < NSUMS; ++k)
+        if ((SUMS[k].flags & F_PUB) && i-- == 0)
+            return &SUMS[k];
+    return NULL;
+}
+
+int ktc_riser_summary_count(void)
+{
+    int n = 0;
+    for (int k = 0; k < NSUMS; ++k)
+        n += (SUMS[k].flags & F_PUB) != 0;
+    return n;
+}
+
+const char *ktc_riser_summary_name(int i)
+{
+    const sum_spec *q = pub_entry(i);
+    return q ? q->id.name : NULL;
+}
 
 int ktc_riser_summary_info(int i, const char **name, const char **shortname, const char **unit, const char **help)
 {
-    return names_info(names_of(SUMS, sizeof SUMS[0], NSUMS, i), name, shortname, unit, help);
+    const sum_spec *q = pub_entry(i);
+    return names_info(q ? &q->id : NULL, name, shortname, unit, help);
 }
 
-int ktc_riser_summary_index(const char *name) { return names_index(SUMS, sizeof SUMS[0], NSUMS, name); }
-
-static double sum_value(const ktc_riser *s, int i)
+int ktc_riser_summary_index(const char *name)
 {
-    const sum_spec *q = &SUMS[i];
+    for (int k = 0, i = 0; name && k < NSUMS; ++k) {
+        if (!(SUMS[k].flags & F_PUB))
+            continue;
+        if (!strcmp(SUMS[k].id.name, name) || !strcmp(SUMS[k].id.shortname, name))
+            return i;
+        ++i;
+    }
+    return -1;
+}
+
+/* a number of the result or the case (q->kind S_RD, S_RI, S_CD or S_CI) */
+static double sum_value(const ktc_riser *s, const sum_spec *q)
+{
     const char *base = q->kind == S_RD || q->kind == S_RI ? (const char *)&s->res : (const char *)&s->kc->c;
     double v;
     if (q->kind == S_RD || q->kind == S_CD)
@@ -1011,11 +1207,12 @@ static double sum_value(const ktc_riser *s, int i)
 
 int ktc_riser_summary(const ktc_riser *s, int i, double *v)
 {
-    if (i < 0 || i >= NSUMS || !v)
+    const sum_spec *q = pub_entry(i);
+    if (!q || !v)
         return KTC_RISER_EINVAL;
     if (!s->have_result)
         return KTC_RISER_ENORESULT;
-    *v = sum_value(s, i);
+    *v = sum_value(s, q);
     return KTC_RISER_OK;
 }
 
@@ -1030,11 +1227,194 @@ int ktc_riser_summary_all(const ktc_riser *s, double *out, size_t n)
         return KTC_RISER_EINVAL;
     if (!s->have_result)
         return KTC_RISER_ENORESULT;
-    if (n < (size_t)NSUMS)
+    if (n < (size_t)ktc_riser_summary_count())
         return KTC_RISER_ESIZE;
-    for (int i = 0; i < NSUMS; ++i)
-        out[i] = sum_value(s, i);
+    for (int k = 0, i = 0; k < NSUMS; ++k)
+        if (SUMS[k].flags & F_PUB)
+            out[i++] = sum_value(s, &SUMS[k]);
     return KTC_RISER_OK;
+}
+
+/* ------------------------------------------------------ summary entries */
+
+int ktc_riser_summary_entry_count(void) { return NSUMS; }
+
+static int entry_type(const sum_spec *q)
+{
+    if (q->flags & (F_BOOL | F_JSON))
+        return KTC_RISER_ENTRY_JSON;
+    if (q->fmt || (q->flags & F_NUMBER))
+        return KTC_RISER_ENTRY_NUMBER;
+    return KTC_RISER_ENTRY_TEXT;
+}
+
+int ktc_riser_summary_entry_info(int i, const char **name, int *type)
+{
+    if (i < 0 || i >= NSUMS)
+        return KTC_RISER_EINVAL;
+    if (name)
+        *name = SUMS[i].id.name;
+    if (type)
+        *type = entry_type(&SUMS[i]);
+    return KTC_RISER_OK;
+}
+
+int ktc_riser_summary_entry_index(const char *name)
+{
+    for (int k = 0; name && k < NSUMS; ++k)
+        if (!strcmp(SUMS[k].id.name, name))
+            return k;
+    return -1;
+}
+
+/* src as a JSON string into dst (n bytes): quoted, '"' and '\\' escaped,
+ * control characters left out (riser1d's summary.json); the length it
+ * needs (without the 0), as snprintf */
+static size_t json_quote(char *dst, size_t n, const char *src)
+{
+    size_t w = 0;
+#define PUT(ch)                                                                                                  \
+    do {                                                                                                       \
+        if (w + 1 < n)                                                                                         \
+            dst[w] = (ch);                                                                                     \
+        ++w;                                                                                                   \
+    } while (0)
+    PUT('"');
+    for (; *src; ++src) {
+        if (*src == '"' || *src == '\\')
+            PUT('\\');
+        if ((unsigned char)*src >= 0x20)
+            PUT(*src);
+    }
+    PUT('"');
+#undef PUT
+    if (n)
+        dst[w < n ? w : n - 1] = 0;
+    return w;
+}
+
+/* validity.warnings: the failed checks as a JSON array */
+static void e_warnings(const ktc_riser *s, char *b, size_t n)
+{
+    size_t w = (size_t)snprintf(b, n, "[");
+    for (int k = 0, first = 1; k < ktc_riser_check_count(); ++k) {
+        char msg[600]; /* riser1d's line length for a warning */
+        const char *name = ktc_riser_check(s, k, msg, sizeof msg);
+        if (!msg[0])
+            continue;
+        w += (size_t)snprintf(b + (w < n ? w : n), w < n ? n - w : 0, "%s{\"check\": \"%s\", \"message\": ",
+                              first ? "" : ", ", name);
+        w += json_quote(b + (w < n ? w : n), w < n ? n - w : 0, msg);
+        w += (size_t)snprintf(b + (w < n ? w : n), w < n ? n - w : 0, "}");
+        first = 0;
+    }
+    snprintf(b + (w < n ? w : n), w < n ? n - w : 0, "]");
+}
+
+/* entry q's text (a number in its format, a text raw) into b, n bytes;
+ * the length it needs */
+static size_t entry_raw(const ktc_riser *s, const sum_spec *q, char *b, size_t n)
+{
+    if (q->kind == S_WORD)
+        return (size_t)snprintf(b, n, "%s", case_word(&s->kc->c, q->key, (char[64]){0}, 64));
+    if (q->kind == S_FN) {
+        /* (the functions write into b; how much they needed is measured on a
+         * full-size scratch so that a short b is reported as ESIZE) */
+        char big[16384];
+        q->fn(s, big, sizeof big);
+        return (size_t)snprintf(b, n, "%s", big);
+    }
+    const double v = sum_value(s, q);
+    if (q->kind == S_RD || q->kind == S_CD)
+        return (size_t)((q->flags & F_NULL) && !isfinite(v) ? snprintf(b, n, "null") : snprintf(b, n, q->fmt, v));
+    const int iv = (int)v;
+    if (q->flags & F_BOOL)
+        return (size_t)snprintf(b, n, "%s", iv ? "true" : "false");
+    if (q->flags & F_UNSIGNED)
+        return (size_t)snprintf(b, n, q->fmt, (unsigned)iv);
+    return (size_t)snprintf(b, n, q->fmt, iv);
+}
+
+int ktc_riser_summary_entry(const ktc_riser *s, int i, int json, char *buf, size_t len)
+{
+    if (!s || i < 0 || i >= NSUMS || !buf || !len)
+        return KTC_RISER_EINVAL;
+    buf[0] = 0;
+    if (!s->have_result)
+        return KTC_RISER_ENORESULT;
+    const sum_spec *q = &SUMS[i];
+    size_t need;
+    if (json && entry_type(q) == KTC_RISER_ENTRY_TEXT) {
+        char raw[4096];
+        need = entry_raw(s, q, raw, sizeof raw);
+        if (need >= sizeof raw)
+            return KTC_RISER_ESIZE;
+        need = json_quote(buf, len, raw);
+    } else
+        need = entry_raw(s, q, buf, len);
+    return need >= len ? KTC_RISER_ESIZE : KTC_RISER_OK;
+}
+
+/* ------------------------------------------------------------ recommend */
+
+/* the regime share that sizes the term a reduced model's switch drops, and
+ * whether the case still has that term; -1 for a switch without a share */
+static int reduced_share(const ktc_riser *s, unsigned drop, double *share, int *applicable)
+{
+    const riser_case *c = &s->kc->c;
+    const riser_result *r = &s->res;
+    switch (drop) {
+    case KTC_REDUCED_DROP_GAS_IN_STRESSES:
+        *share = r->share_gas_in_stresses, *applicable = !c->jr_limit;
+        return 0;
+    case KTC_REDUCED_DROP_COLLISIONAL_STRESSES:
+        *share = r->share_collisional_viscosity, *applicable = c->collisional_stresses;
+        return 0;
+    case KTC_REDUCED_DROP_CONDUCTION:
+        *share = r->share_conduction, *applicable = c->conduction;
+        return 0;
+    case KTC_REDUCED_DROP_GAS_SOURCE:
+        *share = r->share_gas_source, *applicable = c->gas_source;
+        return 0;
+    default:
+        return -1;
+    }
+}
+
+int ktc_riser_recommend(const ktc_riser *s, double tol, ktc_riser_reduced_estimate *out, size_t n, int *count,
+                        int *best)
+{
+    if (count)
+        *count = 0;
+    if (best)
+        *best = -1;
+    if (!s || !(tol > 0.0) || !isfinite(tol) || (n && !out))
+        return KTC_RISER_EINVAL;
+    if (!s->have_result || !s->res.converged)
+        return KTC_RISER_ENORESULT;
+    int m = 0, b = -1;
+    double bound = tol;
+    for (int i = 0; i < ktc_reduced_count(); ++i) {
+        const ktc_reduced_model *rm = ktc_reduced_get(i);
+        double share;
+        int applicable;
+        if (!rm->drops || reduced_share(s, rm->drops, &share, &applicable))
+            continue;
+        const ktc_riser_reduced_estimate e = {rm->name, rm->estimate, share, rm->bound_factor * share, applicable};
+        if ((size_t)m < n)
+            out[m] = e;
+        /* the smallest stated bound below tol; the first on a tie */
+        if (applicable && e.bound < bound) {
+            bound = e.bound;
+            b = m;
+        }
+        ++m;
+    }
+    if (count)
+        *count = m;
+    if (best)
+        *best = b;
+    return (size_t)m > n ? KTC_RISER_ESIZE : KTC_RISER_OK;
 }
 
 /* ------------------------------------------------------------- validity */

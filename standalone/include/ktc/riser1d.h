@@ -17,7 +17,10 @@
  *  - profiles: ktc_riser_profile_count() columns (the columns of riser1d's
  *    profiles.csv, same names and units), one value per radial cell;
  *  - summary: ktc_riser_summary_count() numbers (the numeric entries of
- *    riser1d's summary.json, nested names joined with '.').
+ *    riser1d's summary.json, nested names joined with '.', in its order);
+ *  - summary entries: every entry of summary.json (ktc_riser_summary_entry_count()),
+ *    numbers and texts, each as the text summary.json holds, from which
+ *    riser1d writes the file.
  *
  * Return codes: every function returning int returns a ::ktc_riser_status
  * (0 on success) unless documented otherwise; on failure the handle's message
@@ -125,13 +128,20 @@ KTC_RISER_API void ktc_riser_case_free(ktc_riser_case *c);
 
 /** Set one key from its text, as in a riserDict ("0.98", "on", "pipe"),
  * with the case reader's validation: unknown keys (with a did-you-mean),
- * wrong types, values outside the key's range, NaN. On failure the case is
+ * wrong types, values outside the key's range, NaN; once the case is
+ * complete (the required keys set), the rules between keys too (kEpsilon
+ * needs wall.gas wallFunction, ...; an incomplete case meets them when it is
+ * completed, checked or given to ktc_riser_new()). On failure the case is
  * unchanged and ktc_riser_case_message() names the key, the value and the
  * range. KTC_RISER_OK or KTC_RISER_EINVAL. */
 KTC_RISER_API int ktc_riser_case_set(ktc_riser_case *c, const char *key, const char *value);
 
 /** Set a numeric key ("number" or "int" type; v in the key's unit and
- * range). Same as ktc_riser_case_set() with v written as "%.17g". */
+ * range, integral for an int key): the same validation and messages as
+ * ktc_riser_case_set() with v written as "%.17g" (the value shown in a
+ * message, and the text ktc_riser_case_get() returns), v checked as a
+ * number, without a parse. A key of another type takes v's "%.17g" text
+ * (1 is on for a switch). KTC_RISER_OK or KTC_RISER_EINVAL. */
 KTC_RISER_API int ktc_riser_case_set_number(ktc_riser_case *c, const char *key, double v);
 
 /** Remove a key set on the case so that it takes its default again (a
@@ -185,7 +195,9 @@ KTC_RISER_API int ktc_riser_set_number(ktc_riser *s, const char *key, double v);
  * later solves start from the last converged solution (warm start).
  * KTC_RISER_OK, or KTC_RISER_ENOCONV with the reason in ktc_riser_message();
  * after a failure the solver is usable and its next solve starts cold.
- * Bounded by solver.timeLimit (s). */
+ * KTC_RISER_ENOMEM when the solver or the warm start's history cannot be
+ * allocated (nothing solved; the solver stays usable). Bounded by
+ * solver.timeLimit (s). */
 KTC_RISER_API int ktc_riser_solve(ktc_riser *s);
 
 /** Continue to a new value of a numeric key: ktc_riser_set_number() then
@@ -206,8 +218,9 @@ typedef int (*ktc_riser_sweep_cb)(ktc_riser *s, int index, double value, int sta
  * > 0), each solve starting from the previous solution (a failed point
  * resets, so the next starts cold), as `riser1d --sweep`. cb may be NULL.
  * Returns the number of failed points (>= 0), or a negative status:
- * -KTC_RISER_EINVAL (bad key or value, message names it) or
- * -KTC_RISER_ESTOPPED. The solver's case ends at the last value. */
+ * -KTC_RISER_EINVAL (bad key or value, message names it),
+ * -KTC_RISER_ENOMEM or -KTC_RISER_ESTOPPED. The solver's case ends at the
+ * last value. */
 KTC_RISER_API int ktc_riser_sweep(ktc_riser *s, const char *key, double from, double to, int points, int log_spacing,
                                   ktc_riser_sweep_cb cb, void *ctx);
 
@@ -313,6 +326,71 @@ KTC_RISER_API int ktc_riser_summary_by_name(const ktc_riser *s, const char *name
 /** Every summary value into out (n >= ktc_riser_summary_count()), in index
  * order. KTC_RISER_OK, KTC_RISER_ESIZE or KTC_RISER_ENORESULT. */
 KTC_RISER_API int ktc_riser_summary_all(const ktc_riser *s, double *out, size_t n);
+
+/** Types of summary entries (ktc_riser_summary_entry_info()). */
+typedef enum ktc_riser_entry_type {
+    KTC_RISER_ENTRY_NUMBER = 0, /**< a number (JSON null where summary.json writes null) */
+    KTC_RISER_ENTRY_TEXT = 1,   /**< a text (summary.json writes it as a JSON string) */
+    KTC_RISER_ENTRY_JSON = 2    /**< another JSON value: true/false, the array of validity warnings */
+} ktc_riser_entry_type;
+
+/** Number of entries of riser1d's summary.json: the summary values of
+ * ktc_riser_summary() and the texts among them (message, reason, strategy,
+ * operating.mode, the "model" block of the case's choices, closures), in the
+ * file's order. */
+KTC_RISER_API int ktc_riser_summary_entry_count(void);
+
+/** Entry i's name (the summary.json key, nested names joined with '.':
+ * "validity.warnings", "model.eddyViscosity") and ::ktc_riser_entry_type.
+ * Either output may be NULL. KTC_RISER_OK or KTC_RISER_EINVAL (i out of
+ * range). */
+KTC_RISER_API int ktc_riser_summary_entry_info(int i, const char **name, int *type);
+
+/** Index of the entry named name (full name only), or -1. */
+KTC_RISER_API int ktc_riser_summary_entry_index(const char *name);
+
+/** Entry i of the last solve as text into buf (len bytes): a number in the
+ * format summary.json uses for it ("1142.123", "1.9e-16", "null"), a text
+ * raw (json = 0) or as a JSON string, quoted with '"' and '\' escaped and
+ * control characters dropped (json != 0), a JSON value as it is. With json
+ * != 0 the entries, nested by their names, are summary.json byte for byte.
+ * KTC_RISER_OK, KTC_RISER_EINVAL (bad i, buf NULL or len 0),
+ * KTC_RISER_ENORESULT (no solve yet; buf "") or KTC_RISER_ESIZE (truncated;
+ * 16384 bytes always suffice). */
+KTC_RISER_API int ktc_riser_summary_entry(const ktc_riser *s, int i, int json, char *buf, size_t len);
+
+/* ------------------------------------------------------------- reduced */
+
+/** The estimated error of one named reduced model (closures-c's table,
+ * ktc/reduced.h) for the last solve. */
+typedef struct ktc_riser_reduced_estimate {
+    const char *name;     /**< the model.reduced word ("jenkinsRichman") */
+    const char *term;     /**< the term dropped, as its estimate measures it */
+    double estimate;      /**< first-order estimate of |relative change of -dP/dz|, - */
+    double bound;         /**< the stated bound: bound_factor (2) x estimate, - */
+    int applicable;       /**< 1 if the case solved has the term (0: it already drops it) */
+} ktc_riser_reduced_estimate;
+
+/** Rank the named reduced models for the last (converged, full or partly
+ * reduced) solve, as `riser1d --recommend`. Each reduced model drops a term
+ * whose share the regime diagnostics measure (summary "regime.share_*",
+ * ktc/regime.h: the gas share of the stresses (2/t12_x)/(2/t12_x + B/t2_c)
+ * for jenkinsRichman, nu_c/(nu_t + nu_c) for kineticStresses, both
+ * solids-mass weighted; the share of conduction in the granular energy
+ * balance for algebraicT; of the gas source in the energy production for
+ * noGasSource): a first-order estimate of the relative change of -dP/dz the
+ * model causes. The stated bound is twice the estimate (ktc/reduced.h's
+ * bound_factor; on the seven tutorial cases the measured change stayed
+ * below it, docs/reduced-models.md). Fills out[0 .. *count - 1] (n entries
+ * at most; the table's order) and sets *best to the index of the applicable
+ * model with the smallest bound below tol (the first on a tie), or -1 for
+ * the full model (none below tol). tol: the accepted relative change of
+ * -dP/dz, dimensionless, finite and > 0 (riser1d asks 0.05). count and best
+ * may be NULL. KTC_RISER_OK, KTC_RISER_EINVAL (tol out of its domain, out
+ * NULL with n > 0), KTC_RISER_ENORESULT (no converged solve) or
+ * KTC_RISER_ESIZE (n < *count; the first n filled, *count and *best set). */
+KTC_RISER_API int ktc_riser_recommend(const ktc_riser *s, double tol, ktc_riser_reduced_estimate *out, size_t n,
+                                      int *count, int *best);
 
 /* --------------------------------------------------------------- validity */
 
