@@ -19,7 +19,8 @@ typedef struct lexer {
 
 enum { T_EOF, T_WORD, T_LBRACE, T_RBRACE, T_SEMI, T_ERR };
 
-static int lex_next(lexer *L, char *tok, size_t toklen, char *err, size_t errlen, const char *name)
+/* past white space and comments; 0, or T_ERR for an unterminated comment */
+static int skip_blank(lexer *L, char *err, size_t errlen, const char *name)
 {
     for (;;) {
         while (L->pos < L->len && isspace((unsigned char)L->s[L->pos])) {
@@ -28,7 +29,7 @@ static int lex_next(lexer *L, char *tok, size_t toklen, char *err, size_t errlen
             L->pos++;
         }
         if (L->pos >= L->len)
-            return T_EOF;
+            return 0;
         if (L->s[L->pos] == '/' && L->pos + 1 < L->len && L->s[L->pos + 1] == '/') {
             while (L->pos < L->len && L->s[L->pos] != '\n')
                 L->pos++;
@@ -49,8 +50,16 @@ static int lex_next(lexer *L, char *tok, size_t toklen, char *err, size_t errlen
             L->pos += 2;
             continue;
         }
-        break;
+        return 0;
     }
+}
+
+static int lex_next(lexer *L, char *tok, size_t toklen, char *err, size_t errlen, const char *name)
+{
+    if (skip_blank(L, err, errlen, name))
+        return T_ERR;
+    if (L->pos >= L->len)
+        return T_EOF;
     char c = L->s[L->pos];
     if (c == '{') {
         L->pos++;
@@ -129,6 +138,55 @@ static int add_entry(dict *d, const char *key, const char *value, int line, char
     return 0;
 }
 
+/* full (n bytes) = prefix.key, or key where prefix is NULL; -1 if it does not fit */
+static int join_key(char *full, size_t n, const char *prefix, const char *key)
+{
+    const size_t lp = prefix ? strlen(prefix) : 0, lk = strlen(key);
+    if (lp + lk + 2 > n)
+        return -1;
+    if (prefix) {
+        memcpy(full, prefix, lp);
+        full[lp] = '.';
+        memcpy(full + lp + 1, key, lk + 1);
+    } else
+        memcpy(full, key, lk + 1);
+    return 0;
+}
+
+/* The value words of key full (line kline) up to its ';', t the first token
+ * after the key (in tok): joined with single spaces into value. 0, or -1
+ * with the message in err. */
+static int read_value(lexer *L, int t, char *tok, size_t toklen, const char *full, int kline, char *value,
+                      size_t valuelen, char *err, size_t errlen, const char *name)
+{
+    value[0] = 0;
+    size_t vlen = 0;
+    int nwords = 0;
+    while (t == T_WORD) {
+        size_t tl = strlen(tok);
+        if (vlen + tl + 2 > valuelen) {
+            snprintf(err, errlen, "%s:%d: value of '%s' too long", name, kline, full);
+            return -1;
+        }
+        if (nwords++)
+            value[vlen++] = ' ';
+        memcpy(value + vlen, tok, tl + 1);
+        vlen += tl;
+        t = lex_next(L, tok, toklen, err, errlen, name);
+        if (t == T_ERR)
+            return -1;
+    }
+    if (t != T_SEMI) {
+        snprintf(err, errlen, "%s:%d: missing ';' after '%s'", name, kline, full);
+        return -1;
+    }
+    if (nwords == 0) {
+        snprintf(err, errlen, "%s:%d: key '%s' has no value", name, kline, full);
+        return -1;
+    }
+    return 0;
+}
+
 int dict_read_text(dict *d, const char *name, const char *text, size_t len, char *err,
                    size_t errlen)
 {
@@ -182,18 +240,10 @@ int dict_read_text(dict *d, const char *name, const char *text, size_t len, char
         }
         snprintf(key, sizeof key, "%s", tok);
         int kline = L.line;
-        if (strlen(prefix[depth]) + strlen(key) + 2 > sizeof full) {
+        if (join_key(full, sizeof full, depth ? prefix[depth] : NULL, key)) {
             snprintf(err, errlen, "%s:%d: key path too long", name, kline);
             return -1;
         }
-        if (depth) {
-            /* length checked above */
-            size_t lp = strlen(prefix[depth]), lk = strlen(key);
-            memcpy(full, prefix[depth], lp);
-            full[lp] = '.';
-            memcpy(full + lp + 1, key, lk + 1);
-        } else
-            snprintf(full, sizeof full, "%s", key);
         t = lex_next(&L, tok, sizeof tok, err, errlen, name);
         if (t == T_ERR)
             return -1;
@@ -208,33 +258,8 @@ int dict_read_text(dict *d, const char *name, const char *text, size_t len, char
             open_line[depth] = kline;
             continue;
         }
-        /* value words up to ';' */
-        value[0] = 0;
-        size_t vlen = 0;
-        int nwords = 0;
-        while (t == T_WORD) {
-            size_t tl = strlen(tok);
-            if (vlen + tl + 2 > sizeof value) {
-                snprintf(err, errlen, "%s:%d: value of '%s' too long", name, kline, full);
-                return -1;
-            }
-            if (nwords++)
-                value[vlen++] = ' ';
-            memcpy(value + vlen, tok, tl + 1);
-            vlen += tl;
-            t = lex_next(&L, tok, sizeof tok, err, errlen, name);
-            if (t == T_ERR)
-                return -1;
-        }
-        if (t != T_SEMI) {
-            snprintf(err, errlen, "%s:%d: missing ';' after '%s'", name, kline, full);
-            return -1;
-        }
-        if (nwords == 0) {
-            snprintf(err, errlen, "%s:%d: key '%s' has no value", name, kline, full);
-            return -1;
-        }
-        if (add_entry(d, full, value, kline, err, errlen))
+        if (read_value(&L, t, tok, sizeof tok, full, kline, value, sizeof value, err, errlen, name) ||
+            add_entry(d, full, value, kline, err, errlen))
             return -1;
         nentries_here++;
     }
