@@ -24,7 +24,9 @@ Units everywhere are SI: m, m/s, kg/m3, kg/m2/s, Pa, Pa/m, s.
 
 Errors raise :class:`CaseError` (a bad key or value; ``.key`` names the key,
 the message the allowed range; a misspelt name gets a did-you-mean) or :class:`SolveError` (no converged solution;
-the message says what the solver tried; the solver stays usable).
+the message says what the solver tried; the solver stays usable). When the
+library runs out of memory (KTC_RISER_ENOMEM) the call raises MemoryError;
+the objects involved stay usable (or are not created).
 
 numpy (Debian's python3-numpy) is used for arrays when installed; without it
 arrays are ``array.array('d')``. matplotlib, where installed, draws the
@@ -113,6 +115,7 @@ def _load():
         "ktc_riser_summary_count": (c_int, []),
         "ktc_riser_summary_info": (c_int, [c_int, P(c_char_p), P(c_char_p), P(c_char_p), P(c_char_p)]),
         "ktc_riser_summary_all": (c_int, [c_void_p, P(c_double), c_size_t]),
+        "ktc_riser_test_fail_allocation": (ctypes.c_long, [ctypes.c_long]),
     }
     for name, (res, args) in sigs.items():
         f = getattr(lib, name)
@@ -331,6 +334,23 @@ def _status(st):
     return _s(_lib.ktc_riser_status_name(st))
 
 
+_ENOMEM = 4  # KTC_RISER_ENOMEM
+
+
+def _check_memory(st, what):
+    """MemoryError for the library's status st KTC_RISER_ENOMEM."""
+    if st == _ENOMEM:
+        raise MemoryError("ktc: out of memory (%s)" % what)
+
+
+def _test_fail_allocation(n):
+    """Test aid (the library's ktc_riser_test_fail_allocation): the n-th
+    allocation the library makes from now on in this thread fails (n >= 1;
+    n <= 0 disarms); returns the number of allocations made since the
+    previous call. Not part of the API."""
+    return _lib.ktc_riser_test_fail_allocation(int(n))
+
+
 _NOVALUE = object()
 
 
@@ -396,6 +416,7 @@ class Case:
         h = ctypes.c_void_p()
         err = ctypes.create_string_buffer(1600)
         st = _lib.ktc_riser_case_read(ctypes.byref(h), os.fsencode(path), None, 0, err, len(err))
+        _check_memory(st, "reading %s" % path)
         if st:
             msg = _s(err.value)
             key = msg.split("'")[1] if "key '" in msg else None
@@ -420,7 +441,9 @@ class Case:
         A rejected key raises CaseError and leaves the case unchanged."""
         for name, v in _flatten(kw):
             key = _resolve(name, v)
-            if _lib.ktc_riser_case_set(self._h, key.encode(), _text(v).encode()):
+            st = _lib.ktc_riser_case_set(self._h, key.encode(), _text(v).encode())
+            _check_memory(st, "setting %s" % key)
+            if st:
                 raise CaseError(_s(_lib.ktc_riser_case_message(self._h)), key=key)
             self._keys[key] = None
         return self
@@ -661,6 +684,7 @@ class Solver:
         h = ctypes.c_void_p()
         err = ctypes.create_string_buffer(1600)
         st = _lib.ktc_riser_new(ctypes.byref(h), case._h, err, len(err))
+        _check_memory(st, "a solver")
         if st:
             msg = _s(err.value)
             raise CaseError(msg, key=msg.split("'")[1] if "'" in msg else None, status=_status(st))
@@ -682,7 +706,7 @@ class Solver:
     def case(self):
         """A copy of the solver's current case."""
         h = ctypes.c_void_p()
-        _lib.ktc_riser_case_copy(ctypes.byref(h), _lib.ktc_riser_get_case(self._h))
+        _check_memory(_lib.ktc_riser_case_copy(ctypes.byref(h), _lib.ktc_riser_get_case(self._h)), "a case")
         return Case(_handle=h, _keys=self._keys)
 
     def model(self):
@@ -703,7 +727,9 @@ class Solver:
         """Set keys of the solver's case (as Case.set); returns self."""
         for name, v in _flatten(kw):
             key = _resolve(name, v)
-            if _lib.ktc_riser_set(self._h, key.encode(), _text(v).encode()):
+            st = _lib.ktc_riser_set(self._h, key.encode(), _text(v).encode())
+            _check_memory(st, "setting %s" % key)
+            if st:
                 raise CaseError(_s(_lib.ktc_riser_message(self._h)), key=key)
             self._keys[key] = None
             self._model = None
@@ -753,6 +779,7 @@ class Solver:
         if kw:
             self.set(**kw)
         st = _lib.ktc_riser_solve(self._h)
+        _check_memory(st, "a solve")
         res = self._result()
         if st:
             raise SolveError(res.message, result=res, status=_status(st), reason=res.reason)
@@ -777,12 +804,15 @@ class Solver:
         values = list(values)
         key = _resolve(name)
         for i, v in enumerate(values):
-            if _lib.ktc_riser_set(self._h, key.encode(), _text(float(v)).encode()):
+            st = _lib.ktc_riser_set(self._h, key.encode(), _text(float(v)).encode())
+            _check_memory(st, "setting %s" % key)
+            if st:
                 raise CaseError(_s(_lib.ktc_riser_message(self._h)), key=key)
             self._keys[key] = None
             if key in MODEL_KEYS:
                 self._model = None
             st = _lib.ktc_riser_solve(self._h)
+            _check_memory(st, "a solve")
             r = self._result(value=v, index=i, profiles=profiles)
             if progress is True:
                 sys.stderr.write("  sweep %3d/%d  %s = %-10.4g %s\n" % (i + 1, len(values), key, v,
@@ -811,6 +841,7 @@ class Solver:
         cfun = _BRANCH_CB(cb)
         n = _lib.ktc_riser_arclength(self._h, key.encode(), float(end), int(max_points),
                                      ctypes.cast(cfun, ctypes.c_void_p), None)
+        _check_memory(-n, "an arclength continuation")  # (n < 0: a negated status; n >= 1: points)
         msg = _s(_lib.ktc_riser_message(self._h))
         if msg.startswith("sweep.points = "):
             # the library names riser1d's key; here the budget is this call's argument

@@ -541,5 +541,66 @@ def _preset_defaults():
     return ", ".join("%s %s/%s" % (n, d["recommended"], d["asWritten"]) for n, d in sorted(pd.items()))
 
 
+def _paper(**kw):
+    return dict(dict(R=0.027, Vs=10, Gs=300, cells=40), **kw)
+
+
+def _quiet_solve():
+    import warnings as _w
+    with _w.catch_warnings():
+        _w.simplefilter("ignore", ktc.ValidityWarning)
+        return ktc.Solver(**_paper()).solve()
+
+
+# Operations whose every allocation is checked, each failed in turn. The
+# solver core (riser_create) does not check its allocations yet: once it
+# does, the solve joins the list (the line commented out below).
+ALLOCATING_OPS = [
+    ("case_creation", lambda: ktc.Case(**_paper())),
+    ("case_reading", lambda: ktc.Case.read(os.path.join(TUT, "paper_Vs10_Gs300"), cells=40)),
+    ("case_copy_and_keys", lambda: ktc.Case(**_paper()).copy().set(e=0.97, psi=True).unset("e").get("e")),
+    # ("solve", _quiet_solve),
+]
+
+
+@check("out_of_memory_raises_memory_error")
+def _out_of_memory():
+    done = []
+    for name, op in ALLOCATING_OPS:
+        ktc._test_fail_allocation(0)
+        op()
+        n = ktc._test_fail_allocation(0)  # the allocations the operation makes
+        assert n >= 1, "%s: no allocation counted" % name
+        for k in range(1, n + 1):
+            ktc._test_fail_allocation(k)
+            try:
+                op()
+                raised = None
+            except MemoryError as e:
+                raised = e
+            finally:
+                ktc._test_fail_allocation(0)
+            assert raised is not None, "%s: allocation %d of %d failed, no MemoryError" % (name, k, n)
+        op()  # the module works again
+        done.append("%s %d" % (name, n))
+    # ktc_riser_new's own allocations (the handle and its copy of the case) come
+    # before the solver core's: those three are failed here
+    case = ktc.Case(**_paper())
+    for k in range(1, 4):
+        ktc._test_fail_allocation(k)
+        try:
+            ktc.Solver(case)
+            raised = False
+        except MemoryError:
+            raised = True
+        finally:
+            ktc._test_fail_allocation(0)
+        assert raised, "Solver(): allocation %d failed, no MemoryError" % k
+    r = _quiet_solve()
+    assert r.converged and r.dpdz > 0, r
+    return "every allocation failed in turn (%s) and Solver()'s first 3: MemoryError each time; " \
+        "a solve after them converges (-dP/dz %.1f Pa/m)" % (", ".join(done), r.dpdz)
+
+
 shutil.rmtree(WORK, ignore_errors=True)
 sys.exit(1 if failures else 0)
