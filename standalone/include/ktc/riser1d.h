@@ -243,7 +243,7 @@ typedef void (*ktc_riser_branch_cb)(const ktc_riser_branch_point *p, void *ctx);
  * sweep.method arclength: follows the branch around folds (turning points,
  * flagged). Returns the number of points (>= 1) with the reason it stopped in
  * ktc_riser_message(), or -KTC_RISER_EINVAL (bad key) / -KTC_RISER_ENOCONV
- * (the start point did not converge). The solver's state is reset
+ * (the start point did not converge) / -KTC_RISER_ENOMEM. The solver's state is reset
  * afterwards (the next solve starts cold). */
 KTC_RISER_API int ktc_riser_arclength(ktc_riser *s, const char *key, double p_end, int max_points,
                                       ktc_riser_branch_cb cb, void *ctx);
