@@ -552,14 +552,14 @@ def _quiet_solve():
         return ktc.Solver(**_paper()).solve()
 
 
-# Operations whose every allocation is checked, each failed in turn. The
-# solver core (riser_create) does not check its allocations yet: once it
-# does, the solve joins the list (the line commented out below).
+# Operations whose every allocation is checked, each failed in turn: the
+# case's, and a solver's creation and cold solve (Solver(...).solve() on 40
+# cells: the handle, its case and the solver core's arrays).
 ALLOCATING_OPS = [
     ("case_creation", lambda: ktc.Case(**_paper())),
     ("case_reading", lambda: ktc.Case.read(os.path.join(TUT, "paper_Vs10_Gs300"), cells=40)),
     ("case_copy_and_keys", lambda: ktc.Case(**_paper()).copy().set(e=0.97, psi=True).unset("e").get("e")),
-    # ("solve", _quiet_solve),
+    ("solve", _quiet_solve),
 ]
 
 
@@ -583,22 +583,9 @@ def _out_of_memory():
             assert raised is not None, "%s: allocation %d of %d failed, no MemoryError" % (name, k, n)
         op()  # the module works again
         done.append("%s %d" % (name, n))
-    # ktc_riser_new's own allocations (the handle and its copy of the case) come
-    # before the solver core's: those three are failed here
-    case = ktc.Case(**_paper())
-    for k in range(1, 4):
-        ktc._test_fail_allocation(k)
-        try:
-            ktc.Solver(case)
-            raised = False
-        except MemoryError:
-            raised = True
-        finally:
-            ktc._test_fail_allocation(0)
-        assert raised, "Solver(): allocation %d failed, no MemoryError" % k
     r = _quiet_solve()
     assert r.converged and r.dpdz > 0, r
-    return "every allocation failed in turn (%s) and Solver()'s first 3: MemoryError each time; " \
+    return "every allocation failed in turn (%s): MemoryError each time; " \
         "a solve after them converges (-dP/dz %.1f Pa/m)" % (", ".join(done), r.dpdz)
 
 
