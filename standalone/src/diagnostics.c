@@ -99,16 +99,56 @@ static void mechanical_budget(const riser_solver *s, riser_result *res)
     res->dpdz_gas_wall = aw * s->tauw_g / s->Vtot;
 }
 
-void rs_finish(riser_solver *s, riser_result *res)
+/* the volume integrals of the profile loop, which the budgets below share */
+typedef struct cell_sums {
+    double me, ms, mg, pr, sr, dc, dd;
+} cell_sums;
+
+/* the energy equation's terms of cell i into the profiles */
+static void profile_energy_terms(const riser_solver *s, const ktc_energy_options *eo,
+                                 const ktc_particle *part, int i, riser_profiles *p)
+{
+    /* the terms of eq. (5) as the residual has them (its production) */
+    const ktc_energy_state es = {s->eps[i], s->T[i], s->g0[i], s->beta[i], s->prod[i],
+                                 s->S[i], 0.0, 0.0, 0.0, 0.0};
+    ktc_energy_balance eb;
+    if (ktc_energy_balance_cell(eo, part, &es, &eb) != KTC_OK)
+        eb.terms.production = eb.terms.source = eb.gamma = eb.J1 = NAN;
+    p->prod[i] = eb.terms.production;
+    p->src[i] = eb.terms.source;
+    /* the sinks as positive rates (gamma T, 3 beta T; +0 when off) */
+    p->diss_coll[i] = eb.gamma * s->T[i];
+    p->diss_drag[i] = eb.J1 * s->T[i];
+}
+
+/* regime diagnostics: eddy time 1/|dV/dr| (mixing-length turnover time),
+ * Stokes number t12_x / t_eddy, particle Reynolds number, ratio of
+ * collisional to kinetic viscosity, conduction (W/m3) */
+static void profile_regime(const riser_solver *s, int i, riser_profiles *p)
 {
     const riser_case *c = &s->c;
     const int N = s->N;
-    /* the stage arrays, F, absF and contrib are x's when the solve's last
-     * evaluation was of x at this case (a Newton iteration's, of the full
-     * model: theta = 1, no arclength row); else evaluate again */
-    const int current = s->hom.theta == 1.0 && s->arc.key == 0 && rs_stages_of(s, s->x);
-    if (!current)
-        rs_evaluate(s, s->x, s->F, s->absF, s->contrib);
+    const int a = i > 0 ? i - 1 : 0, b = i < N - 1 ? i + 1 : N - 1;
+    const double dV = fabs(s->x[NV * b + 1] - s->x[NV * a + 1]) / (s->rc[b] - s->rc[a]);
+    /* zero shear: infinite eddy time, Stokes number 0 */
+    if (ktc_eddy_time(dV, 0.0, &p->t_eddy[i]) != KTC_OK)
+        p->t_eddy[i] = INFINITY;
+    if (!isfinite(p->t_eddy[i]) ||
+        ktc_stokes_number(s->t12x[i], p->t_eddy[i], &p->stokes[i]) != KTC_OK)
+        p->stokes[i] = 0.0;
+    if (ktc_particle_reynolds(s->eps[i], c->rho_g, c->mu, c->d, s->ur[i], &p->re_p[i]) !=
+        KTC_OK)
+        p->re_p[i] = NAN;
+    if (ktc_collisional_ratio(s->nuc_s[i], s->nut_s[i], &p->coll_ratio[i]) != KTC_OK)
+        p->coll_ratio[i] = NAN;
+    p->cond[i] = s->cond[i];
+}
+
+/* the profiles of the current state (s->prof) and their volume integrals */
+static void fill_profiles(riser_solver *s, cell_sums *m)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
     riser_profiles *p = &s->prof;
     double me = 0, ms = 0, mg = 0, pr = 0, sr = 0, dc = 0, dd = 0;
     ktc_radial_params rp;
@@ -129,19 +169,7 @@ void rs_finish(riser_solver *s, riser_result *res)
         p->mu_t[i] = s->mutc[i];
         p->beta[i] = s->beta[i];
         p->Gr[i] = s->eps[i] * c->rho_s * p->U[i];
-        {
-            /* the terms of eq. (5) as the residual has them (its production) */
-            const ktc_energy_state es = {s->eps[i], s->T[i], s->g0[i], s->beta[i], s->prod[i],
-                                         s->S[i], 0.0, 0.0, 0.0, 0.0};
-            ktc_energy_balance eb;
-            if (ktc_energy_balance_cell(&eo, &part, &es, &eb) != KTC_OK)
-                eb.terms.production = eb.terms.source = eb.gamma = eb.J1 = NAN;
-            p->prod[i] = eb.terms.production;
-            p->src[i] = eb.terms.source;
-            /* the sinks as positive rates (gamma T, 3 beta T; +0 when off) */
-            p->diss_coll[i] = eb.gamma * s->T[i];
-            p->diss_drag[i] = eb.J1 * s->T[i];
-        }
+        profile_energy_terms(s, &eo, &part, i, p);
         p->t12x[i] = s->t12x[i];
         p->t2c[i] = s->t2c[i];
         p->k[i] = s->kk[i];
@@ -149,25 +177,7 @@ void rs_finish(riser_solver *s, riser_result *res)
         p->k_diss[i] = NV > 3 ? s->Dk[i] : 0.0;
         p->k_sink[i] = NV > 3 ? s->Sk[i] : 0.0;
         p->epsk[i] = NV > 4 ? s->ee[i] : 0.0;
-        /* regime diagnostics: eddy time 1/|dV/dr| (mixing-length turnover time),
-         * Stokes number t12_x / t_eddy, particle Reynolds number, ratio of
-         * collisional to kinetic viscosity, conduction (W/m3) */
-        {
-            const int a = i > 0 ? i - 1 : 0, b = i < N - 1 ? i + 1 : N - 1;
-            const double dV = fabs(s->x[NV * b + 1] - s->x[NV * a + 1]) / (s->rc[b] - s->rc[a]);
-            /* zero shear: infinite eddy time, Stokes number 0 */
-            if (ktc_eddy_time(dV, 0.0, &p->t_eddy[i]) != KTC_OK)
-                p->t_eddy[i] = INFINITY;
-            if (!isfinite(p->t_eddy[i]) ||
-                ktc_stokes_number(s->t12x[i], p->t_eddy[i], &p->stokes[i]) != KTC_OK)
-                p->stokes[i] = 0.0;
-            if (ktc_particle_reynolds(s->eps[i], c->rho_g, c->mu, c->d, s->ur[i], &p->re_p[i]) !=
-                KTC_OK)
-                p->re_p[i] = NAN;
-            if (ktc_collisional_ratio(s->nuc_s[i], s->nut_s[i], &p->coll_ratio[i]) != KTC_OK)
-                p->coll_ratio[i] = NAN;
-            p->cond[i] = s->cond[i];
-        }
+        profile_regime(s, i, p);
         me += s->eps[i] * s->vol[i];
         ms += p->Gr[i] * s->vol[i];
         mg += (1 - s->eps[i]) * p->V[i] * s->vol[i];
@@ -176,14 +186,23 @@ void rs_finish(riser_solver *s, riser_result *res)
         dc += p->diss_coll[i] * s->vol[i];
         dd += p->diss_drag[i] * s->vol[i];
     }
+    *m = (cell_sums){me, ms, mg, pr, sr, dc, dd};
+}
+
+/* the mean solids fraction, the flux errors, -dP/dz, P0, u_tau and the wall
+ * shears */
+static void state_results(riser_solver *s, const cell_sums *m, riser_result *res)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
     const double Vt = s->Vtot;
     /* inventory mode with a uniform solids fraction: G_s is the solution's */
     const int held = c->mode == MODE_INVENTORY && !c->radial_momentum;
-    p->Gs = held ? ms / Vt : c->Gs;
-    res->mean_eps = me / Vt;
-    res->flux_error_solids = held ? fabs(me / Vt - c->mean_eps_target) / c->mean_eps_target
-                                  : fabs(ms / Vt - c->Gs) / c->Gs;
-    res->flux_error_gas = fabs(mg / Vt - c->Vs) / c->Vs;
+    s->prof.Gs = held ? m->ms / Vt : c->Gs;
+    res->mean_eps = m->me / Vt;
+    res->flux_error_solids = held ? fabs(m->me / Vt - c->mean_eps_target) / c->mean_eps_target
+                                  : fabs(m->ms / Vt - c->Gs) / c->Gs;
+    res->flux_error_gas = fabs(m->mg / Vt - c->Vs) / c->Vs;
     res->dpdz = -s->x[s->n];
     /* the particle pressure level: uniform, or with a uniform solids fraction
      * (no radial momentum) the wall cell's */
@@ -192,9 +211,23 @@ void rs_finish(riser_solver *s, riser_result *res)
     res->first_cell_yplus = fabs(res->u_tau) * s->delta_w * c->rho_g / c->mu;
     res->wall_shear_gas = s->tauw_g;
     res->wall_shear_solids = s->tauw_s;
-    /* integrated energy balance per unit length (pipe: per radian, x 2 pi below) */
+}
+
+/* the granular energy's net conduction through the wall, per radian (both
+ * the budget and the gas-source share need it) */
+static double wall_energy_flux(const riser_solver *s)
+{
+    return s->af[s->N] * (s->qgen_w - s->qdiss_w);
+}
+
+/* integrated energy balance per unit length (pipe: per radian, x 2 pi below) */
+static void granular_energy_budget(const riser_solver *s, const cell_sums *m, riser_result *res)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    const double pr = m->pr, sr = m->sr, dc = m->dc, dd = m->dd;
     const double geo = c->geometry == GEOM_PIPE ? 2.0 * M_PI : 2.0;
-    const double wall = s->af[N] * (s->qgen_w - s->qdiss_w);
+    const double wall = wall_energy_flux(s);
     res->energy_production = geo * pr;
     res->energy_source = geo * sr;
     res->energy_diss_coll = geo * dc;
@@ -208,42 +241,53 @@ void rs_finish(riser_solver *s, riser_result *res)
     for (int i = 0; i < N; ++i)
         asum += s->absF[NV * i + 2];
     res->energy_imbalance_bound = c->tol * asum / (in + out + 1e-300);
-    /* k equation (k-l model): its integrated balance over the cells where the
-     * k row is the transport equation (every cell with a resolved wall; all but
-     * the first cell with the wall function, whose k is set by u_tau), with the
-     * diffusive flux through the last face of that region */
-    if (NV > 3) {
-        /* (k-epsilon: every cell, its wall functions in the wall cell's terms, no wall flux) */
-        const int last = c->gas_wall == GASWALL_FUNCTION && NV < 5 ? N - 2 : N - 1;
-        double kp = 0, kd = 0, ks = 0, kabs = 0;
-        for (int i = 0; i <= last; ++i) {
-            kp += s->Pk[i] * s->vol[i];
-            kd += s->Dk[i] * s->vol[i];
-            ks += s->Sk[i] * s->vol[i];
-            kabs += s->absF[NV * i + 3];
-        }
-        /* the diffusive flux through the region's outer face, from the face values */
-        ktc_kl_params klp;
-        rs_kl_params(c, &klp);
-        double kflux;
-        if (last == N - 2) {
-            const double dr = s->rc[N - 1] - s->rc[N - 2], epsf = 0.5 * (s->eps[N - 2] + s->eps[N - 1]);
-            kflux = s->af[N - 1] * (1.0 - epsf) * (c->mu + s->mutf[N - 1] / klp.sigma_k) *
-                    (s->kk[N - 1] - s->kk[N - 2]) / dr;
-        } else if (NV > 4) {
-            kflux = 0.0; /* k-epsilon wall functions: no flux of k through the wall */
-        } else {
-            kflux = -s->af[N] * (1.0 - s->eps[N - 1]) * c->mu * s->kk[N - 1] / s->delta_w;
-        }
-        res->k_production = geo * kp;
-        res->k_dissipation = geo * kd;
-        res->k_particle_sink = geo * ks;
-        res->k_wall_flux = geo * kflux;
-        const double kin = kp + (kflux > 0 ? kflux : 0), kout = kd + ks + (kflux < 0 ? -kflux : 0);
-        res->k_imbalance = fabs(kin - kout) / (kin + kout + 1e-300);
-        res->k_imbalance_bound = c->tol * kabs / (kin + kout + 1e-300);
+}
+
+/* k equation (k-l model): its integrated balance over the cells where the
+ * k row is the transport equation (every cell with a resolved wall; all but
+ * the first cell with the wall function, whose k is set by u_tau), with the
+ * diffusive flux through the last face of that region */
+static void k_budget(const riser_solver *s, riser_result *res)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    const double geo = c->geometry == GEOM_PIPE ? 2.0 * M_PI : 2.0;
+    /* (k-epsilon: every cell, its wall functions in the wall cell's terms, no wall flux) */
+    const int last = c->gas_wall == GASWALL_FUNCTION && NV < 5 ? N - 2 : N - 1;
+    double kp = 0, kd = 0, ks = 0, kabs = 0;
+    for (int i = 0; i <= last; ++i) {
+        kp += s->Pk[i] * s->vol[i];
+        kd += s->Dk[i] * s->vol[i];
+        ks += s->Sk[i] * s->vol[i];
+        kabs += s->absF[NV * i + 3];
     }
-    mechanical_budget(s, res);
+    /* the diffusive flux through the region's outer face, from the face values */
+    ktc_kl_params klp;
+    rs_kl_params(c, &klp);
+    double kflux;
+    if (last == N - 2) {
+        const double dr = s->rc[N - 1] - s->rc[N - 2], epsf = 0.5 * (s->eps[N - 2] + s->eps[N - 1]);
+        kflux = s->af[N - 1] * (1.0 - epsf) * (c->mu + s->mutf[N - 1] / klp.sigma_k) *
+                (s->kk[N - 1] - s->kk[N - 2]) / dr;
+    } else if (NV > 4) {
+        kflux = 0.0; /* k-epsilon wall functions: no flux of k through the wall */
+    } else {
+        kflux = -s->af[N] * (1.0 - s->eps[N - 1]) * c->mu * s->kk[N - 1] / s->delta_w;
+    }
+    res->k_production = geo * kp;
+    res->k_dissipation = geo * kd;
+    res->k_particle_sink = geo * ks;
+    res->k_wall_flux = geo * kflux;
+    const double kin = kp + (kflux > 0 ? kflux : 0), kout = kd + ks + (kflux < 0 ? -kflux : 0);
+    res->k_imbalance = fabs(kin - kout) / (kin + kout + 1e-300);
+    res->k_imbalance_bound = c->tol * kabs / (kin + kout + 1e-300);
+}
+
+/* the particles' gain from the gas against what the gas can give, from the
+ * budgets above (energy, k and mechanical) */
+static void gas_exchange(const riser_solver *s, riser_result *res)
+{
+    const riser_case *c = &s->c;
     /* what the gas can give the particles' fluctuations: the particle sink of
      * a transported k, else all the mechanical energy the gas dissipates */
     res->gas_available = NV > 3 ? res->k_particle_sink : res->mech_drag_work + res->mech_gas_stress_work;
@@ -257,47 +301,82 @@ void rs_finish(riser_solver *s, riser_result *res)
     res->source_over_available = res->granular_gain == 0.0 ? 0.0
                                  : res->gas_available > 0.0 ? res->granular_gain / res->gas_available
                                                             : INFINITY;
-    /* regime diagnostics */
-    {
-        double *tmp = s->work.diag_tmp;
-        double wsum = 0, wjr = 0, wkin = 0, acond = 0;
-        for (int i = 0; i < N; ++i) {
-            const double w = s->eps[i] * s->vol[i];
-            const double inv12 = 1.0 / s->t12x[i], inv2c = isfinite(s->t2c[i]) ? 1.0 / s->t2c[i] : 0.0;
-            double sh_gas = 0.0, sh_coll = 0.0;
-            if (!c->jr_limit)
-                ktc_gas_stress_share(c->e, inv12, inv2c, &sh_gas);
-            ktc_collisional_share(s->nuc_s[i], s->nut_s[i], &sh_coll);
-            wsum += w;
-            wjr += w * sh_gas;
-            wkin += w * sh_coll;
-            acond += fabs(s->cond[i]) * s->vol[i];
-        }
-        res->share_gas_in_stresses = wjr / wsum;
-        res->share_collisional_viscosity = wkin / wsum;
-        /* conduction: its share in the local balances (integrals of |term|);
-         * gas source: its share of the sources of the integrated balance, in
-         * which the conduction integrates to the wall flux */
-        ktc_energy_terms local = {pr, sr, acond, 0.0, -dc, -dd}, net = {pr, sr, wall, 0.0, -dc, -dd};
-        ktc_energy_terms sh_local, sh_gain;
-        ktc_energy_shares(&local, &sh_local, NULL);
-        ktc_energy_shares(&net, NULL, &sh_gain);
-        res->share_conduction = sh_local.conduction;
-        res->share_gas_source = sh_gain.source;
-        int k;
-        /* medians (the value at N / 2 of the sorted cells) and maxima */
-#define KTC_MEDIAN(expr, out)                                                    \
-        for (k = 0; k < N; ++k)                                                  \
-            tmp[k] = (expr);                                                     \
-        out = kth_smallest(tmp, N, N / 2);
-        KTC_MEDIAN(t2c_over_t12x(s->t2c[k], s->t12x[k]), res->t2c_over_t12x_median);
-        res->t2c_over_t12x_max = max_of(tmp, N);
-        KTC_MEDIAN(p->stokes[k], res->stokes_median);
-        res->stokes_max = max_of(tmp, N);
-        for (k = 0; k < N; ++k)
-            tmp[k] = p->re_p[k];
-        res->re_p_max = max_of(tmp, N);
-        KTC_MEDIAN(p->coll_ratio[k], res->coll_ratio_median);
-#undef KTC_MEDIAN
+}
+
+/* regime diagnostics: the shares of the gas in the stresses, of the
+ * collisional viscosity, of the conduction and of the gas source */
+static void regime_shares(const riser_solver *s, const cell_sums *m, riser_result *res)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    const double pr = m->pr, sr = m->sr, dc = m->dc, dd = m->dd;
+    const double wall = wall_energy_flux(s);
+    double wsum = 0, wjr = 0, wkin = 0, acond = 0;
+    for (int i = 0; i < N; ++i) {
+        const double w = s->eps[i] * s->vol[i];
+        const double inv12 = 1.0 / s->t12x[i], inv2c = isfinite(s->t2c[i]) ? 1.0 / s->t2c[i] : 0.0;
+        double sh_gas = 0.0, sh_coll = 0.0;
+        if (!c->jr_limit)
+            ktc_gas_stress_share(c->e, inv12, inv2c, &sh_gas);
+        ktc_collisional_share(s->nuc_s[i], s->nut_s[i], &sh_coll);
+        wsum += w;
+        wjr += w * sh_gas;
+        wkin += w * sh_coll;
+        acond += fabs(s->cond[i]) * s->vol[i];
     }
+    res->share_gas_in_stresses = wjr / wsum;
+    res->share_collisional_viscosity = wkin / wsum;
+    /* conduction: its share in the local balances (integrals of |term|);
+     * gas source: its share of the sources of the integrated balance, in
+     * which the conduction integrates to the wall flux */
+    ktc_energy_terms local = {pr, sr, acond, 0.0, -dc, -dd}, net = {pr, sr, wall, 0.0, -dc, -dd};
+    ktc_energy_terms sh_local, sh_gain;
+    ktc_energy_shares(&local, &sh_local, NULL);
+    ktc_energy_shares(&net, NULL, &sh_gain);
+    res->share_conduction = sh_local.conduction;
+    res->share_gas_source = sh_gain.source;
+}
+
+/* regime diagnostics: medians and maxima over the cells of t2_c / t12_x,
+ * the Stokes number, the particle Reynolds number and the viscosity ratio */
+static void regime_medians(riser_solver *s, riser_result *res)
+{
+    const int N = s->N;
+    const riser_profiles *p = &s->prof;
+    double *tmp = s->work.diag_tmp;
+    int k;
+    /* medians (the value at N / 2 of the sorted cells) and maxima */
+#define KTC_MEDIAN(expr, out)                                                    \
+    for (k = 0; k < N; ++k)                                                      \
+        tmp[k] = (expr);                                                         \
+    out = kth_smallest(tmp, N, N / 2);
+    KTC_MEDIAN(t2c_over_t12x(s->t2c[k], s->t12x[k]), res->t2c_over_t12x_median);
+    res->t2c_over_t12x_max = max_of(tmp, N);
+    KTC_MEDIAN(p->stokes[k], res->stokes_median);
+    res->stokes_max = max_of(tmp, N);
+    for (k = 0; k < N; ++k)
+        tmp[k] = p->re_p[k];
+    res->re_p_max = max_of(tmp, N);
+    KTC_MEDIAN(p->coll_ratio[k], res->coll_ratio_median);
+#undef KTC_MEDIAN
+}
+
+void rs_finish(riser_solver *s, riser_result *res)
+{
+    /* the stage arrays, F, absF and contrib are x's when the solve's last
+     * evaluation was of x at this case (a Newton iteration's, of the full
+     * model: theta = 1, no arclength row); else evaluate again */
+    const int current = s->hom.theta == 1.0 && s->arc.key == 0 && rs_stages_of(s, s->x);
+    if (!current)
+        rs_evaluate(s, s->x, s->F, s->absF, s->contrib);
+    cell_sums m;
+    fill_profiles(s, &m);
+    state_results(s, &m, res);
+    granular_energy_budget(s, &m, res);
+    if (NV > 3)
+        k_budget(s, res);
+    mechanical_budget(s, res);
+    gas_exchange(s, res);
+    regime_shares(s, &m, res);
+    regime_medians(s, res);
 }

@@ -174,21 +174,26 @@ static int joint_p0(riser_solver *s, const ktc_radial_params *rp, double *y_io)
     return 0;
 }
 
-/* The built-in guess: a turbulent single-phase gas profile (1/7 power law,
- * Blasius wall shear), the solids at the terminal slip, then the local
- * algebraic energy balance for T and P0 from the solids flux (the homotopy
- * starts from this guess's mean T). */
-void rs_guess_reset(riser_solver *s)
+/* the first guess's granular temperature: its P0's, the cells' T with a
+ * uniform solids fraction, and T where there is no gas source to balance */
+static const double guess_T0 = 0.05;
+
+/* the wall shear of turbulent single-phase gas flow at the superficial
+ * velocity (Blasius), and u_ref from it */
+static double blasius_wall_shear(riser_solver *s)
 {
-    s->fresh = 0;
-    s->need_guess = 0;
-    s->x[s->n + 3] = 1.0;
     const riser_case *c = &s->c;
-    const int N = s->N;
     const double nu = c->mu / c->rho_g, Dh = c->geometry == GEOM_PIPE ? 2 * c->R : 4 * c->R;
     const double Re = c->Vs * Dh / nu, f = 0.316 * pow(Re, -0.25);
     const double tauw = f * c->rho_g * c->Vs * c->Vs / 8.0;
     s->u_ref = sqrt(tauw / c->rho_g);
+    return tauw;
+}
+
+/* the mean solids velocity at the terminal slip and the solids fraction that
+ * carries G_s at it, both bounded */
+static void solids_at_terminal_slip(const riser_case *c, double *Um_out, double *eps0_out)
+{
     /* terminal velocity from the drag law (fixed point) */
     double vt = 0.5;
     for (int k = 0; k < 100; ++k) {
@@ -205,11 +210,42 @@ void rs_guess_reset(riser_solver *s)
         eps0 = 0.3;
     if (eps0 < 1e-10)
         eps0 = 1e-10;
+    *Um_out = Um;
+    *eps0_out = eps0;
+}
+
+/* cell i's k and epsilon of the guess (the turbulence models' unknowns) */
+static void turbulence_start(riser_solver *s, int i)
+{
+    const riser_case *c = &s->c;
+    if (NV > 3) {
+        /* k: single-phase pipe shape, about 3.3 u_tau^2 near the wall and
+         * u_tau^2 on the axis (Laufer's measurements) */
+        const double yw = (c->R - s->rc[i]) / c->R;
+        s->x[NV * i + 3] = log(s->u_ref * s->u_ref * (1.0 + 2.3 * exp(-yw / 0.1)));
+    }
+    if (NV > 4) {
+        /* epsilon in local equilibrium with that k on the mixing length:
+         * C_mu^(3/4) k^(3/2) / l */
+        double l = 0.0;
+        const double kq = exp(s->x[NV * i + 3]);
+        if (ktc_mixing_length_nikuradse(c->R - s->rc[i], c->R, &l) || !(l > 0.0))
+            l = 0.4 * (c->R - s->rc[i]) + 1e-6;
+        s->x[NV * i + 4] = log(pow(0.09, 0.75) * kq * sqrt(kq) / l);
+    }
+}
+
+/* the cells' unknowns of the first guess: the gas on the 1/7 power law
+ * carrying V_s, the solids about Um on a flatter shape, eps0 uniform; and
+ * -dP/dz from the solids' weight and the wall shear */
+static void gas_and_solids_profiles(riser_solver *s, double tauw, double Um, double eps0)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
     double shape_mean = 0;
     for (int i = 0; i < N; ++i)
         shape_mean += pow(1.0 - s->rc[i] / c->R, 1.0 / 7.0) * s->vol[i];
     shape_mean /= s->Vtot;
-    const double T0 = 0.05;
     s->x[s->n] = -(eps0 * c->rho_s * c->g + (c->geometry == GEOM_PIPE ? 2.0 : 1.0) * tauw / c->R);
     for (int i = 0; i < N; ++i) {
         double sh = pow(1.0 - s->rc[i] / c->R, 1.0 / 7.0) / shape_mean;
@@ -217,135 +253,183 @@ void rs_guess_reset(riser_solver *s)
         s->x[NV * i] = Um * (0.2 + 0.8 * sh);
         s->x[NV * i + 1] = V;
         s->x[NV * i + 2] = log(eps0 / (c->eps_max - eps0));
-        if (NV > 3) {
-            /* k: single-phase pipe shape, about 3.3 u_tau^2 near the wall and
-             * u_tau^2 on the axis (Laufer's measurements) */
-            const double yw = (c->R - s->rc[i]) / c->R;
-            s->x[NV * i + 3] = log(s->u_ref * s->u_ref * (1.0 + 2.3 * exp(-yw / 0.1)));
-        }
-        if (NV > 4) {
-            /* epsilon in local equilibrium with that k on the mixing length:
-             * C_mu^(3/4) k^(3/2) / l */
-            double l = 0.0;
-            const double kq = exp(s->x[NV * i + 3]);
-            if (ktc_mixing_length_nikuradse(c->R - s->rc[i], c->R, &l) || !(l > 0.0))
-                l = 0.4 * (c->R - s->rc[i]) + 1e-6;
-            s->x[NV * i + 4] = log(pow(0.09, 0.75) * kq * sqrt(kq) / l);
-        }
+        turbulence_start(s, i);
         s->eps_guess[i] = eps0;
     }
-    ktc_radial_params rp;
-    rs_radial_params(c, &rp);
+}
+
+/* the global unknowns of the first guess: P0 of eps0 at guess_T0, u_tau;
+ * with a uniform solids fraction eps0's logit and ln guess_T0 in the cells */
+static void global_start(riser_solver *s, const ktc_radial_params *rp, double eps0)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
     double P0 = 1.0;
-    ktc_particle_pressure(&rp, eps0, T0, c->rho_s, c->e, &P0, NULL, NULL);
+    ktc_particle_pressure(rp, eps0, guess_T0, c->rho_s, c->e, &P0, NULL, NULL);
     s->x[s->n + 1] = log(P0);
     s->x[s->n + 2] = s->u_ref;
     if (!c->radial_momentum) {
         /* a uniform solids fraction: its logit is the global unknown, ln T the cells' */
         s->x[s->n + 1] = log(eps0 / (c->eps_max - eps0));
         for (int i = 0; i < N; ++i)
-            s->x[NV * i + 2] = log(T0);
+            s->x[NV * i + 2] = log(guess_T0);
     }
-    /* Better start: the local algebraic granular energy balance of each cell
-     * (gas source = collisional + drag dissipation, no transport) on the
-     * evaluated eddy viscosity, then P0 chosen so that the solids flux matches.
-     * One pass: the cold solve's homotopy starts from this guess's velocities
-     * and mean T only (rs_homotopy), and two more passes of this fixed point
-     * (the earlier choice) cost 1.5 ms of a 5 ms paper-case solve and saved
-     * no Newton iteration there (measured when this was chosen: 15 iterations
-     * and 9 Jacobians with one pass, 16 and 12 with three), nor converged a
-     * point of scripts/stability-map that one pass does not. */
-    do {
-        if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
-            break;
-        guess_ctx g = {.s = s, .rp = &rp};
-        rs_source_params(c, &g.gsp);
+}
+
+/* each cell's T (s->T) from its local algebraic granular energy balance at
+ * the evaluated state */
+static void local_energy_balance(riser_solver *s, const ktc_radial_params *rp)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    guess_ctx g = {.s = s, .rp = rp};
+    rs_source_params(c, &g.gsp);
+    for (int i = 0; i < N; ++i) {
+        double T = guess_T0;
+        if (c->gas_source) {
+            g.i = i;
+            g.dU = s->x[NV * i] - s->x[NV * i + 1];
+            g.g0 = s->g0[i]; /* of the evaluated state, whose eps the balance keeps */
+            /* the local balance: S(T) = (gamma + 3 beta) T, in ln T */
+            double lnT;
+            illinois(local_balance, &g, log(1e-8), log(1e3), 1e-10, &lnT);
+            T = exp(lnT);
+        }
+        if (T < 1e-6)
+            T = 1e-6;
+        s->T[i] = T;
+    }
+}
+
+/* a uniform solids fraction: the one that carries G_s at the guessed U, with
+ * ln T of the local balance in the cells */
+static void uniform_eps_from_flux(riser_solver *s, double eps0)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    double flux = 0.0;
+    for (int i = 0; i < N; ++i) {
+        flux += c->rho_s * s->x[NV * i] * s->vol[i];
+        s->x[NV * i + 2] = log(s->T[i]);
+    }
+    double eu = flux > 0.0 ? c->Gs * s->Vtot / flux : eps0;
+    if (!(eu > 1e-12))
+        eu = 1e-12;
+    if (eu > 0.5 * c->eps_max)
+        eu = 0.5 * c->eps_max;
+    s->x[s->n + 1] = log(eu / (c->eps_max - eu));
+    for (int i = 0; i < N; ++i)
+        s->eps_guess[i] = eu;
+}
+
+/* ln P0 from the solids flux by Newton's method in ln P0 inside the bracket
+ * [lo, hi], from y, each eps_i solved for at every trial P0 (eps_guess holds
+ * them after); the fallback of joint_p0 */
+static double p0_bracketed(riser_solver *s, const ktc_radial_params *rp, double lo, double hi, double y)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    for (int k = 0; k < 100; ++k) {
+        double flux = 0, dflux = 0;
+        double *dl = s->Ft; /* scratch: d eps_i / d ln P0 */
         for (int i = 0; i < N; ++i) {
-            double T = T0;
-            if (c->gas_source) {
-                g.i = i;
-                g.dU = s->x[NV * i] - s->x[NV * i + 1];
-                g.g0 = s->g0[i]; /* of the evaluated state, whose eps the balance keeps */
-                /* the local balance: S(T) = (gamma + 3 beta) T, in ln T */
-                double lnT;
-                illinois(local_balance, &g, log(1e-8), log(1e3), 1e-10, &lnT);
-                T = exp(lnT);
-            }
-            if (T < 1e-6)
-                T = 1e-6;
-            s->T[i] = T;
-        }
-        if (!c->radial_momentum) {
-            /* a uniform solids fraction: the one that carries G_s at the guessed U */
-            double flux = 0.0;
-            for (int i = 0; i < N; ++i) {
-                flux += c->rho_s * s->x[NV * i] * s->vol[i];
-                s->x[NV * i + 2] = log(s->T[i]);
-            }
-            double eu = flux > 0.0 ? c->Gs * s->Vtot / flux : eps0;
-            if (!(eu > 1e-12))
-                eu = 1e-12;
-            if (eu > 0.5 * c->eps_max)
-                eu = 0.5 * c->eps_max;
-            s->x[s->n + 1] = log(eu / (c->eps_max - eu));
-            for (int i = 0; i < N; ++i)
-                s->eps_guess[i] = eu;
-            break;
-        }
-        /* P0 from the solids flux: first Newton's method on every ln eps_i and
-         * ln P0 together (joint_p0), else Newton in ln P0 inside a bracket with
-         * each eps_i solved for (the flux grows with P0; d eps / d ln P0 =
-         * coeff / coeff' at fixed T) */
-        double lo = log(1e-12), hi = log(1e8), y = s->x[s->n + 1];
-        if (!(y > lo && y < hi))
-            y = 0.5 * (lo + hi);
-        const int joint = joint_p0(s, &rp, &y);
-        for (int k = 0; k < 100 && !joint; ++k) {
-            double flux = 0, dflux = 0;
-            double *dl = s->Ft; /* scratch: d eps_i / d ln P0 */
-            for (int i = 0; i < N; ++i) {
-                double e_i = 0.0, d_i = 0.0;
-                if (eps_from_pressure_d(c, &rp, exp(y), s->T[i], s->eps_guess[i], &e_i, &d_i))
-                    e_i = 0, d_i = 0;
-                s->eps_guess[i] = e_i;
-                dl[i] = d_i;
-                flux += e_i * c->rho_s * s->x[NV * i] * s->vol[i];
-                dflux += d_i * c->rho_s * s->x[NV * i] * s->vol[i];
-            }
-            const double fl = flux / s->Vtot - c->Gs;
-            if (fl > 0)
-                hi = y;
-            else
-                lo = y;
-            double yn = dflux != 0.0 ? y - fl * s->Vtot / dflux : 0.5 * (lo + hi);
-            if (!(yn > lo && yn < hi))
-                yn = 0.5 * (lo + hi);
-            /* a start, not a solution: ln P0 to 1e-8 (Newton's last step
-             * squares that; the inner eps solves are as tight as ever) */
-            const int done = fabs(yn - y) <= 1e-8 * (1.0 + fabs(y)) || hi - lo <= 1e-8 * (1.0 + fabs(y));
-            /* first-order prediction of each eps at the new P0: the start of its Newton solve */
-            for (int i = 0; i < N; ++i) {
-                const double ep = s->eps_guess[i] + dl[i] * (yn - y);
-                if (ep > 0.0 && ep < c->eps_max)
-                    s->eps_guess[i] = ep;
-            }
-            y = yn;
-            if (done)
-                break;
-        }
-        s->x[s->n + 1] = y;
-        for (int i = 0; i < N; ++i) {
-            double e_i = s->eps_guess[i];
-            if (!joint && eps_from_pressure(c, &rp, exp(y), s->T[i], s->eps_guess[i], &e_i))
-                e_i = 0;
-            if (e_i < 1e-12)
-                e_i = 1e-12;
-            if (e_i > 0.999 * c->eps_max)
-                e_i = 0.999 * c->eps_max;
+            double e_i = 0.0, d_i = 0.0;
+            if (eps_from_pressure_d(c, rp, exp(y), s->T[i], s->eps_guess[i], &e_i, &d_i))
+                e_i = 0, d_i = 0;
             s->eps_guess[i] = e_i;
-            s->x[NV * i + 2] = log(e_i / (c->eps_max - e_i));
+            dl[i] = d_i;
+            flux += e_i * c->rho_s * s->x[NV * i] * s->vol[i];
+            dflux += d_i * c->rho_s * s->x[NV * i] * s->vol[i];
         }
-    } while (0);
+        const double fl = flux / s->Vtot - c->Gs;
+        if (fl > 0)
+            hi = y;
+        else
+            lo = y;
+        double yn = dflux != 0.0 ? y - fl * s->Vtot / dflux : 0.5 * (lo + hi);
+        if (!(yn > lo && yn < hi))
+            yn = 0.5 * (lo + hi);
+        /* a start, not a solution: ln P0 to 1e-8 (Newton's last step
+         * squares that; the inner eps solves are as tight as ever) */
+        const int done = fabs(yn - y) <= 1e-8 * (1.0 + fabs(y)) || hi - lo <= 1e-8 * (1.0 + fabs(y));
+        /* first-order prediction of each eps at the new P0: the start of its Newton solve */
+        for (int i = 0; i < N; ++i) {
+            const double ep = s->eps_guess[i] + dl[i] * (yn - y);
+            if (ep > 0.0 && ep < c->eps_max)
+                s->eps_guess[i] = ep;
+        }
+        y = yn;
+        if (done)
+            break;
+    }
+    return y;
+}
+
+/* P0 from the solids flux: first Newton's method on every ln eps_i and
+ * ln P0 together (joint_p0), else Newton in ln P0 inside a bracket with
+ * each eps_i solved for (the flux grows with P0; d eps / d ln P0 =
+ * coeff / coeff' at fixed T); then the cells' eps at that P0, bounded */
+static void p0_from_flux(riser_solver *s, const ktc_radial_params *rp)
+{
+    const riser_case *c = &s->c;
+    const int N = s->N;
+    double lo = log(1e-12), hi = log(1e8), y = s->x[s->n + 1];
+    if (!(y > lo && y < hi))
+        y = 0.5 * (lo + hi);
+    const int joint = joint_p0(s, rp, &y);
+    if (!joint)
+        y = p0_bracketed(s, rp, lo, hi, y);
+    s->x[s->n + 1] = y;
+    for (int i = 0; i < N; ++i) {
+        double e_i = s->eps_guess[i];
+        if (!joint && eps_from_pressure(c, rp, exp(y), s->T[i], s->eps_guess[i], &e_i))
+            e_i = 0;
+        if (e_i < 1e-12)
+            e_i = 1e-12;
+        if (e_i > 0.999 * c->eps_max)
+            e_i = 0.999 * c->eps_max;
+        s->eps_guess[i] = e_i;
+        s->x[NV * i + 2] = log(e_i / (c->eps_max - e_i));
+    }
+}
+
+/* Better start: the local algebraic granular energy balance of each cell
+ * (gas source = collisional + drag dissipation, no transport) on the
+ * evaluated eddy viscosity, then P0 chosen so that the solids flux matches.
+ * One pass: the cold solve's homotopy starts from this guess's velocities
+ * and mean T only (rs_homotopy), and two more passes of this fixed point
+ * (the earlier choice) cost 1.5 ms of a 5 ms paper-case solve and saved
+ * no Newton iteration there (measured when this was chosen: 15 iterations
+ * and 9 Jacobians with one pass, 16 and 12 with three), nor converged a
+ * point of scripts/stability-map that one pass does not. */
+static void better_start(riser_solver *s, const ktc_radial_params *rp, double eps0)
+{
+    if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
+        return;
+    local_energy_balance(s, rp);
+    if (!s->c.radial_momentum)
+        uniform_eps_from_flux(s, eps0);
+    else
+        p0_from_flux(s, rp);
+}
+
+/* The built-in guess: a turbulent single-phase gas profile (1/7 power law,
+ * Blasius wall shear), the solids at the terminal slip, then the local
+ * algebraic energy balance for T and P0 from the solids flux (the homotopy
+ * starts from this guess's mean T). */
+void rs_guess_reset(riser_solver *s)
+{
+    s->fresh = 0;
+    s->need_guess = 0;
+    s->x[s->n + 3] = 1.0;
+    const double tauw = blasius_wall_shear(s);
+    double Um, eps0;
+    solids_at_terminal_slip(&s->c, &Um, &eps0);
+    gas_and_solids_profiles(s, tauw, Um, eps0);
+    ktc_radial_params rp;
+    rs_radial_params(&s->c, &rp);
+    global_start(s, &rp, eps0);
+    better_start(s, &rp, eps0);
     s->x[s->n + 3] = 1.0;
     s->have_state = 0;
     s->fresh = 1;
