@@ -98,7 +98,7 @@ static void arc_weights(riser_solver *s)
     for (int k = 0; k < s->nt; ++k) {
         double sc = 1.0;
         if (k < s->n && k % NV < 2)
-            sc = s->c.Vs;
+            sc = s->c.op.Vs;
         else if (k == s->n)
             sc = 1000.0;
         else if (k == s->n + 2)
@@ -153,7 +153,7 @@ int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0
         riser_result r2;
         memset(&r2, 0, sizeof r2);
         int damp = 0, ptc = 0;
-        ctl.t_end = rs_now_s() + c->time_limit;
+        ctl.t_end = rs_now_s() + c->ctl.time_limit;
         st = rs_newton(s, &ctl, &r2, &damp, &ptc);
         if (st) {
             ds *= 0.5;

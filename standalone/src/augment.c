@@ -7,8 +7,8 @@
 
 void rs_augment_operating_point(const riser_solver *s, const double *x, double *Gs, double *Vs)
 {
-    *Gs = s->arc.key == 1 ? x[s->n + 3] * s->arc.p_ref : s->c.Gs;
-    *Vs = s->arc.key == 2 ? x[s->n + 3] * s->arc.p_ref : s->c.Vs;
+    *Gs = s->arc.key == 1 ? x[s->n + 3] * s->arc.p_ref : s->c.op.Gs;
+    *Vs = s->arc.key == 2 ? x[s->n + 3] * s->arc.p_ref : s->c.op.Vs;
 }
 
 int rs_augment_parameter_active(const riser_solver *s) { return s->arc.key != 0; }

@@ -7,12 +7,18 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ktc/drag.h"
 #include "ktc/radial.h"
+#include "ktc/turbulence.h"
 #include "ktc/reduced.h"
 
-_Static_assert(RISER_MAX_KEY == DICT_MAX_KEY, "riser_case.sweep_key holds a dictionary key");
+_Static_assert(RISER_MAX_KEY == DICT_MAX_KEY, "riser_case.sweep.key holds a dictionary key");
+/* model.radial's and model.drag's words are closures-c's models in their order */
+_Static_assert(KTC_RADIAL_LUN_SAVAGE == 0 && KTC_RADIAL_FOAM_CARNAHAN_STARLING == 1, "model.radial's words");
+_Static_assert(KTC_DRAG_WEN_YU == 0 && KTC_DRAG_GIDASPOW == 1 && KTC_DRAG_SYAMLAL_OBRIEN == 2, "model.drag's words");
 
-typedef enum { K_NUM, K_INT, K_BOOL, K_WORD } kind;
+/* K_TEXT: any word (a dotted key: sweep.key), stored as text */
+typedef enum { K_NUM, K_INT, K_BOOL, K_WORD, K_TEXT } kind;
 
 typedef struct key_spec {
     const char *key;
@@ -23,73 +29,79 @@ typedef struct key_spec {
     const char *words; /* for K_WORD: allowed words, '|' separated */
     size_t offset;
     const char *help;
+    const int *values; /* for K_WORD: the value stored for each word (NULL: its index) */
 } key_spec;
+
+/* model.eddyViscosity's words as closures-c's ktc_eddy_model (the one
+ * enumeration of the concept) */
+static const int EDDY_VALUES[] = {KTC_EDDY_MIXING_LENGTH, KTC_EDDY_REICHARDT, KTC_EDDY_MIXING_LENGTH_FLOOR, KTC_EDDY_KL,
+                                  KTC_EDDY_K_EPSILON};
 
 #define OFF(f) offsetof(riser_case, f)
 
 static const key_spec SPEC[] = {
-    {"geometry", K_WORD, "pipe", 0, 0, 0, 0, "pipe|channel", OFF(geometry), "pipe (axisymmetric) or planar channel"},
-    {"R", K_NUM, NULL, 1e-4, 10, 0, 0, NULL, OFF(R), "pipe radius or channel half-width, m"},
-    {"g", K_NUM, "9.81", 0, 100, 0, 0, NULL, OFF(g), "gravity, m/s2"},
-    {"gas.rho", K_NUM, "1.2", 1e-3, 1e3, 0, 0, NULL, OFF(rho_g), "gas density, kg/m3"},
-    {"gas.mu", K_NUM, "1.8e-5", 1e-7, 1e-1, 0, 0, NULL, OFF(mu), "gas viscosity, Pa s"},
-    {"particles.d", K_NUM, "129e-6", 1e-6, 1e-2, 0, 0, NULL, OFF(d), "particle diameter, m"},
-    {"particles.rho", K_NUM, "2540", 1, 2e4, 0, 0, NULL, OFF(rho_s), "particle density, kg/m3"},
-    {"particles.e", K_NUM, "0.98", 0, 1, 1, 0, NULL, OFF(e), "restitution coefficient, (0, 1]"},
-    {"particles.eps_max", K_NUM, "0.645", 0, 1, 1, 1, NULL, OFF(eps_max), "maximum packing, (0, 1)"},
-    {"wall.specularity", K_NUM, "0.3", 0, 1, 0, 0, NULL, OFF(phi), "Johnson-Jackson specularity, [0, 1]"},
-    {"wall.e_w", K_NUM, "0.9", 0, 1, 1, 0, NULL, OFF(e_w), "particle-wall restitution, (0, 1]"},
-    {"wall.model", K_WORD, "jenkinsLouge", 0, 0, 0, 0, "johnsonJackson|jenkinsLouge", OFF(wall_model), "particle wall: Johnson-Jackson (specularity, e_w) or Jenkins-Louge flat frictional wall, sliding (friction, e_w)"},
-    {"wall.friction", K_NUM, "0.092", 0, 0.5, 0, 0, NULL, OFF(mu_w), "particle-wall friction coefficient (jenkinsLouge), [0, 0.5]"},
-    {"wall.gas", K_WORD, "resolved", 0, 0, 0, 0, "resolved|wallFunction", OFF(gas_wall), "gas wall treatment"},
-    {"wall.A_plus", K_NUM, "26", 1, 100, 0, 0, NULL, OFF(A_plus), "van Driest constant (resolved wall and wallFunction)"},
-    {"operating.Vs", K_NUM, NULL, 0.01, 100, 0, 0, NULL, OFF(Vs), "superficial gas velocity, m/s"},
-    {"operating.Gs", K_NUM, NULL, 0, 5000, 1, 0, NULL, OFF(Gs), "solids mass flux, kg/m2/s (required in flux mode; inventory mode solves for it, a value given is its first estimate)"},
-    {"operating.mode", K_WORD, "flux", 0, 0, 0, 0, "flux|inventory", OFF(mode), "flux: G_s given, -dP/dz and the solids fraction solved; inventory: the mean solids fraction given, G_s and -dP/dz solved (periodic CFD and MFiX cases)"},
-    {"operating.meanSolidsFraction", K_NUM, "0", 0, 0.6, 0, 1, NULL, OFF(mean_eps_target), "mean solids fraction of the cross-section (inventory mode; required there), [0, 0.6)"},
-    {"model.radialMomentum", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(radial_momentum), "radial solids momentum (a uniform particle pressure sets the solids fraction profile); off: the solids fraction uniform across the section, its level set by G_s or the inventory (the code-to-code mode of MFiX's fully developed tutorials, MOMENTUM_X_EQ .FALSE.)"},
-    {"model.gasWeight", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(gas_weight), "the gas weight eps_g rho_g g in the gas momentum (off keeps the published results; MFiX includes it)"},
-    {"model.kineticTheory", K_WORD, "peiranoLeckner", 0, 0, 0, 0, "peiranoLeckner|ahmadi", OFF(kinetic_theory), "particle stresses and their exchange with the gas: the paper's Peirano-Leckner (A1)-(A7), or Cao & Ahmadi (1995) as MFiX implements it (its own pressure, viscosity, conductivity and source; needs model.eddyViscosity kEpsilon)"},
-    {"model.filteredDrag", K_WORD, "off", 0, 0, 0, 0, "off|igciSundaresan", OFF(filtered_drag), "mesoscale drag correction for unresolved clusters: none, or Igci & Sundaresan (2011) with the wall correction of Igci et al. (2012)"},
-    {"model.filterSize", K_NUM, "0", 0, 10, 0, 0, NULL, OFF(filter_size), "filter size of model.filteredDrag, m (0: the pipe diameter or channel width, the largest structure a fully developed profile averages over)"},
-    {"model.drag", K_WORD, "wenYu", 0, 0, 0, 0, "wenYu|gidaspow|syamlalOBrien", OFF(drag), "drag law: Wen & Yu (1966), Gidaspow (1994: Ergun below a gas fraction of 0.8), Syamlal & O'Brien (1988)"},
-    {"model.gasSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(gas_source), "gas-turbulence energy source (10)-(11)"},
-    {"model.psi", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(psi), "turbulence modulation psi (13)"},
-    {"model.psiInSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(psi_in_source), "the source (10) uses the psi-reduced eddy viscosity"},
-    {"model.collisionalStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(collisional_stresses), "collisional pressure, viscosity, conductivity"},
-    {"model.collisionalDissipation", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(collisional_dissipation), "inelastic dissipation (7)"},
-    {"model.dragDissipation", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(drag_dissipation), "drag dissipation 3 beta T"},
-    {"model.shearProduction", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(shear_production), "shear production of T"},
-    {"model.conduction", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(conduction), "conduction of T (6)"},
-    {"model.dragFluctuations", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(drag_fluctuations), "|u_r| = sqrt((U-V)^2 + 8T/pi) in the drag"},
-    {"model.sourceFluctuations", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(source_fluctuations), "8T/pi term of (11) in the source"},
-    {"model.gasInStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(jr_limit), "1/t12_x from the drag in (A3), (A7); off: Jenkins-Richman / Lun limit"},
-    {"model.reduced", K_WORD, "full", 0, 0, 0, 0, "full|jenkinsRichman|kineticStresses|algebraicT|noGasSource", OFF(reduced), "named reduced model (sets the switches, see docs)"},
-    {"model.cSource", K_NUM, "1", 0, 100, 0, 0, NULL, OFF(c_source), "multiplier of the paper's source constant"},
-    {"model.eddyViscosity", K_WORD, "mixingLengthFloor", 0, 0, 0, 0, "mixingLength|reichardt|mixingLengthFloor|kl|kEpsilon", OFF(eddy_model), "gas eddy viscosity: Nikuradse mixing length, Reichardt (u_tau), mixing length with Reichardt floor, one-equation k-l, standard k-epsilon with wall functions (Launder-Spalding; needs wall.gas wallFunction)"},
-    {"model.klParticleSink", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(kl_sink), "particle sink 2 beta k/(1+eta) in the k equation (kl)"},
-    {"model.freePath", K_WORD, "hrenyaSinclair", 0, 0, 0, 0, "unbounded|hrenyaSinclair", OFF(free_path), "kinetic stresses: as (A3), (A7), or bounded by the mean free path over R (Hrenya-Sinclair 1997)"},
-    {"model.sourceForm", K_WORD, "paper", 0, 0, 0, 0, "paper|koch|simonin", OFF(source_form), "gas source beta <u'.v'>: eq. (10) as printed, its Koch (9) limit (paper / (2 sqrt(pi))), or Simonin's beta k12"},
-    {"model.particleStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(particle_stresses), "solids viscosity and solids wall shear (off: test of the drag-weight limit)"},
-    {"model.preset", K_WORD, "recommended", 0, 0, 0, 0, "asWritten|recommended", OFF(preset), "defaults of the model keys: the paper as written, or the recommended set (docs/paper-reproduction.md)"},
-    {"model.radial", K_WORD, "LunSavage", 0, 0, 0, 0, "LunSavage|CarnahanStarling", OFF(radial), "radial distribution"},
-    {"grid.cells", K_INT, "200", 4, 100000, 0, 0, NULL, OFF(cells), "radial cells"},
-    {"grid.clustering", K_NUM, "3", 0, 8, 0, 0, NULL, OFF(clustering), "tanh wall clustering (0 = uniform)"},
-    {"solver.tolerance", K_NUM, "1e-9", 1e-14, 1e-2, 0, 0, NULL, OFF(tol), "max scaled residual and flux error"},
-    {"solver.maxIterations", K_INT, "200", 1, 100000, 0, 0, NULL, OFF(max_iter), "Newton iterations per stage"},
-    {"solver.timeLimit", K_NUM, "30", 0.01, 86400, 0, 0, NULL, OFF(time_limit), "wall-time limit per solve, s"},
-    {"solver.globalisation", K_WORD, "auto", 0, 0, 0, 0, "auto|newton", OFF(newton_only), "auto: damped Newton, pseudo-transient, homotopy; newton: damped Newton only"},
-    {"solver.jacobian", K_WORD, "local", 0, 0, 0, 0, "local|full", OFF(jac_full), "finite-difference Jacobian: closures re-evaluated only in the cells a perturbation reaches, or the whole residual per colour (the reference; the same matrix)"},
-    {"solver.jacobianReuse", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(jac_reuse), "Newton mode: keep the factorised Jacobian while each step at least halves the residual (chord steps)"},
-    {"solver.gridSequencing", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(grid_seq), "cold start on 100 cells or more: solve on a quarter of the cells first and start Newton from its interpolation (off: the strategy from the built-in guess directly)"},
-    {"solver.guess", K_WORD, "uniformT", 0, 0, 0, 0, "uniformT|coreAnnulus", OFF(guess), "temperature profile the homotopy starts from (branch search)"},
-    {"solver.verbose", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(verbose), "print Newton history"},
-    {"sweep.key", K_WORD, "none", 0, 0, 0, 0, NULL, OFF(sweep_key), "dotted key to sweep (sweep mode)"},
-    {"sweep.from", K_NUM, "0", -1e9, 1e9, 0, 0, NULL, OFF(sweep_from), "first value"},
-    {"sweep.to", K_NUM, "0", -1e9, 1e9, 0, 0, NULL, OFF(sweep_to), "last value"},
-    {"sweep.spacing", K_WORD, "linear", 0, 0, 0, 0, "linear|log", OFF(sweep_log), "spacing of the sweep values"},
-    {"sweep.method", K_WORD, "natural", 0, 0, 0, 0, "natural|arclength", OFF(sweep_arc), "natural-parameter steps, or pseudo-arclength (operating.Gs or operating.Vs; finds turning points)"},
-    {"sweep.points", K_INT, "10", 1, 100000, 0, 0, NULL, OFF(sweep_points), "number of points"},
+    {"geometry", K_WORD, "pipe", 0, 0, 0, 0, "pipe|channel", OFF(phys.geometry), "pipe (axisymmetric) or planar channel", NULL},
+    {"R", K_NUM, NULL, 1e-4, 10, 0, 0, NULL, OFF(phys.R), "pipe radius or channel half-width, m", NULL},
+    {"g", K_NUM, "9.81", 0, 100, 0, 0, NULL, OFF(phys.g), "gravity, m/s2", NULL},
+    {"gas.rho", K_NUM, "1.2", 1e-3, 1e3, 0, 0, NULL, OFF(phys.rho_g), "gas density, kg/m3", NULL},
+    {"gas.mu", K_NUM, "1.8e-5", 1e-7, 1e-1, 0, 0, NULL, OFF(phys.mu), "gas viscosity, Pa s", NULL},
+    {"particles.d", K_NUM, "129e-6", 1e-6, 1e-2, 0, 0, NULL, OFF(phys.d), "particle diameter, m", NULL},
+    {"particles.rho", K_NUM, "2540", 1, 2e4, 0, 0, NULL, OFF(phys.rho_s), "particle density, kg/m3", NULL},
+    {"particles.e", K_NUM, "0.98", 0, 1, 1, 0, NULL, OFF(phys.e), "restitution coefficient, (0, 1]", NULL},
+    {"particles.eps_max", K_NUM, "0.645", 0, 1, 1, 1, NULL, OFF(phys.eps_max), "maximum packing, (0, 1)", NULL},
+    {"wall.specularity", K_NUM, "0.3", 0, 1, 0, 0, NULL, OFF(phys.phi), "Johnson-Jackson specularity, [0, 1]", NULL},
+    {"wall.e_w", K_NUM, "0.9", 0, 1, 1, 0, NULL, OFF(phys.e_w), "particle-wall restitution, (0, 1]", NULL},
+    {"wall.model", K_WORD, "jenkinsLouge", 0, 0, 0, 0, "johnsonJackson|jenkinsLouge", OFF(model.wall_model), "particle wall: Johnson-Jackson (specularity, e_w) or Jenkins-Louge flat frictional wall, sliding (friction, e_w)", NULL},
+    {"wall.friction", K_NUM, "0.092", 0, 0.5, 0, 0, NULL, OFF(phys.mu_w), "particle-wall friction coefficient (jenkinsLouge), [0, 0.5]", NULL},
+    {"wall.gas", K_WORD, "resolved", 0, 0, 0, 0, "resolved|wallFunction", OFF(model.gas_wall), "gas wall treatment", NULL},
+    {"wall.A_plus", K_NUM, "26", 1, 100, 0, 0, NULL, OFF(model.A_plus), "van Driest constant (resolved wall and wallFunction)", NULL},
+    {"operating.Vs", K_NUM, NULL, 0.01, 100, 0, 0, NULL, OFF(op.Vs), "superficial gas velocity, m/s", NULL},
+    {"operating.Gs", K_NUM, NULL, 0, 5000, 1, 0, NULL, OFF(op.Gs), "solids mass flux, kg/m2/s (required in flux mode; inventory mode solves for it, a value given is its first estimate)", NULL},
+    {"operating.mode", K_WORD, "flux", 0, 0, 0, 0, "flux|inventory", OFF(op.mode), "flux: G_s given, -dP/dz and the solids fraction solved; inventory: the mean solids fraction given, G_s and -dP/dz solved (periodic CFD and MFiX cases)", NULL},
+    {"operating.meanSolidsFraction", K_NUM, "0", 0, 0.6, 0, 1, NULL, OFF(op.mean_eps_target), "mean solids fraction of the cross-section (inventory mode; required there), [0, 0.6)", NULL},
+    {"model.radialMomentum", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.radial_momentum), "radial solids momentum (a uniform particle pressure sets the solids fraction profile); off: the solids fraction uniform across the section, its level set by G_s or the inventory (the code-to-code mode of MFiX's fully developed tutorials, MOMENTUM_X_EQ .FALSE.)", NULL},
+    {"model.gasWeight", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(model.gas_weight), "the gas weight eps_g rho_g g in the gas momentum (off keeps the published results; MFiX includes it)", NULL},
+    {"model.kineticTheory", K_WORD, "peiranoLeckner", 0, 0, 0, 0, "peiranoLeckner|ahmadi", OFF(model.kinetic_theory), "particle stresses and their exchange with the gas: the paper's Peirano-Leckner (A1)-(A7), or Cao & Ahmadi (1995) as MFiX implements it (its own pressure, viscosity, conductivity and source; needs model.eddyViscosity kEpsilon)", NULL},
+    {"model.filteredDrag", K_WORD, "off", 0, 0, 0, 0, "off|igciSundaresan", OFF(model.filtered_drag), "mesoscale drag correction for unresolved clusters: none, or Igci & Sundaresan (2011) with the wall correction of Igci et al. (2012)", NULL},
+    {"model.filterSize", K_NUM, "0", 0, 10, 0, 0, NULL, OFF(model.filter_size), "filter size of model.filteredDrag, m (0: the pipe diameter or channel width, the largest structure a fully developed profile averages over)", NULL},
+    {"model.drag", K_WORD, "wenYu", 0, 0, 0, 0, "wenYu|gidaspow|syamlalOBrien", OFF(model.drag), "drag law: Wen & Yu (1966), Gidaspow (1994: Ergun below a gas fraction of 0.8), Syamlal & O'Brien (1988)", NULL},
+    {"model.gasSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.gas_source), "gas-turbulence energy source (10)-(11)", NULL},
+    {"model.psi", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(model.psi), "turbulence modulation psi (13)", NULL},
+    {"model.psiInSource", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.psi_in_source), "the source (10) uses the psi-reduced eddy viscosity", NULL},
+    {"model.collisionalStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.collisional_stresses), "collisional pressure, viscosity, conductivity", NULL},
+    {"model.collisionalDissipation", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.collisional_dissipation), "inelastic dissipation (7)", NULL},
+    {"model.dragDissipation", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.drag_dissipation), "drag dissipation 3 beta T", NULL},
+    {"model.shearProduction", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.shear_production), "shear production of T", NULL},
+    {"model.conduction", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.conduction), "conduction of T (6)", NULL},
+    {"model.dragFluctuations", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.drag_fluctuations), "|u_r| = sqrt((U-V)^2 + 8T/pi) in the drag", NULL},
+    {"model.sourceFluctuations", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.source_fluctuations), "8T/pi term of (11) in the source", NULL},
+    {"model.gasInStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.gas_in_stresses), "1/t12_x from the drag in (A3), (A7); off: Jenkins-Richman / Lun limit", NULL},
+    {"model.reduced", K_WORD, "full", 0, 0, 0, 0, "full|jenkinsRichman|kineticStresses|algebraicT|noGasSource", OFF(model.reduced), "named reduced model (sets the switches, see docs)", NULL},
+    {"model.cSource", K_NUM, "1", 0, 100, 0, 0, NULL, OFF(model.c_source), "multiplier of the paper's source constant", NULL},
+    {"model.eddyViscosity", K_WORD, "mixingLengthFloor", 0, 0, 0, 0, "mixingLength|reichardt|mixingLengthFloor|kl|kEpsilon", OFF(model.eddy_model), "gas eddy viscosity: Nikuradse mixing length, Reichardt (u_tau), mixing length with Reichardt floor, one-equation k-l, standard k-epsilon with wall functions (Launder-Spalding; needs wall.gas wallFunction)", EDDY_VALUES},
+    {"model.klParticleSink", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.kl_sink), "particle sink 2 beta k/(1+eta) in the k equation (kl)", NULL},
+    {"model.freePath", K_WORD, "hrenyaSinclair", 0, 0, 0, 0, "unbounded|hrenyaSinclair", OFF(model.free_path), "kinetic stresses: as (A3), (A7), or bounded by the mean free path over R (Hrenya-Sinclair 1997)", NULL},
+    {"model.sourceForm", K_WORD, "paper", 0, 0, 0, 0, "paper|koch|simonin", OFF(model.source_form), "gas source beta <u'.v'>: eq. (10) as printed, its Koch (9) limit (paper / (2 sqrt(pi))), or Simonin's beta k12", NULL},
+    {"model.particleStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.particle_stresses), "solids viscosity and solids wall shear (off: test of the drag-weight limit)", NULL},
+    {"model.preset", K_WORD, "recommended", 0, 0, 0, 0, "asWritten|recommended", OFF(model.preset), "defaults of the model keys: the paper as written, or the recommended set (docs/paper-reproduction.md)", NULL},
+    {"model.radial", K_WORD, "LunSavage", 0, 0, 0, 0, "LunSavage|CarnahanStarling", OFF(model.radial), "radial distribution", NULL},
+    {"grid.cells", K_INT, "200", 4, 100000, 0, 0, NULL, OFF(grid.cells), "radial cells", NULL},
+    {"grid.clustering", K_NUM, "3", 0, 8, 0, 0, NULL, OFF(grid.clustering), "tanh wall clustering (0 = uniform)", NULL},
+    {"solver.tolerance", K_NUM, "1e-9", 1e-14, 1e-2, 0, 0, NULL, OFF(ctl.tol), "max scaled residual and flux error", NULL},
+    {"solver.maxIterations", K_INT, "200", 1, 100000, 0, 0, NULL, OFF(ctl.max_iter), "Newton iterations per stage", NULL},
+    {"solver.timeLimit", K_NUM, "30", 0.01, 86400, 0, 0, NULL, OFF(ctl.time_limit), "wall-time limit per solve, s", NULL},
+    {"solver.globalisation", K_WORD, "auto", 0, 0, 0, 0, "auto|newton", OFF(ctl.newton_only), "auto: damped Newton, pseudo-transient, homotopy; newton: damped Newton only", NULL},
+    {"solver.jacobian", K_WORD, "local", 0, 0, 0, 0, "local|full", OFF(ctl.jac_full), "finite-difference Jacobian: closures re-evaluated only in the cells a perturbation reaches, or the whole residual per colour (the reference; the same matrix)", NULL},
+    {"solver.jacobianReuse", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(ctl.jac_reuse), "Newton mode: keep the factorised Jacobian while each step at least halves the residual (chord steps)", NULL},
+    {"solver.gridSequencing", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(ctl.grid_seq), "cold start on 100 cells or more: solve on a quarter of the cells first and start Newton from its interpolation (off: the strategy from the built-in guess directly)", NULL},
+    {"solver.guess", K_WORD, "uniformT", 0, 0, 0, 0, "uniformT|coreAnnulus", OFF(ctl.guess), "temperature profile the homotopy starts from (branch search)", NULL},
+    {"solver.verbose", K_BOOL, "off", 0, 0, 0, 0, NULL, OFF(ctl.verbose), "print Newton history", NULL},
+    {"sweep.key", K_TEXT, "none", 0, 0, 0, 0, NULL, OFF(sweep.key), "dotted key to sweep (sweep mode)", NULL},
+    {"sweep.from", K_NUM, "0", -1e9, 1e9, 0, 0, NULL, OFF(sweep.from), "first value", NULL},
+    {"sweep.to", K_NUM, "0", -1e9, 1e9, 0, 0, NULL, OFF(sweep.to), "last value", NULL},
+    {"sweep.spacing", K_WORD, "linear", 0, 0, 0, 0, "linear|log", OFF(sweep.log), "spacing of the sweep values", NULL},
+    {"sweep.method", K_WORD, "natural", 0, 0, 0, 0, "natural|arclength", OFF(sweep.arc), "natural-parameter steps, or pseudo-arclength (operating.Gs or operating.Vs; finds turning points)", NULL},
+    {"sweep.points", K_INT, "10", 1, 100000, 0, 0, NULL, OFF(sweep.points), "number of points", NULL},
 };
 #define NSPEC (sizeof SPEC / sizeof SPEC[0])
 
@@ -208,11 +220,10 @@ static int set_value(riser_case *c, const key_spec *s, const char *v, const char
             return -1;
         }
         return 0;
+    case K_TEXT:
+        snprintf((char *)p, RISER_MAX_KEY, "%s", v);
+        return 0;
     case K_WORD:
-        if (!strcmp(s->key, "sweep.key")) {
-            snprintf(c->sweep_key, sizeof c->sweep_key, "%s", v);
-            return 0;
-        }
         {
             int idx = 0;
             const char *w = s->words;
@@ -221,10 +232,7 @@ static int set_value(riser_case *c, const key_spec *s, const char *v, const char
                 const char *bar = strchr(w, '|');
                 size_t wl = bar ? (size_t)(bar - w) : strlen(w);
                 if (wl == vl && !strncmp(w, v, wl)) {
-                    if (!strcmp(s->key, "model.radial"))
-                        *(int *)p = idx == 0 ? KTC_RADIAL_LUN_SAVAGE : KTC_RADIAL_FOAM_CARNAHAN_STARLING;
-                    else
-                        *(int *)p = idx;
+                    *(int *)p = s->values ? s->values[idx] : idx;
                     return 0;
                 }
                 idx++;
@@ -251,7 +259,7 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
         if (set_value(c, s, e ? e->value : s->def, e ? loc : "default", err, errlen))
             return -1;
     }
-    const int preset = c->preset;
+    const int preset = c->model.preset;
     /* the operating mode next: G_s is required in flux mode only */
     const dict_entry *me = dict_find(d, "operating.mode");
     const int inventory = me && !strcmp(me->value, "inventory");
@@ -261,7 +269,7 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
         if (!e) {
             const char *def = preset_default(preset, s);
             if (!def && inventory && !strcmp(s->key, "operating.Gs")) {
-                c->Gs = 0.0; /* solved for; 0: the built-in first estimate */
+                c->op.Gs = 0.0; /* solved for; 0: the built-in first estimate */
                 continue;
             }
             if (!def) {
@@ -300,48 +308,47 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
                      d->e[i].key);
         return -1;
     }
-    if (c->mode == MODE_INVENTORY && !(c->mean_eps_target > 0.0)) {
+    if (c->op.mode == MODE_INVENTORY && !(c->op.mean_eps_target > 0.0)) {
         snprintf(err, errlen, "%s: operating.mode inventory needs operating.meanSolidsFraction in (0, 0.6) "
                  "(the mean solids fraction to hold)", d->file);
         return -1;
     }
-    if (c->mode == MODE_INVENTORY && c->mean_eps_target >= c->eps_max) {
+    if (c->op.mode == MODE_INVENTORY && c->op.mean_eps_target >= c->phys.eps_max) {
         snprintf(err, errlen, "%s: operating.meanSolidsFraction = %g must be below particles.eps_max = %g", d->file,
-                 c->mean_eps_target, c->eps_max);
+                 c->op.mean_eps_target, c->phys.eps_max);
         return -1;
     }
-    if (c->eddy_model == EDDY_KEPS && c->gas_wall != GASWALL_FUNCTION) {
+    if (c->model.eddy_model == KTC_EDDY_K_EPSILON && c->model.gas_wall != GASWALL_FUNCTION) {
         snprintf(err, errlen, "%s: model.eddyViscosity kEpsilon needs wall.gas wallFunction (its wall functions; "
                  "a low-Reynolds form for the resolved wall is not implemented)", d->file);
         return -1;
     }
-    if (c->kinetic_theory == KT_AHMADI && c->eddy_model != EDDY_KEPS) {
+    if (c->model.kinetic_theory == KT_AHMADI && c->model.eddy_model != KTC_EDDY_K_EPSILON) {
         snprintf(err, errlen, "%s: model.kineticTheory ahmadi needs model.eddyViscosity kEpsilon (its gas eddy time "
                  "3/2 C_mu k/epsilon)", d->file);
         return -1;
     }
-    c->cond_scale = 1.0;
-    c->sink_scale = 1.0;
-    c->jr_limit = !c->jr_limit; /* the key says "gas in stresses on" */
+    c->path.cond_scale = 1.0;
+    c->path.sink_scale = 1.0;
     /* the switches of the named reduced model: closures-c's table (ktc/reduced.h),
      * whose order is the order of model.reduced's words */
-    const ktc_reduced_model *red = ktc_reduced_get(c->reduced);
+    const ktc_reduced_model *red = ktc_reduced_get(c->model.reduced);
     const unsigned drops = red ? red->drops : 0u;
     if (drops & KTC_REDUCED_DROP_GAS_IN_STRESSES)
-        c->jr_limit = 1;
+        c->model.gas_in_stresses = 0;
     if (drops & KTC_REDUCED_DROP_COLLISIONAL_STRESSES)
-        c->collisional_stresses = 0;
+        c->model.collisional_stresses = 0;
     if (drops & KTC_REDUCED_DROP_CONDUCTION)
-        c->conduction = 0;
+        c->model.conduction = 0;
     if (drops & KTC_REDUCED_DROP_GAS_SOURCE)
-        c->gas_source = 0;
-    if (strcmp(c->sweep_key, "none")) {
+        c->model.gas_source = 0;
+    if (strcmp(c->sweep.key, "none")) {
         int ok = 0;
         for (size_t j = 0; j < NSPEC; ++j)
-            if (!strcmp(SPEC[j].key, c->sweep_key) && SPEC[j].type == K_NUM)
+            if (!strcmp(SPEC[j].key, c->sweep.key) && SPEC[j].type == K_NUM)
                 ok = 1;
         if (!ok) {
-            snprintf(err, errlen, "%s: sweep.key '%s' is not a numeric case key", d->file, c->sweep_key);
+            snprintf(err, errlen, "%s: sweep.key '%s' is not a numeric case key", d->file, c->sweep.key);
             return -1;
         }
     }
@@ -433,14 +440,14 @@ const char *case_word(const riser_case *c, const char *key, char *buf, size_t n)
     snprintf(buf, n, "?");
     for (size_t j = 0; j < NSPEC; ++j) {
         const key_spec *s = &SPEC[j];
-        if (strcmp(s->key, key) || s->type != K_WORD || !s->words || !strcmp(key, "model.radial"))
+        if (strcmp(s->key, key) || s->type != K_WORD || !s->words)
             continue;
-        const int idx = *(const int *)((const char *)c + s->offset);
+        const int val = *(const int *)((const char *)c + s->offset);
         const char *w = s->words;
         for (int i = 0; w; ++i) {
             const char *bar = strchr(w, '|');
             const int len = bar ? (int)(bar - w) : (int)strlen(w);
-            if (i == idx) {
+            if ((s->values ? s->values[i] : i) == val) {
                 snprintf(buf, n, "%.*s", len, w);
                 break;
             }

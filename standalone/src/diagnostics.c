@@ -68,7 +68,7 @@ static void mechanical_budget(const riser_solver *s, riser_result *res)
     for (int i = 0; i < N; ++i) {
         const double U = s->x[NV * i], V = s->x[NV * i + 1], eps = s->eps[i], vol = s->vol[i];
         pw += vol * (-G) * (eps * U + (1.0 - eps) * V);
-        lift += vol * eps * c->rho_s * c->g * U + (c->gas_weight ? vol * (1.0 - eps) * c->rho_g * c->g * V : 0.0);
+        lift += vol * eps * c->phys.rho_s * c->phys.g * U + (c->model.gas_weight ? vol * (1.0 - eps) * c->phys.rho_g * c->phys.g * V : 0.0);
         drag += vol * s->beta[i] * (V - U) * (V - U);
         me += vol * eps;
         resid_abs += fabs(U) * s->absF[NV * i] + fabs(V) * s->absF[NV * i + 1];
@@ -77,14 +77,14 @@ static void mechanical_budget(const riser_solver *s, riser_result *res)
             const double dU = s->x[NV * (i + 1)] - U, dV = s->x[NV * (i + 1) + 1] - V;
             const double epsf = 0.5 * (eps + s->eps[i + 1]);
             shs += a * 0.5 * (s->mus[i] + s->mus[i + 1]) * dU * dU / dr;
-            shg += a * (1.0 - epsf) * (c->mu + s->mutf[i + 1]) * dV * dV / dr;
+            shg += a * (1.0 - epsf) * (c->phys.mu + s->mutf[i + 1]) * dV * dV / dr;
         }
     }
     const double aw = s->af[N], UN = s->x[NV * (N - 1)], VN = s->x[NV * (N - 1) + 1];
     shs += aw * s->tauw_s * (UN - s->Uw);
     shg += aw * s->tauw_g * VN;
     const double wallw = aw * s->tauw_s * s->Uw;
-    const double geo = c->geometry == GEOM_PIPE ? 2.0 * M_PI : 2.0;
+    const double geo = c->phys.geometry == GEOM_PIPE ? 2.0 * M_PI : 2.0;
     res->mech_pressure_work = geo * pw;
     res->mech_lifting = geo * lift;
     res->mech_drag_work = geo * drag;
@@ -93,8 +93,8 @@ static void mechanical_budget(const riser_solver *s, riser_result *res)
     res->mech_solids_wall_work = geo * wallw;
     const double spent = lift + drag + shg + shs + wallw;
     res->mech_imbalance = fabs(pw - spent) / (fabs(pw) + fabs(spent) + 1e-300);
-    res->mech_imbalance_bound = c->tol * resid_abs / (fabs(pw) + fabs(spent) + 1e-300);
-    res->dpdz_weight = c->rho_s * c->g * me / s->Vtot + (c->gas_weight ? c->rho_g * c->g * (1.0 - me / s->Vtot) : 0.0);
+    res->mech_imbalance_bound = c->ctl.tol * resid_abs / (fabs(pw) + fabs(spent) + 1e-300);
+    res->dpdz_weight = c->phys.rho_s * c->phys.g * me / s->Vtot + (c->model.gas_weight ? c->phys.rho_g * c->phys.g * (1.0 - me / s->Vtot) : 0.0);
     res->dpdz_solids_wall = aw * s->tauw_s / s->Vtot;
     res->dpdz_gas_wall = aw * s->tauw_g / s->Vtot;
 }
@@ -136,7 +136,7 @@ static void profile_regime(const riser_solver *s, int i, riser_profiles *p)
     if (!isfinite(p->t_eddy[i]) ||
         ktc_stokes_number(s->t12x[i], p->t_eddy[i], &p->stokes[i]) != KTC_OK)
         p->stokes[i] = 0.0;
-    if (ktc_particle_reynolds(s->eps[i], c->rho_g, c->mu, c->d, s->ur[i], &p->re_p[i]) !=
+    if (ktc_particle_reynolds(s->eps[i], c->phys.rho_g, c->phys.mu, c->phys.d, s->ur[i], &p->re_p[i]) !=
         KTC_OK)
         p->re_p[i] = NAN;
     if (ktc_collisional_ratio(s->nuc_s[i], s->nut_s[i], &p->coll_ratio[i]) != KTC_OK)
@@ -163,12 +163,12 @@ static void fill_profiles(riser_solver *s, cell_sums *m)
         p->U[i] = s->x[NV * i];
         p->V[i] = s->x[NV * i + 1];
         p->T[i] = s->T[i];
-        ktc_particle_pressure(&rp, s->eps[i], s->T[i], c->rho_s, c->e, &p->Ps[i], NULL, NULL);
+        ktc_particle_pressure(&rp, s->eps[i], s->T[i], c->phys.rho_s, c->phys.e, &p->Ps[i], NULL, NULL);
         p->nu_s[i] = s->nus[i];
         p->kappa[i] = s->kap[i];
         p->mu_t[i] = s->mutc[i];
         p->beta[i] = s->beta[i];
-        p->Gr[i] = s->eps[i] * c->rho_s * p->U[i];
+        p->Gr[i] = s->eps[i] * c->phys.rho_s * p->U[i];
         profile_energy_terms(s, &eo, &part, i, p);
         p->t12x[i] = s->t12x[i];
         p->t2c[i] = s->t2c[i];
@@ -197,18 +197,18 @@ static void state_results(riser_solver *s, const cell_sums *m, riser_result *res
     const int N = s->N;
     const double Vt = s->Vtot;
     /* inventory mode with a uniform solids fraction: G_s is the solution's */
-    const int held = c->mode == MODE_INVENTORY && !c->radial_momentum;
-    s->prof.Gs = held ? m->ms / Vt : c->Gs;
+    const int held = c->op.mode == MODE_INVENTORY && !c->model.radial_momentum;
+    s->prof.Gs = held ? m->ms / Vt : c->op.Gs;
     res->mean_eps = m->me / Vt;
-    res->flux_error_solids = held ? fabs(m->me / Vt - c->mean_eps_target) / c->mean_eps_target
-                                  : fabs(m->ms / Vt - c->Gs) / c->Gs;
-    res->flux_error_gas = fabs(m->mg / Vt - c->Vs) / c->Vs;
+    res->flux_error_solids = held ? fabs(m->me / Vt - c->op.mean_eps_target) / c->op.mean_eps_target
+                                  : fabs(m->ms / Vt - c->op.Gs) / c->op.Gs;
+    res->flux_error_gas = fabs(m->mg / Vt - c->op.Vs) / c->op.Vs;
     res->dpdz = -s->x[s->n];
     /* the particle pressure level: uniform, or with a uniform solids fraction
      * (no radial momentum) the wall cell's */
-    res->P0 = c->radial_momentum ? exp(s->x[s->n + 1]) : s->pc[N - 1] * s->T[N - 1];
+    res->P0 = c->model.radial_momentum ? exp(s->x[s->n + 1]) : s->pc[N - 1] * s->T[N - 1];
     res->u_tau = s->x[s->n + 2];
-    res->first_cell_yplus = fabs(res->u_tau) * s->delta_w * c->rho_g / c->mu;
+    res->first_cell_yplus = fabs(res->u_tau) * s->delta_w * c->phys.rho_g / c->phys.mu;
     res->wall_shear_gas = s->tauw_g;
     res->wall_shear_solids = s->tauw_s;
 }
@@ -226,7 +226,7 @@ static void granular_energy_budget(const riser_solver *s, const cell_sums *m, ri
     const riser_case *c = &s->c;
     const int N = s->N;
     const double pr = m->pr, sr = m->sr, dc = m->dc, dd = m->dd;
-    const double geo = c->geometry == GEOM_PIPE ? 2.0 * M_PI : 2.0;
+    const double geo = c->phys.geometry == GEOM_PIPE ? 2.0 * M_PI : 2.0;
     const double wall = wall_energy_flux(s);
     res->energy_production = geo * pr;
     res->energy_source = geo * sr;
@@ -240,7 +240,7 @@ static void granular_energy_budget(const riser_solver *s, const cell_sums *m, ri
     double asum = 0;
     for (int i = 0; i < N; ++i)
         asum += s->absF[NV * i + 2];
-    res->energy_imbalance_bound = c->tol * asum / (in + out + 1e-300);
+    res->energy_imbalance_bound = c->ctl.tol * asum / (in + out + 1e-300);
 }
 
 /* k equation (k-l model): its integrated balance over the cells where the
@@ -251,9 +251,9 @@ static void k_budget(const riser_solver *s, riser_result *res)
 {
     const riser_case *c = &s->c;
     const int N = s->N;
-    const double geo = c->geometry == GEOM_PIPE ? 2.0 * M_PI : 2.0;
+    const double geo = c->phys.geometry == GEOM_PIPE ? 2.0 * M_PI : 2.0;
     /* (k-epsilon: every cell, its wall functions in the wall cell's terms, no wall flux) */
-    const int last = c->gas_wall == GASWALL_FUNCTION && NV < 5 ? N - 2 : N - 1;
+    const int last = c->model.gas_wall == GASWALL_FUNCTION && NV < 5 ? N - 2 : N - 1;
     double kp = 0, kd = 0, ks = 0, kabs = 0;
     for (int i = 0; i <= last; ++i) {
         kp += s->Pk[i] * s->vol[i];
@@ -267,12 +267,12 @@ static void k_budget(const riser_solver *s, riser_result *res)
     double kflux;
     if (last == N - 2) {
         const double dr = s->rc[N - 1] - s->rc[N - 2], epsf = 0.5 * (s->eps[N - 2] + s->eps[N - 1]);
-        kflux = s->af[N - 1] * (1.0 - epsf) * (c->mu + s->mutf[N - 1] / klp.sigma_k) *
+        kflux = s->af[N - 1] * (1.0 - epsf) * (c->phys.mu + s->mutf[N - 1] / klp.sigma_k) *
                 (s->kk[N - 1] - s->kk[N - 2]) / dr;
     } else if (NV > 4) {
         kflux = 0.0; /* k-epsilon wall functions: no flux of k through the wall */
     } else {
-        kflux = -s->af[N] * (1.0 - s->eps[N - 1]) * c->mu * s->kk[N - 1] / s->delta_w;
+        kflux = -s->af[N] * (1.0 - s->eps[N - 1]) * c->phys.mu * s->kk[N - 1] / s->delta_w;
     }
     res->k_production = geo * kp;
     res->k_dissipation = geo * kd;
@@ -280,7 +280,7 @@ static void k_budget(const riser_solver *s, riser_result *res)
     res->k_wall_flux = geo * kflux;
     const double kin = kp + (kflux > 0 ? kflux : 0), kout = kd + ks + (kflux < 0 ? -kflux : 0);
     res->k_imbalance = fabs(kin - kout) / (kin + kout + 1e-300);
-    res->k_imbalance_bound = c->tol * kabs / (kin + kout + 1e-300);
+    res->k_imbalance_bound = c->ctl.tol * kabs / (kin + kout + 1e-300);
 }
 
 /* the particles' gain from the gas against what the gas can give, from the
@@ -296,7 +296,7 @@ static void gas_exchange(const riser_solver *s, riser_result *res)
      * the source less the drag dissipation; the rest of beta k12 is the
      * particles' own fluctuation energy returned by the drag. What must not
      * exceed the gas's loss is that net gain. Otherwise the source itself. */
-    const int simonin_pair = (c->source_form == SOURCE_SIMONIN || c->kinetic_theory == KT_AHMADI) && NV > 3;
+    const int simonin_pair = (c->model.source_form == SOURCE_SIMONIN || c->model.kinetic_theory == KT_AHMADI) && NV > 3;
     res->granular_gain = simonin_pair ? fmax(0.0, res->energy_source - res->energy_diss_drag) : res->energy_source;
     res->source_over_available = res->granular_gain == 0.0 ? 0.0
                                  : res->gas_available > 0.0 ? res->granular_gain / res->gas_available
@@ -316,8 +316,8 @@ static void regime_shares(const riser_solver *s, const cell_sums *m, riser_resul
         const double w = s->eps[i] * s->vol[i];
         const double inv12 = 1.0 / s->t12x[i], inv2c = isfinite(s->t2c[i]) ? 1.0 / s->t2c[i] : 0.0;
         double sh_gas = 0.0, sh_coll = 0.0;
-        if (!c->jr_limit)
-            ktc_gas_stress_share(c->e, inv12, inv2c, &sh_gas);
+        if (c->model.gas_in_stresses)
+            ktc_gas_stress_share(c->phys.e, inv12, inv2c, &sh_gas);
         ktc_collisional_share(s->nuc_s[i], s->nut_s[i], &sh_coll);
         wsum += w;
         wjr += w * sh_gas;

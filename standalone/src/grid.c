@@ -9,17 +9,17 @@ void rs_set_grid(riser_solver *s, double R)
 {
     const riser_case *c = &s->c;
     const int N = s->N;
-    const double b = c->clustering;
+    const double b = c->grid.clustering;
     for (int f = 0; f <= N; ++f) {
         double xi = (double)f / N;
         s->rf[f] = b > 1e-6 ? R * tanh(b * xi) / tanh(b) : R * xi;
-        s->af[f] = c->geometry == GEOM_PIPE ? s->rf[f] : 1.0;
+        s->af[f] = c->phys.geometry == GEOM_PIPE ? s->rf[f] : 1.0;
     }
     s->rf[N] = R;
     s->Vtot = 0;
     for (int i = 0; i < N; ++i) {
         s->rc[i] = 0.5 * (s->rf[i] + s->rf[i + 1]);
-        s->vol[i] = c->geometry == GEOM_PIPE
+        s->vol[i] = c->phys.geometry == GEOM_PIPE
                         ? 0.5 * (s->rf[i + 1] * s->rf[i + 1] - s->rf[i] * s->rf[i])
                         : s->rf[i + 1] - s->rf[i];
         s->Vtot += s->vol[i];
@@ -30,9 +30,9 @@ void rs_set_grid(riser_solver *s, double R)
 /* Set the solver's case to c (a point of a continuation path), with its grid. */
 void rs_set_case(riser_solver *s, const riser_case *c)
 {
-    const double R_old = s->c.R;
+    const double R_old = s->c.phys.R;
     s->c = *c;
     s->stages_valid = 0;
-    if (c->R != R_old)
-        rs_set_grid(s, c->R);
+    if (c->phys.R != R_old)
+        rs_set_grid(s, c->phys.R);
 }

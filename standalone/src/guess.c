@@ -21,14 +21,14 @@ static int eps_from_pressure(const riser_case *c, const ktc_radial_params *rp, d
 static int eps_from_pressure_d(const riser_case *c, const ktc_radial_params *rp, double P0, double T,
                                double guess, double *eps_out, double *dlnp)
 {
-    double lo = 0.0, hi = c->eps_max, x = guess;
+    double lo = 0.0, hi = c->phys.eps_max, x = guess;
     if (!(x > lo && x < hi))
         x = 0.5 * (lo + hi);
     for (int it = 0; it < 200; ++it) {
         double g0, g0p, co, dco;
         int st = ktc_radial_g0(rp, x, &g0, &g0p);
         if (!st)
-            st = ktc_pressure_coeff(KTC_PRESSURE_LUN, x, g0, g0p, c->rho_s, c->e, &co, &dco);
+            st = ktc_pressure_coeff(KTC_PRESSURE_LUN, x, g0, g0p, c->phys.rho_s, c->phys.e, &co, &dco);
         if (st)
             return st;
         double f = co * T - P0;
@@ -72,13 +72,13 @@ static double local_balance(double lnT, void *ctx)
     const double T = exp(lnT);
     double S = 0, gam = 0, beta, bpe, ur;
     const double g0 = g->g0;
-    ktc_slip_speed(g->dU, T, c->drag_fluctuations, &ur);
-    ktc_drag((ktc_drag_model)c->drag, s->eps[i], c->rho_g, c->mu, c->d, ur, &beta, &bpe);
+    ktc_slip_speed(g->dU, T, c->model.drag_fluctuations, &ur);
+    ktc_drag((ktc_drag_model)c->model.drag, s->eps[i], c->phys.rho_g, c->phys.mu, c->phys.d, ur, &beta, &bpe);
     double t12x = 1.0;
-    ktc_relaxation_time(c->rho_s, bpe, &t12x);
+    ktc_relaxation_time(c->phys.rho_s, bpe, &t12x);
     rs_cell_gas_source(s, &g->gsp, i, s->mutc[i], g->dU * g->dU, T, beta, t12x, &S);
-    if (c->collisional_dissipation)
-        ktc_collisional_dissipation(s->eps[i], T, g0, c->rho_s, c->d, c->e, &gam, NULL);
+    if (c->model.collisional_dissipation)
+        ktc_collisional_dissipation(s->eps[i], T, g0, c->phys.rho_s, c->phys.d, c->phys.e, &gam, NULL);
     const double D = (gam + 3.0 * beta) * T;
     return S > 0.0 && D > 0.0 ? log(S) - log(D) : (S > 0.0 ? 1e3 : -1e3);
 }
@@ -131,27 +131,27 @@ static int joint_p0(riser_solver *s, const ktc_radial_params *rp, double *y_io)
     double *z = s->Ft, *r = s->w, *k = s->dx; /* scratch of length >= N */
     double y = *y_io;
     for (int i = 0; i < N; ++i)
-        z[i] = log(fmin(fmax(s->eps_guess[i], 1e-12), 0.999 * c->eps_max));
+        z[i] = log(fmin(fmax(s->eps_guess[i], 1e-12), 0.999 * c->phys.eps_max));
     for (int it = 0; it < 50; ++it) {
         double rmax = 0.0, flux = 0.0, num = 0.0, den = 0.0;
         for (int i = 0; i < N; ++i) {
             const double eps = exp(z[i]);
             double g0, g0p, co, dco;
             if (ktc_radial_g0(rp, eps, &g0, &g0p) ||
-                ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, g0p, c->rho_s, c->e, &co, &dco) || !(co > 0.0))
+                ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, g0p, c->phys.rho_s, c->phys.e, &co, &dco) || !(co > 0.0))
                 return 0;
             r[i] = log(co * s->T[i]) - y;
             k[i] = eps * dco / co;
             if (!(k[i] > 0.0) || !isfinite(r[i]))
                 return 0;
             rmax = fmax(rmax, fabs(r[i]));
-            const double w = c->rho_s * s->x[NV * i] * s->vol[i];
+            const double w = c->phys.rho_s * s->x[NV * i] * s->vol[i];
             flux += w * eps;
             /* flux(z + dz) = flux + sum w eps dz, dz = (dy - r) / k */
             num -= w * eps * r[i] / k[i];
             den += w * eps / k[i];
         }
-        const double target = c->Gs * s->Vtot;
+        const double target = c->op.Gs * s->Vtot;
         if (rmax < 1e-12 && fabs(flux - target) < 1e-12 * target) {
             for (int i = 0; i < N; ++i)
                 s->eps_guess[i] = exp(z[i]);
@@ -168,7 +168,7 @@ static int joint_p0(riser_solver *s, const ktc_radial_params *rp, double *y_io)
             double dz = (dy - r[i]) / k[i];
             if (fabs(dz) > 1.0)
                 dz = dz > 0 ? 1.0 : -1.0;
-            z[i] = fmin(z[i] + dz, log(0.999 * c->eps_max));
+            z[i] = fmin(z[i] + dz, log(0.999 * c->phys.eps_max));
         }
     }
     return 0;
@@ -183,10 +183,10 @@ static const double guess_T0 = 0.05;
 static double blasius_wall_shear(riser_solver *s)
 {
     const riser_case *c = &s->c;
-    const double nu = c->mu / c->rho_g, Dh = c->geometry == GEOM_PIPE ? 2 * c->R : 4 * c->R;
-    const double Re = c->Vs * Dh / nu, f = 0.316 * pow(Re, -0.25);
-    const double tauw = f * c->rho_g * c->Vs * c->Vs / 8.0;
-    s->u_ref = sqrt(tauw / c->rho_g);
+    const double nu = c->phys.mu / c->phys.rho_g, Dh = c->phys.geometry == GEOM_PIPE ? 2 * c->phys.R : 4 * c->phys.R;
+    const double Re = c->op.Vs * Dh / nu, f = 0.316 * pow(Re, -0.25);
+    const double tauw = f * c->phys.rho_g * c->op.Vs * c->op.Vs / 8.0;
+    s->u_ref = sqrt(tauw / c->phys.rho_g);
     return tauw;
 }
 
@@ -198,14 +198,14 @@ static void solids_at_terminal_slip(const riser_case *c, double *Um_out, double 
     double vt = 0.5;
     for (int k = 0; k < 100; ++k) {
         double bpe;
-        if (ktc_drag((ktc_drag_model)c->drag, 0.0, c->rho_g, c->mu, c->d, vt, NULL, &bpe))
+        if (ktc_drag((ktc_drag_model)c->model.drag, 0.0, c->phys.rho_g, c->phys.mu, c->phys.d, vt, NULL, &bpe))
             break;
-        vt = 0.5 * vt + 0.5 * (c->rho_s - c->rho_g) * c->g / bpe;
+        vt = 0.5 * vt + 0.5 * (c->phys.rho_s - c->phys.rho_g) * c->phys.g / bpe;
     }
-    double Um = c->Vs - vt;
-    if (Um < 0.3 * c->Vs)
-        Um = 0.3 * c->Vs;
-    double eps0 = c->Gs / (c->rho_s * Um);
+    double Um = c->op.Vs - vt;
+    if (Um < 0.3 * c->op.Vs)
+        Um = 0.3 * c->op.Vs;
+    double eps0 = c->op.Gs / (c->phys.rho_s * Um);
     if (eps0 > 0.3)
         eps0 = 0.3;
     if (eps0 < 1e-10)
@@ -221,7 +221,7 @@ static void turbulence_start(riser_solver *s, int i)
     if (NV > 3) {
         /* k: single-phase pipe shape, about 3.3 u_tau^2 near the wall and
          * u_tau^2 on the axis (Laufer's measurements) */
-        const double yw = (c->R - s->rc[i]) / c->R;
+        const double yw = (c->phys.R - s->rc[i]) / c->phys.R;
         s->x[NV * i + 3] = log(s->u_ref * s->u_ref * (1.0 + 2.3 * exp(-yw / 0.1)));
     }
     if (NV > 4) {
@@ -229,8 +229,8 @@ static void turbulence_start(riser_solver *s, int i)
          * C_mu^(3/4) k^(3/2) / l */
         double l = 0.0;
         const double kq = exp(s->x[NV * i + 3]);
-        if (ktc_mixing_length_nikuradse(c->R - s->rc[i], c->R, &l) || !(l > 0.0))
-            l = 0.4 * (c->R - s->rc[i]) + 1e-6;
+        if (ktc_mixing_length_nikuradse(c->phys.R - s->rc[i], c->phys.R, &l) || !(l > 0.0))
+            l = 0.4 * (c->phys.R - s->rc[i]) + 1e-6;
         s->x[NV * i + 4] = log(pow(0.09, 0.75) * kq * sqrt(kq) / l);
     }
 }
@@ -244,15 +244,15 @@ static void gas_and_solids_profiles(riser_solver *s, double tauw, double Um, dou
     const int N = s->N;
     double shape_mean = 0;
     for (int i = 0; i < N; ++i)
-        shape_mean += pow(1.0 - s->rc[i] / c->R, 1.0 / 7.0) * s->vol[i];
+        shape_mean += pow(1.0 - s->rc[i] / c->phys.R, 1.0 / 7.0) * s->vol[i];
     shape_mean /= s->Vtot;
-    s->x[s->n] = -(eps0 * c->rho_s * c->g + (c->geometry == GEOM_PIPE ? 2.0 : 1.0) * tauw / c->R);
+    s->x[s->n] = -(eps0 * c->phys.rho_s * c->phys.g + (c->phys.geometry == GEOM_PIPE ? 2.0 : 1.0) * tauw / c->phys.R);
     for (int i = 0; i < N; ++i) {
-        double sh = pow(1.0 - s->rc[i] / c->R, 1.0 / 7.0) / shape_mean;
-        double V = c->Vs / (1 - eps0) * sh;
+        double sh = pow(1.0 - s->rc[i] / c->phys.R, 1.0 / 7.0) / shape_mean;
+        double V = c->op.Vs / (1 - eps0) * sh;
         s->x[NV * i] = Um * (0.2 + 0.8 * sh);
         s->x[NV * i + 1] = V;
-        s->x[NV * i + 2] = log(eps0 / (c->eps_max - eps0));
+        s->x[NV * i + 2] = log(eps0 / (c->phys.eps_max - eps0));
         turbulence_start(s, i);
         s->eps_guess[i] = eps0;
     }
@@ -265,12 +265,12 @@ static void global_start(riser_solver *s, const ktc_radial_params *rp, double ep
     const riser_case *c = &s->c;
     const int N = s->N;
     double P0 = 1.0;
-    ktc_particle_pressure(rp, eps0, guess_T0, c->rho_s, c->e, &P0, NULL, NULL);
+    ktc_particle_pressure(rp, eps0, guess_T0, c->phys.rho_s, c->phys.e, &P0, NULL, NULL);
     s->x[s->n + 1] = log(P0);
     s->x[s->n + 2] = s->u_ref;
-    if (!c->radial_momentum) {
+    if (!c->model.radial_momentum) {
         /* a uniform solids fraction: its logit is the global unknown, ln T the cells' */
-        s->x[s->n + 1] = log(eps0 / (c->eps_max - eps0));
+        s->x[s->n + 1] = log(eps0 / (c->phys.eps_max - eps0));
         for (int i = 0; i < N; ++i)
             s->x[NV * i + 2] = log(guess_T0);
     }
@@ -286,7 +286,7 @@ static void local_energy_balance(riser_solver *s, const ktc_radial_params *rp)
     rs_source_params(c, &g.gsp);
     for (int i = 0; i < N; ++i) {
         double T = guess_T0;
-        if (c->gas_source) {
+        if (c->model.gas_source) {
             g.i = i;
             g.dU = s->x[NV * i] - s->x[NV * i + 1];
             g.g0 = s->g0[i]; /* of the evaluated state, whose eps the balance keeps */
@@ -309,15 +309,15 @@ static void uniform_eps_from_flux(riser_solver *s, double eps0)
     const int N = s->N;
     double flux = 0.0;
     for (int i = 0; i < N; ++i) {
-        flux += c->rho_s * s->x[NV * i] * s->vol[i];
+        flux += c->phys.rho_s * s->x[NV * i] * s->vol[i];
         s->x[NV * i + 2] = log(s->T[i]);
     }
-    double eu = flux > 0.0 ? c->Gs * s->Vtot / flux : eps0;
+    double eu = flux > 0.0 ? c->op.Gs * s->Vtot / flux : eps0;
     if (!(eu > 1e-12))
         eu = 1e-12;
-    if (eu > 0.5 * c->eps_max)
-        eu = 0.5 * c->eps_max;
-    s->x[s->n + 1] = log(eu / (c->eps_max - eu));
+    if (eu > 0.5 * c->phys.eps_max)
+        eu = 0.5 * c->phys.eps_max;
+    s->x[s->n + 1] = log(eu / (c->phys.eps_max - eu));
     for (int i = 0; i < N; ++i)
         s->eps_guess[i] = eu;
 }
@@ -338,10 +338,10 @@ static double p0_bracketed(riser_solver *s, const ktc_radial_params *rp, double 
                 e_i = 0, d_i = 0;
             s->eps_guess[i] = e_i;
             dl[i] = d_i;
-            flux += e_i * c->rho_s * s->x[NV * i] * s->vol[i];
-            dflux += d_i * c->rho_s * s->x[NV * i] * s->vol[i];
+            flux += e_i * c->phys.rho_s * s->x[NV * i] * s->vol[i];
+            dflux += d_i * c->phys.rho_s * s->x[NV * i] * s->vol[i];
         }
-        const double fl = flux / s->Vtot - c->Gs;
+        const double fl = flux / s->Vtot - c->op.Gs;
         if (fl > 0)
             hi = y;
         else
@@ -355,7 +355,7 @@ static double p0_bracketed(riser_solver *s, const ktc_radial_params *rp, double 
         /* first-order prediction of each eps at the new P0: the start of its Newton solve */
         for (int i = 0; i < N; ++i) {
             const double ep = s->eps_guess[i] + dl[i] * (yn - y);
-            if (ep > 0.0 && ep < c->eps_max)
+            if (ep > 0.0 && ep < c->phys.eps_max)
                 s->eps_guess[i] = ep;
         }
         y = yn;
@@ -386,10 +386,10 @@ static void p0_from_flux(riser_solver *s, const ktc_radial_params *rp)
             e_i = 0;
         if (e_i < 1e-12)
             e_i = 1e-12;
-        if (e_i > 0.999 * c->eps_max)
-            e_i = 0.999 * c->eps_max;
+        if (e_i > 0.999 * c->phys.eps_max)
+            e_i = 0.999 * c->phys.eps_max;
         s->eps_guess[i] = e_i;
-        s->x[NV * i + 2] = log(e_i / (c->eps_max - e_i));
+        s->x[NV * i + 2] = log(e_i / (c->phys.eps_max - e_i));
     }
 }
 
@@ -407,7 +407,7 @@ static void better_start(riser_solver *s, const ktc_radial_params *rp, double ep
     if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
         return;
     local_energy_balance(s, rp);
-    if (!s->c.radial_momentum)
+    if (!s->c.model.radial_momentum)
         uniform_eps_from_flux(s, eps0);
     else
         p0_from_flux(s, rp);

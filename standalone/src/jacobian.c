@@ -18,7 +18,7 @@ static void fd_steps(riser_solver *s, const double *x)
     const int n = s->n, nt = s->nt;
     const double rel = sqrt(DBL_EPSILON);
     for (int j = 0; j < nt; ++j)
-        s->h[j] = rel * (fabs(x[j]) + (j < n ? (j % NV >= 2 ? 1.0 : s->c.Vs) : 1.0));
+        s->h[j] = rel * (fabs(x[j]) + (j < n ? (j % NV >= 2 ? 1.0 : s->c.op.Vs) : 1.0));
     s->h[n] = rel * (fabs(x[n]) + 10.0);
     s->h[n + 2] = rel * (fabs(x[n + 2]) + s->u_ref);
 }
@@ -158,7 +158,7 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
     for (int v = 0; v < NV; ++v) {
         /* V, k, epsilon move the eddy viscosity; with Cao & Ahmadi's reduced
          * C_mu every unknown does (through t12_x and eps) */
-        const int moves_faces = v == 1 || v >= 3 || (v == 2 && s->c.psi) || s->c.kinetic_theory == KT_AHMADI;
+        const int moves_faces = v == 1 || v >= 3 || (v == 2 && s->c.model.psi) || s->c.model.kinetic_theory == KT_AHMADI;
         const unsigned char *sm = v == 2 ? cells : none; /* q moves eps */
         for (int r = 0; r < 3; ++r) {
             memset(cells, 0, (size_t)N);
@@ -195,10 +195,10 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
         if (global_is_analytic(s, g))
             continue;
         /* the case itself moves; or with a uniform solids fraction, every eps */
-        const int whole = (g == 3 && rs_augment_parameter_active(s)) || (g == 1 && !s->c.radial_momentum);
+        const int whole = (g == 3 && rs_augment_parameter_active(s)) || (g == 1 && !s->c.model.radial_momentum);
         /* (ln P0 moves T, so t12_x, and with Cao & Ahmadi's C_mu the faces too) */
         const unsigned char *cm = g == 1 ? all : none,
-                            *fm = g == 2 || (g == 1 && s->c.kinetic_theory == KT_AHMADI) ? all : none;
+                            *fm = g == 2 || (g == 1 && s->c.model.kinetic_theory == KT_AHMADI) ? all : none;
         s->xt[j] = x[j] + s->h[j];
         int st = whole ? rs_evaluate_path(s, s->xt, s->Ft, NULL, s->contribt)
                        : rs_evaluate_masked(s, s->xt, s->Ft, NULL, s->contribt, none, cm, fm);

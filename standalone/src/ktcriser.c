@@ -399,7 +399,7 @@ const char *ktc_riser_case_message(const ktc_riser_case *c) { return c->msg; }
 
 static int same_grid(const riser_case *a, const riser_case *b)
 {
-    return a->geometry == b->geometry && a->R == b->R && a->cells == b->cells && a->clustering == b->clustering;
+    return a->phys.geometry == b->phys.geometry && a->phys.R == b->phys.R && a->grid.cells == b->grid.cells && a->grid.clustering == b->grid.clustering;
 }
 
 /* a fresh riser_solver for the current case (cold start) */
@@ -417,7 +417,7 @@ static int recreate(ktc_riser *s)
     s->before = NULL;
     s->have_profiles = 0;
     if (!s->rs) {
-        snprintf(s->msg, sizeof s->msg, "cannot allocate the solver for %d cells", s->kc->c.cells);
+        snprintf(s->msg, sizeof s->msg, "cannot allocate the solver for %d cells", s->kc->c.grid.cells);
         return KTC_RISER_ENOMEM;
     }
     s->grid = s->kc->c;
@@ -628,7 +628,7 @@ static int solve(ktc_riser *s, int fresh)
             return KTC_RISER_ENOMEM;
         }
         snprintf(s->msg, sizeof s->msg, "no converged solution for Vs = %g m/s, Gs = %g kg/m2/s: %s (tried %s, %d "
-                 "Newton iterations, %.3g s)", s->kc->c.Vs, s->kc->c.Gs, s->res.message, s->res.strategy,
+                 "Newton iterations, %.3g s)", s->kc->c.op.Vs, s->kc->c.op.Gs, s->res.message, s->res.strategy,
                  s->res.newton_iterations, s->res.wall_time_s);
         return KTC_RISER_ENOCONV;
     }
@@ -750,7 +750,7 @@ const char *ktc_riser_reason(const ktc_riser *s)
     return s->have_result && !s->res.converged && s->res.reason[0] ? s->res.reason : "";
 }
 const char *ktc_riser_strategy(const ktc_riser *s) { return s->have_result ? s->res.strategy : ""; }
-int ktc_riser_ncells(const ktc_riser *s) { return s->kc->c.cells; }
+int ktc_riser_ncells(const ktc_riser *s) { return s->kc->c.grid.cells; }
 
 
 /* --------------------------------------------------------------- profiles */
@@ -788,7 +788,7 @@ FIELD(k)
 FIELD(k_prod)
 FIELD(k_diss)
 FIELD(k_sink)
-static double col_r_over_R(const riser_profiles *p, const riser_case *c, int i) { return p->r[i] / c->R; }
+static double col_r_over_R(const riser_profiles *p, const riser_case *c, int i) { return p->r[i] / c->phys.R; }
 static double col_Gr_over_Gs(const riser_profiles *p, const riser_case *c, int i)
 {
     (void)c;
@@ -970,14 +970,14 @@ typedef struct sum_spec {
 static void e_message(const ktc_riser *s, char *b, size_t n) { snprintf(b, n, "%s", s->res.message); }
 static void e_reason(const ktc_riser *s, char *b, size_t n) { snprintf(b, n, "%s", ktc_riser_reason(s)); }
 static void e_strategy(const ktc_riser *s, char *b, size_t n) { snprintf(b, n, "%s", s->res.strategy); }
-static void e_gas_in_stresses(const ktc_riser *s, char *b, size_t n) { snprintf(b, n, "%d", !s->kc->c.jr_limit); }
+static void e_gas_in_stresses(const ktc_riser *s, char *b, size_t n) { snprintf(b, n, "%d", s->kc->c.model.gas_in_stresses); }
 static void e_radial(const ktc_riser *s, char *b, size_t n)
 {
-    snprintf(b, n, "%s", ktc_radial_model_name((ktc_radial_model)s->kc->c.radial));
+    snprintf(b, n, "%s", ktc_radial_model_name((ktc_radial_model)s->kc->c.model.radial));
 }
 static void e_drag(const ktc_riser *s, char *b, size_t n)
 {
-    snprintf(b, n, "%s", ktc_drag_model_name((ktc_drag_model)s->kc->c.drag));
+    snprintf(b, n, "%s", ktc_drag_model_name((ktc_drag_model)s->kc->c.model.drag));
 }
 static void e_closures(const ktc_riser *s, char *b, size_t n)
 {
@@ -1004,7 +1004,7 @@ static const sum_spec SUMS[] = {
     {{"newton_iterations", "newton_iterations", "-", "Newton iterations (with grid sequencing, those of the coarser grids included)"},
      RI(newton_iterations), "%d", F_PUB, NULL, NULL},
     {{"jacobians", "jacobians", "-", "Jacobian evaluations (coarser grids included)"}, RI(jacobians), "%d", F_PUB, NULL, NULL},
-    {{"cells", "cells", "-", "radial cells"}, CI(cells), "%d", F_PUB, NULL, NULL},
+    {{"cells", "cells", "-", "radial cells"}, CI(grid.cells), "%d", F_PUB, NULL, NULL},
     {{"wall_time_s", "wall_time", "s", "wall time of the solve"}, RD(wall_time_s), "%.6f", F_PUB, NULL, NULL},
     {{"particle_pressure_Pa", "particle_pressure", "Pa", "particle pressure level P0"}, RD(P0), "%.10g", F_PUB, NULL, NULL},
     {{"u_tau_m_per_s", "u_tau", "m/s", "gas friction velocity"}, RD(u_tau), "%.10g", F_PUB, NULL, NULL},
@@ -1100,7 +1100,7 @@ static const sum_spec SUMS[] = {
      RD(mfp_over_R), "%.10g", F_PUB | F_NULL, NULL, NULL},
     {{"validity.warnings", "warnings", "", "the failed checks: [{\"check\": name, \"message\": warning}, ...]"},
      S_FN, 0, NULL, F_JSON, NULL, e_warnings},
-    {{"operating.Vs", "Vs", "m/s", "superficial gas velocity"}, CD(Vs), "%.10g", F_PUB, NULL, NULL},
+    {{"operating.Vs", "Vs", "m/s", "superficial gas velocity"}, CD(op.Vs), "%.10g", F_PUB, NULL, NULL},
     {{"operating.Gs", "Gs", "kg/m2/s", "solids mass flux (inventory mode: the one solved for)"}, RD(Gs), "%.10g", F_PUB, NULL, NULL},
     {{"operating.mode", "mode", "", "flux or inventory"}, WORD("operating.mode")},
     {{"operating.meanSolidsFraction", "operating.meanSolidsFraction", "-",
@@ -1110,45 +1110,45 @@ static const sum_spec SUMS[] = {
     /* the model choices of the case solved (the switches as the reduced model left them) */
     {{"model.geometry", "model.geometry", "", "geometry"}, WORD("geometry")},
     {{"model.gas_wall", "model.gas_wall", "", "wall.gas"}, WORD("wall.gas")},
-    {{"model.gasSource", "model.gasSource", "-", "model.gasSource"}, CI(gas_source), "%d", 0, NULL, NULL},
-    {{"model.psi", "model.psi", "-", "model.psi"}, CI(psi), "%d", 0, NULL, NULL},
+    {{"model.gasSource", "model.gasSource", "-", "model.gasSource"}, CI(model.gas_source), "%d", 0, NULL, NULL},
+    {{"model.psi", "model.psi", "-", "model.psi"}, CI(model.psi), "%d", 0, NULL, NULL},
     {{"model.collisionalStresses", "model.collisionalStresses", "-", "model.collisionalStresses"},
-     CI(collisional_stresses), "%d", 0, NULL, NULL},
+     CI(model.collisional_stresses), "%d", 0, NULL, NULL},
     {{"model.collisionalDissipation", "model.collisionalDissipation", "-", "model.collisionalDissipation"},
-     CI(collisional_dissipation), "%d", 0, NULL, NULL},
-    {{"model.dragDissipation", "model.dragDissipation", "-", "model.dragDissipation"}, CI(drag_dissipation), "%d", 0, NULL, NULL},
-    {{"model.shearProduction", "model.shearProduction", "-", "model.shearProduction"}, CI(shear_production), "%d", 0, NULL, NULL},
-    {{"model.conduction", "model.conduction", "-", "model.conduction"}, CI(conduction), "%d", 0, NULL, NULL},
-    {{"model.dragFluctuations", "model.dragFluctuations", "-", "model.dragFluctuations"}, CI(drag_fluctuations), "%d", 0, NULL, NULL},
-    {{"model.sourceFluctuations", "model.sourceFluctuations", "-", "model.sourceFluctuations"}, CI(source_fluctuations),
+     CI(model.collisional_dissipation), "%d", 0, NULL, NULL},
+    {{"model.dragDissipation", "model.dragDissipation", "-", "model.dragDissipation"}, CI(model.drag_dissipation), "%d", 0, NULL, NULL},
+    {{"model.shearProduction", "model.shearProduction", "-", "model.shearProduction"}, CI(model.shear_production), "%d", 0, NULL, NULL},
+    {{"model.conduction", "model.conduction", "-", "model.conduction"}, CI(model.conduction), "%d", 0, NULL, NULL},
+    {{"model.dragFluctuations", "model.dragFluctuations", "-", "model.dragFluctuations"}, CI(model.drag_fluctuations), "%d", 0, NULL, NULL},
+    {{"model.sourceFluctuations", "model.sourceFluctuations", "-", "model.sourceFluctuations"}, CI(model.source_fluctuations),
      "%d", 0, NULL, NULL},
-    {{"model.psiInSource", "model.psiInSource", "-", "model.psiInSource"}, CI(psi_in_source), "%d", 0, NULL, NULL},
+    {{"model.psiInSource", "model.psiInSource", "-", "model.psiInSource"}, CI(model.psi_in_source), "%d", 0, NULL, NULL},
     {{"model.gasInStresses", "model.gasInStresses", "-", "model.gasInStresses"},
      S_FN, 0, NULL, F_NUMBER, NULL, e_gas_in_stresses},
     {{"model.eddyViscosity", "model.eddyViscosity", "", "model.eddyViscosity"}, WORD("model.eddyViscosity")},
     {{"model.reduced", "model.reduced", "", "model.reduced"}, WORD("model.reduced")},
-    {{"model.cSource", "model.cSource", "-", "model.cSource"}, CD(c_source), "%.6g", 0, NULL, NULL},
+    {{"model.cSource", "model.cSource", "-", "model.cSource"}, CD(model.c_source), "%.6g", 0, NULL, NULL},
     {{"model.radial", "model.radial", "", "model.radial (closures-c's name)"}, FN(e_radial)},
     {{"model.drag", "model.drag", "", "model.drag (closures-c's name)"}, FN(e_drag)},
-    {{"model.e", "model.e", "-", "particles.e"}, CD(e), "%.6g", 0, NULL, NULL},
-    {{"model.e_w", "model.e_w", "-", "wall.e_w"}, CD(e_w), "%.6g", 0, NULL, NULL},
-    {{"model.specularity", "model.specularity", "-", "wall.specularity"}, CD(phi), "%.6g", 0, NULL, NULL},
-    {{"model.d", "model.d", "m", "particles.d"}, CD(d), "%.6g", 0, NULL, NULL},
-    {{"model.rho_s", "model.rho_s", "kg/m3", "particles.rho"}, CD(rho_s), "%.6g", 0, NULL, NULL},
-    {{"model.eps_max", "model.eps_max", "-", "particles.eps_max"}, CD(eps_max), "%.6g", 0, NULL, NULL},
-    {{"model.R", "model.R", "m", "R"}, CD(R), "%.6g", 0, NULL, NULL},
-    {{"model.clustering", "model.clustering", "-", "grid.clustering"}, CD(clustering), "%.6g", 0, NULL, NULL},
-    {{"model.tolerance", "model.tolerance", "-", "solver.tolerance"}, CD(tol), "%.3g", 0, NULL, NULL},
+    {{"model.e", "model.e", "-", "particles.e"}, CD(phys.e), "%.6g", 0, NULL, NULL},
+    {{"model.e_w", "model.e_w", "-", "wall.e_w"}, CD(phys.e_w), "%.6g", 0, NULL, NULL},
+    {{"model.specularity", "model.specularity", "-", "wall.specularity"}, CD(phys.phi), "%.6g", 0, NULL, NULL},
+    {{"model.d", "model.d", "m", "particles.d"}, CD(phys.d), "%.6g", 0, NULL, NULL},
+    {{"model.rho_s", "model.rho_s", "kg/m3", "particles.rho"}, CD(phys.rho_s), "%.6g", 0, NULL, NULL},
+    {{"model.eps_max", "model.eps_max", "-", "particles.eps_max"}, CD(phys.eps_max), "%.6g", 0, NULL, NULL},
+    {{"model.R", "model.R", "m", "R"}, CD(phys.R), "%.6g", 0, NULL, NULL},
+    {{"model.clustering", "model.clustering", "-", "grid.clustering"}, CD(grid.clustering), "%.6g", 0, NULL, NULL},
+    {{"model.tolerance", "model.tolerance", "-", "solver.tolerance"}, CD(ctl.tol), "%.3g", 0, NULL, NULL},
     {{"model.preset", "model.preset", "", "model.preset"}, WORD("model.preset")},
     {{"model.wallModel", "model.wallModel", "", "wall.model"}, WORD("wall.model")},
-    {{"model.friction", "model.friction", "-", "wall.friction"}, CD(mu_w), "%.6g", 0, NULL, NULL},
+    {{"model.friction", "model.friction", "-", "wall.friction"}, CD(phys.mu_w), "%.6g", 0, NULL, NULL},
     {{"model.freePath", "model.freePath", "", "model.freePath"}, WORD("model.freePath")},
     {{"model.sourceForm", "model.sourceForm", "", "model.sourceForm"}, WORD("model.sourceForm")},
-    {{"model.klParticleSink", "model.klParticleSink", "-", "model.klParticleSink"}, CI(kl_sink), "%d", 0, NULL, NULL},
-    {{"model.particleStresses", "model.particleStresses", "-", "model.particleStresses"}, CI(particle_stresses), "%d", 0, NULL, NULL},
-    {{"model.radialMomentum", "model.radialMomentum", "-", "model.radialMomentum"}, CI(radial_momentum), "%d", 0, NULL, NULL},
+    {{"model.klParticleSink", "model.klParticleSink", "-", "model.klParticleSink"}, CI(model.kl_sink), "%d", 0, NULL, NULL},
+    {{"model.particleStresses", "model.particleStresses", "-", "model.particleStresses"}, CI(model.particle_stresses), "%d", 0, NULL, NULL},
+    {{"model.radialMomentum", "model.radialMomentum", "-", "model.radialMomentum"}, CI(model.radial_momentum), "%d", 0, NULL, NULL},
     {{"model.kineticTheory", "model.kineticTheory", "", "model.kineticTheory"}, WORD("model.kineticTheory")},
-    {{"model.gasWeight", "model.gasWeight", "-", "model.gasWeight"}, CI(gas_weight), "%d", 0, NULL, NULL},
+    {{"model.gasWeight", "model.gasWeight", "-", "model.gasWeight"}, CI(model.gas_weight), "%d", 0, NULL, NULL},
     {{"closures", "closures", "", "the closures library and its version"}, FN(e_closures)},
 };
 #define NSUMS ((int)(sizeof SUMS / sizeof SUMS[0]))
@@ -1369,16 +1369,16 @@ static int reduced_share(const ktc_riser *s, unsigned drop, double *share, int *
     const riser_result *r = &s->res;
     switch (drop) {
     case KTC_REDUCED_DROP_GAS_IN_STRESSES:
-        *share = r->share_gas_in_stresses, *applicable = !c->jr_limit;
+        *share = r->share_gas_in_stresses, *applicable = c->model.gas_in_stresses;
         return 0;
     case KTC_REDUCED_DROP_COLLISIONAL_STRESSES:
-        *share = r->share_collisional_viscosity, *applicable = c->collisional_stresses;
+        *share = r->share_collisional_viscosity, *applicable = c->model.collisional_stresses;
         return 0;
     case KTC_REDUCED_DROP_CONDUCTION:
-        *share = r->share_conduction, *applicable = c->conduction;
+        *share = r->share_conduction, *applicable = c->model.conduction;
         return 0;
     case KTC_REDUCED_DROP_GAS_SOURCE:
-        *share = r->share_gas_source, *applicable = c->gas_source;
+        *share = r->share_gas_source, *applicable = c->model.gas_source;
         return 0;
     default:
         return -1;

@@ -6,16 +6,16 @@
 void rs_source_params(const riser_case *c, ktc_gas_source_params *gsp)
 {
     ktc_gas_source_params_default(gsp);
-    gsp->c_source = c->c_source;
-    gsp->fluctuations = c->source_fluctuations;
-    gsp->form = c->source_form == SOURCE_KOCH ? KTC_SOURCE_KOCH : KTC_SOURCE_PAPER;
+    gsp->c_source = c->model.c_source;
+    gsp->fluctuations = c->model.source_fluctuations;
+    gsp->form = c->model.source_form == SOURCE_KOCH ? KTC_SOURCE_KOCH : KTC_SOURCE_PAPER;
 }
 
 /* k-l constants; the near-wall damping only when the wall is resolved */
 void rs_kl_params(const riser_case *c, ktc_kl_params *kp)
 {
     ktc_kl_params_default(kp);
-    if (c->gas_wall == GASWALL_FUNCTION)
+    if (c->model.gas_wall == GASWALL_FUNCTION)
         kp->A_mu = kp->A_eps = 0.0;
 }
 
@@ -24,22 +24,22 @@ void rs_kl_params(const riser_case *c, ktc_kl_params *kp)
 void rs_energy_options(const riser_case *c, ktc_energy_options *o)
 {
     ktc_energy_options_default(o);
-    o->shear_production = c->shear_production;
-    o->gas_source = c->gas_source;
-    o->conduction = c->conduction;
+    o->shear_production = c->model.shear_production;
+    o->gas_source = c->model.gas_source;
+    o->conduction = c->model.conduction;
     o->pressure_work = 0;
-    o->collisional_dissipation = c->collisional_dissipation;
-    o->drag_dissipation = c->drag_dissipation;
+    o->collisional_dissipation = c->model.collisional_dissipation;
+    o->drag_dissipation = c->model.drag_dissipation;
 }
 
 void rs_particle(const riser_case *c, ktc_particle *p)
 {
-    *p = (ktc_particle){c->d, c->rho_s, c->e, c->eps_max};
+    *p = (ktc_particle){c->phys.d, c->phys.rho_s, c->phys.e, c->phys.eps_max};
 }
 
 void rs_radial_params(const riser_case *c, ktc_radial_params *rp)
 {
     ktc_radial_params_default(rp);
-    rp->model = (ktc_radial_model)c->radial;
-    rp->eps_max = c->eps_max;
+    rp->model = (ktc_radial_model)c->model.radial;
+    rp->eps_max = c->phys.eps_max;
 }

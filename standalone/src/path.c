@@ -10,26 +10,26 @@ static double geo(double a, double b, double lam) { return a * pow(b / a, lam); 
 void rs_blend_raw(const riser_case *a, const riser_case *b, double lam, int geo_src, riser_case *out)
 {
     *out = *b;
-    out->e = rs_clampd(a->e + lam * (b->e - a->e), 1e-3, 1.0);
-    out->Gs = geo(a->Gs, b->Gs, lam);
-    out->Vs = geo(a->Vs, b->Vs, lam);
-    out->phi = rs_clampd(a->phi + lam * (b->phi - a->phi), 0.0, 1.0);
-    out->e_w = rs_clampd(a->e_w + lam * (b->e_w - a->e_w), 1e-3, 1.0);
-    out->d = geo(a->d, b->d, lam);
-    out->R = geo(a->R, b->R, lam);
-    out->rho_s = geo(a->rho_s, b->rho_s, lam);
-    out->rho_g = geo(a->rho_g, b->rho_g, lam);
-    out->mu = geo(a->mu, b->mu, lam);
-    out->eps_max = rs_clampd(a->eps_max + lam * (b->eps_max - a->eps_max), 0.05, 0.99);
+    out->phys.e = rs_clampd(a->phys.e + lam * (b->phys.e - a->phys.e), 1e-3, 1.0);
+    out->op.Gs = geo(a->op.Gs, b->op.Gs, lam);
+    out->op.Vs = geo(a->op.Vs, b->op.Vs, lam);
+    out->phys.phi = rs_clampd(a->phys.phi + lam * (b->phys.phi - a->phys.phi), 0.0, 1.0);
+    out->phys.e_w = rs_clampd(a->phys.e_w + lam * (b->phys.e_w - a->phys.e_w), 1e-3, 1.0);
+    out->phys.d = geo(a->phys.d, b->phys.d, lam);
+    out->phys.R = geo(a->phys.R, b->phys.R, lam);
+    out->phys.rho_s = geo(a->phys.rho_s, b->phys.rho_s, lam);
+    out->phys.rho_g = geo(a->phys.rho_g, b->phys.rho_g, lam);
+    out->phys.mu = geo(a->phys.mu, b->phys.mu, lam);
+    out->phys.eps_max = rs_clampd(a->phys.eps_max + lam * (b->phys.eps_max - a->phys.eps_max), 0.05, 0.99);
     /* model terms switched off at the target fade out along the path */
-    out->gas_source = a->gas_source;
-    if (geo_src && a->c_source > 0.0 && b->gas_source && b->c_source > 0.0)
-        out->c_source = geo(a->c_source, b->c_source, lam);
+    out->model.gas_source = a->model.gas_source;
+    if (geo_src && a->model.c_source > 0.0 && b->model.gas_source && b->model.c_source > 0.0)
+        out->model.c_source = geo(a->model.c_source, b->model.c_source, lam);
     else
-        out->c_source = fmax(0.0, a->c_source + lam * ((b->gas_source ? b->c_source : 0.0) - a->c_source));
-    out->conduction = a->conduction;
-    out->cond_scale = fmax(0.0, a->cond_scale + lam * ((b->conduction ? b->cond_scale : 0.0) - a->cond_scale));
-    out->sink_scale = rs_clampd(a->sink_scale + lam * (b->sink_scale - a->sink_scale), 0.0, 1.0);
+        out->model.c_source = fmax(0.0, a->model.c_source + lam * ((b->model.gas_source ? b->model.c_source : 0.0) - a->model.c_source));
+    out->model.conduction = a->model.conduction;
+    out->path.cond_scale = fmax(0.0, a->path.cond_scale + lam * ((b->model.conduction ? b->path.cond_scale : 0.0) - a->path.cond_scale));
+    out->path.sink_scale = rs_clampd(a->path.sink_scale + lam * (b->path.sink_scale - a->path.sink_scale), 0.0, 1.0);
 }
 
 void rs_blend(const riser_case *a, const riser_case *b, double lam, riser_case *out)

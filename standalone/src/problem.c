@@ -36,23 +36,23 @@ static void p_mass(void *ctx, double *M)
 {
     const riser_solver *s = ((riser_problem *)ctx)->s;
     for (int i = 0; i < s->N; ++i) {
-        M[NV * i] = s->eps[i] * s->c.rho_s * s->vol[i];
-        M[NV * i + 1] = (1.0 - s->eps[i]) * s->c.rho_g * s->vol[i];
+        M[NV * i] = s->eps[i] * s->c.phys.rho_s * s->vol[i];
+        M[NV * i + 1] = (1.0 - s->eps[i]) * s->c.phys.rho_g * s->vol[i];
         /* T = P0/coeff(eps(q)): dT/dq = -T coeff'(eps)/coeff(eps) deps/dq */
         ktc_radial_params rp;
         rs_radial_params(&s->c, &rp);
         double g0, g0p, co, dco;
         const double e = s->eps[i];
         ktc_radial_g0(&rp, e, &g0, &g0p);
-        ktc_pressure_coeff(KTC_PRESSURE_LUN, e, g0, g0p, s->c.rho_s, s->c.e, &co, &dco);
-        const double deps_dq = e * (1.0 - e / s->c.eps_max);
+        ktc_pressure_coeff(KTC_PRESSURE_LUN, e, g0, g0p, s->c.phys.rho_s, s->c.phys.e, &co, &dco);
+        const double deps_dq = e * (1.0 - e / s->c.phys.eps_max);
         /* with a uniform solids fraction the unknown is ln T: dT/d ln T = T */
-        M[NV * i + 2] = 1.5 * e * s->c.rho_s * s->vol[i] *
-                        (s->c.radial_momentum ? -s->T[i] * dco / co * deps_dq : s->T[i]);
+        M[NV * i + 2] = 1.5 * e * s->c.phys.rho_s * s->vol[i] *
+                        (s->c.model.radial_momentum ? -s->T[i] * dco / co * deps_dq : s->T[i]);
         if (NV > 3) /* k = exp(z): dk/dz = k */
-            M[NV * i + 3] = (1.0 - e) * s->c.rho_g * s->vol[i] * s->kk[i];
+            M[NV * i + 3] = (1.0 - e) * s->c.phys.rho_g * s->vol[i] * s->kk[i];
         if (NV > 4) /* epsilon = exp(z_e), its equation divided by nothing: d epsilon / d z_e = epsilon */
-            M[NV * i + 4] = (1.0 - e) * s->c.rho_g * s->vol[i] * s->ee[i];
+            M[NV * i + 4] = (1.0 - e) * s->c.phys.rho_g * s->vol[i] * s->ee[i];
     }
 }
 
@@ -68,7 +68,7 @@ static double p_step_bound(void *ctx, const double *x, const double *dx)
                 lam = 2.0 / fabs(dx[k]);
             continue;
         }
-        double lim = 0.5 * s->c.Vs + 0.5 * fabs(x[k]);
+        double lim = 0.5 * s->c.op.Vs + 0.5 * fabs(x[k]);
         if (fabs(dx[k]) * lam > lim)
             lam = lim / fabs(dx[k]);
     }
@@ -84,7 +84,7 @@ static double p_change(void *ctx, const double *x, const double *dx, double lam)
     const riser_solver *s = ((riser_problem *)ctx)->s;
     double chg = 0.0;
     for (int k = 0; k < s->n; ++k) {
-        double rel = k % NV >= 2 ? fabs(lam * dx[k]) / 0.2 : fabs(lam * dx[k]) / (0.05 * (fabs(x[k]) + 0.1 * s->c.Vs));
+        double rel = k % NV >= 2 ? fabs(lam * dx[k]) / 0.2 : fabs(lam * dx[k]) / (0.05 * (fabs(x[k]) + 0.1 * s->c.op.Vs));
         if (rel > chg)
             chg = rel;
     }
@@ -122,7 +122,7 @@ static void p_trace_iter(void *ctx, int it, const double *x, const double *F, co
     fprintf(stderr,
             "        cell %d r/R %.4f eps %.4g T %.4g U %.4g V %.4g | vol*: prod %.3g src %.3g dcoll %.3g ddrag %.3g | K "
             "%.3g mus %.3g | F %.3g abs %.3g\n",
-            i, s->rc[i] / c->R, s->eps[i], s->T[i], x[NV * i], x[NV * i + 1], s->vol[i] * s->prod[i],
+            i, s->rc[i] / c->phys.R, s->eps[i], s->T[i], x[NV * i], x[NV * i + 1], s->vol[i] * s->prod[i],
             s->vol[i] * s->S[i], s->vol[i] * s->gam[i] * s->T[i], s->vol[i] * 3 * s->beta[i] * s->T[i], s->Kt[i],
             s->mus[i], F[kw], absF[kw]);
     if (i > 0 && i < s->N - 1)
@@ -148,7 +148,7 @@ static void p_trace_fail(void *ctx, const double *x)
     rs_evaluate(s, x, s->Ft, s->w, s->contribt);
     fprintf(stderr, "  state at failure: i r/R eps T U V mu_t S prod\n");
     for (int i = 0; i < s->N; i += (s->N > 60 ? s->N / 30 : 1))
-        fprintf(stderr, "  %4d %.4f %.4g %.4g %.4g %.4g %.3g %.3g %.3g\n", i, s->rc[i] / s->c.R, s->eps[i], s->T[i],
+        fprintf(stderr, "  %4d %.4f %.4g %.4g %.4g %.4g %.3g %.3g %.3g\n", i, s->rc[i] / s->c.phys.R, s->eps[i], s->T[i],
                 x[NV * i], x[NV * i + 1], s->mutc[i], s->S[i], s->prod[i]);
 }
 
@@ -156,14 +156,14 @@ static const char *p_strerror(int st) { return ktc_strerror(st); }
 
 rs_controls rs_controls_of(const riser_case *c, double t_end)
 {
-    return (rs_controls){.tol = c->tol,
-                         .max_iter = c->max_iter,
-                         .newton_only = c->newton_only,
-                         .jac_reuse = c->jac_reuse,
-                         .verbose = c->verbose,
-                         .jac_full = c->jac_full,
+    return (rs_controls){.tol = c->ctl.tol,
+                         .max_iter = c->ctl.max_iter,
+                         .newton_only = c->ctl.newton_only,
+                         .jac_reuse = c->ctl.jac_reuse,
+                         .verbose = c->ctl.verbose,
+                         .jac_full = c->ctl.jac_full,
                          .t_end = t_end,
-                         .time_limit = c->time_limit,
+                         .time_limit = c->ctl.time_limit,
                          .dt_start = 0.0,
                          .dt_floor = 0.0};
 }

@@ -19,18 +19,18 @@ int rs_simonin_covariance(const riser_solver *s, int i, double mut, double slip2
     double l, k, tL;
     int st;
     *k12 = *t12t = 0.0;
-    if ((st = ktc_mixing_length_nikuradse(c->R - s->rc[i], c->R, &l)))
+    if ((st = ktc_mixing_length_nikuradse(c->phys.R - s->rc[i], c->phys.R, &l)))
         return st;
-    if (c->eddy_model == EDDY_KL || c->eddy_model == EDDY_KEPS)
+    if (c->model.eddy_model == KTC_EDDY_KL || c->model.eddy_model == KTC_EDDY_K_EPSILON)
         k = s->kk[i];
-    else if ((st = ktc_kl_k_from_viscosity(&kp, c->rho_g, l, mut, &k)))
+    else if ((st = ktc_kl_k_from_viscosity(&kp, c->phys.rho_g, l, mut, &k)))
         return st;
     if (k_out)
         *k_out = k;
     if (!(k > 0.0))
         return KTC_OK;
-    const double eps = s->eps[i], X21 = eps * c->rho_s / ((1.0 - eps) * c->rho_g);
-    if (c->eddy_model == EDDY_KEPS) {
+    const double eps = s->eps[i], X21 = eps * c->phys.rho_s / ((1.0 - eps) * c->phys.rho_g);
+    if (c->model.eddy_model == KTC_EDDY_K_EPSILON) {
         ktc_ke_params kep;
         ktc_ke_params_default(&kep);
         st = ktc_ke_lagrangian_time(&kep, k, s->ee[i], &tL);
@@ -51,8 +51,8 @@ int rs_cell_gas_source(const riser_solver *s, const ktc_gas_source_params *gsp, 
                     double T, double beta, double t12x, double *S)
 {
     const riser_case *c = &s->c;
-    if (c->source_form != SOURCE_SIMONIN)
-        return ktc_gas_source(gsp, s->eps[i], c->mu + mut, c->rho_s, c->d, slip2, T, S, NULL);
+    if (c->model.source_form != SOURCE_SIMONIN)
+        return ktc_gas_source(gsp, s->eps[i], c->phys.mu + mut, c->phys.rho_s, c->phys.d, slip2, T, S, NULL);
     double k12, t12t;
     int st;
     if ((st = rs_simonin_covariance(s, i, mut, slip2, T, t12x, NULL, &k12, &t12t)))
@@ -102,22 +102,22 @@ static int eval_context(riser_solver *s, const double *x, eval_ctx *e)
     rs_augment_operating_point(s, x, &e->Gs, &e->Vs);
     if (!(e->Gs > 0.0 && e->Vs > 0.0))
         return KTC_EPARAM;
-    e->nu_g = c->mu / c->rho_g;
+    e->nu_g = c->phys.mu / c->phys.rho_g;
     rs_radial_params(c, &e->rp);
-    e->pl = (ktc_pl_params){c->d, c->rho_s, c->e, c->free_path ? c->R : 0.0};
+    e->pl = (ktc_pl_params){c->phys.d, c->phys.rho_s, c->phys.e, c->model.free_path ? c->phys.R : 0.0};
     rs_source_params(c, &e->gsp);
     rs_kl_params(c, &e->klp);
-    e->kl = c->eddy_model == EDDY_KL;
-    e->ke = c->eddy_model == EDDY_KEPS;
+    e->kl = c->model.eddy_model == KTC_EDDY_KL;
+    e->ke = c->model.eddy_model == KTC_EDDY_K_EPSILON;
     e->tk = e->kl || e->ke;
     e->fd_lg = e->fd_delta = 0.0;
-    if (c->filtered_drag) {
+    if (c->model.filtered_drag) {
         double vt;
         int st;
-        if ((st = ktc_stokes_settling_velocity(c->g, c->d, c->rho_s, c->rho_g, c->mu, &vt)))
+        if ((st = ktc_stokes_settling_velocity(c->phys.g, c->phys.d, c->phys.rho_s, c->phys.rho_g, c->phys.mu, &vt)))
             return st;
-        e->fd_lg = vt > 0.0 ? c->g / (vt * vt) : 0.0;
-        e->fd_delta = c->filter_size > 0.0 ? c->filter_size : 2.0 * c->R;
+        e->fd_lg = vt > 0.0 ? c->phys.g / (vt * vt) : 0.0;
+        e->fd_delta = c->model.filter_size > 0.0 ? c->model.filter_size : 2.0 * c->phys.R;
     }
     ktc_ke_params_default(&e->kep);
     ktc_loglaw_params_default(&e->lp_w);
@@ -133,18 +133,18 @@ static int cell_state(riser_solver *s, const eval_ctx *e, const double *x, int i
     int st;
     /* eps = eps_max / (1 + exp(-q)) stays in (0, eps_max); q is the cell's
      * unknown, or with a uniform solids fraction the global one */
-    const double q = c->radial_momentum ? x[NV * i + 2] : x[s->n + 1];
-    const double eps = c->eps_max / (1.0 + exp(-q));
+    const double q = c->model.radial_momentum ? x[NV * i + 2] : x[s->n + 1];
+    const double eps = c->phys.eps_max / (1.0 + exp(-q));
     double g0, pc;
     if (!(eps > 0.0))
         return KTC_EEPS;
     /* (the coefficient alone reads no g0': not evaluated, one pow less per cell) */
     if ((st = ktc_radial_g0(&e->rp, eps, &g0, NULL)))
         return st;
-    if (c->kinetic_theory == KT_AHMADI)
-        st = ktc_ahmadi_pressure_coeff(eps, g0, c->rho_s, c->e, &pc);
+    if (c->model.kinetic_theory == KT_AHMADI)
+        st = ktc_ahmadi_pressure_coeff(eps, g0, c->phys.rho_s, c->phys.e, &pc);
     else
-        st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, 0.0, c->rho_s, c->e, &pc, NULL);
+        st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, 0.0, c->phys.rho_s, c->phys.e, &pc, NULL);
     if (st)
         return st;
     s->eps[i] = eps;
@@ -158,12 +158,12 @@ static int cell_state(riser_solver *s, const eval_ctx *e, const double *x, int i
 static void store_transport(riser_solver *s, const riser_case *c, int i, const ktc_pl_result *r)
 {
     const double eps = s->eps[i];
-    s->nus[i] = c->particle_stresses ? r->nu_t + (c->collisional_stresses ? r->nu_c : 0.0) : 0.0;
+    s->nus[i] = c->model.particle_stresses ? r->nu_t + (c->model.collisional_stresses ? r->nu_c : 0.0) : 0.0;
     s->nut_s[i] = r->nu_t;
-    s->nuc_s[i] = c->collisional_stresses ? r->nu_c : 0.0;
-    s->kap[i] = c->conduction ? c->cond_scale * (r->kappa_t + (c->collisional_stresses ? r->kappa_c : 0.0)) : 0.0;
-    s->mus[i] = eps * c->rho_s * s->nus[i];
-    s->Kt[i] = ktc_pl_conductivity(eps, c->rho_s, s->kap[i]);
+    s->nuc_s[i] = c->model.collisional_stresses ? r->nu_c : 0.0;
+    s->kap[i] = c->model.conduction ? c->path.cond_scale * (r->kappa_t + (c->model.collisional_stresses ? r->kappa_c : 0.0)) : 0.0;
+    s->mus[i] = eps * c->phys.rho_s * s->nus[i];
+    s->Kt[i] = ktc_pl_conductivity(eps, c->phys.rho_s, s->kap[i]);
 }
 
 /* the closures of cell i at its eps, g0 (cell_state), its U, V and P0 */
@@ -175,18 +175,18 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     const double eps = s->eps[i], g0 = s->g0[i];
     /* T from the constant particle pressure, T = P0 / coeff(eps) (eq. 4), is > 0;
      * with a uniform solids fraction T is the cell's unknown (ln T) */
-    const double T = c->radial_momentum ? e->P0 / s->pc[i] : exp(x[NV * i + 2]);
+    const double T = c->model.radial_momentum ? e->P0 / s->pc[i] : exp(x[NV * i + 2]);
     if (!isfinite(T) || T <= 0)
         return KTC_ETEMP;
     s->T[i] = T;
     double ur, beta, bpe;
-    if ((st = ktc_slip_speed(U - V, T, c->drag_fluctuations, &ur)) ||
-        (st = ktc_drag((ktc_drag_model)c->drag, eps, c->rho_g, c->mu, c->d, ur, &beta, &bpe)))
+    if ((st = ktc_slip_speed(U - V, T, c->model.drag_fluctuations, &ur)) ||
+        (st = ktc_drag((ktc_drag_model)c->model.drag, eps, c->phys.rho_g, c->phys.mu, c->phys.d, ur, &beta, &bpe)))
         return st;
-    if (c->filtered_drag) {
+    if (c->model.filtered_drag) {
         /* the clusters below the filter size lower the drag (Igci & Sundaresan) */
         double Fd;
-        if ((st = ktc_filtered_drag_factor(eps, e->fd_delta * e->fd_lg, (c->R - s->rc[i]) * e->fd_lg, 1, &Fd)))
+        if ((st = ktc_filtered_drag_factor(eps, e->fd_delta * e->fd_lg, (c->phys.R - s->rc[i]) * e->fd_lg, 1, &Fd)))
             return st;
         beta *= Fd;
         bpe *= Fd;
@@ -200,7 +200,7 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
         return KTC_ERANGE;
     s->ur[i] = ur;
     /* time scales (A4), (A5) (regime.h); no collisions (1/t2_c = 0): infinite */
-    if ((st = ktc_relaxation_time(c->rho_s, bpe, &s->t12x[i])))
+    if ((st = ktc_relaxation_time(c->phys.rho_s, bpe, &s->t12x[i])))
         return st;
     /* Simonin's covariance in (A3), (A7) with a transported k: local to the
      * cell (from an algebraic eddy viscosity it would depend on the faces'
@@ -208,32 +208,32 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
      * on either side, beyond the Jacobian's band: that set keeps k12 out of
      * (A3), (A7), as docs/model.md says) */
     double k12 = 0.0, t12t = 0.0;
-    if (c->source_form == SOURCE_SIMONIN && e->tk && !c->jr_limit &&
+    if (c->model.source_form == SOURCE_SIMONIN && e->tk && c->model.gas_in_stresses &&
         (st = rs_simonin_covariance(s, i, 0.0, (U - V) * (U - V), T, s->t12x[i], NULL, &k12, &t12t)))
         return st;
     ktc_pl_result r;
-    if ((st = ktc_pl_transport(&e->pl, eps, T, g0, c->jr_limit ? 0.0 : bpe / c->rho_s, k12, t12t, &r)))
+    if ((st = ktc_pl_transport(&e->pl, eps, T, g0, c->model.gas_in_stresses ? bpe / c->phys.rho_s : 0.0, k12, t12t, &r)))
         return st;
     store_transport(s, c, i, &r);
-    if (c->kinetic_theory == KT_AHMADI) {
+    if (c->model.kinetic_theory == KT_AHMADI) {
         /* Cao & Ahmadi's viscosity and conductivity in place of (A1)-(A7) */
         double tau1, mu, ka;
         if ((st = ktc_ke_lagrangian_time(&e->kep, s->kk[i], s->ee[i], &tau1)) ||
-            (st = ktc_ahmadi_transport(eps, T, g0, c->d, c->rho_s, c->e, c->eps_max, tau1, s->t12x[i], &mu, &ka,
+            (st = ktc_ahmadi_transport(eps, T, g0, c->phys.d, c->phys.rho_s, c->phys.e, c->phys.eps_max, tau1, s->t12x[i], &mu, &ka,
                                        NULL)))
             return st;
-        s->mus[i] = c->particle_stresses ? mu : 0.0;
-        s->nus[i] = s->mus[i] / (eps * c->rho_s);
+        s->mus[i] = c->model.particle_stresses ? mu : 0.0;
+        s->nus[i] = s->mus[i] / (eps * c->phys.rho_s);
         s->nut_s[i] = s->nus[i];
         s->nuc_s[i] = 0.0;
-        s->Kt[i] = c->conduction ? c->cond_scale * ka : 0.0;
-        s->kap[i] = s->Kt[i] / (1.5 * eps * c->rho_s);
+        s->Kt[i] = c->model.conduction ? c->path.cond_scale * ka : 0.0;
+        s->kap[i] = s->Kt[i] / (1.5 * eps * c->phys.rho_s);
     }
     /* the collisional coefficient of (7) (0 when off or elastic: the balance
      * then evaluates it, to the same 0) */
     s->gcoll[i] = 0.0;
     if (e->eo.collisional_dissipation &&
-        (st = ktc_collisional_dissipation(eps, T, g0, c->rho_s, c->d, c->e, &s->gcoll[i], NULL)))
+        (st = ktc_collisional_dissipation(eps, T, g0, c->phys.rho_s, c->phys.d, c->phys.e, &s->gcoll[i], NULL)))
         return st;
     if (ktc_time_scale(r.inv_t2c, 0.0, &s->t2c[i]) != KTC_OK)
         s->t2c[i] = INFINITY;
@@ -245,15 +245,15 @@ static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f
 {
     const riser_case *c = e->c;
     int st;
-    const double y = c->R - s->rf[f];
+    const double y = c->phys.R - s->rf[f];
     double l, fvd = 1.0, mut, psi = 1.0;
-    if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)))
+    if ((st = ktc_mixing_length_nikuradse(y, c->phys.R, &l)))
         return st;
     /* van Driest damping for the resolved wall and for Spalding's wall
      * function (continuous to the wall, it needs the damped length in the
      * buffer layer); not for k-l and k-epsilon (their own damping or wall functions) */
     if (!e->tk &&
-        (st = ktc_van_driest(y * fabs(e->ut) / e->nu_g, c->A_plus, &fvd)))
+        (st = ktc_van_driest(y * fabs(e->ut) / e->nu_g, c->model.A_plus, &fvd)))
         return st;
     l *= fvd;
     const double dVdr = (x[NV * f + 1] - x[NV * (f - 1) + 1]) / (s->rc[f] - s->rc[f - 1]);
@@ -262,33 +262,33 @@ static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f
          * Ahmadi's C_mu reduced by the particles (their t12_x and eps, means too) */
         const double kf = 0.5 * (s->kk[f - 1] + s->kk[f]), ef = 0.5 * (s->ee[f - 1] + s->ee[f]);
         ktc_ke_params kp = e->kep;
-        if (c->kinetic_theory == KT_AHMADI) {
+        if (c->model.kinetic_theory == KT_AHMADI) {
             double tau1;
             if ((st = ktc_ke_lagrangian_time(&e->kep, kf, ef, &tau1)) ||
-                (st = ktc_ahmadi_cmu(e->kep.C_mu, 0.5 * (s->eps[f - 1] + s->eps[f]), c->eps_max, tau1,
+                (st = ktc_ahmadi_cmu(e->kep.C_mu, 0.5 * (s->eps[f - 1] + s->eps[f]), c->phys.eps_max, tau1,
                                      0.5 * (s->t12x[f - 1] + s->t12x[f]), &kp.C_mu)))
                 return st;
         }
-        if ((st = ktc_ke_viscosity(&kp, c->rho_g, kf, ef, &mut)))
+        if ((st = ktc_ke_viscosity(&kp, c->phys.rho_g, kf, ef, &mut)))
             return st;
     } else if (e->kl) {
         /* k at the face: arithmetic mean of the cells */
-        if ((st = ktc_kl_viscosity(&e->klp, c->rho_g, e->nu_g, l, y, 0.5 * (s->kk[f - 1] + s->kk[f]), &mut,
+        if ((st = ktc_kl_viscosity(&e->klp, c->phys.rho_g, e->nu_g, l, y, 0.5 * (s->kk[f - 1] + s->kk[f]), &mut,
                                    NULL)))
             return st;
-    } else if (c->eddy_model == EDDY_REICHARDT) {
-        if ((st = ktc_eddy_viscosity_reichardt(c->rho_g, e->lp_w.kappa, fabs(e->ut), c->R, y, &mut)))
+    } else if (c->model.eddy_model == KTC_EDDY_REICHARDT) {
+        if ((st = ktc_eddy_viscosity_reichardt(c->phys.rho_g, e->lp_w.kappa, fabs(e->ut), c->phys.R, y, &mut)))
             return st;
         mut *= fvd * fvd;
-    } else if ((st = ktc_mixing_length_viscosity(c->rho_g, l, dVdr, &mut))) {
+    } else if ((st = ktc_mixing_length_viscosity(c->phys.rho_g, l, dVdr, &mut))) {
         return st;
-    } else if (c->eddy_model == EDDY_MIXING_LENGTH_FLOOR) {
+    } else if (c->model.eddy_model == KTC_EDDY_MIXING_LENGTH_FLOOR) {
         double mR;
-        if ((st = ktc_eddy_viscosity_reichardt(c->rho_g, e->lp_w.kappa, fabs(e->ut), c->R, y, &mR)) ||
+        if ((st = ktc_eddy_viscosity_reichardt(c->phys.rho_g, e->lp_w.kappa, fabs(e->ut), c->phys.R, y, &mR)) ||
             (st = ktc_eddy_viscosity_floor(mut, mR * fvd * fvd, &mut)))
             return st;
     }
-    if (c->psi && (st = ktc_psi(0.5 * (s->eps[f - 1] + s->eps[f]), &psi, NULL)))
+    if (c->model.psi && (st = ktc_psi(0.5 * (s->eps[f - 1] + s->eps[f]), &psi, NULL)))
         return st;
     s->mutf[f] = psi * mut;
     s->mutf_raw[f] = mut;
@@ -314,45 +314,45 @@ static int source_stage(riser_solver *s, const eval_ctx *e, const double *x, int
     s->mutc[i] = 0.5 * (s->mutf[i] + s->mutf[i + 1]);
     s->S[i] = 0.0;
     double k12 = 0.0, t12t = 0.0;
-    if (c->kinetic_theory == KT_AHMADI) {
+    if (c->model.kinetic_theory == KT_AHMADI) {
         /* Cao & Ahmadi's exchange: 2 beta k / (1 + t12_x/tau_1) */
         double tau1;
         if ((st = ktc_ke_lagrangian_time(&e->kep, s->kk[i], s->ee[i], &tau1)))
             return st;
-        if (c->gas_source && (st = ktc_ahmadi_source(s->beta[i], s->kk[i], tau1, s->t12x[i], &s->S[i])))
+        if (c->model.gas_source && (st = ktc_ahmadi_source(s->beta[i], s->kk[i], tau1, s->t12x[i], &s->S[i])))
             return st;
-    } else if (c->source_form == SOURCE_SIMONIN) {
+    } else if (c->model.source_form == SOURCE_SIMONIN) {
         /* Simonin's model in full: the same k12 as the stresses' (cell stage)
          * in the source and in the k equation's particle term */
         const double dU = x[NV * i] - x[NV * i + 1];
-        const double mut_src = c->psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
+        const double mut_src = c->model.psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
         if ((st = rs_simonin_covariance(s, i, mut_src, dU * dU, s->T[i], s->t12x[i], NULL, &k12, &t12t)))
             return st;
-        if (c->gas_source)
+        if (c->model.gas_source)
             s->S[i] = s->beta[i] * k12;
-    } else if (c->gas_source) {
+    } else if (c->model.gas_source) {
         const double dU = x[NV * i] - x[NV * i + 1];
         /* the source's eddy viscosity: psi-reduced (mu_t*) or not (model.psiInSource) */
-        const double mut_src = c->psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
+        const double mut_src = c->model.psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
         if ((st = rs_cell_gas_source(s, &e->gsp, i, mut_src, dU * dU, s->T[i], s->beta[i], s->t12x[i], &s->S[i])))
             return st;
     }
     if (!e->tk)
         return KTC_OK;
-    const double y = c->R - s->rc[i];
+    const double y = c->phys.R - s->rc[i];
     double l;
-    if ((st = ktc_mixing_length_nikuradse(y, c->R, &l)))
+    if ((st = ktc_mixing_length_nikuradse(y, c->phys.R, &l)))
         return st;
     if (e->ke)
-        s->Dk[i] = c->rho_g * s->ee[i];
-    else if ((st = ktc_kl_dissipation(&e->klp, c->rho_g, e->nu_g, l, y, s->kk[i], &s->Dk[i], NULL)))
+        s->Dk[i] = c->phys.rho_g * s->ee[i];
+    else if ((st = ktc_kl_dissipation(&e->klp, c->phys.rho_g, e->nu_g, l, y, s->kk[i], &s->Dk[i], NULL)))
         return st;
     s->Dk[i] *= 1.0 - s->eps[i];
     s->Sk[i] = 0.0;
-    if (c->kinetic_theory == KT_AHMADI && c->kl_sink) {
+    if (c->model.kinetic_theory == KT_AHMADI && c->model.kl_sink) {
         /* its k equation's particle term 3 beta T - 2 beta k */
         s->Sk[i] = s->beta[i] * (2.0 * s->kk[i] - 3.0 * s->T[i]);
-    } else if (e->ke && c->kl_sink && c->source_form != SOURCE_SIMONIN) {
+    } else if (e->ke && c->model.kl_sink && c->model.source_form != SOURCE_SIMONIN) {
         /* Tchen-Hinze's covariance 2k eta/(1 + eta), eta = t_L/t12_x: the
          * sink 2 beta k - beta k12 */
         double tL, Sth;
@@ -360,13 +360,13 @@ static int source_stage(riser_solver *s, const eval_ctx *e, const double *x, int
             (st = ktc_gas_source_simonin(s->beta[i], s->kk[i], tL, s->t12x[i], &Sth)))
             return st;
         s->Sk[i] = 2.0 * s->beta[i] * s->kk[i] - Sth;
-    } else if (c->kl_sink && c->source_form == SOURCE_SIMONIN)
+    } else if (c->model.kl_sink && c->model.source_form == SOURCE_SIMONIN)
         s->Sk[i] = s->beta[i] * (2.0 * s->kk[i] - k12); /* Simonin: beta (2k - k12), k12 as in the source */
-    else if (c->kl_sink &&
+    else if (c->model.kl_sink &&
              (st = ktc_kl_particle_sink(&e->klp, s->beta[i], 1.0 / s->t12x[i], l, s->kk[i], &s->Sk[i])))
         return st;
-    if (c->sink_scale != 1.0)
-        s->Sk[i] *= c->sink_scale; /* a continuation path toward the particle term */
+    if (c->path.sink_scale != 1.0)
+        s->Sk[i] *= c->path.sink_scale; /* a continuation path toward the particle term */
     return KTC_OK;
 }
 
@@ -378,11 +378,11 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
     const int L = s->N - 1;
     const double dw = s->delta_w;
     int st;
-    if (!c->particle_stresses) {
+    if (!c->model.particle_stresses) {
         /* no solids stresses: no wall shear, the wall exchanges no energy */
         s->Uw = x[NV * L];
         s->cs_w = s->qgen_w = s->qdiss_w = s->tauw_s = 0.0;
-    } else if (c->wall_model == WALL_JENKINS_LOUGE) {
+    } else if (c->model.wall_model == WALL_JENKINS_LOUGE) {
         /* sliding: the wall shear is mu_w P_s against the slip, with P_s = P0
          * (uniform across the pipe). The theory holds while the slip is large
          * against sqrt(3 T) (all collisions slide); below that speed the
@@ -390,12 +390,12 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
          * sqrt(u^2 + u0^2), u0 = sqrt(3 T) + 1e-6 V_s, u the wall-cell
          * velocity), so the shear goes to zero with the slip and the residual
          * stays differentiable. */
-        const ktc_jl_params jlp = {c->mu_w, c->e_w};
+        const ktc_jl_params jlp = {c->phys.mu_w, c->phys.e_w};
         double qg, qd;
         const double UN = x[NV * L];
         /* the particle pressure at the wall: P0, or with a uniform solids
          * fraction the wall cell's own */
-        const double Pw = c->radial_momentum ? e->P0 : s->pc[L] * s->T[L];
+        const double Pw = c->model.radial_momentum ? e->P0 : s->pc[L] * s->T[L];
         if ((st = ktc_jl_wall(&jlp, Pw, s->T[L], NULL, &qg, &qd)) ||
             (st = ktc_jl_wall_shear(&jlp, Pw, s->T[L], UN, 1e-6 * e->Vs, &s->tauw_s, NULL)))
             return st;
@@ -405,12 +405,12 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
         s->qdiss_w = qd;
     } else {
         double cs, qg, qd;
-        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phi, c->e_w, c->eps_max}, s->eps[L], s->g0[L], c->rho_s,
+        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phys.phi, c->phys.e_w, c->phys.eps_max}, s->eps[L], s->g0[L], c->phys.rho_s,
                               s->T[L], 0.0, &cs, NULL, NULL)))
             return st;
         const double k = s->mus[L];
         s->Uw = k * x[NV * L] / (k + cs * dw);
-        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phi, c->e_w, c->eps_max}, s->eps[L], s->g0[L], c->rho_s,
+        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phys.phi, c->phys.e_w, c->phys.eps_max}, s->eps[L], s->g0[L], c->phys.rho_s,
                               s->T[L], s->Uw, &cs, &qg, &qd)))
             return st;
         s->cs_w = cs;
@@ -419,11 +419,11 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
         s->tauw_s = cs * s->Uw;
     }
     const double VN = x[NV * L + 1];
-    if (c->gas_wall == GASWALL_RESOLVED) {
-        s->tauw_g = (1.0 - s->eps[L]) * c->mu * VN / dw;
+    if (c->model.gas_wall == GASWALL_RESOLVED) {
+        s->tauw_g = (1.0 - s->eps[L]) * c->phys.mu * VN / dw;
     } else if (e->ke) {
         double tw;
-        if ((st = ktc_ke_wall(&e->kep, c->rho_g, e->nu_g, dw, VN, s->kk[L], &tw, &s->Pk_w, &s->Dk_w, &s->eps_w,
+        if ((st = ktc_ke_wall(&e->kep, c->phys.rho_g, e->nu_g, dw, VN, s->kk[L], &tw, &s->Pk_w, &s->Dk_w, &s->eps_w,
                               NULL)))
             return st;
         s->tauw_g = (1.0 - s->eps[L]) * tw;
@@ -438,7 +438,7 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
         if ((st = e->kl ? ktc_loglaw_utau(&lp, fabs(VN), dw, e->nu_g, &us, NULL, NULL)
                         : ktc_spalding_utau(&sp, fabs(VN), dw, e->nu_g, &us, NULL, NULL)))
             return st;
-        s->tauw_g = (1.0 - s->eps[L]) * c->rho_g * us * us * (VN >= 0 ? 1.0 : -1.0);
+        s->tauw_g = (1.0 - s->eps[L]) * c->phys.rho_g * us * us * (VN >= 0 ? 1.0 : -1.0);
     }
     return KTC_OK;
 }
@@ -459,13 +459,13 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
         gV_r = (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
         FU_r = a * 0.5 * (s->mus[i] + s->mus[i + 1]) * gU_r;
         const double epsf = 0.5 * (s->eps[i] + s->eps[i + 1]);
-        FV_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1]) * (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
+        FV_r = a * (1.0 - epsf) * (c->phys.mu + s->mutf[i + 1]) * (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
         FT_r = a * 0.5 * (s->Kt[i] + s->Kt[i + 1]) * (s->T[i + 1] - s->T[i]) / dr;
         if (kl)
-            FK_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1] / (ke ? e->kep.sigma_k : e->klp.sigma_k)) *
+            FK_r = a * (1.0 - epsf) * (c->phys.mu + s->mutf[i + 1] / (ke ? e->kep.sigma_k : e->klp.sigma_k)) *
                    (s->kk[i + 1] - s->kk[i]) / dr;
         if (ke)
-            FE_r = a * (1.0 - epsf) * (c->mu + s->mutf[i + 1] / e->kep.sigma_eps) * (s->ee[i + 1] - s->ee[i]) / dr;
+            FE_r = a * (1.0 - epsf) * (c->phys.mu + s->mutf[i + 1] / e->kep.sigma_eps) * (s->ee[i + 1] - s->ee[i]) / dr;
     } else {
         const double a = s->af[N];
         gU_r = (s->Uw - x[NV * i]) / dw;
@@ -473,7 +473,7 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
         /* resolved wall: k = 0 on the wall (only the wall-function row is replaced below) */
         /* (k-epsilon: wall functions, no flux of k or epsilon through the wall) */
         if (kl && !ke)
-            FK_r = -a * (1.0 - s->eps[i]) * c->mu * s->kk[i] / dw;
+            FK_r = -a * (1.0 - s->eps[i]) * c->phys.mu * s->kk[i] / dw;
         FU_r = -a * s->tauw_s;
         FV_r = -a * s->tauw_g;
         FT_r = a * (s->qgen_w - s->qdiss_w);
@@ -481,8 +481,8 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     const double U = x[NV * i], V = x[NV * i + 1], eps = s->eps[i], T = s->T[i];
     const double vol = s->vol[i];
     const double drag = s->beta[i] * (V - U);
-    const double wU = -eps * e->G, wg = eps * c->rho_s * c->g;
-    const double wV = -(1.0 - eps) * e->G - (c->gas_weight ? (1.0 - eps) * c->rho_g * c->g : 0.0);
+    const double wU = -eps * e->G, wg = eps * c->phys.rho_s * c->phys.g;
+    const double wV = -(1.0 - eps) * e->G - (c->model.gas_weight ? (1.0 - eps) * c->phys.rho_g * c->phys.g : 0.0);
     F[NV * i] = FU_r - FU_l + vol * (wU + drag - wg);
     if (absF)
         absF[NV * i] = fabs(FU_r) + fabs(FU_l) + vol * (fabs(wU) + fabs(drag) + fabs(wg));
@@ -526,7 +526,7 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
         if (ke) {
             /* epsilon equation: (epsilon/k)(C1 P - C2 rho eps_g epsilon + C3 Pi_k), Pi_k = -Sk */
             const double r = s->ee[i] / s->kk[i];
-            const double C3 = c->kinetic_theory == KT_AHMADI ? 0.0 : e->kep.C_eps3; /* Ahmadi: no particle term */
+            const double C3 = c->model.kinetic_theory == KT_AHMADI ? 0.0 : e->kep.C_eps3; /* Ahmadi: no particle term */
             F[NV * i + 4] = FE_r - FE_l + vol * r * (e->kep.C_eps1 * Pk - e->kep.C_eps2 * s->Dk[i] - C3 * s->Sk[i]);
             if (absF)
                 absF[NV * i + 4] = fabs(FE_r) + fabs(FE_l) +
@@ -537,7 +537,7 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
                 if (absF)
                     absF[NV * i + 4] = 1.0;
             }
-        } else if (i == N - 1 && c->gas_wall == GASWALL_FUNCTION) {
+        } else if (i == N - 1 && c->model.gas_wall == GASWALL_FUNCTION) {
             /* wall function: k of the first cell from u_tau */
             double kw;
             int st;
@@ -559,7 +559,7 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     /* (inventory mode with a uniform solids fraction holds the fraction
      * itself: its row has no cell contributions) */
     contrib[RISER_NG * i + 0] =
-        c->mode == MODE_INVENTORY && !c->radial_momentum ? 0.0 : eps * c->rho_s * U * vol / (s->Vtot * e->Gs);
+        c->op.mode == MODE_INVENTORY && !c->model.radial_momentum ? 0.0 : eps * c->phys.rho_s * U * vol / (s->Vtot * e->Gs);
     contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->Vtot * e->Vs);
     contrib[RISER_NG * i + 2] = 0.0;
     contrib[RISER_NG * i + 3] = 0.0; /* (the continuation parameter's row: augment.c) */
@@ -579,7 +579,7 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
     {
         const double VN = x[NV * L + 1];
         double target;
-        if (e->c->gas_wall == GASWALL_RESOLVED) {
+        if (e->c->model.gas_wall == GASWALL_RESOLVED) {
             target = sqrt(fabs(e->nu_g * VN / s->delta_w));
         } else if (e->ke) {
             target = pow(e->kep.C_mu, 0.25) * sqrt(s->kk[L]); /* the k-epsilon wall function's u_tau */
@@ -599,10 +599,10 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
         for (int i = 0; i < N; ++i)
             sum += contrib[RISER_NG * i + g];
         F[s->n + g] = g < 2 ? sum - 1.0 : sum;
-        if (g == 0 && e->c->mode == MODE_INVENTORY && !e->c->radial_momentum)
+        if (g == 0 && e->c->op.mode == MODE_INVENTORY && !e->c->model.radial_momentum)
             /* the uniform solids fraction held at the inventory's (its logit
              * is the global unknown): G_s follows from the solution */
-            F[s->n] = x[s->n + 1] - log(e->c->mean_eps_target / (e->c->eps_max - e->c->mean_eps_target));
+            F[s->n] = x[s->n + 1] - log(e->c->op.mean_eps_target / (e->c->phys.eps_max - e->c->op.mean_eps_target));
         if (absF)
             absF[s->n + g] = 1.0;
     }

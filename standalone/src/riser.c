@@ -60,15 +60,15 @@ static size_t solver_arrays(riser_solver *s, rs_array *a)
  * (riser_free copes with a partly built solver) and returns NULL. */
 riser_solver *riser_create(const riser_case *c)
 {
-    if (c->cells < 4)
+    if (c->grid.cells < 4)
         return NULL;
     riser_solver *s = rs_calloc(1, sizeof *s);
     if (!s)
         return NULL;
     s->c = *c;
-    const int N = c->cells;
+    const int N = c->grid.cells;
     s->N = N;
-    s->nv = c->eddy_model == EDDY_KEPS ? 5 : c->eddy_model == EDDY_KL ? 4 : 3;
+    s->nv = c->model.eddy_model == KTC_EDDY_K_EPSILON ? 5 : c->model.eddy_model == KTC_EDDY_KL ? 4 : 3;
     s->lb = s->ub = 2 * s->nv - 1;
     s->n = NV * N;
     s->nt = s->n + RISER_NG;
@@ -92,7 +92,7 @@ riser_solver *riser_create(const riser_case *c)
                                    &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk,  &s->pc, &s->gcoll,
                                    &s->ee};
     memcpy(s->stage_cell, stage, sizeof stage);
-    rs_set_grid(s, c->R);
+    rs_set_grid(s, c->phys.R);
     s->need_guess = 1; /* computed by the first solve (inside its timing) */
     return s;
 }
@@ -170,13 +170,13 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
                         size_t len)
 {
     riser_case cc = *c;
-    cc.cells = c->cells / 4;
-    cc.time_limit = c->time_limit / 3.0;
-    cc.verbose = 0;
-    *ncoarse = cc.cells;
+    cc.grid.cells = c->grid.cells / 4;
+    cc.ctl.time_limit = c->ctl.time_limit / 3.0;
+    cc.ctl.verbose = 0;
+    *ncoarse = cc.grid.cells;
     riser_solver *cs = riser_create(&cc);
     if (!cs) {
-        snprintf(fail, len, "out of memory: cannot allocate the solver of the coarse grid (%d cells)", cc.cells);
+        snprintf(fail, len, "out of memory: cannot allocate the solver of the coarse grid (%d cells)", cc.grid.cells);
         return -1;
     }
     riser_result cr;
@@ -184,7 +184,7 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
     *its = cr.newton_iterations;
     *jac = cr.jacobians;
     if (st) {
-        snprintf(fail, len, "the solve on %d cells failed: %.200s", cc.cells, cr.message);
+        snprintf(fail, len, "the solve on %d cells failed: %.200s", cc.grid.cells, cr.message);
         riser_free(cs);
         return st == RISER_ENOMEM ? -1 : 0;
     }
@@ -200,11 +200,11 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
                 val = cs->x[v];
             } else if (r >= cs->rc[L]) {
                 /* between the last coarse centre and the wall */
-                const double a = (r - cs->rc[L]) / (c->R - cs->rc[L]);
+                const double a = (r - cs->rc[L]) / (c->phys.R - cs->rc[L]);
                 const double xL = cs->x[nv * L + v];
                 if (v == 0)
                     val = xL + a * (cs->Uw - xL);
-                else if (v == 1 && c->gas_wall == GASWALL_RESOLVED)
+                else if (v == 1 && c->model.gas_wall == GASWALL_RESOLVED)
                     val = (1.0 - a) * xL;
                 else /* q, ln k: the line through the last two coarse cells */
                     val = xL + (r - cs->rc[L]) * (xL - cs->x[nv * (L - 1) + v]) / (cs->rc[L] - cs->rc[L - 1]);
@@ -230,39 +230,39 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
  * the continuation (the details, in the solver's terms, go to the message) */
 static void failure_reason(const riser_solver *s, const riser_case *c, int timed_out, char *buf, size_t n)
 {
-    const char *geo = c->geometry == GEOM_PIPE ? "pipe" : "channel";
+    const char *geo = c->phys.geometry == GEOM_PIPE ? "pipe" : "channel";
     switch (s->diag_kind) {
     case DIAG_PACKING: {
         const double rr = s->diag_r_over_R;
         snprintf(buf, n,
                  "no fully developed flow at G_s = %g kg/m2/s, V_s = %g m/s in this %s: the solids pack %s on "
                  "the way there, and the model (no frictional stresses) has no packed solution",
-                 c->Gs, c->Vs, geo, rr > 0.9 ? "at the wall" : rr < 0.1 ? "on the axis" : "inside the flow");
+                 c->op.Gs, c->op.Vs, geo, rr > 0.9 ? "at the wall" : rr < 0.1 ? "on the axis" : "inside the flow");
         break;
     }
     case DIAG_FOLD:
         snprintf(buf, n,
                  "no fully developed flow at V_s = %g m/s, G_s = %g kg/m2/s: the solution branch followed toward "
                  "it turns back before reaching it (a fold; in V_s or G_s, the choking transition)",
-                 c->Vs, c->Gs);
+                 c->op.Vs, c->op.Gs);
         break;
     case DIAG_NO_T:
         snprintf(buf, n,
                  "no fully developed flow at V_s = %g m/s, G_s = %g kg/m2/s without the gas-turbulence source: "
                  "shear and the wall alone do not sustain the particles' fluctuations (T -> 0)",
-                 c->Vs, c->Gs);
+                 c->op.Vs, c->op.Gs);
         break;
     default:
         if (timed_out)
             snprintf(buf, n,
                      "no solution within solver.timeLimit = %g s at V_s = %g m/s, G_s = %g kg/m2/s on %d cells: "
                      "give it more time or fewer cells",
-                     c->time_limit, c->Vs, c->Gs, c->cells);
+                     c->ctl.time_limit, c->op.Vs, c->op.Gs, c->grid.cells);
         else
             snprintf(buf, n,
                      "the solver did not converge at V_s = %g m/s, G_s = %g kg/m2/s: a numerical failure, no "
                      "physical limit (packing, choking) was found",
-                     c->Vs, c->Gs);
+                     c->op.Vs, c->op.Gs);
         break;
     }
 }
@@ -275,7 +275,7 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
     rs_set_case(s, c);
     int seq = 0, seq_its = 0, seq_jac = 0, seq_n = 0;
     char seq_fail[300] = "";
-    if (!s->have_state && !c->newton_only && c->grid_seq && c->cells >= 4 * SEQ_MIN)
+    if (!s->have_state && !c->ctl.newton_only && c->ctl.grid_seq && c->grid.cells >= 4 * SEQ_MIN)
         seq = coarse_start(s, c, &seq_its, &seq_jac, &seq_n, seq_fail, sizeof seq_fail);
     if (seq < 0) {
         snprintf(res->message, sizeof res->message, "%s", seq_fail);
@@ -292,8 +292,8 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
      * homotopy at the target until t_end */
     /* (the stages stop 2 % of the limit, at most 0.2 s, before it: the time
      * to assemble the result and its message stays inside the limit) */
-    const double t_end = t0 + c->time_limit - fmin(0.02 * c->time_limit, 0.2), t_cont = t0 + 0.55 * c->time_limit,
-                 t_diag = t0 + 0.85 * c->time_limit;
+    const double t_end = t0 + c->ctl.time_limit - fmin(0.02 * c->ctl.time_limit, 0.2), t_cont = t0 + 0.55 * c->ctl.time_limit,
+                 t_diag = t0 + 0.85 * c->ctl.time_limit;
     int damp = 0, ptc = 0, hom = 0;
     double *x0 = s->work.solve_x0;
     memcpy(x0, s->x, (size_t)s->nt * sizeof(double));
@@ -307,7 +307,7 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
     if (predicted)
         predict(s, x0); /* x0: the previous solution, for the fallbacks below */
     s->pred_m = 0;
-    if (s->have_state || c->newton_only || seq) {
+    if (s->have_state || c->ctl.newton_only || seq) {
         const rs_controls ctl = rs_controls_of(c, t_end);
         st = rs_newton(s, &ctl, res, &damp, &ptc);
         if (st && predicted) {
@@ -331,7 +331,7 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
      * known to work, continue from the anchor case first; the homotopy at the
      * target itself is the last resort (and the first choice inside the range). */
     char cont[96] = "", why[1024] = "";
-    for (int attempt = 0; attempt < 2 && st && rs_now_s() < t_end && !c->newton_only; ++attempt) {
+    for (int attempt = 0; attempt < 2 && st && rs_now_s() < t_end && !c->ctl.newton_only; ++attempt) {
         const int use_cont = attempt == 0;
         if (use_cont) {
             double lam;
@@ -343,7 +343,7 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
                 snprintf(why + strlen(why), sizeof why - strlen(why),
                          "%scontinuation in %s from the anchor case reached %.3g of the way (%.300s)",
                          why[0] ? "; " : "", cont, lam < 0 ? 0.0 : lam, s->fail);
-            if (st && (s->diag_kind == DIAG_NO_T || s->diag_kind == DIAG_PACKING) && !c->gas_source &&
+            if (st && (s->diag_kind == DIAG_NO_T || s->diag_kind == DIAG_PACKING) && !c->model.gas_source &&
                 rs_now_s() < t_diag) {
                 /* T vanished (or the solids packed) as the source faded out at
                  * the target's parameters: that branch has no solution within
@@ -417,8 +417,8 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
             }
             snprintf(diag, sizeof diag,
                      "; last iterate: max eps/eps_max %.4g at r/R %.3f%s, T from %.3g to %.3g m2/s2",
-                     s->eps[im] / c->eps_max, s->rc[im] / c->R,
-                     s->eps[im] >= PACKED_FRACTION * c->eps_max ? " (packing reached: outside the model's validity)" : "",
+                     s->eps[im] / c->phys.eps_max, s->rc[im] / c->phys.R,
+                     s->eps[im] >= PACKED_FRACTION * c->phys.eps_max ? " (packing reached: outside the model's validity)" : "",
                      s->T[it], s->T[iT]);
         }
         /* the diagnosis first: a physical limit the continuation found (a fold,
@@ -434,10 +434,10 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
         return st;
     }
     rs_finish(s, res);
-    res->converged = res->max_scaled_residual < c->tol && res->flux_error_solids < 1e-8 &&
+    res->converged = res->max_scaled_residual < c->ctl.tol && res->flux_error_solids < 1e-8 &&
                      res->flux_error_gas < 1e-8;
     for (int i = 0; i < s->N; ++i)
-        if (!(s->eps[i] > 0 && s->eps[i] < c->eps_max && s->T[i] > 0))
+        if (!(s->eps[i] > 0 && s->eps[i] < c->phys.eps_max && s->T[i] > 0))
             res->converged = 0;
     res->validity = 0;
     res->reason[0] = 0;
@@ -454,12 +454,12 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
  * at the terminal slip at the mean solids fraction held (at most 5000) */
 static double inventory_first_gs(const riser_case *c)
 {
-    if (c->Gs > 0.0)
-        return fmin(5000.0, c->Gs);
+    if (c->op.Gs > 0.0)
+        return fmin(5000.0, c->op.Gs);
     double vt = 0.0;
-    if (ktc_terminal_velocity((ktc_drag_model)c->drag, c->rho_g, c->mu, c->d, c->rho_s, c->g, &vt))
+    if (ktc_terminal_velocity((ktc_drag_model)c->model.drag, c->phys.rho_g, c->phys.mu, c->phys.d, c->phys.rho_s, c->phys.g, &vt))
         vt = 0.0;
-    return fmin(5000.0, c->mean_eps_target * c->rho_s * fmax(c->Vs - vt, 0.3 * c->Vs));
+    return fmin(5000.0, c->op.mean_eps_target * c->phys.rho_s * fmax(c->op.Vs - vt, 0.3 * c->op.Vs));
 }
 
 /* Inventory mode: the G_s at which the flux-mode solution holds the given
@@ -468,21 +468,21 @@ static double inventory_first_gs(const riser_case *c)
  * the case if given, else the solids carried at the terminal slip. */
 static int solve_inventory(riser_solver *s, const riser_case *c, riser_result *res)
 {
-    const double t0 = rs_now_s(), target = c->mean_eps_target;
+    const double t0 = rs_now_s(), target = c->op.mean_eps_target;
     riser_case f = *c;
-    f.mode = MODE_FLUX;
-    f.Gs = inventory_first_gs(c);
+    f.op.mode = MODE_FLUX;
+    f.op.Gs = inventory_first_gs(c);
     double lg_prev = 0.0, r_prev = 0.0;
     int its = 0, jacs = 0, st = 0, k;
-    const double tol = fmax(10.0 * c->tol, 1e-12);
+    const double tol = fmax(10.0 * c->ctl.tol, 1e-12);
     for (k = 0;; ++k) {
-        f.time_limit = c->time_limit - (rs_now_s() - t0);
-        if (f.time_limit < 0.01) {
+        f.ctl.time_limit = c->ctl.time_limit - (rs_now_s() - t0);
+        if (f.ctl.time_limit < 0.01) {
             st = KTC_ENOCONV;
             snprintf(res->reason, sizeof res->reason,
                      "inventory mode: no G_s found within solver.timeLimit = %g s for the mean solids fraction %g "
                      "(last G_s %.6g kg/m2/s, mean solids fraction %.6g)",
-                     c->time_limit, target, f.Gs, res->mean_eps);
+                     c->ctl.time_limit, target, f.op.Gs, res->mean_eps);
             break;
         }
         st = solve_flux(s, &f, res);
@@ -494,10 +494,10 @@ static int solve_inventory(riser_solver *s, const riser_case *c, riser_result *r
             snprintf(res->reason, sizeof res->reason,
                      "inventory mode: the solve at G_s = %.4g kg/m2/s (step %d toward the mean solids fraction %g) "
                      "failed: %.250s",
-                     f.Gs, k + 1, target, why);
+                     f.op.Gs, k + 1, target, why);
             break;
         }
-        const double r = log(res->mean_eps / target), lg = log(f.Gs);
+        const double r = log(res->mean_eps / target), lg = log(f.op.Gs);
         if (fabs(res->mean_eps - target) <= tol * target)
             break;
         if (k >= 40) {
@@ -505,7 +505,7 @@ static int solve_inventory(riser_solver *s, const riser_case *c, riser_result *r
             snprintf(res->reason, sizeof res->reason,
                      "inventory mode: the G_s iteration did not settle in 40 solves (G_s %.6g kg/m2/s, mean solids "
                      "fraction %.6g against %g)",
-                     f.Gs, res->mean_eps, target);
+                     f.op.Gs, res->mean_eps, target);
             break;
         }
         /* the mean solids fraction grows about linearly with G_s: slope 1
@@ -520,13 +520,13 @@ static int solve_inventory(riser_solver *s, const riser_case *c, riser_result *r
         }
         const double step = fmax(-1.0, fmin(1.0, -r / slope));
         lg_prev = lg, r_prev = r;
-        f.Gs = exp(lg + step);
-        if (f.Gs > 5000.0) {
+        f.op.Gs = exp(lg + step);
+        if (f.op.Gs > 5000.0) {
             st = KTC_ENOCONV;
             snprintf(res->reason, sizeof res->reason,
                      "inventory mode: the mean solids fraction %g needs G_s above 5000 kg/m2/s (the range of "
                      "operating.Gs) at V_s = %g m/s",
-                     target, c->Vs);
+                     target, c->op.Vs);
             break;
         }
     }
@@ -540,27 +540,27 @@ static int solve_inventory(riser_solver *s, const riser_case *c, riser_result *r
     res->inventory_iterations = k + 1;
     res->newton_iterations = its;
     res->jacobians = jacs;
-    res->Gs = f.Gs;
+    res->Gs = f.op.Gs;
     res->wall_time_s = rs_now_s() - t0;
     return st;
 }
 
 int riser_solve(riser_solver *s, const riser_case *c, riser_result *res)
 {
-    if (c->mode == MODE_INVENTORY && !c->radial_momentum) {
+    if (c->op.mode == MODE_INVENTORY && !c->model.radial_momentum) {
         /* a uniform solids fraction is held directly (one solve); G_s is the
          * solution's, the case's G_s only the guess's (estimated if not given) */
         riser_case f = *c;
-        f.Gs = inventory_first_gs(c);
+        f.op.Gs = inventory_first_gs(c);
         const int st = solve_flux(s, &f, res);
         res->Gs = s->prof.Gs;
         res->inventory_iterations = 1;
         return st;
     }
-    if (c->mode == MODE_INVENTORY)
+    if (c->op.mode == MODE_INVENTORY)
         return solve_inventory(s, c, res);
     const int st = solve_flux(s, c, res);
-    res->Gs = c->Gs;
+    res->Gs = c->op.Gs;
     return st;
 }
 
@@ -575,16 +575,16 @@ int riser_arclength(riser_solver *s, const riser_case *c, int key, double p_end,
         snprintf(msg, msglen, "start point did not converge: %s", res.message);
         return st == RISER_ENOMEM ? -RISER_ENOMEM : -1;
     }
-    const double p0 = key == 1 ? c->Gs : c->Vs;
+    const double p0 = key == 1 ? c->op.Gs : c->op.Vs;
     const riser_branch_point bp = {p0, res.dpdz, res.mean_eps, 0.0, res.newton_iterations, 0};
     memcpy(s->work.barc_xa, s->x, (size_t)s->nt * sizeof(double));
     /* second point by a natural-parameter step of 2 % */
     riser_case c1 = *c;
     const double dir = p_end > p0 ? 1.0 : -1.0;
     if (key == 1)
-        c1.Gs = p0 * (1.0 + 0.02 * dir);
+        c1.op.Gs = p0 * (1.0 + 0.02 * dir);
     else
-        c1.Vs = p0 * (1.0 + 0.02 * dir);
+        c1.op.Vs = p0 * (1.0 + 0.02 * dir);
     if ((st = riser_solve(s, &c1, &res))) {
         snprintf(msg, msglen, "second point did not converge: %s", res.message);
         return st == RISER_ENOMEM ? -RISER_ENOMEM : -1;

@@ -240,6 +240,6 @@ static inline double rs_clampd(double x, double lo, double hi) { return x < lo ?
 
 /* tolerance of the intermediate points of a continuation path (the target
  * itself is solved to solver.tolerance) */
-static inline double rs_path_tol(const riser_case *c) { return c->tol > 1e-7 ? c->tol : 1e-7; }
+static inline double rs_path_tol(const riser_case *c) { return c->ctl.tol > 1e-7 ? c->ctl.tol : 1e-7; }
 
 #endif

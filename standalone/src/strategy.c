@@ -28,8 +28,8 @@ static int homotopy_start(riser_solver *s)
      * volume mean, so that the homotopy starts on a core-annulus profile */
     double shape_mean = 0.0;
     for (int i = 0; i < N; ++i) {
-        const double xi = s->rc[i] / s->c.R;
-        s->hom.lnTref[i] = s->c.guess == GUESS_CORE_ANNULUS ? log(0.1 + 0.9 * (1.0 - xi * xi)) : 0.0;
+        const double xi = s->rc[i] / s->c.phys.R;
+        s->hom.lnTref[i] = s->c.ctl.guess == GUESS_CORE_ANNULUS ? log(0.1 + 0.9 * (1.0 - xi * xi)) : 0.0;
         shape_mean += exp(s->hom.lnTref[i]) * s->vol[i];
     }
     shape_mean /= s->Vtot;
@@ -43,21 +43,21 @@ static int homotopy_start(riser_solver *s)
         for (int i = 0; i < N; ++i)
             Uq += s->x[NV * i] * s->vol[i];
         Uq /= s->Vtot;
-        double eps0 = Uq > 0 ? c->Gs / (c->rho_s * Uq) : 1e-3;
-        if (eps0 > 0.5 * c->eps_max)
-            eps0 = 0.5 * c->eps_max;
+        double eps0 = Uq > 0 ? c->op.Gs / (c->phys.rho_s * Uq) : 1e-3;
+        if (eps0 > 0.5 * c->phys.eps_max)
+            eps0 = 0.5 * c->phys.eps_max;
         ktc_radial_params rp;
         rs_radial_params(c, &rp);
         double P0;
-        if (!c->radial_momentum) {
+        if (!c->model.radial_momentum) {
             /* a uniform solids fraction: its logit global, ln T in every cell */
-            s->x[s->n + 1] = log(eps0 / (c->eps_max - eps0));
+            s->x[s->n + 1] = log(eps0 / (c->phys.eps_max - eps0));
             for (int i = 0; i < N; ++i)
                 s->x[NV * i + 2] = log(Th);
-        } else if (!ktc_particle_pressure(&rp, eps0, Th, c->rho_s, c->e, &P0, NULL, NULL)) {
+        } else if (!ktc_particle_pressure(&rp, eps0, Th, c->phys.rho_s, c->phys.e, &P0, NULL, NULL)) {
             s->x[s->n + 1] = log(P0);
             for (int i = 0; i < N; ++i)
-                s->x[NV * i + 2] = log(eps0 / (c->eps_max - eps0));
+                s->x[NV * i + 2] = log(eps0 / (c->phys.eps_max - eps0));
         }
     }
     return KTC_OK;
@@ -107,7 +107,7 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
         const int try_fast = fast && theta >= 1.0;
         rs_controls ctl = ctl_target;
         if (theta < 1.0)
-            ctl.tol = HOMOTOPY_TOL > target.tol ? HOMOTOPY_TOL : target.tol;
+            ctl.tol = HOMOTOPY_TOL > target.ctl.tol ? HOMOTOPY_TOL : target.ctl.tol;
         if (try_fast && ctl.max_iter > FAST_ITER)
             ctl.max_iter = FAST_ITER;
         ctl.dt_floor = try_fast ? FAST_DT_FLOOR : 0.0;
@@ -163,8 +163,8 @@ static const char *const cont_names[NCONT] = {"e", "G_s", "V_s", "specularity", 
 
 static void cont_values(const riser_case *c, double *v)
 {
-    const double vv[NCONT] = {c->e, c->Gs, c->Vs, c->phi, c->e_w, c->d, c->gas_source ? c->c_source : 0.0,
-                              c->conduction ? c->cond_scale : 0.0, c->kl_sink ? c->sink_scale : 0.0, c->R, c->rho_s, c->rho_g, c->mu, c->eps_max};
+    const double vv[NCONT] = {c->phys.e, c->op.Gs, c->op.Vs, c->phys.phi, c->phys.e_w, c->phys.d, c->model.gas_source ? c->model.c_source : 0.0,
+                              c->model.conduction ? c->path.cond_scale : 0.0, c->model.kl_sink ? c->path.sink_scale : 0.0, c->phys.R, c->phys.rho_s, c->phys.rho_g, c->phys.mu, c->phys.eps_max};
     memcpy(v, vv, sizeof vv);
 }
 
@@ -178,42 +178,42 @@ static void anchor_case(const riser_case *target, int which, riser_case *anchor)
     if (which == 2) {
         /* a transported gas k with its particle term: the target itself
          * without that term (the path then only switches it on) */
-        anchor->sink_scale = 0.0;
+        anchor->path.sink_scale = 0.0;
         return;
     }
     if (which == 0) {
-        anchor->e = rs_clampd(target->e, 0.98, 1.0);
-        anchor->Gs = rs_clampd(target->Gs, 100.0, 400.0);
-        anchor->Vs = rs_clampd(target->Vs, 8.0, 15.0);
-        anchor->phi = rs_clampd(target->phi, 0.01, 0.3);
-        anchor->e_w = rs_clampd(target->e_w, 0.8, 1.0);
-        anchor->d = rs_clampd(target->d, 100e-6, 200e-6);
-        anchor->R = rs_clampd(target->R, 0.02, 0.035);
-        anchor->rho_s = rs_clampd(target->rho_s, 2000.0, 3000.0);
-        anchor->rho_g = rs_clampd(target->rho_g, 1.0, 1.5);
-        anchor->mu = rs_clampd(target->mu, 1.5e-5, 2.2e-5);
-        anchor->eps_max = rs_clampd(target->eps_max, 0.6, 0.65);
-        anchor->c_source = target->gas_source ? rs_clampd(target->c_source, 0.5, 2.0) : 1.0;
+        anchor->phys.e = rs_clampd(target->phys.e, 0.98, 1.0);
+        anchor->op.Gs = rs_clampd(target->op.Gs, 100.0, 400.0);
+        anchor->op.Vs = rs_clampd(target->op.Vs, 8.0, 15.0);
+        anchor->phys.phi = rs_clampd(target->phys.phi, 0.01, 0.3);
+        anchor->phys.e_w = rs_clampd(target->phys.e_w, 0.8, 1.0);
+        anchor->phys.d = rs_clampd(target->phys.d, 100e-6, 200e-6);
+        anchor->phys.R = rs_clampd(target->phys.R, 0.02, 0.035);
+        anchor->phys.rho_s = rs_clampd(target->phys.rho_s, 2000.0, 3000.0);
+        anchor->phys.rho_g = rs_clampd(target->phys.rho_g, 1.0, 1.5);
+        anchor->phys.mu = rs_clampd(target->phys.mu, 1.5e-5, 2.2e-5);
+        anchor->phys.eps_max = rs_clampd(target->phys.eps_max, 0.6, 0.65);
+        anchor->model.c_source = target->model.gas_source ? rs_clampd(target->model.c_source, 0.5, 2.0) : 1.0;
     } else {
-        anchor->e = 0.98;
-        anchor->Gs = 300.0;
-        anchor->Vs = 10.0;
-        anchor->phi = 0.3;
-        anchor->e_w = 0.9;
-        anchor->d = 129e-6;
-        anchor->R = 0.027;
-        anchor->rho_s = 2540.0;
-        anchor->rho_g = 1.2;
-        anchor->mu = 1.8e-5;
-        anchor->eps_max = 0.645;
-        anchor->c_source = 1.0;
+        anchor->phys.e = 0.98;
+        anchor->op.Gs = 300.0;
+        anchor->op.Vs = 10.0;
+        anchor->phys.phi = 0.3;
+        anchor->phys.e_w = 0.9;
+        anchor->phys.d = 129e-6;
+        anchor->phys.R = 0.027;
+        anchor->phys.rho_s = 2540.0;
+        anchor->phys.rho_g = 1.2;
+        anchor->phys.mu = 1.8e-5;
+        anchor->phys.eps_max = 0.645;
+        anchor->model.c_source = 1.0;
     }
-    anchor->gas_source = 1;
-    anchor->conduction = 1;
-    anchor->cond_scale = 1.0;
+    anchor->model.gas_source = 1;
+    anchor->model.conduction = 1;
+    anchor->path.cond_scale = 1.0;
     /* with a transported gas k, the anchor without the particle term of its
      * equation (it converges there; the path switches the term on) */
-    anchor->sink_scale = (target->eddy_model == EDDY_KL || target->eddy_model == EDDY_KEPS) && target->kl_sink ? 0.0 : 1.0;
+    anchor->path.sink_scale = (target->model.eddy_model == KTC_EDDY_KL || target->model.eddy_model == KTC_EDDY_K_EPSILON) && target->model.kl_sink ? 0.0 : 1.0;
 }
 
 /* minimum of T over the cells of the last evaluation */
@@ -257,8 +257,8 @@ static int packed_state(riser_solver *s, packing *p)
         if (s->T[i] > s->T[iT])
             iT = i;
     }
-    *p = (packing){s->rc[ip] / s->c.R, s->eps[ip] / s->c.eps_max, s->T[ip], s->T[iT]};
-    return s->eps[ip] >= PACKED_FRACTION * s->c.eps_max;
+    *p = (packing){s->rc[ip] / s->c.phys.R, s->eps[ip] / s->c.phys.eps_max, s->T[ip], s->T[iT]};
+    return s->eps[ip] >= PACKED_FRACTION * s->c.phys.eps_max;
 }
 
 /* The diagnoses of a fade-out of the gas source that failed (fade_source),
@@ -271,7 +271,7 @@ static void diagnose_fade_share(riser_solver *s, const riser_case *goal, double 
     /* its share of the energy terms of each cell at the last converged
      * state: above 1 %, T there lives on the source alone (it vanishes with it) */
     riser_case cl = *goal;
-    cl.c_source = c_last;
+    cl.model.c_source = c_last;
     rs_set_case(s, &cl);
     memcpy(s->x, xl, bytes);
     if (!rs_evaluate(s, s->x, s->F, s->absF, s->contrib)) {
@@ -291,7 +291,7 @@ static void diagnose_fade_share(riser_solver *s, const riser_case *goal, double 
                      "decades down, still supplies %.0f %% of the energy terms there, where T = %.3g m2/s2 "
                      "against %.3g at the wall): shear production and the wall do not sustain T > 0 there on "
                      "the branch followed from the anchor case",
-                     s->rc[im] / s->c.R, c_last, log10(c0 / c_last), 100.0 * sh, s->T[im], s->T[s->N - 1]);
+                     s->rc[im] / s->c.phys.R, c_last, log10(c0 / c_last), 100.0 * sh, s->T[im], s->T[s->N - 1]);
             s->diag_kind = DIAG_NO_T;
         }
     }
@@ -331,7 +331,7 @@ static void diagnose_fade_packing(riser_solver *s, const riser_case *goal, doubl
 {
     const size_t bytes = (size_t)s->nt * sizeof(double);
     riser_case cl = *goal;
-    cl.c_source = c_last;
+    cl.model.c_source = c_last;
     rs_set_case(s, &cl);
     memcpy(s->x, xl, bytes);
     packing pk;
@@ -389,12 +389,12 @@ static int fade_switch_off(riser_solver *s, fade_state *f, riser_result *res, in
     f->tried_off_at = f->nh - 1;
     memcpy(xs, s->x, bytes);
     riser_case tight = f->c;
-    tight.c_source = f->c0 * pow(10.0, -f->m);
+    tight.model.c_source = f->c0 * pow(10.0, -f->m);
     rs_set_case(s, &tight);
     const int st_tight = rs_newton(s, &f->ctl_target, res, damp, ptc);
     if (!st_tight) {
         memcpy(xl, s->x, bytes);
-        f->c_last = tight.c_source;
+        f->c_last = tight.model.c_source;
     } else {
         memcpy(s->x, xs, bytes);
     }
@@ -416,7 +416,7 @@ static int fade_arclength(riser_solver *s, fade_state *f, riser_result *res, dou
     riser_case a = *f->goal;
     double lam_fold, lam_max;
     int nfolds;
-    f->c.c_source = f->c0 * pow(10.0, -f->m);
+    f->c.model.c_source = f->c0 * pow(10.0, -f->m);
     rs_set_case(s, &f->c);
     s->arc.geo_src = 1;
     const int st = rs_path_arclength(s, &a, &f->end, &f->ctl_path, s->work.fade_xp, f->m_prev / FADE_DECADES, s->x,
@@ -425,7 +425,7 @@ static int fade_arclength(riser_solver *s, fade_state *f, riser_result *res, dou
     if (!st) {
         /* the end of the fade (cSource = c0 1e-10) solved: the target next */
         f->m = FADE_DECADES;
-        *c_reached = f->end.c_source;
+        *c_reached = f->end.model.c_source;
         fade_record(s, f);
         rs_set_case(s, &f->end);
         return 1;
@@ -451,14 +451,14 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
 {
     const size_t bytes = (size_t)s->nt * sizeof(double);
     double *xs = s->work.fade_xs, *xp = s->work.fade_xp, *xl = s->work.fade_xl;
-    fade_state f = {.goal = goal, .target = target, .c = *goal, .end = *goal, .c0 = goal->c_source, .m = 0.0,
+    fade_state f = {.goal = goal, .target = target, .c = *goal, .end = *goal, .c0 = goal->model.c_source, .m = 0.0,
                     .dm = 1.0, .m_prev = -1.0, .tried_off_at = -1};
     int rc = KTC_ENOCONV;
     /* the fade's points to the path tolerance, the switch-off to the target's */
     f.ctl_target = rs_controls_of(target, t_end);
     f.ctl_path = f.ctl_target;
     f.ctl_path.tol = rs_path_tol(target);
-    f.end.c_source = f.c0 * pow(10.0, -FADE_DECADES);
+    f.end.model.c_source = f.c0 * pow(10.0, -FADE_DECADES);
     if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
         return KTC_ENOCONV;
     memcpy(xl, s->x, bytes); /* the last converged state of the fade, at cSource = c_last */
@@ -473,16 +473,16 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
         if (off)
             break;
         const double next = f.m + f.dm > FADE_DECADES ? FADE_DECADES : f.m + f.dm;
-        f.c.c_source = f.c0 * pow(10.0, -next);
+        f.c.model.c_source = f.c0 * pow(10.0, -next);
         rs_set_case(s, &f.c);
         memcpy(xs, s->x, bytes);
         if (!rs_newton(s, &f.ctl_path, res, damp, ptc)) {
             memcpy(xp, xs, bytes);
             memcpy(xl, s->x, bytes);
-            f.c_last = f.c.c_source;
+            f.c_last = f.c.model.c_source;
             f.m_prev = f.m;
             f.m = next;
-            *c_reached = f.c.c_source;
+            *c_reached = f.c.model.c_source;
             fade_record(s, &f);
             f.dm = fmin(2.0 * f.dm, 3.0);
             continue;
@@ -513,7 +513,7 @@ static void describe_path_point(const riser_case *anchor, const riser_case *targ
 {
     riser_case c;
     rs_blend_raw(anchor, target, lam, 0, &c);
-    snprintf(out, len, "V_s = %.4g m/s, G_s = %.4g kg/m2/s", c.Vs, c.Gs);
+    snprintf(out, len, "V_s = %.4g m/s, G_s = %.4g kg/m2/s", c.op.Vs, c.op.Gs);
     double va[NCONT], vt[NCONT], vc[NCONT];
     cont_values(anchor, va);
     cont_values(target, vt);
@@ -543,20 +543,20 @@ static void diagnose_path(riser_solver *s, const riser_case *anchor, const riser
     double lam_fold, lam_max;
     int nfolds;
     rs_controls ctl_goal = rs_controls_of(target, t_diag);
-    ctl_goal.tol = fade ? rs_path_tol(target) : target->tol;
+    ctl_goal.tol = fade ? rs_path_tol(target) : target->ctl.tol;
     const int st = rs_path_arclength(s, anchor, goal, &ctl_goal, xp, lam_prev, xs, *lam, t_diag, res, damp, ptc,
                            &lam_fold, &nfolds, &lam_max);
     if (!st) {
         snprintf(what + strlen(what), whatlen - strlen(what), "+arclength");
         *lam = 1.0;
         *lam_reached = 1.0;
-    } else if (nfolds > 0 && !goal->gas_source && (1.0 - lam_fold) * anchor->c_source < 0.01 * anchor->c_source) {
+    } else if (nfolds > 0 && !goal->model.gas_source && (1.0 - lam_fold) * anchor->model.c_source < 0.01 * anchor->model.c_source) {
         /* the source faded along the path: the fold is where its constant has almost vanished */
         snprintf(s->diag, sizeof s->diag,
                  "no fully developed solution: without the gas source the branch with T > 0 folds at "
                  "cSource = %.2g (pseudo-arclength continuation along the path from the anchor case, %d "
                  "turning point%s): shear production does not sustain T > 0 on its own",
-                 (1.0 - lam_fold) * anchor->c_source, nfolds, nfolds > 1 ? "s" : "");
+                 (1.0 - lam_fold) * anchor->model.c_source, nfolds, nfolds > 1 ? "s" : "");
         s->diag_kind = DIAG_NO_T;
     } else if (nfolds > 0) {
         char at[300];
@@ -589,8 +589,8 @@ static void diagnose_path(riser_solver *s, const riser_case *anchor, const riser
 static int solve_anchor(riser_solver *s, const riser_case *target, riser_case *anchor, riser_result *res,
                         double t_end, int *damp, int *ptc, char *what, size_t whatlen)
 {
-    const int sink_first = (target->eddy_model == EDDY_KL || target->eddy_model == EDDY_KEPS) && target->kl_sink &&
-                           target->sink_scale > 0.0;
+    const int sink_first = (target->model.eddy_model == KTC_EDDY_KL || target->model.eddy_model == KTC_EDDY_K_EPSILON) && target->model.kl_sink &&
+                           target->path.sink_scale > 0.0;
     anchor_case(target, sink_first ? 2 : 0, anchor);
     what[0] = 0;
     double da[NCONT], dt[NCONT];
@@ -638,10 +638,10 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
      * the path leaves T without a source where the operating point still
      * differs from the target's (measured: the natural steps stall there). */
     riser_case goal = *target;
-    const int fade = !target->gas_source && anchor.gas_source && anchor.c_source > 0.0 && !s->fade_on_path;
+    const int fade = !target->model.gas_source && anchor.model.gas_source && anchor.model.c_source > 0.0 && !s->fade_on_path;
     if (fade) {
-        goal.gas_source = 1;
-        goal.c_source = anchor.c_source;
+        goal.model.gas_source = 1;
+        goal.model.c_source = anchor.model.c_source;
     }
     *lam_reached = 0.0;
     /* The whole way first, in at most JUMP_ITER Newton iterations; if that

@@ -28,7 +28,7 @@ static const struct {
     double R_lo, R_hi, d_lo, d_hi, rho_lo, rho_hi, load_lo, load_hi;
 } VALIDATED = {0.01525, 0.027, 129e-6, 200e-6, 1020, 2540, 1.0, 33.4};
 
-static double loading(const riser_case *c, double Gs) { return Gs / (c->rho_g * c->Vs); }
+static double loading(const riser_case *c, double Gs) { return Gs / (c->phys.rho_g * c->op.Vs); }
 
 static int in(double x, double lo, double hi) { return x >= lo * (1 - 1e-9) && x <= hi * (1 + 1e-9); }
 
@@ -36,34 +36,34 @@ unsigned riser_validity(const riser_case *c, const riser_profiles *p, int ncells
 {
     unsigned v = 0;
     double vt = NAN;
-    if (ktc_terminal_velocity((ktc_drag_model)c->drag, c->rho_g, c->mu, c->d, c->rho_s, c->g, &vt) == 0 && c->Vs < vt)
+    if (ktc_terminal_velocity((ktc_drag_model)c->model.drag, c->phys.rho_g, c->phys.mu, c->phys.d, c->phys.rho_s, c->phys.g, &vt) == 0 && c->op.Vs < vt)
         v |= RISER_VALID_TERMINAL;
     res->terminal_velocity = vt;
     int im = 0;
     for (int i = 1; i < ncells; ++i)
         if (p->eps[i] > p->eps[im])
             im = i;
-    res->max_eps_over_packing = ncells > 0 ? p->eps[im] / c->eps_max : NAN;
-    res->r_max_eps = ncells > 0 ? p->r[im] / c->R : NAN;
+    res->max_eps_over_packing = ncells > 0 ? p->eps[im] / c->phys.eps_max : NAN;
+    res->r_max_eps = ncells > 0 ? p->r[im] / c->phys.R : NAN;
     if (res->max_eps_over_packing > RISER_FRICTION_ONSET)
         v |= RISER_VALID_PACKING;
     double lam = INFINITY;
-    if (ktc_mean_free_path(res->mean_eps, c->d, &lam) == 0 || res->mean_eps == 0.0)
-        res->mfp_over_R = lam / c->R;
+    if (ktc_mean_free_path(res->mean_eps, c->phys.d, &lam) == 0 || res->mean_eps == 0.0)
+        res->mfp_over_R = lam / c->phys.R;
     else
         res->mfp_over_R = NAN;
     if (res->mfp_over_R > 1.0)
         v |= RISER_VALID_FREE_PATH;
     /* Spalding's law holds at any y+; the k-l and k-epsilon wall functions
      * (k from u_tau, the log law) need the log layer */
-    if (c->gas_wall == GASWALL_FUNCTION && (c->eddy_model == EDDY_KL || c->eddy_model == EDDY_KEPS) &&
+    if (c->model.gas_wall == GASWALL_FUNCTION && (c->model.eddy_model == KTC_EDDY_KL || c->model.eddy_model == KTC_EDDY_K_EPSILON) &&
         res->first_cell_yplus < RISER_LOG_LAYER_YPLUS)
         v |= RISER_VALID_LOG_LAYER;
     /* (1e-6: above the budget closure of a converged state) */
     if (res->source_over_available > 1.0 + 1e-6)
         v |= RISER_VALID_ENERGY;
-    if (!in(c->R, VALIDATED.R_lo, VALIDATED.R_hi) || !in(c->d, VALIDATED.d_lo, VALIDATED.d_hi) ||
-        !in(c->rho_s, VALIDATED.rho_lo, VALIDATED.rho_hi) || !in(loading(c, p->Gs), VALIDATED.load_lo, VALIDATED.load_hi))
+    if (!in(c->phys.R, VALIDATED.R_lo, VALIDATED.R_hi) || !in(c->phys.d, VALIDATED.d_lo, VALIDATED.d_hi) ||
+        !in(c->phys.rho_s, VALIDATED.rho_lo, VALIDATED.rho_hi) || !in(loading(c, p->Gs), VALIDATED.load_lo, VALIDATED.load_hi))
         v |= RISER_VALID_RANGE;
     res->validity = v;
     return v;
@@ -85,13 +85,13 @@ const char *riser_validity_check(int k, const riser_case *c, const riser_result 
                  "V_s = %.3g m/s is below the single-particle terminal velocity %.3g m/s (d = %.3g um, "
                  "rho_s = %.4g kg/m3): the gas cannot carry a dilute suspension; a fully developed upflow "
                  "this dense is outside the model",
-                 c->Vs, r->terminal_velocity, 1e6 * c->d, c->rho_s);
+                 c->op.Vs, r->terminal_velocity, 1e6 * c->phys.d, c->phys.rho_s);
         break;
     case RISER_VALID_PACKING:
         snprintf(buf, n,
                  "the solids fraction reaches %.3g (%.0f %% of packing %.3g) at r/R = %.2f: frictional "
                  "stresses, which the model lacks, matter above about %.0f %% of packing",
-                 r->max_eps_over_packing * c->eps_max, 100 * r->max_eps_over_packing, c->eps_max, r->r_max_eps,
+                 r->max_eps_over_packing * c->phys.eps_max, 100 * r->max_eps_over_packing, c->phys.eps_max, r->r_max_eps,
                  100 * RISER_FRICTION_ONSET);
         break;
     case RISER_VALID_FREE_PATH:
@@ -99,7 +99,7 @@ const char *riser_validity_check(int k, const riser_case *c, const riser_result 
                  "the particles' mean free path at the mean solids fraction %.3g is %.3g R: they cross the "
                  "pipe between collisions, where a continuum kinetic theory is outside its range%s",
                  r->mean_eps, r->mfp_over_R,
-                 c->free_path ? " (model.freePath hrenyaSinclair bounds the kinetic stresses by R)" : "");
+                 c->model.free_path ? " (model.freePath hrenyaSinclair bounds the kinetic stresses by R)" : "");
         break;
     case RISER_VALID_LOG_LAYER:
         snprintf(buf, n,
@@ -114,14 +114,14 @@ const char *riser_validity_check(int k, const riser_case *c, const riser_result 
                  "W/m the gas has to give (%s): this model set creates energy",
                  r->granular_gain, r->granular_gain != r->energy_source ? " net of their drag dissipation" : "",
                  r->source_over_available, r->gas_available,
-                 c->eddy_model == EDDY_KL || c->eddy_model == EDDY_KEPS ? "the particle sink of its k equation" : "drag work + gas-stress work");
+                 c->model.eddy_model == KTC_EDDY_KL || c->model.eddy_model == KTC_EDDY_K_EPSILON ? "the particle sink of its k equation" : "drag work + gas-stress work");
         break;
     case RISER_VALID_RANGE:
         snprintf(buf, n,
                  "R = %.4g m, d = %.3g um, rho_s = %.4g kg/m3, loading G_s/(rho_g V_s) = %.3g: outside the "
                  "validated range (R %.4g-%.3g m, d %.0f-%.0f um, rho_s %.0f-%.0f kg/m3, loading %.0f-%.0f; "
                  "docs/guide.md)",
-                 c->R, 1e6 * c->d, c->rho_s, loading(c, r->Gs), VALIDATED.R_lo, VALIDATED.R_hi, 1e6 * VALIDATED.d_lo,
+                 c->phys.R, 1e6 * c->phys.d, c->phys.rho_s, loading(c, r->Gs), VALIDATED.R_lo, VALIDATED.R_hi, 1e6 * VALIDATED.d_lo,
                  1e6 * VALIDATED.d_hi, VALIDATED.rho_lo, VALIDATED.rho_hi, VALIDATED.load_lo, VALIDATED.load_hi);
         break;
     default:

@@ -48,13 +48,13 @@ static void check_case(const riser_case *c)
         const char *key;
         double v;
     } num[] = {
-        {"R", c->R}, {"g", c->g}, {"gas.rho", c->rho_g}, {"gas.mu", c->mu},
-        {"particles.d", c->d}, {"particles.rho", c->rho_s}, {"particles.e", c->e},
-        {"particles.eps_max", c->eps_max}, {"wall.specularity", c->phi}, {"wall.e_w", c->e_w},
-        {"wall.A_plus", c->A_plus}, {"operating.Vs", c->Vs}, {"operating.Gs", c->Gs},
-        {"model.cSource", c->c_source}, {"grid.clustering", c->clustering},
-        {"solver.tolerance", c->tol}, {"solver.timeLimit", c->time_limit},
-        {"sweep.from", c->sweep_from}, {"sweep.to", c->sweep_to},
+        {"R", c->phys.R}, {"g", c->phys.g}, {"gas.rho", c->phys.rho_g}, {"gas.mu", c->phys.mu},
+        {"particles.d", c->phys.d}, {"particles.rho", c->phys.rho_s}, {"particles.e", c->phys.e},
+        {"particles.eps_max", c->phys.eps_max}, {"wall.specularity", c->phys.phi}, {"wall.e_w", c->phys.e_w},
+        {"wall.A_plus", c->model.A_plus}, {"operating.Vs", c->op.Vs}, {"operating.Gs", c->op.Gs},
+        {"model.cSource", c->model.c_source}, {"grid.clustering", c->grid.clustering},
+        {"solver.tolerance", c->ctl.tol}, {"solver.timeLimit", c->ctl.time_limit},
+        {"sweep.from", c->sweep.from}, {"sweep.to", c->sweep.to},
     };
     riser_case tmp;
     char err[1024];
@@ -64,9 +64,9 @@ static void check_case(const riser_case *c)
         if (case_set_number(&tmp, num[i].key, num[i].v, err, sizeof err))
             fail("accepted case has a parameter outside its range", err);
     }
-    if (c->cells < 1 || c->max_iter < 1 || c->sweep_points < 1)
+    if (c->grid.cells < 1 || c->ctl.max_iter < 1 || c->sweep.points < 1)
         fail("accepted case has a non-positive count", "cells, maxIterations or points");
-    if (!memchr(c->sweep_key, 0, sizeof c->sweep_key))
+    if (!memchr(c->sweep.key, 0, sizeof c->sweep.key))
         fail("accepted case", "sweep.key not terminated");
 }
 

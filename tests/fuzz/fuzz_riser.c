@@ -36,12 +36,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     riser_case c;
     if (case_from_dict(&c, &d, err, sizeof err))
         return 0;
-    if (c.cells > 16)
-        c.cells = 16;
-    if (c.max_iter > 60)
-        c.max_iter = 60;
-    if (!(c.time_limit <= 0.2))
-        c.time_limit = 0.2;
+    if (c.grid.cells > 16)
+        c.grid.cells = 16;
+    if (c.ctl.max_iter > 60)
+        c.ctl.max_iter = 60;
+    if (!(c.ctl.time_limit <= 0.2))
+        c.ctl.time_limit = 0.2;
     riser_solver *s = riser_create(&c);
     if (!s)
         fail("riser_create", "NULL for an accepted case");
@@ -53,14 +53,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if ((st == 0) != (r.converged != 0))
         fail("riser_solve", "status and converged disagree");
     if (r.converged) {
-        if (!isfinite(r.dpdz) || !(r.mean_eps > 0.0 && r.mean_eps < c.eps_max))
+        if (!isfinite(r.dpdz) || !(r.mean_eps > 0.0 && r.mean_eps < c.phys.eps_max))
             fail("converged result", "non-finite -dP/dz or mean solids fraction outside (0, eps_max)");
         int n = 0;
         const riser_profiles *p = riser_get_profiles(s, &n);
-        if (!p || n != c.cells)
+        if (!p || n != c.grid.cells)
             fail("profiles", "missing or of the wrong length");
         for (int i = 0; i < n; ++i)
-            if (!(p->eps[i] > 0.0 && p->eps[i] < c.eps_max) || !(p->T[i] > 0.0) || !isfinite(p->U[i]) ||
+            if (!(p->eps[i] > 0.0 && p->eps[i] < c.phys.eps_max) || !(p->T[i] > 0.0) || !isfinite(p->U[i]) ||
                 !isfinite(p->V[i]))
                 fail("converged profiles", "eps outside (0, eps_max), T <= 0 or a non-finite velocity");
     }

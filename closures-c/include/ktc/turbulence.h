@@ -83,11 +83,16 @@ int ktc_eddy_viscosity_reichardt(double rho, double kappa, double u_tau, double 
  */
 int ktc_eddy_viscosity_floor(double mu_ml, double mu_R, double *mu_t);
 
-/** The zero-equation gas eddy viscosities composed per cell by ktc_gas_eddy_viscosity_array. */
+/** The gas eddy viscosity models: the zero-equation ones that
+ * ktc_gas_eddy_viscosity_array composes per cell, and the transported ones
+ * (kl.h, keps.h) that a solver composes from its k (and epsilon); the array
+ * forms refuse those with KTC_EARG. */
 typedef enum ktc_eddy_model {
     KTC_EDDY_MIXING_LENGTH = 0,       /**< rho l^2 |S|, l Nikuradse's */
     KTC_EDDY_MIXING_LENGTH_FLOOR = 1, /**< ktc_eddy_viscosity_floor(mixing length, Reichardt) */
-    KTC_EDDY_REICHARDT = 2            /**< Reichardt's distribution, scaled by u_tau */
+    KTC_EDDY_REICHARDT = 2,           /**< Reichardt's distribution, scaled by u_tau */
+    KTC_EDDY_KL = 3,                  /**< one-equation k-l (ktc_kl_viscosity) */
+    KTC_EDDY_K_EPSILON = 4            /**< standard k-epsilon (ktc_ke_viscosity) */
 } ktc_eddy_model;
 
 /**
