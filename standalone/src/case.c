@@ -245,11 +245,12 @@ static int set_value(riser_case *c, const key_spec *s, const char *v, const char
     return -1;
 }
 
-int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
+/* Every key of the schema from d, or its default (the preset's): the preset
+ * first (it changes the defaults of the other keys), G_s required in flux
+ * mode only. 0 or -1 with the message (file:line of the entry). */
+static int set_keys(riser_case *c, dict *d, char *err, size_t errlen)
 {
-    memset(c, 0, sizeof *c);
     char loc[600];
-    /* the preset first: it changes the defaults of the other keys */
     for (size_t i = 0; i < NSPEC; ++i) {
         const key_spec *s = &SPEC[i];
         if (strcmp(s->key, "model.preset"))
@@ -260,7 +261,6 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
             return -1;
     }
     const int preset = c->model.preset;
-    /* the operating mode next: G_s is required in flux mode only */
     const dict_entry *me = dict_find(d, "operating.mode");
     const int inventory = me && !strcmp(me->value, "inventory");
     for (size_t i = 0; i < NSPEC; ++i) {
@@ -288,6 +288,13 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
             return -1;
         }
     }
+    return 0;
+}
+
+/* an entry of d that is no key of the schema: -1 with a did-you-mean message */
+static int unknown_entries(dict *d, char *err, size_t errlen)
+{
+    char loc[600];
     for (size_t i = 0; i < d->n; ++i) {
         if (d->e[i].used)
             continue;
@@ -308,30 +315,48 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
                      d->e[i].key);
         return -1;
     }
+    return 0;
+}
+
+int case_check_rules(const riser_case *c, const char *file, char *err, size_t errlen)
+{
     if (c->op.mode == MODE_INVENTORY && !(c->op.mean_eps_target > 0.0)) {
         snprintf(err, errlen, "%s: operating.mode inventory needs operating.meanSolidsFraction in (0, 0.6) "
-                 "(the mean solids fraction to hold)", d->file);
+                 "(the mean solids fraction to hold)", file);
         return -1;
     }
     if (c->op.mode == MODE_INVENTORY && c->op.mean_eps_target >= c->phys.eps_max) {
-        snprintf(err, errlen, "%s: operating.meanSolidsFraction = %g must be below particles.eps_max = %g", d->file,
+        snprintf(err, errlen, "%s: operating.meanSolidsFraction = %g must be below particles.eps_max = %g", file,
                  c->op.mean_eps_target, c->phys.eps_max);
         return -1;
     }
     if (c->model.eddy_model == KTC_EDDY_K_EPSILON && c->model.gas_wall != GASWALL_FUNCTION) {
         snprintf(err, errlen, "%s: model.eddyViscosity kEpsilon needs wall.gas wallFunction (its wall functions; "
-                 "a low-Reynolds form for the resolved wall is not implemented)", d->file);
+                 "a low-Reynolds form for the resolved wall is not implemented)", file);
         return -1;
     }
     if (c->model.kinetic_theory == KT_AHMADI && c->model.eddy_model != KTC_EDDY_K_EPSILON) {
         snprintf(err, errlen, "%s: model.kineticTheory ahmadi needs model.eddyViscosity kEpsilon (its gas eddy time "
-                 "3/2 C_mu k/epsilon)", d->file);
+                 "3/2 C_mu k/epsilon)", file);
         return -1;
     }
-    c->path.cond_scale = 1.0;
-    c->path.sink_scale = 1.0;
-    /* the switches of the named reduced model: closures-c's table (ktc/reduced.h),
-     * whose order is the order of model.reduced's words */
+    if (strcmp(c->sweep.key, "none")) {
+        int ok = 0;
+        for (size_t j = 0; j < NSPEC; ++j)
+            if (!strcmp(SPEC[j].key, c->sweep.key) && SPEC[j].type == K_NUM)
+                ok = 1;
+        if (!ok) {
+            snprintf(err, errlen, "%s: sweep.key '%s' is not a numeric case key", file, c->sweep.key);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* the switches of the named reduced model: closures-c's table (ktc/reduced.h),
+ * whose order is the order of model.reduced's words */
+static void apply_reduced(riser_case *c)
+{
     const ktc_reduced_model *red = ktc_reduced_get(c->model.reduced);
     const unsigned drops = red ? red->drops : 0u;
     if (drops & KTC_REDUCED_DROP_GAS_IN_STRESSES)
@@ -342,17 +367,17 @@ int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
         c->model.conduction = 0;
     if (drops & KTC_REDUCED_DROP_GAS_SOURCE)
         c->model.gas_source = 0;
-    if (strcmp(c->sweep.key, "none")) {
-        int ok = 0;
-        for (size_t j = 0; j < NSPEC; ++j)
-            if (!strcmp(SPEC[j].key, c->sweep.key) && SPEC[j].type == K_NUM)
-                ok = 1;
-        if (!ok) {
-            snprintf(err, errlen, "%s: sweep.key '%s' is not a numeric case key", d->file, c->sweep.key);
-            return -1;
-        }
-    }
-    return 0;
+}
+
+int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen)
+{
+    memset(c, 0, sizeof *c);
+    if (set_keys(c, d, err, errlen) || unknown_entries(d, err, errlen))
+        return -1;
+    c->path.cond_scale = 1.0;
+    c->path.sink_scale = 1.0;
+    apply_reduced(c);
+    return case_check_rules(c, d->file, err, errlen);
 }
 
 int case_set_number(riser_case *c, const char *key, double v, char *err, size_t errlen)

@@ -11,6 +11,11 @@
  * are rejected with a did-you-mean suggestion. */
 int case_from_dict(riser_case *c, dict *d, char *err, size_t errlen);
 
+/* The rules between keys (inventory mode's fraction, k-epsilon's wall
+ * function, Ahmadi's k-epsilon, sweep.key numeric): 0, or -1 with a one-line
+ * message naming file and the keys. */
+int case_check_rules(const riser_case *c, const char *file, char *err, size_t errlen);
+
 /* Set one numeric parameter by dotted key (used by sweeps). 0 or -1. */
 int case_set_number(riser_case *c, const char *key, double v, char *err, size_t errlen);
 

@@ -443,16 +443,62 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
     return KTC_OK;
 }
 
-/* residual rows of cell i from the stage arrays; *Fl carries the fluxes and
- * gradients through the left face (U, V, T, k fluxes, dU/dr, dV/dr) */
-static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, int i, double *Fl, double *F,
-                         double *absF, double *contrib)
+/* the k (and epsilon) rows of cell i: gV_l, gV_r the gas velocity gradients
+ * on its faces, FK_*, FE_* the k and epsilon fluxes through them */
+static int assemble_k_rows(riser_solver *s, const eval_ctx *e, const double *x, int i, double gV_l, double gV_r,
+                           double FK_l, double FK_r, double FE_l, double FE_r, double *F, double *absF)
+{
+    const riser_case *c = e->c;
+    const int N = s->N, ke = e->ke;
+    const double eps = s->eps[i], vol = s->vol[i];
+    /* k equation: diffusion + eps_g mu_t* |dV/dr|^2 - eps_g rho_g eps_k - Pi_k */
+    double Pk = (1.0 - eps) * s->mutc[i] * 0.5 * (gV_l * gV_l + gV_r * gV_r);
+    if (ke && i == N - 1) {
+        /* the wall functions replace the wall cell's production and
+         * dissipation, and drop its particle term (MFiX's form) */
+        Pk = (1.0 - eps) * s->Pk_w;
+        s->Dk[i] = (1.0 - eps) * s->Dk_w;
+        s->Sk[i] = 0.0;
+    }
+    s->Pk[i] = Pk;
+    F[NV * i + 3] = FK_r - FK_l + vol * (Pk - s->Dk[i] - s->Sk[i]);
+    if (absF)
+        absF[NV * i + 3] = fabs(FK_r) + fabs(FK_l) + vol * (Pk + s->Dk[i] + fabs(s->Sk[i]));
+    if (ke) {
+        /* epsilon equation: (epsilon/k)(C1 P - C2 rho eps_g epsilon + C3 Pi_k), Pi_k = -Sk */
+        const double r = s->ee[i] / s->kk[i];
+        const double C3 = c->model.kinetic_theory == KT_AHMADI ? 0.0 : e->kep.C_eps3; /* Ahmadi: no particle term */
+        F[NV * i + 4] = FE_r - FE_l + vol * r * (e->kep.C_eps1 * Pk - e->kep.C_eps2 * s->Dk[i] - C3 * s->Sk[i]);
+        if (absF)
+            absF[NV * i + 4] = fabs(FE_r) + fabs(FE_l) +
+                               vol * r * (e->kep.C_eps1 * Pk + e->kep.C_eps2 * s->Dk[i] + C3 * fabs(s->Sk[i]));
+        if (i == N - 1) {
+            /* the wall cell's epsilon from its k (wall function) */
+            F[NV * i + 4] = x[NV * i + 4] - log(s->eps_w);
+            if (absF)
+                absF[NV * i + 4] = 1.0;
+        }
+    } else if (i == N - 1 && c->model.gas_wall == GASWALL_FUNCTION) {
+        /* wall function: k of the first cell from u_tau */
+        double kw;
+        int st;
+        if ((st = ktc_kl_wall_k(&e->klp, fabs(e->ut), &kw)))
+            return st;
+        F[NV * i + 3] = x[NV * i + 3] - log(kw > 1e-300 ? kw : 1e-300);
+        if (absF)
+            absF[NV * i + 3] = 1.0;
+    }
+    return KTC_OK;
+}
+
+/* the fluxes and gradients through the right face of cell i (the wall's for
+ * the last cell), in the layout of assemble_cell's Fl */
+static void right_face(const riser_solver *s, const eval_ctx *e, const double *x, int i, double *Fr)
 {
     const riser_case *c = e->c;
     const int N = s->N, kl = e->tk, ke = e->ke;
     const double dw = s->delta_w;
     double FU_r, FV_r, FT_r, FK_r = 0, FE_r = 0, gU_r, gV_r;
-    const double FU_l = Fl[0], FV_l = Fl[1], FT_l = Fl[2], FK_l = Fl[3], gU_l = Fl[4], gV_l = Fl[5], FE_l = Fl[6];
     if (i < N - 1) {
         const double dr = s->rc[i + 1] - s->rc[i], a = s->af[i + 1];
         gU_r = (x[NV * (i + 1)] - x[NV * i]) / dr;
@@ -478,6 +524,27 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
         FV_r = -a * s->tauw_g;
         FT_r = a * (s->qgen_w - s->qdiss_w);
     }
+    Fr[0] = FU_r;
+    Fr[1] = FV_r;
+    Fr[2] = FT_r;
+    Fr[3] = FK_r;
+    Fr[4] = gU_r;
+    Fr[5] = gV_r;
+    Fr[6] = FE_r;
+}
+
+/* residual rows of cell i from the stage arrays; *Fl carries the fluxes and
+ * gradients through the left face (U, V, T, k fluxes, dU/dr, dV/dr) */
+static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, int i, double *Fl, double *F,
+                         double *absF, double *contrib)
+{
+    const riser_case *c = e->c;
+    const int kl = e->tk;
+    int st;
+    const double FU_l = Fl[0], FV_l = Fl[1], FT_l = Fl[2], FK_l = Fl[3], gU_l = Fl[4], gV_l = Fl[5], FE_l = Fl[6];
+    double Fr[7];
+    right_face(s, e, x, i, Fr);
+    const double FU_r = Fr[0], FV_r = Fr[1], FT_r = Fr[2], FK_r = Fr[3], gU_r = Fr[4], gV_r = Fr[5], FE_r = Fr[6];
     const double U = x[NV * i], V = x[NV * i + 1], eps = s->eps[i], T = s->T[i];
     const double vol = s->vol[i];
     const double drag = s->beta[i] * (V - U);
@@ -499,7 +566,6 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
         const ktc_energy_state es = {eps, T, s->g0[i], s->beta[i],
                                      s->mus[i] * 0.5 * (gU_l * gU_l + gU_r * gU_r), s->S[i], 0.0,
                                      0.0, 0.0, s->gcoll[i]};
-        int st;
         if ((st = ktc_energy_balance_cell(&e->eo, &e->part, &es, &eb)))
             return st;
     }
@@ -509,52 +575,9 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     s->cond[i] = (FT_r - FT_l) / vol;
     if (absF)
         absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * eb.magnitude;
-    if (kl) {
-        /* k equation: diffusion + eps_g mu_t* |dV/dr|^2 - eps_g rho_g eps_k - Pi_k */
-        double Pk = (1.0 - eps) * s->mutc[i] * 0.5 * (gV_l * gV_l + gV_r * gV_r);
-        if (ke && i == N - 1) {
-            /* the wall functions replace the wall cell's production and
-             * dissipation, and drop its particle term (MFiX's form) */
-            Pk = (1.0 - eps) * s->Pk_w;
-            s->Dk[i] = (1.0 - eps) * s->Dk_w;
-            s->Sk[i] = 0.0;
-        }
-        s->Pk[i] = Pk;
-        F[NV * i + 3] = FK_r - FK_l + vol * (Pk - s->Dk[i] - s->Sk[i]);
-        if (absF)
-            absF[NV * i + 3] = fabs(FK_r) + fabs(FK_l) + vol * (Pk + s->Dk[i] + fabs(s->Sk[i]));
-        if (ke) {
-            /* epsilon equation: (epsilon/k)(C1 P - C2 rho eps_g epsilon + C3 Pi_k), Pi_k = -Sk */
-            const double r = s->ee[i] / s->kk[i];
-            const double C3 = c->model.kinetic_theory == KT_AHMADI ? 0.0 : e->kep.C_eps3; /* Ahmadi: no particle term */
-            F[NV * i + 4] = FE_r - FE_l + vol * r * (e->kep.C_eps1 * Pk - e->kep.C_eps2 * s->Dk[i] - C3 * s->Sk[i]);
-            if (absF)
-                absF[NV * i + 4] = fabs(FE_r) + fabs(FE_l) +
-                                   vol * r * (e->kep.C_eps1 * Pk + e->kep.C_eps2 * s->Dk[i] + C3 * fabs(s->Sk[i]));
-            if (i == N - 1) {
-                /* the wall cell's epsilon from its k (wall function) */
-                F[NV * i + 4] = x[NV * i + 4] - log(s->eps_w);
-                if (absF)
-                    absF[NV * i + 4] = 1.0;
-            }
-        } else if (i == N - 1 && c->model.gas_wall == GASWALL_FUNCTION) {
-            /* wall function: k of the first cell from u_tau */
-            double kw;
-            int st;
-            if ((st = ktc_kl_wall_k(&e->klp, fabs(e->ut), &kw)))
-                return st;
-            F[NV * i + 3] = x[NV * i + 3] - log(kw > 1e-300 ? kw : 1e-300);
-            if (absF)
-                absF[NV * i + 3] = 1.0;
-        }
-    }
-    Fl[0] = FU_r;
-    Fl[1] = FV_r;
-    Fl[2] = FT_r;
-    Fl[3] = FK_r;
-    Fl[4] = gU_r;
-    Fl[5] = gV_r;
-    Fl[6] = FE_r;
+    if (kl && (st = assemble_k_rows(s, e, x, i, gV_l, gV_r, FK_l, FK_r, FE_l, FE_r, F, absF)))
+        return st;
+    memcpy(Fl, Fr, sizeof Fr);
     /* contributions to the global constraints */
     /* (inventory mode with a uniform solids fraction holds the fraction
      * itself: its row has no cell contributions) */

@@ -267,172 +267,152 @@ static void failure_reason(const riser_solver *s, const riser_case *c, int timed
     }
 }
 
-/* a solve at the G_s of the case (flux mode) */
-static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
+/* what one solve tried: the deadlines, the strategies used, the grid
+ * sequencing's outcome, and why the attempts failed */
+typedef struct {
+    double t0, t_end, t_cont, t_diag;
+    int damp, ptc, hom, seq, seq_n;
+    char seq_fail[300], first_fail[1024], cont[96], why[1024];
+} attempts;
+
+/* From a previous solution (sweeps, continuation), a prediction or the coarse
+ * grid's solution: Newton directly (a direct Newton solve from the built-in
+ * guess was measured to fail on the paper's cases: the cold start is the
+ * homotopy's, cold_attempts). x0 keeps the start for the fallbacks. */
+static int first_newton(riser_solver *s, const riser_case *c, attempts *a, riser_result *res, double *x0)
 {
-    const double t0 = rs_now_s();
-    memset(res, 0, sizeof *res);
-    rs_set_case(s, c);
-    int seq = 0, seq_its = 0, seq_jac = 0, seq_n = 0;
-    char seq_fail[300] = "";
-    if (!s->have_state && !c->ctl.newton_only && c->ctl.grid_seq && c->grid.cells >= 4 * SEQ_MIN)
-        seq = coarse_start(s, c, &seq_its, &seq_jac, &seq_n, seq_fail, sizeof seq_fail);
-    if (seq < 0) {
-        snprintf(res->message, sizeof res->message, "%s", seq_fail);
-        snprintf(res->reason, sizeof res->reason, "%s", seq_fail);
-        return RISER_ENOMEM;
-    }
-    if (s->need_guess && !seq)
-        riser_reset(s);
-    s->hom.theta = 1.0;
-    s->diag_kind = DIAG_NONE;
-    s->diag[0] = 0;
-    /* time: the continuation's natural steps until t_cont, its diagnosis
-     * (pseudo-arclength along the path, the source test) until t_diag, the
-     * homotopy at the target until t_end */
-    /* (the stages stop 2 % of the limit, at most 0.2 s, before it: the time
-     * to assemble the result and its message stays inside the limit) */
-    const double t_end = t0 + c->ctl.time_limit - fmin(0.02 * c->ctl.time_limit, 0.2), t_cont = t0 + 0.55 * c->ctl.time_limit,
-                 t_diag = t0 + 0.85 * c->ctl.time_limit;
-    int damp = 0, ptc = 0, hom = 0;
-    double *x0 = s->work.solve_x0;
-    memcpy(x0, s->x, (size_t)s->nt * sizeof(double));
-    /* From a previous solution (sweeps, continuation): Newton directly. From the
-     * built-in guess: the homotopy from a uniform-T solution, which is what
-     * converges there (a direct Newton solve from the guess was measured to fail
-     * on the paper's cases). */
     int st = KTC_ENOCONV;
-    char first_fail[1024] = "";
     const int predicted = s->have_state && s->pred_m > 0;
     if (predicted)
         predict(s, x0); /* x0: the previous solution, for the fallbacks below */
     s->pred_m = 0;
-    if (s->have_state || c->ctl.newton_only || seq) {
-        const rs_controls ctl = rs_controls_of(c, t_end);
-        st = rs_newton(s, &ctl, res, &damp, &ptc);
+    if (s->have_state || c->ctl.newton_only || a->seq) {
+        const rs_controls ctl = rs_controls_of(c, a->t_end);
+        st = rs_newton(s, &ctl, res, &a->damp, &a->ptc);
         if (st && predicted) {
             /* the secant prediction failed: Newton from the previous solution itself */
             memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
-            st = rs_newton(s, &ctl, res, &damp, &ptc);
+            st = rs_newton(s, &ctl, res, &a->damp, &a->ptc);
         }
-        snprintf(first_fail, sizeof first_fail, "%s%.900s", seq ? "Newton from the coarse grid's solution: " : "",
-                 s->fail);
-        if (st && seq) {
+        snprintf(a->first_fail, sizeof a->first_fail, "%s%.900s",
+                 a->seq ? "Newton from the coarse grid's solution: " : "", s->fail);
+        if (st && a->seq) {
             /* the strategy from the built-in guess on this grid */
             riser_reset(s);
             memcpy(x0, s->x, (size_t)s->nt * sizeof(double));
         }
-    } else if (seq_fail[0]) {
-        snprintf(first_fail, sizeof first_fail, "grid sequencing: %s", seq_fail);
+    } else if (a->seq_fail[0]) {
+        snprintf(a->first_fail, sizeof a->first_fail, "grid sequencing: %s", a->seq_fail);
     }
-    res->newton_iterations += seq_its;
-    res->jacobians += seq_jac;
-    /* Cold start: if the case lies outside the range where the homotopy is
-     * known to work, continue from the anchor case first; the homotopy at the
-     * target itself is the last resort (and the first choice inside the range). */
-    char cont[96] = "", why[1024] = "";
-    for (int attempt = 0; attempt < 2 && st && rs_now_s() < t_end && !c->ctl.newton_only; ++attempt) {
-        const int use_cont = attempt == 0;
-        if (use_cont) {
+    return st;
+}
+
+/* T vanished (or the solids packed) as the source faded out at the target's
+ * parameters: that branch has no solution within the model without the
+ * source, but another may (shear production and the wall holding T up): the
+ * path that fades the source along the way from the anchor case. The first
+ * diagnosis stands if that fails too. */
+static int fade_on_path(riser_solver *s, const riser_case *c, attempts *a, riser_result *res)
+{
+    char diag1[sizeof s->diag], cont2[96];
+    const int kind1 = s->diag_kind;
+    snprintf(diag1, sizeof diag1, "%s", s->diag);
+    s->diag_kind = DIAG_NONE;
+    s->diag[0] = 0;
+    s->fade_on_path = 1;
+    double lam2;
+    const int st = rs_continuation(s, c, res, a->t_diag, a->t_end, &a->damp, &a->ptc, cont2, sizeof cont2, &lam2);
+    s->fade_on_path = 0;
+    if (!st) {
+        snprintf(a->cont, sizeof a->cont, "%s", cont2);
+    } else {
+        snprintf(a->why + strlen(a->why), sizeof a->why - strlen(a->why),
+                 "; continuation with the source faded along the path reached %.3g of the way (%.200s)",
+                 lam2 < 0 ? 0.0 : lam2, s->fail);
+        snprintf(s->diag, sizeof s->diag, "%s", diag1);
+        s->diag_kind = kind1;
+    }
+    return st;
+}
+
+/* Cold start: if the case lies outside the range where the homotopy is
+ * known to work, continue from the anchor case first; the homotopy at the
+ * target itself is the last resort (and the first choice inside the range). */
+static int cold_attempts(riser_solver *s, const riser_case *c, attempts *a, riser_result *res, const double *x0,
+                         int st)
+{
+    for (int attempt = 0; attempt < 2 && st && rs_now_s() < a->t_end && !c->ctl.newton_only; ++attempt) {
+        if (attempt == 0) {
             double lam;
-            st = rs_continuation(s, c, res, t_cont, t_diag, &damp, &ptc, cont, sizeof cont, &lam);
-            if (!cont[0])
+            st = rs_continuation(s, c, res, a->t_cont, a->t_diag, &a->damp, &a->ptc, a->cont, sizeof a->cont, &lam);
+            if (!a->cont[0])
                 continue; /* inside the anchor range: nothing to continue in */
-            hom = 1; /* the anchor is solved by the homotopy */
+            a->hom = 1;   /* the anchor is solved by the homotopy */
             if (st)
-                snprintf(why + strlen(why), sizeof why - strlen(why),
+                snprintf(a->why + strlen(a->why), sizeof a->why - strlen(a->why),
                          "%scontinuation in %s from the anchor case reached %.3g of the way (%.300s)",
-                         why[0] ? "; " : "", cont, lam < 0 ? 0.0 : lam, s->fail);
+                         a->why[0] ? "; " : "", a->cont, lam < 0 ? 0.0 : lam, s->fail);
             if (st && (s->diag_kind == DIAG_NO_T || s->diag_kind == DIAG_PACKING) && !c->model.gas_source &&
-                rs_now_s() < t_diag) {
-                /* T vanished (or the solids packed) as the source faded out at
-                 * the target's parameters: that branch has no solution within
-                 * the model without the source, but another may (shear
-                 * production and the wall holding T up): the path that fades
-                 * the source along the way from the anchor case */
-                char diag1[sizeof s->diag], cont2[96];
-                const int kind1 = s->diag_kind;
-                snprintf(diag1, sizeof diag1, "%s", s->diag);
-                s->diag_kind = DIAG_NONE;
-                s->diag[0] = 0;
-                s->fade_on_path = 1;
-                double lam2;
-                st = rs_continuation(s, c, res, t_diag, t_end, &damp, &ptc, cont2, sizeof cont2, &lam2);
-                s->fade_on_path = 0;
-                if (!st) {
-                    snprintf(cont, sizeof cont, "%s", cont2);
-                } else {
-                    snprintf(why + strlen(why), sizeof why - strlen(why),
-                             "; continuation with the source faded along the path reached %.3g of the way (%.200s)",
-                             lam2 < 0 ? 0.0 : lam2, s->fail);
-                    snprintf(s->diag, sizeof s->diag, "%s", diag1);
-                    s->diag_kind = kind1;
-                }
-            }
+                rs_now_s() < a->t_diag)
+                st = fade_on_path(s, c, a, res);
         } else {
             if (s->diag_kind == DIAG_NO_T || s->diag_kind == DIAG_PACKING)
                 break; /* no solution on the paths tried (T vanishes, or the solids pack):
                         * the homotopy at the target converged none of the
                         * design-space or stability-map points after either */
-            hom = 1;
+            a->hom = 1;
             s->c = *c;
             if (s->have_state)
                 memcpy(s->x, x0, (size_t)s->nt * sizeof(double));
             else
                 rs_reset_if_needed(s);
             double reached = -1;
-            st = rs_homotopy(s, res, t_end, &damp, &ptc, &reached);
+            st = rs_homotopy(s, res, a->t_end, &a->damp, &a->ptc, &reached);
             if (st)
-                snprintf(why + strlen(why), sizeof why - strlen(why),
-                         "%shomotopy from uniform T reached theta = %.4g (%.300s)", why[0] ? "; " : "", reached,
+                snprintf(a->why + strlen(a->why), sizeof a->why - strlen(a->why),
+                         "%shomotopy from uniform T reached theta = %.4g (%.300s)", a->why[0] ? "; " : "", reached,
                          s->fail);
         }
     }
-    if (st) {
-        char tmp[1024];
-        snprintf(tmp, sizeof tmp, "%s%s%.900s", rs_now_s() >= t_end ? "time limit reached; " : "",
-                 why[0] ? "" : "", why[0] ? why : s->fail);
-        snprintf(s->fail, sizeof s->fail, "%s", tmp);
-    }
-    s->c = *c;
-    char seq_tag[48] = "";
-    if (seq && !st && !hom && !cont[0])
-        snprintf(seq_tag, sizeof seq_tag, "+grid-sequencing-from-%d-cells", seq_n);
-    snprintf(res->strategy, sizeof res->strategy, "%s%s%s%s%s%s%s", "newton", damp ? "+damping" : "",
-             ptc ? "+pseudo-transient" : "", hom ? "+homotopy" : "", cont[0] ? "+continuation-in-" : "", cont,
-             seq_tag);
-    res->wall_time_s = rs_now_s() - t0;
-    if (st) {
-        res->converged = 0;
-        char diag[200] = "";
-        if (!rs_evaluate(s, s->x, s->Ft, s->w, s->contribt)) {
-            int im = 0, it = 0, iT = 0;
-            for (int i = 0; i < s->N; ++i) {
-                if (s->eps[i] > s->eps[im])
-                    im = i;
-                if (s->T[i] < s->T[it])
-                    it = i;
-                if (s->T[i] > s->T[iT])
-                    iT = i;
-            }
-            snprintf(diag, sizeof diag,
-                     "; last iterate: max eps/eps_max %.4g at r/R %.3f%s, T from %.3g to %.3g m2/s2",
-                     s->eps[im] / c->phys.eps_max, s->rc[im] / c->phys.R,
-                     s->eps[im] >= PACKED_FRACTION * c->phys.eps_max ? " (packing reached: outside the model's validity)" : "",
-                     s->T[it], s->T[iT]);
+    return st;
+}
+
+/* the message of a failed solve: the diagnosis first (a physical limit the
+ * continuation found: a fold, T vanishing without the source, packing; else
+ * a numerical failure), what was tried, and the last iterate */
+static void failed_result(riser_solver *s, const riser_case *c, const attempts *a, riser_result *res)
+{
+    res->converged = 0;
+    char diag[200] = "";
+    if (!rs_evaluate(s, s->x, s->Ft, s->w, s->contribt)) {
+        int im = 0, it = 0, iT = 0;
+        for (int i = 0; i < s->N; ++i) {
+            if (s->eps[i] > s->eps[im])
+                im = i;
+            if (s->T[i] < s->T[it])
+                it = i;
+            if (s->T[i] > s->T[iT])
+                iT = i;
         }
-        /* the diagnosis first: a physical limit the continuation found (a fold,
-         * T vanishing without the source, packing), else a numerical failure */
-        const char *lead = s->diag_kind ? s->diag
-                                        : cont[0] ? "numerical failure: no physical limit found (no fold on the path "
-                                                    "from the anchor case, T stays positive)"
-                                                  : "numerical failure";
-        failure_reason(s, c, rs_now_s() >= t_end, res->reason, sizeof res->reason);
-        snprintf(res->message, sizeof res->message, "%.560s; tried: %.250s%s%.300s%s", lead, first_fail,
-                 first_fail[0] && strcmp(first_fail, s->fail) ? "; then " : "",
-                 strcmp(first_fail, s->fail) ? s->fail : "", diag);
-        return st;
+        snprintf(diag, sizeof diag, "; last iterate: max eps/eps_max %.4g at r/R %.3f%s, T from %.3g to %.3g m2/s2",
+                 s->eps[im] / c->phys.eps_max, s->rc[im] / c->phys.R,
+                 s->eps[im] >= PACKED_FRACTION * c->phys.eps_max ? " (packing reached: outside the model's validity)"
+                                                                 : "",
+                 s->T[it], s->T[iT]);
     }
+    const char *lead = s->diag_kind ? s->diag
+                       : a->cont[0] ? "numerical failure: no physical limit found (no fold on the path "
+                                      "from the anchor case, T stays positive)"
+                                    : "numerical failure";
+    failure_reason(s, c, rs_now_s() >= a->t_end, res->reason, sizeof res->reason);
+    snprintf(res->message, sizeof res->message, "%.560s; tried: %.250s%s%.300s%s", lead, a->first_fail,
+             a->first_fail[0] && strcmp(a->first_fail, s->fail) ? "; then " : "",
+             strcmp(a->first_fail, s->fail) ? s->fail : "", diag);
+}
+
+/* a converged state: its result (rs_finish), the invariants, the validity checks */
+static int converged_result(riser_solver *s, const riser_case *c, riser_result *res)
+{
     rs_finish(s, res);
     res->converged = res->max_scaled_residual < c->ctl.tol && res->flux_error_solids < 1e-8 &&
                      res->flux_error_gas < 1e-8;
@@ -446,8 +426,66 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
     snprintf(res->message, sizeof res->message, "%s",
              res->converged ? "converged" : "converged residual but an invariant failed");
     s->have_state = 1;
-    res->wall_time_s = rs_now_s() - t0;
     return res->converged ? 0 : KTC_ENOCONV;
+}
+
+/* a solve at the G_s of the case (flux mode) */
+static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
+{
+    attempts a = {.t0 = rs_now_s()};
+    memset(res, 0, sizeof *res);
+    rs_set_case(s, c);
+    int seq_its = 0, seq_jac = 0;
+    if (!s->have_state && !c->ctl.newton_only && c->ctl.grid_seq && c->grid.cells >= 4 * SEQ_MIN)
+        a.seq = coarse_start(s, c, &seq_its, &seq_jac, &a.seq_n, a.seq_fail, sizeof a.seq_fail);
+    if (a.seq < 0) {
+        snprintf(res->message, sizeof res->message, "%s", a.seq_fail);
+        snprintf(res->reason, sizeof res->reason, "%s", a.seq_fail);
+        return RISER_ENOMEM;
+    }
+    if (s->need_guess && !a.seq)
+        riser_reset(s);
+    s->hom.theta = 1.0;
+    s->diag_kind = DIAG_NONE;
+    s->diag[0] = 0;
+    /* time: the continuation's natural steps until t_cont, its diagnosis
+     * (pseudo-arclength along the path, the source test) until t_diag, the
+     * homotopy at the target until t_end (2 % of the limit, at most 0.2 s,
+     * before it: the time to assemble the result and its message stays
+     * inside the limit) */
+    const double lim = c->ctl.time_limit;
+    a.t_end = a.t0 + lim - fmin(0.02 * lim, 0.2);
+    a.t_cont = a.t0 + 0.55 * lim;
+    a.t_diag = a.t0 + 0.85 * lim;
+    double *x0 = s->work.solve_x0;
+    memcpy(x0, s->x, (size_t)s->nt * sizeof(double));
+    int st = first_newton(s, c, &a, res, x0);
+    res->newton_iterations += seq_its;
+    res->jacobians += seq_jac;
+    st = cold_attempts(s, c, &a, res, x0, st);
+    if (st) {
+        char tmp[1024];
+        snprintf(tmp, sizeof tmp, "%s%.900s", rs_now_s() >= a.t_end ? "time limit reached; " : "",
+                 a.why[0] ? a.why : s->fail);
+        snprintf(s->fail, sizeof s->fail, "%s", tmp);
+    }
+    s->c = *c;
+    char seq_tag[48] = "";
+    if (a.seq && !st && !a.hom && !a.cont[0])
+        snprintf(seq_tag, sizeof seq_tag, "+grid-sequencing-from-%d-cells", a.seq_n);
+    char strategy[sizeof a.cont + 160]; /* (res->strategy keeps its first 127 characters) */
+    snprintf(strategy, sizeof strategy, "%s%s%s%s%s%s%s", "newton", a.damp ? "+damping" : "",
+             a.ptc ? "+pseudo-transient" : "", a.hom ? "+homotopy" : "", a.cont[0] ? "+continuation-in-" : "", a.cont,
+             seq_tag);
+    snprintf(res->strategy, sizeof res->strategy, "%.*s", (int)sizeof res->strategy - 1, strategy);
+    res->wall_time_s = rs_now_s() - a.t0;
+    if (st) {
+        failed_result(s, c, &a, res);
+        return st;
+    }
+    st = converged_result(s, c, res);
+    res->wall_time_s = rs_now_s() - a.t0;
+    return st;
 }
 
 /* inventory mode's first G_s: the case's if given, else the solids carried
