@@ -190,7 +190,7 @@ static int set_value(riser_case *c, const key_spec *s, const char *v, const char
             return -1;
         }
         /* (the range's text only for a message: formatting it for every key
-         * was measured to be about half the cost of setting one key) */
+         * would double the cost of setting one) */
         if (!isfinite(x) || x < s->lo || x > s->hi || (s->lo_open && x == s->lo) ||
             (s->hi_open && x == s->hi)) {
             range_text(rng, sizeof rng, s);

@@ -397,11 +397,8 @@ static void p0_from_flux(riser_solver *s, const ktc_radial_params *rp)
  * (gas source = collisional + drag dissipation, no transport) on the
  * evaluated eddy viscosity, then P0 chosen so that the solids flux matches.
  * One pass: the cold solve's homotopy starts from this guess's velocities
- * and mean T only (rs_homotopy), and two more passes of this fixed point
- * (the earlier choice) cost 1.5 ms of a 5 ms paper-case solve and saved
- * no Newton iteration there (measured when this was chosen: 15 iterations
- * and 9 Jacobians with one pass, 16 and 12 with three), nor converged a
- * point of scripts/stability-map that one pass does not. */
+ * and mean T only (rs_homotopy), and more passes of this fixed point cost
+ * time and save no Newton iteration (docs/solver-choices.md). */
 static void better_start(riser_solver *s, const ktc_radial_params *rp, double eps0)
 {
     if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))

@@ -10,9 +10,8 @@ static int bordered_factor(riser_solver *s);
 /* Finite-difference steps of every unknown at x: sqrt(machine epsilon) times
  * the unknown's size plus its scale (velocities V_s, dP/dz 10 Pa/m, u_tau its
  * reference, the logarithmic unknowns 1), the step that balances truncation
- * against rounding for a forward difference. (A step of 1e-7 times the same
- * was measured to cost Tsuji's dilute cases 20 % more Newton iterations and
- * the noGasSource model linear convergence.) */
+ * against rounding for a forward difference (a smaller one costs Newton
+ * iterations on dilute cases: docs/solver-choices.md). */
 static void fd_steps(riser_solver *s, const double *x)
 {
     const int n = s->n, nt = s->nt;

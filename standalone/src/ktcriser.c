@@ -527,10 +527,8 @@ int ktc_riser_set_number(ktc_riser *s, const char *key, double v)
  * predicts the next: Lagrange's polynomial through the current one (at p0)
  * and the have_prev before it (at p1, p2, p3): the secant, the parabola, or
  * the cubic when there are three. As x + sum_k w_k (x - x_k): w_k = -L_k(p),
- * L_k the Lagrange basis polynomials. (Measured on the 100-point G_s sweep
- * of scripts/bench-standalone: 317 Newton iterations and 29 Jacobians in all
- * with the cubic; 352 and 37 with the parabola, 423 and 39 with the
- * secant.) */
+ * L_k the Lagrange basis polynomials (the cubic saves iterations over the
+ * lower orders: docs/solver-choices.md). */
 static void set_predictor(ktc_riser *s)
 {
     double nodes[RISER_PRED_MAX + 1] = {s->cur_val};

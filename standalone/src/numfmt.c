@@ -1,8 +1,7 @@
 /* printf's "%.10g" without printf's cost, for the rows of profiles.csv.
  *
- * glibc formats a double exactly (multiple-precision arithmetic), which was
- * measured to be about 1.3 ms of a 14 ms riser1d run on the paper case (6000
- * numbers; perf over 60 runs). Here the ten significant digits come from one
+ * glibc formats a double exactly (multiple-precision arithmetic), a sizeable
+ * part of a riser1d run (docs/solver-choices.md). Here the ten significant digits come from one
  * multiplication in long double (64-bit significand, exact powers of ten up
  * to 10^27): the scaled value y = |v| 10^(9 - X) in [1e9, 1e10) carries an
  * error below 1e10 * 2^-63 ~ 1.1e-9 (one rounding of the product or

@@ -76,25 +76,13 @@ int rs_homotopy(riser_solver *s, riser_result *res, double t_end, int *damp, int
      * tolerance (the step to theta = 1 begins at a scaled residual of order 1
      * either way).
      * The step to theta = 1 is tried first with a pseudo-time step of 1 s,
-     * about the solids' drag relaxation time (129 um glass: 0.1-1 s), and at
-     * most FAST_ITER iterations and above FAST_DT_FLOOR; when that fails, from the uniform-T state
-     * again with 1e-4 s (the safe schedule). Measured on the paper case
-     * (riser1d tutorials/standalone/paper_Vs10_Gs300): 15 Newton iterations
-     * and 9 Jacobians instead of 26 and 22; no point of scripts/stability-map
-     * or scripts/design-space-map lost. */
+     * about the solids' drag relaxation time, in at most FAST_ITER
+     * iterations and above FAST_DT_FLOOR (two decades under its start); when
+     * that fails, from the uniform-T state again with 1e-4 s (the safe
+     * schedule). The starts need no tighter tolerance than HOMOTOPY_TOL.
+     * (The measurements behind the three: docs/solver-choices.md.) */
     enum { FAST_ITER = 30 };
-    /* the fast attempt is abandoned once its step has fallen below 1e-2 s (two
-     * decades under its start): measured on the paper's G_s = 400 case, where
-     * it falls by halves from the first step and, without the floor, took 30
-     * iterations before the safe schedule converged */
     const double FAST_DT_FLOOR = 1e-2;
-    /* 3e-2, not 1e-4: the uniform-T start needs no more (measured: Tsuji's
-     * three tutorial cases 23, 19 and 19 Newton iterations instead of 26, 22
-     * and 22, the paper's four 13, 14, 30 and 12 instead of 15, 15, 31 and 14
-     * (riser1d tutorials/standalone/CASE solver.gridSequencing=off, before
-     * grid sequencing was the default); scripts/stability-map
-     * still 230 of 231, scripts/design-space-map 437 of 512 instead of 436,
-     * no point lost) */
     const double HOMOTOPY_TOL = 3e-2;
     const riser_case target = s->c;
     const rs_controls ctl_target = rs_controls_of(&target, t_end);
@@ -644,12 +632,9 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
         goal.model.c_source = anchor.model.c_source;
     }
     *lam_reached = 0.0;
-    /* The whole way first, in at most JUMP_ITER Newton iterations; if that
-     * fails, adaptive steps from a quarter of the way (dl 1 x 0.25). Measured:
-     * riser1d on tutorials/standalone/tsuji1984_case01-03 26, 22 and 22
-     * iterations instead of 35, 32 and 31; the median of the iterations column
-     * of docs/stability-map.md 25 instead of 34; no point of
-     * scripts/stability-map or scripts/design-space-map lost. */
+    /* The whole way first, in at most JUMP_ITER Newton iterations (fewer
+     * iterations than steps from the start: docs/solver-choices.md); if that
+     * fails, adaptive steps from a quarter of the way (dl 1 x 0.25). */
     enum { JUMP_ITER = 20 };
     double lam = 0.0, dl = 1.0, lam_prev = -1.0;
     int first = 1;
