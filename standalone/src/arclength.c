@@ -171,10 +171,10 @@ int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0
         /* point summary */
         double me = 0;
         for (int i = 0; i < s->N; ++i)
-            me += s->eps[i] * s->vol[i];
+            me += s->stage.eps[i] * s->mesh.vol[i];
         bp.p = pnew;
         bp.dpdz = -s->x[n];
-        bp.mean_eps = me / s->Vtot;
+        bp.mean_eps = me / s->mesh.Vtot;
         bp.dp_ds = dp_ds;
         bp.newton_iterations = r2.newton_iterations;
         bp.turning = (dp_ds > 0) != (prev_dp > 0);

@@ -38,7 +38,7 @@ void rs_augment_rows(const riser_solver *s, const double *x, double *F, double *
         const double th = s->hom.theta;
         for (int i = 0; i < s->N; ++i) {
             const int r = s->nv * i + 2;
-            const double hom = s->hom.wT[i] * (log(s->T[i]) - s->hom.lnTref[i]);
+            const double hom = s->hom.wT[i] * (log(s->stage.T[i]) - s->hom.lnTref[i]);
             F[r] = th * F[r] + (1.0 - th) * hom;
             if (absF)
                 absF[r] = th * absF[r] + (1.0 - th) * s->hom.wT[i];

@@ -66,24 +66,25 @@ static void mechanical_budget(const riser_solver *s, riser_result *res)
     const double G = s->x[s->n]; /* dP/dz */
     double pw = 0, lift = 0, drag = 0, shs = 0, shg = 0, me = 0, resid_abs = 0;
     for (int i = 0; i < N; ++i) {
-        const double U = s->x[NV * i], V = s->x[NV * i + 1], eps = s->eps[i], vol = s->vol[i];
+        const double U = s->x[NV * i], V = s->x[NV * i + 1], eps = s->stage.eps[i], vol = s->mesh.vol[i];
         pw += vol * (-G) * (eps * U + (1.0 - eps) * V);
-        lift += vol * eps * c->phys.rho_s * c->phys.g * U + (c->model.gas_weight ? vol * (1.0 - eps) * c->phys.rho_g * c->phys.g * V : 0.0);
-        drag += vol * s->beta[i] * (V - U) * (V - U);
+        lift += vol * eps * c->phys.rho_s * c->phys.g * U +
+                (c->model.gas_weight ? vol * (1.0 - eps) * c->phys.rho_g * c->phys.g * V : 0.0);
+        drag += vol * s->stage.beta[i] * (V - U) * (V - U);
         me += vol * eps;
         resid_abs += fabs(U) * s->absF[NV * i] + fabs(V) * s->absF[NV * i + 1];
         if (i < N - 1) {
-            const double dr = s->rc[i + 1] - s->rc[i], a = s->af[i + 1];
+            const double dr = s->mesh.rc[i + 1] - s->mesh.rc[i], a = s->mesh.af[i + 1];
             const double dU = s->x[NV * (i + 1)] - U, dV = s->x[NV * (i + 1) + 1] - V;
-            const double epsf = 0.5 * (eps + s->eps[i + 1]);
-            shs += a * 0.5 * (s->mus[i] + s->mus[i + 1]) * dU * dU / dr;
-            shg += a * (1.0 - epsf) * (c->phys.mu + s->mutf[i + 1]) * dV * dV / dr;
+            const double epsf = 0.5 * (eps + s->stage.eps[i + 1]);
+            shs += a * 0.5 * (s->stage.mus[i] + s->stage.mus[i + 1]) * dU * dU / dr;
+            shg += a * (1.0 - epsf) * (c->phys.mu + s->stage.mutf[i + 1]) * dV * dV / dr;
         }
     }
-    const double aw = s->af[N], UN = s->x[NV * (N - 1)], VN = s->x[NV * (N - 1) + 1];
-    shs += aw * s->tauw_s * (UN - s->Uw);
-    shg += aw * s->tauw_g * VN;
-    const double wallw = aw * s->tauw_s * s->Uw;
+    const double aw = s->mesh.af[N], UN = s->x[NV * (N - 1)], VN = s->x[NV * (N - 1) + 1];
+    shs += aw * s->stage.tauw_s * (UN - s->stage.Uw);
+    shg += aw * s->stage.tauw_g * VN;
+    const double wallw = aw * s->stage.tauw_s * s->stage.Uw;
     const double geo = c->phys.geometry == GEOM_PIPE ? 2.0 * M_PI : 2.0;
     res->mech_pressure_work = geo * pw;
     res->mech_lifting = geo * lift;
@@ -94,9 +95,10 @@ static void mechanical_budget(const riser_solver *s, riser_result *res)
     const double spent = lift + drag + shg + shs + wallw;
     res->mech_imbalance = fabs(pw - spent) / (fabs(pw) + fabs(spent) + 1e-300);
     res->mech_imbalance_bound = c->ctl.tol * resid_abs / (fabs(pw) + fabs(spent) + 1e-300);
-    res->dpdz_weight = c->phys.rho_s * c->phys.g * me / s->Vtot + (c->model.gas_weight ? c->phys.rho_g * c->phys.g * (1.0 - me / s->Vtot) : 0.0);
-    res->dpdz_solids_wall = aw * s->tauw_s / s->Vtot;
-    res->dpdz_gas_wall = aw * s->tauw_g / s->Vtot;
+    res->dpdz_weight = c->phys.rho_s * c->phys.g * me / s->mesh.Vtot +
+                       (c->model.gas_weight ? c->phys.rho_g * c->phys.g * (1.0 - me / s->mesh.Vtot) : 0.0);
+    res->dpdz_solids_wall = aw * s->stage.tauw_s / s->mesh.Vtot;
+    res->dpdz_gas_wall = aw * s->stage.tauw_g / s->mesh.Vtot;
 }
 
 /* the volume integrals of the profile loop, which the budgets below share */
@@ -109,16 +111,16 @@ static void profile_energy_terms(const riser_solver *s, const ktc_energy_options
                                  const ktc_particle *part, int i, riser_profiles *p)
 {
     /* the terms of eq. (5) as the residual has them (its production) */
-    const ktc_energy_state es = {s->eps[i], s->T[i], s->g0[i], s->beta[i], s->prod[i],
-                                 s->S[i], 0.0, 0.0, 0.0, 0.0};
+    const ktc_energy_state es = {s->stage.eps[i], s->stage.T[i], s->stage.g0[i], s->stage.beta[i], s->stage.prod[i],
+                                 s->stage.S[i], 0.0, 0.0, 0.0, 0.0};
     ktc_energy_balance eb;
     if (ktc_energy_balance_cell(eo, part, &es, &eb) != KTC_OK)
         eb.terms.production = eb.terms.source = eb.gamma = eb.J1 = NAN;
     p->prod[i] = eb.terms.production;
     p->src[i] = eb.terms.source;
     /* the sinks as positive rates (gamma T, 3 beta T; +0 when off) */
-    p->diss_coll[i] = eb.gamma * s->T[i];
-    p->diss_drag[i] = eb.J1 * s->T[i];
+    p->diss_coll[i] = eb.gamma * s->stage.T[i];
+    p->diss_drag[i] = eb.J1 * s->stage.T[i];
 }
 
 /* regime diagnostics: eddy time 1/|dV/dr| (mixing-length turnover time),
@@ -129,19 +131,19 @@ static void profile_regime(const riser_solver *s, int i, riser_profiles *p)
     const riser_case *c = &s->c;
     const int N = s->N;
     const int a = i > 0 ? i - 1 : 0, b = i < N - 1 ? i + 1 : N - 1;
-    const double dV = fabs(s->x[NV * b + 1] - s->x[NV * a + 1]) / (s->rc[b] - s->rc[a]);
+    const double dV = fabs(s->x[NV * b + 1] - s->x[NV * a + 1]) / (s->mesh.rc[b] - s->mesh.rc[a]);
     /* zero shear: infinite eddy time, Stokes number 0 */
     if (ktc_eddy_time(dV, 0.0, &p->t_eddy[i]) != KTC_OK)
         p->t_eddy[i] = INFINITY;
     if (!isfinite(p->t_eddy[i]) ||
-        ktc_stokes_number(s->t12x[i], p->t_eddy[i], &p->stokes[i]) != KTC_OK)
+        ktc_stokes_number(s->stage.t12x[i], p->t_eddy[i], &p->stokes[i]) != KTC_OK)
         p->stokes[i] = 0.0;
-    if (ktc_particle_reynolds(s->eps[i], c->phys.rho_g, c->phys.mu, c->phys.d, s->ur[i], &p->re_p[i]) !=
+    if (ktc_particle_reynolds(s->stage.eps[i], c->phys.rho_g, c->phys.mu, c->phys.d, s->stage.ur[i], &p->re_p[i]) !=
         KTC_OK)
         p->re_p[i] = NAN;
-    if (ktc_collisional_ratio(s->nuc_s[i], s->nut_s[i], &p->coll_ratio[i]) != KTC_OK)
+    if (ktc_collisional_ratio(s->stage.nuc_s[i], s->stage.nut_s[i], &p->coll_ratio[i]) != KTC_OK)
         p->coll_ratio[i] = NAN;
-    p->cond[i] = s->cond[i];
+    p->cond[i] = s->stage.cond[i];
 }
 
 /* the profiles of the current state (s->prof) and their volume integrals */
@@ -158,33 +160,33 @@ static void fill_profiles(riser_solver *s, cell_sums *m)
     ktc_particle part;
     rs_particle(c, &part);
     for (int i = 0; i < N; ++i) {
-        p->r[i] = s->rc[i];
-        p->eps[i] = s->eps[i];
+        p->r[i] = s->mesh.rc[i];
+        p->eps[i] = s->stage.eps[i];
         p->U[i] = s->x[NV * i];
         p->V[i] = s->x[NV * i + 1];
-        p->T[i] = s->T[i];
-        ktc_particle_pressure(&rp, s->eps[i], s->T[i], c->phys.rho_s, c->phys.e, &p->Ps[i], NULL, NULL);
-        p->nu_s[i] = s->nus[i];
-        p->kappa[i] = s->kap[i];
-        p->mu_t[i] = s->mutc[i];
-        p->beta[i] = s->beta[i];
-        p->Gr[i] = s->eps[i] * c->phys.rho_s * p->U[i];
+        p->T[i] = s->stage.T[i];
+        ktc_particle_pressure(&rp, s->stage.eps[i], s->stage.T[i], c->phys.rho_s, c->phys.e, &p->Ps[i], NULL, NULL);
+        p->nu_s[i] = s->stage.nus[i];
+        p->kappa[i] = s->stage.kap[i];
+        p->mu_t[i] = s->stage.mutc[i];
+        p->beta[i] = s->stage.beta[i];
+        p->Gr[i] = s->stage.eps[i] * c->phys.rho_s * p->U[i];
         profile_energy_terms(s, &eo, &part, i, p);
-        p->t12x[i] = s->t12x[i];
-        p->t2c[i] = s->t2c[i];
-        p->k[i] = s->kk[i];
-        p->k_prod[i] = NV > 3 ? s->Pk[i] : 0.0;
-        p->k_diss[i] = NV > 3 ? s->Dk[i] : 0.0;
-        p->k_sink[i] = NV > 3 ? s->Sk[i] : 0.0;
-        p->epsk[i] = NV > 4 ? s->ee[i] : 0.0;
+        p->t12x[i] = s->stage.t12x[i];
+        p->t2c[i] = s->stage.t2c[i];
+        p->k[i] = s->stage.kk[i];
+        p->k_prod[i] = NV > 3 ? s->stage.Pk[i] : 0.0;
+        p->k_diss[i] = NV > 3 ? s->stage.Dk[i] : 0.0;
+        p->k_sink[i] = NV > 3 ? s->stage.Sk[i] : 0.0;
+        p->epsk[i] = NV > 4 ? s->stage.ee[i] : 0.0;
         profile_regime(s, i, p);
-        me += s->eps[i] * s->vol[i];
-        ms += p->Gr[i] * s->vol[i];
-        mg += (1 - s->eps[i]) * p->V[i] * s->vol[i];
-        pr += p->prod[i] * s->vol[i];
-        sr += p->src[i] * s->vol[i];
-        dc += p->diss_coll[i] * s->vol[i];
-        dd += p->diss_drag[i] * s->vol[i];
+        me += s->stage.eps[i] * s->mesh.vol[i];
+        ms += p->Gr[i] * s->mesh.vol[i];
+        mg += (1 - s->stage.eps[i]) * p->V[i] * s->mesh.vol[i];
+        pr += p->prod[i] * s->mesh.vol[i];
+        sr += p->src[i] * s->mesh.vol[i];
+        dc += p->diss_coll[i] * s->mesh.vol[i];
+        dd += p->diss_drag[i] * s->mesh.vol[i];
     }
     *m = (cell_sums){me, ms, mg, pr, sr, dc, dd};
 }
@@ -195,7 +197,7 @@ static void state_results(riser_solver *s, const cell_sums *m, riser_result *res
 {
     const riser_case *c = &s->c;
     const int N = s->N;
-    const double Vt = s->Vtot;
+    const double Vt = s->mesh.Vtot;
     /* inventory mode with a uniform solids fraction: G_s is the solution's */
     const int held = c->op.mode == MODE_INVENTORY && !c->model.radial_momentum;
     s->prof.Gs = held ? m->ms / Vt : c->op.Gs;
@@ -206,18 +208,18 @@ static void state_results(riser_solver *s, const cell_sums *m, riser_result *res
     res->dpdz = -s->x[s->n];
     /* the particle pressure level: uniform, or with a uniform solids fraction
      * (no radial momentum) the wall cell's */
-    res->P0 = c->model.radial_momentum ? exp(s->x[s->n + 1]) : s->pc[N - 1] * s->T[N - 1];
+    res->P0 = c->model.radial_momentum ? exp(s->x[s->n + 1]) : s->stage.pc[N - 1] * s->stage.T[N - 1];
     res->u_tau = s->x[s->n + 2];
-    res->first_cell_yplus = fabs(res->u_tau) * s->delta_w * c->phys.rho_g / c->phys.mu;
-    res->wall_shear_gas = s->tauw_g;
-    res->wall_shear_solids = s->tauw_s;
+    res->first_cell_yplus = fabs(res->u_tau) * s->mesh.delta_w * c->phys.rho_g / c->phys.mu;
+    res->wall_shear_gas = s->stage.tauw_g;
+    res->wall_shear_solids = s->stage.tauw_s;
 }
 
 /* the granular energy's net conduction through the wall, per radian (both
  * the budget and the gas-source share need it) */
 static double wall_energy_flux(const riser_solver *s)
 {
-    return s->af[s->N] * (s->qgen_w - s->qdiss_w);
+    return s->mesh.af[s->N] * (s->stage.qgen_w - s->stage.qdiss_w);
 }
 
 /* integrated energy balance per unit length (pipe: per radian, x 2 pi below) */
@@ -256,9 +258,9 @@ static void k_budget(const riser_solver *s, riser_result *res)
     const int last = c->model.gas_wall == GASWALL_FUNCTION && NV < 5 ? N - 2 : N - 1;
     double kp = 0, kd = 0, ks = 0, kabs = 0;
     for (int i = 0; i <= last; ++i) {
-        kp += s->Pk[i] * s->vol[i];
-        kd += s->Dk[i] * s->vol[i];
-        ks += s->Sk[i] * s->vol[i];
+        kp += s->stage.Pk[i] * s->mesh.vol[i];
+        kd += s->stage.Dk[i] * s->mesh.vol[i];
+        ks += s->stage.Sk[i] * s->mesh.vol[i];
         kabs += s->absF[NV * i + 3];
     }
     /* the diffusive flux through the region's outer face, from the face values */
@@ -266,13 +268,14 @@ static void k_budget(const riser_solver *s, riser_result *res)
     rs_kl_params(c, &klp);
     double kflux;
     if (last == N - 2) {
-        const double dr = s->rc[N - 1] - s->rc[N - 2], epsf = 0.5 * (s->eps[N - 2] + s->eps[N - 1]);
-        kflux = s->af[N - 1] * (1.0 - epsf) * (c->phys.mu + s->mutf[N - 1] / klp.sigma_k) *
-                (s->kk[N - 1] - s->kk[N - 2]) / dr;
+        const double dr = s->mesh.rc[N - 1] - s->mesh.rc[N - 2],
+                     epsf = 0.5 * (s->stage.eps[N - 2] + s->stage.eps[N - 1]);
+        kflux = s->mesh.af[N - 1] * (1.0 - epsf) * (c->phys.mu + s->stage.mutf[N - 1] / klp.sigma_k) *
+                (s->stage.kk[N - 1] - s->stage.kk[N - 2]) / dr;
     } else if (NV > 4) {
         kflux = 0.0; /* k-epsilon wall functions: no flux of k through the wall */
     } else {
-        kflux = -s->af[N] * (1.0 - s->eps[N - 1]) * c->phys.mu * s->kk[N - 1] / s->delta_w;
+        kflux = -s->mesh.af[N] * (1.0 - s->stage.eps[N - 1]) * c->phys.mu * s->stage.kk[N - 1] / s->mesh.delta_w;
     }
     res->k_production = geo * kp;
     res->k_dissipation = geo * kd;
@@ -313,16 +316,16 @@ static void regime_shares(const riser_solver *s, const cell_sums *m, riser_resul
     const double wall = wall_energy_flux(s);
     double wsum = 0, wjr = 0, wkin = 0, acond = 0;
     for (int i = 0; i < N; ++i) {
-        const double w = s->eps[i] * s->vol[i];
-        const double inv12 = 1.0 / s->t12x[i], inv2c = isfinite(s->t2c[i]) ? 1.0 / s->t2c[i] : 0.0;
+        const double w = s->stage.eps[i] * s->mesh.vol[i];
+        const double inv12 = 1.0 / s->stage.t12x[i], inv2c = isfinite(s->stage.t2c[i]) ? 1.0 / s->stage.t2c[i] : 0.0;
         double sh_gas = 0.0, sh_coll = 0.0;
         if (c->model.gas_in_stresses)
             ktc_gas_stress_share(c->phys.e, inv12, inv2c, &sh_gas);
-        ktc_collisional_share(s->nuc_s[i], s->nut_s[i], &sh_coll);
+        ktc_collisional_share(s->stage.nuc_s[i], s->stage.nut_s[i], &sh_coll);
         wsum += w;
         wjr += w * sh_gas;
         wkin += w * sh_coll;
-        acond += fabs(s->cond[i]) * s->vol[i];
+        acond += fabs(s->stage.cond[i]) * s->mesh.vol[i];
     }
     res->share_gas_in_stresses = wjr / wsum;
     res->share_collisional_viscosity = wkin / wsum;
@@ -350,7 +353,7 @@ static void regime_medians(riser_solver *s, riser_result *res)
     for (k = 0; k < N; ++k)                                                      \
         tmp[k] = (expr);                                                         \
     out = kth_smallest(tmp, N, N / 2);
-    KTC_MEDIAN(t2c_over_t12x(s->t2c[k], s->t12x[k]), res->t2c_over_t12x_median);
+    KTC_MEDIAN(t2c_over_t12x(s->stage.t2c[k], s->stage.t12x[k]), res->t2c_over_t12x_median);
     res->t2c_over_t12x_max = max_of(tmp, N);
     KTC_MEDIAN(p->stokes[k], res->stokes_median);
     res->stokes_max = max_of(tmp, N);

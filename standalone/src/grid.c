@@ -12,19 +12,19 @@ void rs_set_grid(riser_solver *s, double R)
     const double b = c->grid.clustering;
     for (int f = 0; f <= N; ++f) {
         double xi = (double)f / N;
-        s->rf[f] = b > 1e-6 ? R * tanh(b * xi) / tanh(b) : R * xi;
-        s->af[f] = c->phys.geometry == GEOM_PIPE ? s->rf[f] : 1.0;
+        s->mesh.rf[f] = b > 1e-6 ? R * tanh(b * xi) / tanh(b) : R * xi;
+        s->mesh.af[f] = c->phys.geometry == GEOM_PIPE ? s->mesh.rf[f] : 1.0;
     }
-    s->rf[N] = R;
-    s->Vtot = 0;
+    s->mesh.rf[N] = R;
+    s->mesh.Vtot = 0;
     for (int i = 0; i < N; ++i) {
-        s->rc[i] = 0.5 * (s->rf[i] + s->rf[i + 1]);
-        s->vol[i] = c->phys.geometry == GEOM_PIPE
-                        ? 0.5 * (s->rf[i + 1] * s->rf[i + 1] - s->rf[i] * s->rf[i])
-                        : s->rf[i + 1] - s->rf[i];
-        s->Vtot += s->vol[i];
+        s->mesh.rc[i] = 0.5 * (s->mesh.rf[i] + s->mesh.rf[i + 1]);
+        s->mesh.vol[i] = c->phys.geometry == GEOM_PIPE
+                        ? 0.5 * (s->mesh.rf[i + 1] * s->mesh.rf[i + 1] - s->mesh.rf[i] * s->mesh.rf[i])
+                        : s->mesh.rf[i + 1] - s->mesh.rf[i];
+        s->mesh.Vtot += s->mesh.vol[i];
     }
-    s->delta_w = R - s->rc[N - 1];
+    s->mesh.delta_w = R - s->mesh.rc[N - 1];
 }
 
 /* Set the solver's case to c (a point of a continuation path), with its grid. */
@@ -32,7 +32,7 @@ void rs_set_case(riser_solver *s, const riser_case *c)
 {
     const double R_old = s->c.phys.R;
     s->c = *c;
-    s->stages_valid = 0;
+    s->stage.valid = 0;
     if (c->phys.R != R_old)
         rs_set_grid(s, c->phys.R);
 }

@@ -73,12 +73,12 @@ static double local_balance(double lnT, void *ctx)
     double S = 0, gam = 0, beta, bpe, ur;
     const double g0 = g->g0;
     ktc_slip_speed(g->dU, T, c->model.drag_fluctuations, &ur);
-    ktc_drag((ktc_drag_model)c->model.drag, s->eps[i], c->phys.rho_g, c->phys.mu, c->phys.d, ur, &beta, &bpe);
+    ktc_drag((ktc_drag_model)c->model.drag, s->stage.eps[i], c->phys.rho_g, c->phys.mu, c->phys.d, ur, &beta, &bpe);
     double t12x = 1.0;
     ktc_relaxation_time(c->phys.rho_s, bpe, &t12x);
-    rs_cell_gas_source(s, &g->gsp, i, s->mutc[i], g->dU * g->dU, T, beta, t12x, &S);
+    rs_cell_gas_source(s, &g->gsp, i, s->stage.mutc[i], g->dU * g->dU, T, beta, t12x, &S);
     if (c->model.collisional_dissipation)
-        ktc_collisional_dissipation(s->eps[i], T, g0, c->phys.rho_s, c->phys.d, c->phys.e, &gam, NULL);
+        ktc_collisional_dissipation(s->stage.eps[i], T, g0, c->phys.rho_s, c->phys.d, c->phys.e, &gam, NULL);
     const double D = (gam + 3.0 * beta) * T;
     return S > 0.0 && D > 0.0 ? log(S) - log(D) : (S > 0.0 ? 1e3 : -1e3);
 }
@@ -140,18 +140,18 @@ static int joint_p0(riser_solver *s, const ktc_radial_params *rp, double *y_io)
             if (ktc_radial_g0(rp, eps, &g0, &g0p) ||
                 ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, g0p, c->phys.rho_s, c->phys.e, &co, &dco) || !(co > 0.0))
                 return 0;
-            r[i] = log(co * s->T[i]) - y;
+            r[i] = log(co * s->stage.T[i]) - y;
             k[i] = eps * dco / co;
             if (!(k[i] > 0.0) || !isfinite(r[i]))
                 return 0;
             rmax = fmax(rmax, fabs(r[i]));
-            const double w = c->phys.rho_s * s->x[NV * i] * s->vol[i];
+            const double w = c->phys.rho_s * s->x[NV * i] * s->mesh.vol[i];
             flux += w * eps;
             /* flux(z + dz) = flux + sum w eps dz, dz = (dy - r) / k */
             num -= w * eps * r[i] / k[i];
             den += w * eps / k[i];
         }
-        const double target = c->op.Gs * s->Vtot;
+        const double target = c->op.Gs * s->mesh.Vtot;
         if (rmax < 1e-12 && fabs(flux - target) < 1e-12 * target) {
             for (int i = 0; i < N; ++i)
                 s->eps_guess[i] = exp(z[i]);
@@ -221,7 +221,7 @@ static void turbulence_start(riser_solver *s, int i)
     if (NV > 3) {
         /* k: single-phase pipe shape, about 3.3 u_tau^2 near the wall and
          * u_tau^2 on the axis (Laufer's measurements) */
-        const double yw = (c->phys.R - s->rc[i]) / c->phys.R;
+        const double yw = (c->phys.R - s->mesh.rc[i]) / c->phys.R;
         s->x[NV * i + 3] = log(s->u_ref * s->u_ref * (1.0 + 2.3 * exp(-yw / 0.1)));
     }
     if (NV > 4) {
@@ -229,8 +229,8 @@ static void turbulence_start(riser_solver *s, int i)
          * C_mu^(3/4) k^(3/2) / l */
         double l = 0.0;
         const double kq = exp(s->x[NV * i + 3]);
-        if (ktc_mixing_length_nikuradse(c->phys.R - s->rc[i], c->phys.R, &l) || !(l > 0.0))
-            l = 0.4 * (c->phys.R - s->rc[i]) + 1e-6;
+        if (ktc_mixing_length_nikuradse(c->phys.R - s->mesh.rc[i], c->phys.R, &l) || !(l > 0.0))
+            l = 0.4 * (c->phys.R - s->mesh.rc[i]) + 1e-6;
         s->x[NV * i + 4] = log(pow(0.09, 0.75) * kq * sqrt(kq) / l);
     }
 }
@@ -244,11 +244,11 @@ static void gas_and_solids_profiles(riser_solver *s, double tauw, double Um, dou
     const int N = s->N;
     double shape_mean = 0;
     for (int i = 0; i < N; ++i)
-        shape_mean += pow(1.0 - s->rc[i] / c->phys.R, 1.0 / 7.0) * s->vol[i];
-    shape_mean /= s->Vtot;
+        shape_mean += pow(1.0 - s->mesh.rc[i] / c->phys.R, 1.0 / 7.0) * s->mesh.vol[i];
+    shape_mean /= s->mesh.Vtot;
     s->x[s->n] = -(eps0 * c->phys.rho_s * c->phys.g + (c->phys.geometry == GEOM_PIPE ? 2.0 : 1.0) * tauw / c->phys.R);
     for (int i = 0; i < N; ++i) {
-        double sh = pow(1.0 - s->rc[i] / c->phys.R, 1.0 / 7.0) / shape_mean;
+        double sh = pow(1.0 - s->mesh.rc[i] / c->phys.R, 1.0 / 7.0) / shape_mean;
         double V = c->op.Vs / (1 - eps0) * sh;
         s->x[NV * i] = Um * (0.2 + 0.8 * sh);
         s->x[NV * i + 1] = V;
@@ -289,7 +289,7 @@ static void local_energy_balance(riser_solver *s, const ktc_radial_params *rp)
         if (c->model.gas_source) {
             g.i = i;
             g.dU = s->x[NV * i] - s->x[NV * i + 1];
-            g.g0 = s->g0[i]; /* of the evaluated state, whose eps the balance keeps */
+            g.g0 = s->stage.g0[i]; /* of the evaluated state, whose eps the balance keeps */
             /* the local balance: S(T) = (gamma + 3 beta) T, in ln T */
             double lnT;
             illinois(local_balance, &g, log(1e-8), log(1e3), 1e-10, &lnT);
@@ -297,7 +297,7 @@ static void local_energy_balance(riser_solver *s, const ktc_radial_params *rp)
         }
         if (T < 1e-6)
             T = 1e-6;
-        s->T[i] = T;
+        s->stage.T[i] = T;
     }
 }
 
@@ -309,10 +309,10 @@ static void uniform_eps_from_flux(riser_solver *s, double eps0)
     const int N = s->N;
     double flux = 0.0;
     for (int i = 0; i < N; ++i) {
-        flux += c->phys.rho_s * s->x[NV * i] * s->vol[i];
-        s->x[NV * i + 2] = log(s->T[i]);
+        flux += c->phys.rho_s * s->x[NV * i] * s->mesh.vol[i];
+        s->x[NV * i + 2] = log(s->stage.T[i]);
     }
-    double eu = flux > 0.0 ? c->op.Gs * s->Vtot / flux : eps0;
+    double eu = flux > 0.0 ? c->op.Gs * s->mesh.Vtot / flux : eps0;
     if (!(eu > 1e-12))
         eu = 1e-12;
     if (eu > 0.5 * c->phys.eps_max)
@@ -334,19 +334,19 @@ static double p0_bracketed(riser_solver *s, const ktc_radial_params *rp, double 
         double *dl = s->Ft; /* scratch: d eps_i / d ln P0 */
         for (int i = 0; i < N; ++i) {
             double e_i = 0.0, d_i = 0.0;
-            if (eps_from_pressure_d(c, rp, exp(y), s->T[i], s->eps_guess[i], &e_i, &d_i))
+            if (eps_from_pressure_d(c, rp, exp(y), s->stage.T[i], s->eps_guess[i], &e_i, &d_i))
                 e_i = 0, d_i = 0;
             s->eps_guess[i] = e_i;
             dl[i] = d_i;
-            flux += e_i * c->phys.rho_s * s->x[NV * i] * s->vol[i];
-            dflux += d_i * c->phys.rho_s * s->x[NV * i] * s->vol[i];
+            flux += e_i * c->phys.rho_s * s->x[NV * i] * s->mesh.vol[i];
+            dflux += d_i * c->phys.rho_s * s->x[NV * i] * s->mesh.vol[i];
         }
-        const double fl = flux / s->Vtot - c->op.Gs;
+        const double fl = flux / s->mesh.Vtot - c->op.Gs;
         if (fl > 0)
             hi = y;
         else
             lo = y;
-        double yn = dflux != 0.0 ? y - fl * s->Vtot / dflux : 0.5 * (lo + hi);
+        double yn = dflux != 0.0 ? y - fl * s->mesh.Vtot / dflux : 0.5 * (lo + hi);
         if (!(yn > lo && yn < hi))
             yn = 0.5 * (lo + hi);
         /* a start, not a solution: ln P0 to 1e-8 (Newton's last step
@@ -382,7 +382,7 @@ static void p0_from_flux(riser_solver *s, const ktc_radial_params *rp)
     s->x[s->n + 1] = y;
     for (int i = 0; i < N; ++i) {
         double e_i = s->eps_guess[i];
-        if (!joint && eps_from_pressure(c, rp, exp(y), s->T[i], s->eps_guess[i], &e_i))
+        if (!joint && eps_from_pressure(c, rp, exp(y), s->stage.T[i], s->eps_guess[i], &e_i))
             e_i = 0;
         if (e_i < 1e-12)
             e_i = 1e-12;

@@ -17,9 +17,9 @@ static void fd_steps(riser_solver *s, const double *x)
     const int n = s->n, nt = s->nt;
     const double rel = sqrt(DBL_EPSILON);
     for (int j = 0; j < nt; ++j)
-        s->h[j] = rel * (fabs(x[j]) + (j < n ? (j % NV >= 2 ? 1.0 : s->c.op.Vs) : 1.0));
-    s->h[n] = rel * (fabs(x[n]) + 10.0);
-    s->h[n + 2] = rel * (fabs(x[n + 2]) + s->u_ref);
+        s->jac.h[j] = rel * (fabs(x[j]) + (j < n ? (j % NV >= 2 ? 1.0 : s->c.op.Vs) : 1.0));
+    s->jac.h[n] = rel * (fabs(x[n]) + 10.0);
+    s->jac.h[n + 2] = rel * (fabs(x[n + 2]) + s->u_ref);
 }
 
 /* column j (a cell unknown) of the band block and of C from the perturbed
@@ -29,10 +29,10 @@ static void set_cell_column(riser_solver *s, int j, const double *F, const doubl
     const int n = s->n, cell = j / NV;
     const int r0 = cell > 0 ? NV * (cell - 1) : 0, r1 = cell + 2 <= s->N ? NV * (cell + 2) - 1 : n - 1;
     for (int i = r0; i <= r1; ++i)
-        gsl_matrix_set(s->AB, (size_t)j, (size_t)(UB + LB + i - j), (s->Ft[i] - F[i]) / s->h[j]);
+        gsl_matrix_set(s->jac.AB, (size_t)j, (size_t)(UB + LB + i - j), (s->Ft[i] - F[i]) / s->jac.h[j]);
     for (int g = 0; g < RISER_NG; ++g)
-        gsl_matrix_set(s->Cm, (size_t)g, (size_t)j,
-                       (s->contribt[RISER_NG * cell + g] - contrib[RISER_NG * cell + g]) / s->h[j]);
+        gsl_matrix_set(s->jac.Cm, (size_t)g, (size_t)j,
+                       (s->contribt[RISER_NG * cell + g] - contrib[RISER_NG * cell + g]) / s->jac.h[j]);
 }
 
 /* column n + g (a global unknown) of B and D */
@@ -40,9 +40,9 @@ static void set_global_column(riser_solver *s, int g, const double *F)
 {
     const int n = s->n, j = n + g;
     for (int i = 0; i < n; ++i)
-        gsl_matrix_set(s->Bm, (size_t)i, (size_t)g, (s->Ft[i] - F[i]) / s->h[j]);
+        gsl_matrix_set(s->jac.Bm, (size_t)i, (size_t)g, (s->Ft[i] - F[i]) / s->jac.h[j]);
     for (int k = 0; k < RISER_NG; ++k)
-        gsl_matrix_set(s->Dm, (size_t)k, (size_t)g, (s->Ft[n + k] - F[n + k]) / s->h[j]);
+        gsl_matrix_set(s->jac.Dm, (size_t)k, (size_t)g, (s->Ft[n + k] - F[n + k]) / s->jac.h[j]);
 }
 
 /* The global columns whose residual dependence is linear and explicit, set
@@ -61,18 +61,18 @@ static void global_column_analytic(riser_solver *s, int g)
     if (g == 0) {
         /* (B holds Z = A^-1 B of the last factorisation: every entry is set) */
         for (int i = 0; i < n; ++i)
-            gsl_matrix_set(s->Bm, (size_t)i, 0, 0.0);
+            gsl_matrix_set(s->jac.Bm, (size_t)i, 0, 0.0);
         for (int i = 0; i < s->N; ++i) {
-            gsl_matrix_set(s->Bm, (size_t)(NV * i), 0, -s->eps[i] * s->vol[i]);
-            gsl_matrix_set(s->Bm, (size_t)(NV * i + 1), 0, -(1.0 - s->eps[i]) * s->vol[i]);
+            gsl_matrix_set(s->jac.Bm, (size_t)(NV * i), 0, -s->stage.eps[i] * s->mesh.vol[i]);
+            gsl_matrix_set(s->jac.Bm, (size_t)(NV * i + 1), 0, -(1.0 - s->stage.eps[i]) * s->mesh.vol[i]);
         }
         for (int k = 0; k < RISER_NG; ++k)
-            gsl_matrix_set(s->Dm, (size_t)k, 0, 0.0);
+            gsl_matrix_set(s->jac.Dm, (size_t)k, 0, 0.0);
     } else if (g == 3 && !rs_augment_parameter_active(s)) {
         for (int i = 0; i < n; ++i)
-            gsl_matrix_set(s->Bm, (size_t)i, 3, 0.0);
+            gsl_matrix_set(s->jac.Bm, (size_t)i, 3, 0.0);
         for (int k = 0; k < RISER_NG; ++k)
-            gsl_matrix_set(s->Dm, (size_t)k, 3, k == 3 ? 1.0 : 0.0);
+            gsl_matrix_set(s->jac.Dm, (size_t)k, 3, k == 3 ? 1.0 : 0.0);
     }
 }
 
@@ -84,12 +84,12 @@ static int jacobian_full(riser_solver *s, const double *x, const double *F, cons
     const int ncol = LB + UB + 1;
     for (int color = 0; color < ncol; ++color) {
         for (int j = color; j < n; j += ncol)
-            s->xt[j] = x[j] + s->h[j];
+            s->xt[j] = x[j] + s->jac.h[j];
         int st = rs_evaluate_path(s, s->xt, s->Ft, NULL /* no row scales */, s->contribt);
         if (st) {
             /* try the other side */
             for (int j = color; j < n; j += ncol)
-                s->xt[j] = x[j] - s->h[j], s->h[j] = -s->h[j];
+                s->xt[j] = x[j] - s->jac.h[j], s->jac.h[j] = -s->jac.h[j];
             st = rs_evaluate_path(s, s->xt, s->Ft, NULL, s->contribt);
             if (st)
                 return st;
@@ -97,15 +97,15 @@ static int jacobian_full(riser_solver *s, const double *x, const double *F, cons
         for (int j = color; j < n; j += ncol) {
             set_cell_column(s, j, F, contrib);
             s->xt[j] = x[j];
-            if (s->h[j] < 0)
-                s->h[j] = -s->h[j];
+            if (s->jac.h[j] < 0)
+                s->jac.h[j] = -s->jac.h[j];
         }
     }
     for (int g = 0; g < RISER_NG; ++g) {
         const int j = n + g;
         if (global_is_analytic(s, g))
             continue;
-        s->xt[j] = x[j] + s->h[j];
+        s->xt[j] = x[j] + s->jac.h[j];
         int st = rs_evaluate_path(s, s->xt, s->Ft, NULL, s->contribt);
         s->xt[j] = x[j];
         if (st)
@@ -120,14 +120,15 @@ static void stages_copy(riser_solver *s, int save)
 {
     const size_t N = (size_t)s->N;
     for (int k = 0; k < NSTAGE_CELL; ++k) {
-        double *a = *s->stage_cell[k], *b = s->stage_save + (size_t)k * N;
+        double *a = *s->stage.cell[k], *b = s->jac.save + (size_t)k * N;
         memcpy(save ? b : a, save ? a : b, N * sizeof(double));
     }
-    double *fb = s->stage_save + (size_t)NSTAGE_CELL * N;
-    memcpy(save ? fb : s->mutf, save ? s->mutf : fb, (N + 1) * sizeof(double));
-    memcpy(save ? fb + N + 1 : s->mutf_raw, save ? s->mutf_raw : fb + N + 1, (N + 1) * sizeof(double));
+    double *fb = s->jac.save + (size_t)NSTAGE_CELL * N;
+    memcpy(save ? fb : s->stage.mutf, save ? s->stage.mutf : fb, (N + 1) * sizeof(double));
+    memcpy(save ? fb + N + 1 : s->stage.mutf_raw, save ? s->stage.mutf_raw : fb + N + 1, (N + 1) * sizeof(double));
     double *w = fb + 2 * (N + 1);
-    double *sc[] = {&s->Uw, &s->cs_w, &s->qgen_w, &s->qdiss_w, &s->tauw_g, &s->tauw_s, &s->Pk_w, &s->Dk_w, &s->eps_w};
+    double *sc[] = {&s->stage.Uw,     &s->stage.cs_w, &s->stage.qgen_w, &s->stage.qdiss_w, &s->stage.tauw_g,
+                    &s->stage.tauw_s, &s->stage.Pk_w, &s->stage.Dk_w,   &s->stage.eps_w};
     for (int k = 0; k < 9; ++k) {
         if (save)
             w[k] = *sc[k];
@@ -146,8 +147,8 @@ static void stages_copy(riser_solver *s, int save)
 static int jacobian_local(riser_solver *s, const double *x, const double *F, const double *contrib)
 {
     const int n = s->n, N = s->N;
-    unsigned char *cells = s->mask, *faces = s->mask + N, *none = s->mask + 2 * N + 1,
-                  *all = s->mask + 3 * N + 2; /* length N + 1 each */
+    unsigned char *cells = s->jac.mask, *faces = s->jac.mask + N, *none = s->jac.mask + 2 * N + 1,
+                  *all = s->jac.mask + 3 * N + 2; /* length N + 1 each */
     memset(none, 0, (size_t)N + 1);
     memset(all, 1, (size_t)N + 1);
     for (int g = 0; g < RISER_NG; ++g)
@@ -157,7 +158,8 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
     for (int v = 0; v < NV; ++v) {
         /* V, k, epsilon move the eddy viscosity; with Cao & Ahmadi's reduced
          * C_mu every unknown does (through t12_x and eps) */
-        const int moves_faces = v == 1 || v >= 3 || (v == 2 && s->c.model.psi) || s->c.model.kinetic_theory == KT_AHMADI;
+        const int moves_faces =
+            v == 1 || v >= 3 || (v == 2 && s->c.model.psi) || s->c.model.kinetic_theory == KT_AHMADI;
         const unsigned char *sm = v == 2 ? cells : none; /* q moves eps */
         for (int r = 0; r < 3; ++r) {
             memset(cells, 0, (size_t)N);
@@ -166,14 +168,14 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
                 cells[i] = 1;
                 if (moves_faces)
                     faces[i] = faces[i + 1] = 1;
-                s->xt[NV * i + v] = x[NV * i + v] + s->h[NV * i + v];
+                s->xt[NV * i + v] = x[NV * i + v] + s->jac.h[NV * i + v];
             }
             int st = rs_evaluate_masked(s, s->xt, s->Ft, NULL, s->contribt, sm, cells, faces);
             if (st) {
                 stages_copy(s, 0);
                 for (int i = r; i < N; i += 3) {
                     const int j = NV * i + v;
-                    s->xt[j] = x[j] - s->h[j], s->h[j] = -s->h[j];
+                    s->xt[j] = x[j] - s->jac.h[j], s->jac.h[j] = -s->jac.h[j];
                 }
                 st = rs_evaluate_masked(s, s->xt, s->Ft, NULL, s->contribt, sm, cells, faces);
                 if (st)
@@ -183,8 +185,8 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
                 const int j = NV * i + v;
                 set_cell_column(s, j, F, contrib);
                 s->xt[j] = x[j];
-                if (s->h[j] < 0)
-                    s->h[j] = -s->h[j];
+                if (s->jac.h[j] < 0)
+                    s->jac.h[j] = -s->jac.h[j];
             }
             stages_copy(s, 0);
         }
@@ -198,7 +200,7 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
         /* (ln P0 moves T, so t12_x, and with Cao & Ahmadi's C_mu the faces too) */
         const unsigned char *cm = g == 1 ? all : none,
                             *fm = g == 2 || (g == 1 && s->c.model.kinetic_theory == KT_AHMADI) ? all : none;
-        s->xt[j] = x[j] + s->h[j];
+        s->xt[j] = x[j] + s->jac.h[j];
         int st = whole ? rs_evaluate_path(s, s->xt, s->Ft, NULL, s->contribt)
                        : rs_evaluate_masked(s, s->xt, s->Ft, NULL, s->contribt, none, cm, fm);
         s->xt[j] = x[j];
@@ -209,9 +211,9 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
     }
     /* the stages are x's again (the case as well: a masked evaluation sets
      * the same path case as x's) */
-    memcpy(s->x_stages, x, (size_t)s->nt * sizeof(double));
-    s->c_stages = s->c;
-    s->stages_valid = 1;
+    memcpy(s->stage.x, x, (size_t)s->nt * sizeof(double));
+    s->stage.c = s->c;
+    s->stage.valid = 1;
     return KTC_OK;
 }
 
@@ -219,8 +221,8 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
 int rs_jacobian_assemble(riser_solver *s, const double *x, const double *F, const double *contrib, int full)
 {
     const int nt = s->nt;
-    s->factor_ok = 0;
-    gsl_matrix_set_zero(s->AB);
+    s->jac.factor_ok = 0;
+    gsl_matrix_set_zero(s->jac.AB);
     memcpy(s->xt, x, (size_t)nt * sizeof(double));
     fd_steps(s, x);
     int st;
@@ -253,11 +255,11 @@ int rs_jacobian(riser_solver *s, const double *x, const double *F, const double 
     if (ptc_shift > 0) {
         /* pseudo-transient continuation: J - M/dt, M the physical mass matrix */
         for (int i = 0; i < n; ++i)
-            *gsl_matrix_ptr(s->AB, (size_t)i, UB + LB) -= ptc_shift * w[i];
+            *gsl_matrix_ptr(s->jac.AB, (size_t)i, UB + LB) -= ptc_shift * w[i];
     }
     /* GSL's error handler is off process-wide (ktc_riser_init): toggling it
      * here would race with other threads */
-    int gst = rs_band_lu(n, LB, UB, s->AB->data, s->AB->tda, s->piv->data);
+    int gst = rs_band_lu(n, LB, UB, s->jac.AB->data, s->jac.AB->tda, s->jac.piv->data);
     if (gst || (gst = bordered_factor(s)))
         return KTC_ESINGULAR;
     /* a Newton-mode factorisation, or one of a pseudo-time step of 0.1 s or
@@ -265,7 +267,7 @@ int rs_jacobian(riser_solver *s, const double *x, const double *F, const double 
      * from such a step, and its chord steps finish the solve with it), can
      * serve the chord steps of the next solve (the contraction monitor
      * refuses them if it no longer contracts) */
-    s->factor_ok = ptc_shift <= 10.0;
+    s->jac.factor_ok = ptc_shift <= 10.0;
     return KTC_OK;
 }
 
@@ -278,7 +280,7 @@ static int bordered_factor(riser_solver *s)
     const int n = s->n;
     int st = 0; /* GSL's error handler is off (ktc_riser_init): failures are statuses */
     for (int g = 0; g < RISER_NG; ++g) {
-        gsl_vector_view cv = gsl_matrix_column(s->Bm, (size_t)g);
+        gsl_vector_view cv = gsl_matrix_column(s->jac.Bm, (size_t)g);
         int nonzero = 0;
         for (int i = 0; i < n && !nonzero; ++i)
             nonzero = gsl_vector_get(&cv.vector, (size_t)i) != 0.0;
@@ -287,17 +289,17 @@ static int bordered_factor(riser_solver *s)
             double *col = s->Ft; /* scratch of length nt */
             for (int i = 0; i < n; ++i)
                 col[i] = gsl_vector_get(&cv.vector, (size_t)i);
-            rs_band_solve(n, LB, UB, s->AB->data, s->AB->tda, s->piv->data, col);
+            rs_band_solve(n, LB, UB, s->jac.AB->data, s->jac.AB->tda, s->jac.piv->data, col);
             for (int i = 0; i < n; ++i)
                 gsl_vector_set(&cv.vector, (size_t)i, col[i]);
         }
     }
-    const double *Bz = s->Bm->data, *Cz = s->Cm->data;
-    const size_t bt = s->Bm->tda, ct = s->Cm->tda;
+    const double *Bz = s->jac.Bm->data, *Cz = s->jac.Cm->data;
+    const size_t bt = s->jac.Bm->tda, ct = s->jac.Cm->tda;
     double S[RISER_NG][RISER_NG];
     for (int k = 0; k < RISER_NG; ++k) {
         for (int g = 0; g < RISER_NG; ++g)
-            S[k][g] = gsl_matrix_get(s->Dm, (size_t)k, (size_t)g);
+            S[k][g] = gsl_matrix_get(s->jac.Dm, (size_t)k, (size_t)g);
         const double *ck = Cz + (size_t)k * ct;
         for (int i = 0; i < n; ++i) {
             const double cki = ck[i];
@@ -308,9 +310,9 @@ static int bordered_factor(riser_solver *s)
     }
     for (int k = 0; k < RISER_NG; ++k)
         for (int g = 0; g < RISER_NG; ++g)
-            gsl_matrix_set(s->Sm, (size_t)k, (size_t)g, S[k][g]);
+            gsl_matrix_set(s->jac.Sm, (size_t)k, (size_t)g, S[k][g]);
     int sign;
-    st |= gsl_linalg_LU_decomp(s->Sm, s->perm, &sign);
+    st |= gsl_linalg_LU_decomp(s->jac.Sm, s->jac.perm, &sign);
     return st ? KTC_ESINGULAR : KTC_OK;
 }
 
@@ -323,9 +325,9 @@ int rs_bordered_solve(riser_solver *s, const double *F, double *dx)
     int st = 0;
     for (int i = 0; i < n; ++i)
         dx[i] = -F[i];
-    rs_band_solve(n, LB, UB, s->AB->data, s->AB->tda, s->piv->data, dx);
-    const double *Bz = s->Bm->data, *Cz = s->Cm->data;
-    const size_t bt = s->Bm->tda, ct = s->Cm->tda;
+    rs_band_solve(n, LB, UB, s->jac.AB->data, s->jac.AB->tda, s->jac.piv->data, dx);
+    const double *Bz = s->jac.Bm->data, *Cz = s->jac.Cm->data;
+    const size_t bt = s->jac.Bm->tda, ct = s->jac.Cm->tda;
     double rhs[RISER_NG];
     for (int k = 0; k < RISER_NG; ++k) {
         double r = -F[n + k];
@@ -335,7 +337,7 @@ int rs_bordered_solve(riser_solver *s, const double *F, double *dx)
         rhs[k] = r;
     }
     gsl_vector_view rv = gsl_vector_view_array(rhs, RISER_NG);
-    st |= gsl_linalg_LU_svx(s->Sm, s->perm, &rv.vector);
+    st |= gsl_linalg_LU_svx(s->jac.Sm, s->jac.perm, &rv.vector);
     for (int g = 0; g < RISER_NG; ++g)
         dx[n + g] = rhs[g];
     for (int i = 0; i < n; ++i) {

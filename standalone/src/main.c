@@ -205,8 +205,8 @@ static void print_solution(const char *dir, const ktc_riser *s)
            "psi %s, freePath %s, sourceForm %s)\n",
            cn(c, "R"), 1e6 * cn(c, "particles.d"), cn(c, "particles.rho"), se(s, "model.preset", w[0], sizeof w[0]),
            se(s, "model.wallModel", w[1], sizeof w[1]), se(s, "model.eddyViscosity", w[2], sizeof w[2]),
-           strcmp(se(s, "model.psi", w[5], sizeof w[5]), "0") ? "on" : "off", se(s, "model.freePath", w[3], sizeof w[3]),
-           se(s, "model.sourceForm", w[4], sizeof w[4]));
+           strcmp(se(s, "model.psi", w[5], sizeof w[5]), "0") ? "on" : "off",
+           se(s, "model.freePath", w[3], sizeof w[3]), se(s, "model.sourceForm", w[4], sizeof w[4]));
     printf("  -dP/dz split: weight %.1f, solids wall friction %.1f, gas wall friction %.1f Pa/m\n",
            sv(s, "dpdz_weight"), sv(s, "dpdz_solids_wall"), sv(s, "dpdz_gas_wall"));
     const double gain = sv(s, "energy_budget.granular_gain"), source = sv(s, "energy_budget.granular_source");
@@ -417,7 +417,10 @@ static int run_sweep(const char *dir, const ktc_riser_case *kc)
         ktc_riser_free(s);
         return 4;
     }
-    fprintf(f, "%s,converged,dpdz_Pa_per_m,mean_eps,wall_shear_gas_Pa,wall_shear_solids_Pa,newton_iterations,wall_time_s,strategy,message\n", key);
+    fprintf(f,
+            "%s,converged,dpdz_Pa_per_m,mean_eps,wall_shear_gas_Pa,wall_shear_solids_Pa,newton_iterations,wall_time_s,"
+            "strategy,message\n",
+            key);
     static sweep_ctx w; /* (its message buffer is large) */
     w = (sweep_ctx){f, key, points, isatty(2), 0.0, ""};
     int nfail = ktc_riser_sweep(s, key, from, to, points, log_spacing, sweep_point, &w);

@@ -186,7 +186,8 @@ int nl_solve(const nl_problem *p, const nl_controls *ctl, nl_work *w, nl_stats *
             }
             if (++nfail > 40 || (dt > 0 && dt < 1e-12)) {
                 snprintf(stats->fail, sizeof stats->fail,
-                         "no acceptable step after backtracking and pseudo-transient continuation (%d failures)", nfail);
+                         "no acceptable step after backtracking and pseudo-transient continuation (%d failures)",
+                         nfail);
                 break;
             }
             if ((st = p->eval(p->ctx, w->x, w->F, w->absF, 0))) {

@@ -26,9 +26,11 @@ void rs_blend_raw(const riser_case *a, const riser_case *b, double lam, int geo_
     if (geo_src && a->model.c_source > 0.0 && b->model.gas_source && b->model.c_source > 0.0)
         out->model.c_source = geo(a->model.c_source, b->model.c_source, lam);
     else
-        out->model.c_source = fmax(0.0, a->model.c_source + lam * ((b->model.gas_source ? b->model.c_source : 0.0) - a->model.c_source));
+        out->model.c_source =
+            fmax(0.0, a->model.c_source + lam * ((b->model.gas_source ? b->model.c_source : 0.0) - a->model.c_source));
     out->model.conduction = a->model.conduction;
-    out->path.cond_scale = fmax(0.0, a->path.cond_scale + lam * ((b->model.conduction ? b->path.cond_scale : 0.0) - a->path.cond_scale));
+    out->path.cond_scale =
+        fmax(0.0, a->path.cond_scale + lam * ((b->model.conduction ? b->path.cond_scale : 0.0) - a->path.cond_scale));
     out->path.sink_scale = rs_clampd(a->path.sink_scale + lam * (b->path.sink_scale - a->path.sink_scale), 0.0, 1.0);
 }
 

@@ -36,23 +36,23 @@ static void p_mass(void *ctx, double *M)
 {
     const riser_solver *s = ((riser_problem *)ctx)->s;
     for (int i = 0; i < s->N; ++i) {
-        M[NV * i] = s->eps[i] * s->c.phys.rho_s * s->vol[i];
-        M[NV * i + 1] = (1.0 - s->eps[i]) * s->c.phys.rho_g * s->vol[i];
+        M[NV * i] = s->stage.eps[i] * s->c.phys.rho_s * s->mesh.vol[i];
+        M[NV * i + 1] = (1.0 - s->stage.eps[i]) * s->c.phys.rho_g * s->mesh.vol[i];
         /* T = P0/coeff(eps(q)): dT/dq = -T coeff'(eps)/coeff(eps) deps/dq */
         ktc_radial_params rp;
         rs_radial_params(&s->c, &rp);
         double g0, g0p, co, dco;
-        const double e = s->eps[i];
+        const double e = s->stage.eps[i];
         ktc_radial_g0(&rp, e, &g0, &g0p);
         ktc_pressure_coeff(KTC_PRESSURE_LUN, e, g0, g0p, s->c.phys.rho_s, s->c.phys.e, &co, &dco);
         const double deps_dq = e * (1.0 - e / s->c.phys.eps_max);
         /* with a uniform solids fraction the unknown is ln T: dT/d ln T = T */
-        M[NV * i + 2] = 1.5 * e * s->c.phys.rho_s * s->vol[i] *
-                        (s->c.model.radial_momentum ? -s->T[i] * dco / co * deps_dq : s->T[i]);
+        M[NV * i + 2] = 1.5 * e * s->c.phys.rho_s * s->mesh.vol[i] *
+                        (s->c.model.radial_momentum ? -s->stage.T[i] * dco / co * deps_dq : s->stage.T[i]);
         if (NV > 3) /* k = exp(z): dk/dz = k */
-            M[NV * i + 3] = (1.0 - e) * s->c.phys.rho_g * s->vol[i] * s->kk[i];
+            M[NV * i + 3] = (1.0 - e) * s->c.phys.rho_g * s->mesh.vol[i] * s->stage.kk[i];
         if (NV > 4) /* epsilon = exp(z_e), its equation divided by nothing: d epsilon / d z_e = epsilon */
-            M[NV * i + 4] = (1.0 - e) * s->c.phys.rho_g * s->vol[i] * s->ee[i];
+            M[NV * i + 4] = (1.0 - e) * s->c.phys.rho_g * s->mesh.vol[i] * s->stage.ee[i];
     }
 }
 
@@ -84,7 +84,8 @@ static double p_change(void *ctx, const double *x, const double *dx, double lam)
     const riser_solver *s = ((riser_problem *)ctx)->s;
     double chg = 0.0;
     for (int k = 0; k < s->n; ++k) {
-        double rel = k % NV >= 2 ? fabs(lam * dx[k]) / 0.2 : fabs(lam * dx[k]) / (0.05 * (fabs(x[k]) + 0.1 * s->c.op.Vs));
+        double rel =
+            k % NV >= 2 ? fabs(lam * dx[k]) / 0.2 : fabs(lam * dx[k]) / (0.05 * (fabs(x[k]) + 0.1 * s->c.op.Vs));
         if (rel > chg)
             chg = rel;
     }
@@ -96,12 +97,12 @@ static void p_accept(void *ctx, int trial)
     riser_solver *s = ((riser_problem *)ctx)->s;
     if (trial)
         memcpy(s->contrib, s->contribt, (size_t)s->N * RISER_NG * sizeof(double));
-    memcpy(s->eps_guess, s->eps, (size_t)s->N * sizeof(double));
+    memcpy(s->eps_guess, s->stage.eps, (size_t)s->N * sizeof(double));
 }
 
-static int p_factor_ok(void *ctx) { return ((riser_problem *)ctx)->s->factor_ok; }
+static int p_factor_ok(void *ctx) { return ((riser_problem *)ctx)->s->jac.factor_ok; }
 
-static void p_factor_forget(void *ctx) { ((riser_problem *)ctx)->s->factor_ok = 0; }
+static void p_factor_forget(void *ctx) { ((riser_problem *)ctx)->s->jac.factor_ok = 0; }
 
 static void p_trace_iter(void *ctx, int it, const double *x, const double *F, const double *absF, double r,
                          double dt)
@@ -114,20 +115,22 @@ static void p_trace_iter(void *ctx, int it, const double *x, const double *F, co
             kw = k;
     fprintf(stderr, "  iter %3d  scaled residual %.3e (row %d: %s %d)  dpdz %.6g  T_axis %.3g  T_wall %.3g  dt %.3g\n",
             it, r, kw, kw >= s->n ? "global" : (kw % NV == 0 ? "U" : kw % NV == 1 ? "V" : kw % NV == 2 ? "T" : "k"),
-            kw >= s->n ? kw - s->n : kw / NV, -x[s->n], s->T[0], s->T[s->N - 1], dt);
+            kw >= s->n ? kw - s->n : kw / NV, -x[s->n], s->stage.T[0], s->stage.T[s->N - 1], dt);
     if (kw >= s->n)
         return;
     rs_evaluate(s, x, s->Ft, s->w, s->contribt);
     int i = kw / NV;
-    fprintf(stderr,
-            "        cell %d r/R %.4f eps %.4g T %.4g U %.4g V %.4g | vol*: prod %.3g src %.3g dcoll %.3g ddrag %.3g | K "
-            "%.3g mus %.3g | F %.3g abs %.3g\n",
-            i, s->rc[i] / c->phys.R, s->eps[i], s->T[i], x[NV * i], x[NV * i + 1], s->vol[i] * s->prod[i],
-            s->vol[i] * s->S[i], s->vol[i] * s->gam[i] * s->T[i], s->vol[i] * 3 * s->beta[i] * s->T[i], s->Kt[i],
-            s->mus[i], F[kw], absF[kw]);
+    fprintf(
+        stderr,
+        "        cell %d r/R %.4f eps %.4g T %.4g U %.4g V %.4g | vol*: prod %.3g src %.3g dcoll %.3g ddrag %.3g | K "
+        "%.3g mus %.3g | F %.3g abs %.3g\n",
+        i, s->mesh.rc[i] / c->phys.R, s->stage.eps[i], s->stage.T[i], x[NV * i], x[NV * i + 1],
+        s->mesh.vol[i] * s->stage.prod[i], s->mesh.vol[i] * s->stage.S[i],
+        s->mesh.vol[i] * s->stage.gam[i] * s->stage.T[i], s->mesh.vol[i] * 3 * s->stage.beta[i] * s->stage.T[i],
+        s->stage.Kt[i], s->stage.mus[i], F[kw], absF[kw]);
     if (i > 0 && i < s->N - 1)
-        fprintf(stderr, "        neighbours: T %.4g | %.4g | %.4g ; eps %.4g | %.4g | %.4g\n", s->T[i - 1], s->T[i],
-                s->T[i + 1], s->eps[i - 1], s->eps[i], s->eps[i + 1]);
+        fprintf(stderr, "        neighbours: T %.4g | %.4g | %.4g ; eps %.4g | %.4g | %.4g\n", s->stage.T[i - 1],
+                s->stage.T[i], s->stage.T[i + 1], s->stage.eps[i - 1], s->stage.eps[i], s->stage.eps[i + 1]);
 }
 
 static void p_trace_step(void *ctx, const double *x, const double *dx, double lam)
@@ -148,8 +151,9 @@ static void p_trace_fail(void *ctx, const double *x)
     rs_evaluate(s, x, s->Ft, s->w, s->contribt);
     fprintf(stderr, "  state at failure: i r/R eps T U V mu_t S prod\n");
     for (int i = 0; i < s->N; i += (s->N > 60 ? s->N / 30 : 1))
-        fprintf(stderr, "  %4d %.4f %.4g %.4g %.4g %.4g %.3g %.3g %.3g\n", i, s->rc[i] / s->c.phys.R, s->eps[i], s->T[i],
-                x[NV * i], x[NV * i + 1], s->mutc[i], s->S[i], s->prod[i]);
+        fprintf(stderr, "  %4d %.4f %.4g %.4g %.4g %.4g %.3g %.3g %.3g\n", i, s->mesh.rc[i] / s->c.phys.R,
+                s->stage.eps[i], s->stage.T[i], x[NV * i], x[NV * i + 1], s->stage.mutc[i], s->stage.S[i],
+                s->stage.prod[i]);
 }
 
 static const char *p_strerror(int st) { return ktc_strerror(st); }

@@ -19,21 +19,21 @@ int rs_simonin_covariance(const riser_solver *s, int i, double mut, double slip2
     double l, k, tL;
     int st;
     *k12 = *t12t = 0.0;
-    if ((st = ktc_mixing_length_nikuradse(c->phys.R - s->rc[i], c->phys.R, &l)))
+    if ((st = ktc_mixing_length_nikuradse(c->phys.R - s->mesh.rc[i], c->phys.R, &l)))
         return st;
     if (c->model.eddy_model == KTC_EDDY_KL || c->model.eddy_model == KTC_EDDY_K_EPSILON)
-        k = s->kk[i];
+        k = s->stage.kk[i];
     else if ((st = ktc_kl_k_from_viscosity(&kp, c->phys.rho_g, l, mut, &k)))
         return st;
     if (k_out)
         *k_out = k;
     if (!(k > 0.0))
         return KTC_OK;
-    const double eps = s->eps[i], X21 = eps * c->phys.rho_s / ((1.0 - eps) * c->phys.rho_g);
+    const double eps = s->stage.eps[i], X21 = eps * c->phys.rho_s / ((1.0 - eps) * c->phys.rho_g);
     if (c->model.eddy_model == KTC_EDDY_K_EPSILON) {
         ktc_ke_params kep;
         ktc_ke_params_default(&kep);
-        st = ktc_ke_lagrangian_time(&kep, k, s->ee[i], &tL);
+        st = ktc_ke_lagrangian_time(&kep, k, s->stage.ee[i], &tL);
     } else {
         st = ktc_kl_lagrangian_time(&kp, l, k, &tL);
     }
@@ -52,7 +52,7 @@ int rs_cell_gas_source(const riser_solver *s, const ktc_gas_source_params *gsp, 
 {
     const riser_case *c = &s->c;
     if (c->model.source_form != SOURCE_SIMONIN)
-        return ktc_gas_source(gsp, s->eps[i], c->phys.mu + mut, c->phys.rho_s, c->phys.d, slip2, T, S, NULL);
+        return ktc_gas_source(gsp, s->stage.eps[i], c->phys.mu + mut, c->phys.rho_s, c->phys.d, slip2, T, S, NULL);
     double k12, t12t;
     int st;
     if ((st = rs_simonin_covariance(s, i, mut, slip2, T, t12x, NULL, &k12, &t12t)))
@@ -147,9 +147,9 @@ static int cell_state(riser_solver *s, const eval_ctx *e, const double *x, int i
         st = ktc_pressure_coeff(KTC_PRESSURE_LUN, eps, g0, 0.0, c->phys.rho_s, c->phys.e, &pc, NULL);
     if (st)
         return st;
-    s->eps[i] = eps;
-    s->g0[i] = g0;
-    s->pc[i] = pc;
+    s->stage.eps[i] = eps;
+    s->stage.g0[i] = g0;
+    s->stage.pc[i] = pc;
     return KTC_OK;
 }
 
@@ -157,13 +157,15 @@ static int cell_state(riser_solver *s, const eval_ctx *e, const double *x, int i
  * coefficients r (the model switches applied) */
 static void store_transport(riser_solver *s, const riser_case *c, int i, const ktc_pl_result *r)
 {
-    const double eps = s->eps[i];
-    s->nus[i] = c->model.particle_stresses ? r->nu_t + (c->model.collisional_stresses ? r->nu_c : 0.0) : 0.0;
-    s->nut_s[i] = r->nu_t;
-    s->nuc_s[i] = c->model.collisional_stresses ? r->nu_c : 0.0;
-    s->kap[i] = c->model.conduction ? c->path.cond_scale * (r->kappa_t + (c->model.collisional_stresses ? r->kappa_c : 0.0)) : 0.0;
-    s->mus[i] = eps * c->phys.rho_s * s->nus[i];
-    s->Kt[i] = ktc_pl_conductivity(eps, c->phys.rho_s, s->kap[i]);
+    const double eps = s->stage.eps[i];
+    s->stage.nus[i] = c->model.particle_stresses ? r->nu_t + (c->model.collisional_stresses ? r->nu_c : 0.0) : 0.0;
+    s->stage.nut_s[i] = r->nu_t;
+    s->stage.nuc_s[i] = c->model.collisional_stresses ? r->nu_c : 0.0;
+    s->stage.kap[i] = c->model.conduction
+                          ? c->path.cond_scale * (r->kappa_t + (c->model.collisional_stresses ? r->kappa_c : 0.0))
+                          : 0.0;
+    s->stage.mus[i] = eps * c->phys.rho_s * s->stage.nus[i];
+    s->stage.Kt[i] = ktc_pl_conductivity(eps, c->phys.rho_s, s->stage.kap[i]);
 }
 
 /* the closures of cell i at its eps, g0 (cell_state), its U, V and P0 */
@@ -172,13 +174,13 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     const riser_case *c = e->c;
     int st;
     const double U = x[NV * i], V = x[NV * i + 1];
-    const double eps = s->eps[i], g0 = s->g0[i];
+    const double eps = s->stage.eps[i], g0 = s->stage.g0[i];
     /* T from the constant particle pressure, T = P0 / coeff(eps) (eq. 4), is > 0;
      * with a uniform solids fraction T is the cell's unknown (ln T) */
-    const double T = c->model.radial_momentum ? e->P0 / s->pc[i] : exp(x[NV * i + 2]);
+    const double T = c->model.radial_momentum ? e->P0 / s->stage.pc[i] : exp(x[NV * i + 2]);
     if (!isfinite(T) || T <= 0)
         return KTC_ETEMP;
-    s->T[i] = T;
+    s->stage.T[i] = T;
     double ur, beta, bpe;
     if ((st = ktc_slip_speed(U - V, T, c->model.drag_fluctuations, &ur)) ||
         (st = ktc_drag((ktc_drag_model)c->model.drag, eps, c->phys.rho_g, c->phys.mu, c->phys.d, ur, &beta, &bpe)))
@@ -186,21 +188,22 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     if (c->model.filtered_drag) {
         /* the clusters below the filter size lower the drag (Igci & Sundaresan) */
         double Fd;
-        if ((st = ktc_filtered_drag_factor(eps, e->fd_delta * e->fd_lg, (c->phys.R - s->rc[i]) * e->fd_lg, 1, &Fd)))
+        if ((st =
+                 ktc_filtered_drag_factor(eps, e->fd_delta * e->fd_lg, (c->phys.R - s->mesh.rc[i]) * e->fd_lg, 1, &Fd)))
             return st;
         beta *= Fd;
         bpe *= Fd;
     }
-    s->beta[i] = beta;
-    s->kk[i] = e->tk ? exp(x[NV * i + 3]) : 0.0;
-    if (e->tk && !(s->kk[i] > 0.0 && isfinite(s->kk[i])))
+    s->stage.beta[i] = beta;
+    s->stage.kk[i] = e->tk ? exp(x[NV * i + 3]) : 0.0;
+    if (e->tk && !(s->stage.kk[i] > 0.0 && isfinite(s->stage.kk[i])))
         return KTC_ERANGE;
-    s->ee[i] = e->ke ? exp(x[NV * i + 4]) : 0.0;
-    if (e->ke && !(s->ee[i] > 0.0 && isfinite(s->ee[i])))
+    s->stage.ee[i] = e->ke ? exp(x[NV * i + 4]) : 0.0;
+    if (e->ke && !(s->stage.ee[i] > 0.0 && isfinite(s->stage.ee[i])))
         return KTC_ERANGE;
-    s->ur[i] = ur;
+    s->stage.ur[i] = ur;
     /* time scales (A4), (A5) (regime.h); no collisions (1/t2_c = 0): infinite */
-    if ((st = ktc_relaxation_time(c->phys.rho_s, bpe, &s->t12x[i])))
+    if ((st = ktc_relaxation_time(c->phys.rho_s, bpe, &s->stage.t12x[i])))
         return st;
     /* Simonin's covariance in (A3), (A7) with a transported k: local to the
      * cell (from an algebraic eddy viscosity it would depend on the faces'
@@ -209,34 +212,35 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
      * (A3), (A7), as docs/model.md says) */
     double k12 = 0.0, t12t = 0.0;
     if (c->model.source_form == SOURCE_SIMONIN && e->tk && c->model.gas_in_stresses &&
-        (st = rs_simonin_covariance(s, i, 0.0, (U - V) * (U - V), T, s->t12x[i], NULL, &k12, &t12t)))
+        (st = rs_simonin_covariance(s, i, 0.0, (U - V) * (U - V), T, s->stage.t12x[i], NULL, &k12, &t12t)))
         return st;
     ktc_pl_result r;
-    if ((st = ktc_pl_transport(&e->pl, eps, T, g0, c->model.gas_in_stresses ? bpe / c->phys.rho_s : 0.0, k12, t12t, &r)))
+    if ((st =
+             ktc_pl_transport(&e->pl, eps, T, g0, c->model.gas_in_stresses ? bpe / c->phys.rho_s : 0.0, k12, t12t, &r)))
         return st;
     store_transport(s, c, i, &r);
     if (c->model.kinetic_theory == KT_AHMADI) {
         /* Cao & Ahmadi's viscosity and conductivity in place of (A1)-(A7) */
         double tau1, mu, ka;
-        if ((st = ktc_ke_lagrangian_time(&e->kep, s->kk[i], s->ee[i], &tau1)) ||
-            (st = ktc_ahmadi_transport(eps, T, g0, c->phys.d, c->phys.rho_s, c->phys.e, c->phys.eps_max, tau1, s->t12x[i], &mu, &ka,
-                                       NULL)))
+        if ((st = ktc_ke_lagrangian_time(&e->kep, s->stage.kk[i], s->stage.ee[i], &tau1)) ||
+            (st = ktc_ahmadi_transport(eps, T, g0, c->phys.d, c->phys.rho_s, c->phys.e, c->phys.eps_max, tau1,
+                                       s->stage.t12x[i], &mu, &ka, NULL)))
             return st;
-        s->mus[i] = c->model.particle_stresses ? mu : 0.0;
-        s->nus[i] = s->mus[i] / (eps * c->phys.rho_s);
-        s->nut_s[i] = s->nus[i];
-        s->nuc_s[i] = 0.0;
-        s->Kt[i] = c->model.conduction ? c->path.cond_scale * ka : 0.0;
-        s->kap[i] = s->Kt[i] / (1.5 * eps * c->phys.rho_s);
+        s->stage.mus[i] = c->model.particle_stresses ? mu : 0.0;
+        s->stage.nus[i] = s->stage.mus[i] / (eps * c->phys.rho_s);
+        s->stage.nut_s[i] = s->stage.nus[i];
+        s->stage.nuc_s[i] = 0.0;
+        s->stage.Kt[i] = c->model.conduction ? c->path.cond_scale * ka : 0.0;
+        s->stage.kap[i] = s->stage.Kt[i] / (1.5 * eps * c->phys.rho_s);
     }
     /* the collisional coefficient of (7) (0 when off or elastic: the balance
      * then evaluates it, to the same 0) */
-    s->gcoll[i] = 0.0;
+    s->stage.gcoll[i] = 0.0;
     if (e->eo.collisional_dissipation &&
-        (st = ktc_collisional_dissipation(eps, T, g0, c->phys.rho_s, c->phys.d, c->phys.e, &s->gcoll[i], NULL)))
+        (st = ktc_collisional_dissipation(eps, T, g0, c->phys.rho_s, c->phys.d, c->phys.e, &s->stage.gcoll[i], NULL)))
         return st;
-    if (ktc_time_scale(r.inv_t2c, 0.0, &s->t2c[i]) != KTC_OK)
-        s->t2c[i] = INFINITY;
+    if (ktc_time_scale(r.inv_t2c, 0.0, &s->stage.t2c[i]) != KTC_OK)
+        s->stage.t2c[i] = INFINITY;
     return KTC_OK;
 }
 
@@ -245,7 +249,7 @@ static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f
 {
     const riser_case *c = e->c;
     int st;
-    const double y = c->phys.R - s->rf[f];
+    const double y = c->phys.R - s->mesh.rf[f];
     double l, fvd = 1.0, mut, psi = 1.0;
     if ((st = ktc_mixing_length_nikuradse(y, c->phys.R, &l)))
         return st;
@@ -256,25 +260,25 @@ static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f
         (st = ktc_van_driest(y * fabs(e->ut) / e->nu_g, c->model.A_plus, &fvd)))
         return st;
     l *= fvd;
-    const double dVdr = (x[NV * f + 1] - x[NV * (f - 1) + 1]) / (s->rc[f] - s->rc[f - 1]);
+    const double dVdr = (x[NV * f + 1] - x[NV * (f - 1) + 1]) / (s->mesh.rc[f] - s->mesh.rc[f - 1]);
     if (e->ke) {
         /* k and epsilon at the face: arithmetic means of the cells; Cao &
          * Ahmadi's C_mu reduced by the particles (their t12_x and eps, means too) */
-        const double kf = 0.5 * (s->kk[f - 1] + s->kk[f]), ef = 0.5 * (s->ee[f - 1] + s->ee[f]);
+        const double kf = 0.5 * (s->stage.kk[f - 1] + s->stage.kk[f]), ef = 0.5 * (s->stage.ee[f - 1] + s->stage.ee[f]);
         ktc_ke_params kp = e->kep;
         if (c->model.kinetic_theory == KT_AHMADI) {
             double tau1;
             if ((st = ktc_ke_lagrangian_time(&e->kep, kf, ef, &tau1)) ||
-                (st = ktc_ahmadi_cmu(e->kep.C_mu, 0.5 * (s->eps[f - 1] + s->eps[f]), c->phys.eps_max, tau1,
-                                     0.5 * (s->t12x[f - 1] + s->t12x[f]), &kp.C_mu)))
+                (st = ktc_ahmadi_cmu(e->kep.C_mu, 0.5 * (s->stage.eps[f - 1] + s->stage.eps[f]), c->phys.eps_max, tau1,
+                                     0.5 * (s->stage.t12x[f - 1] + s->stage.t12x[f]), &kp.C_mu)))
                 return st;
         }
         if ((st = ktc_ke_viscosity(&kp, c->phys.rho_g, kf, ef, &mut)))
             return st;
     } else if (e->kl) {
         /* k at the face: arithmetic mean of the cells */
-        if ((st = ktc_kl_viscosity(&e->klp, c->phys.rho_g, e->nu_g, l, y, 0.5 * (s->kk[f - 1] + s->kk[f]), &mut,
-                                   NULL)))
+        if ((st = ktc_kl_viscosity(&e->klp, c->phys.rho_g, e->nu_g, l, y, 0.5 * (s->stage.kk[f - 1] + s->stage.kk[f]),
+                                   &mut, NULL)))
             return st;
     } else if (c->model.eddy_model == KTC_EDDY_REICHARDT) {
         if ((st = ktc_eddy_viscosity_reichardt(c->phys.rho_g, e->lp_w.kappa, fabs(e->ut), c->phys.R, y, &mut)))
@@ -288,10 +292,10 @@ static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f
             (st = ktc_eddy_viscosity_floor(mut, mR * fvd * fvd, &mut)))
             return st;
     }
-    if (c->model.psi && (st = ktc_psi(0.5 * (s->eps[f - 1] + s->eps[f]), &psi, NULL)))
+    if (c->model.psi && (st = ktc_psi(0.5 * (s->stage.eps[f - 1] + s->stage.eps[f]), &psi, NULL)))
         return st;
-    s->mutf[f] = psi * mut;
-    s->mutf_raw[f] = mut;
+    s->stage.mutf[f] = psi * mut;
+    s->stage.mutf_raw[f] = mut;
     return KTC_OK;
 }
 
@@ -299,10 +303,10 @@ static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f
 static void boundary_faces(riser_solver *s)
 {
     const int N = s->N;
-    s->mutf[0] = N > 1 ? s->mutf[1] : 0.0;
-    s->mutf[N] = 0.0;
-    s->mutf_raw[0] = N > 1 ? s->mutf_raw[1] : 0.0;
-    s->mutf_raw[N] = 0.0;
+    s->stage.mutf[0] = N > 1 ? s->stage.mutf[1] : 0.0;
+    s->stage.mutf[N] = 0.0;
+    s->stage.mutf_raw[0] = N > 1 ? s->stage.mutf_raw[1] : 0.0;
+    s->stage.mutf_raw[N] = 0.0;
 }
 
 /* mu_t at the centre of cell i, its gas source, and the k-l dissipation and
@@ -311,62 +315,67 @@ static int source_stage(riser_solver *s, const eval_ctx *e, const double *x, int
 {
     const riser_case *c = e->c;
     int st;
-    s->mutc[i] = 0.5 * (s->mutf[i] + s->mutf[i + 1]);
-    s->S[i] = 0.0;
+    s->stage.mutc[i] = 0.5 * (s->stage.mutf[i] + s->stage.mutf[i + 1]);
+    s->stage.S[i] = 0.0;
     double k12 = 0.0, t12t = 0.0;
     if (c->model.kinetic_theory == KT_AHMADI) {
         /* Cao & Ahmadi's exchange: 2 beta k / (1 + t12_x/tau_1) */
         double tau1;
-        if ((st = ktc_ke_lagrangian_time(&e->kep, s->kk[i], s->ee[i], &tau1)))
+        if ((st = ktc_ke_lagrangian_time(&e->kep, s->stage.kk[i], s->stage.ee[i], &tau1)))
             return st;
-        if (c->model.gas_source && (st = ktc_ahmadi_source(s->beta[i], s->kk[i], tau1, s->t12x[i], &s->S[i])))
+        if (c->model.gas_source &&
+            (st = ktc_ahmadi_source(s->stage.beta[i], s->stage.kk[i], tau1, s->stage.t12x[i], &s->stage.S[i])))
             return st;
     } else if (c->model.source_form == SOURCE_SIMONIN) {
         /* Simonin's model in full: the same k12 as the stresses' (cell stage)
          * in the source and in the k equation's particle term */
         const double dU = x[NV * i] - x[NV * i + 1];
-        const double mut_src = c->model.psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
-        if ((st = rs_simonin_covariance(s, i, mut_src, dU * dU, s->T[i], s->t12x[i], NULL, &k12, &t12t)))
+        const double mut_src =
+            c->model.psi_in_source ? s->stage.mutc[i] : 0.5 * (s->stage.mutf_raw[i] + s->stage.mutf_raw[i + 1]);
+        if ((st = rs_simonin_covariance(s, i, mut_src, dU * dU, s->stage.T[i], s->stage.t12x[i], NULL, &k12, &t12t)))
             return st;
         if (c->model.gas_source)
-            s->S[i] = s->beta[i] * k12;
+            s->stage.S[i] = s->stage.beta[i] * k12;
     } else if (c->model.gas_source) {
         const double dU = x[NV * i] - x[NV * i + 1];
         /* the source's eddy viscosity: psi-reduced (mu_t*) or not (model.psiInSource) */
-        const double mut_src = c->model.psi_in_source ? s->mutc[i] : 0.5 * (s->mutf_raw[i] + s->mutf_raw[i + 1]);
-        if ((st = rs_cell_gas_source(s, &e->gsp, i, mut_src, dU * dU, s->T[i], s->beta[i], s->t12x[i], &s->S[i])))
+        const double mut_src =
+            c->model.psi_in_source ? s->stage.mutc[i] : 0.5 * (s->stage.mutf_raw[i] + s->stage.mutf_raw[i + 1]);
+        if ((st = rs_cell_gas_source(s, &e->gsp, i, mut_src, dU * dU, s->stage.T[i], s->stage.beta[i], s->stage.t12x[i],
+                                     &s->stage.S[i])))
             return st;
     }
     if (!e->tk)
         return KTC_OK;
-    const double y = c->phys.R - s->rc[i];
+    const double y = c->phys.R - s->mesh.rc[i];
     double l;
     if ((st = ktc_mixing_length_nikuradse(y, c->phys.R, &l)))
         return st;
     if (e->ke)
-        s->Dk[i] = c->phys.rho_g * s->ee[i];
-    else if ((st = ktc_kl_dissipation(&e->klp, c->phys.rho_g, e->nu_g, l, y, s->kk[i], &s->Dk[i], NULL)))
+        s->stage.Dk[i] = c->phys.rho_g * s->stage.ee[i];
+    else if ((st = ktc_kl_dissipation(&e->klp, c->phys.rho_g, e->nu_g, l, y, s->stage.kk[i], &s->stage.Dk[i], NULL)))
         return st;
-    s->Dk[i] *= 1.0 - s->eps[i];
-    s->Sk[i] = 0.0;
+    s->stage.Dk[i] *= 1.0 - s->stage.eps[i];
+    s->stage.Sk[i] = 0.0;
     if (c->model.kinetic_theory == KT_AHMADI && c->model.kl_sink) {
         /* its k equation's particle term 3 beta T - 2 beta k */
-        s->Sk[i] = s->beta[i] * (2.0 * s->kk[i] - 3.0 * s->T[i]);
+        s->stage.Sk[i] = s->stage.beta[i] * (2.0 * s->stage.kk[i] - 3.0 * s->stage.T[i]);
     } else if (e->ke && c->model.kl_sink && c->model.source_form != SOURCE_SIMONIN) {
         /* Tchen-Hinze's covariance 2k eta/(1 + eta), eta = t_L/t12_x: the
          * sink 2 beta k - beta k12 */
         double tL, Sth;
-        if ((st = ktc_ke_lagrangian_time(&e->kep, s->kk[i], s->ee[i], &tL)) ||
-            (st = ktc_gas_source_simonin(s->beta[i], s->kk[i], tL, s->t12x[i], &Sth)))
+        if ((st = ktc_ke_lagrangian_time(&e->kep, s->stage.kk[i], s->stage.ee[i], &tL)) ||
+            (st = ktc_gas_source_simonin(s->stage.beta[i], s->stage.kk[i], tL, s->stage.t12x[i], &Sth)))
             return st;
-        s->Sk[i] = 2.0 * s->beta[i] * s->kk[i] - Sth;
+        s->stage.Sk[i] = 2.0 * s->stage.beta[i] * s->stage.kk[i] - Sth;
     } else if (c->model.kl_sink && c->model.source_form == SOURCE_SIMONIN)
-        s->Sk[i] = s->beta[i] * (2.0 * s->kk[i] - k12); /* Simonin: beta (2k - k12), k12 as in the source */
-    else if (c->model.kl_sink &&
-             (st = ktc_kl_particle_sink(&e->klp, s->beta[i], 1.0 / s->t12x[i], l, s->kk[i], &s->Sk[i])))
+        s->stage.Sk[i] =
+            s->stage.beta[i] * (2.0 * s->stage.kk[i] - k12); /* Simonin: beta (2k - k12), k12 as in the source */
+    else if (c->model.kl_sink && (st = ktc_kl_particle_sink(&e->klp, s->stage.beta[i], 1.0 / s->stage.t12x[i], l,
+                                                            s->stage.kk[i], &s->stage.Sk[i])))
         return st;
     if (c->path.sink_scale != 1.0)
-        s->Sk[i] *= c->path.sink_scale; /* a continuation path toward the particle term */
+        s->stage.Sk[i] *= c->path.sink_scale; /* a continuation path toward the particle term */
     return KTC_OK;
 }
 
@@ -376,12 +385,12 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
 {
     const riser_case *c = e->c;
     const int L = s->N - 1;
-    const double dw = s->delta_w;
+    const double dw = s->mesh.delta_w;
     int st;
     if (!c->model.particle_stresses) {
         /* no solids stresses: no wall shear, the wall exchanges no energy */
-        s->Uw = x[NV * L];
-        s->cs_w = s->qgen_w = s->qdiss_w = s->tauw_s = 0.0;
+        s->stage.Uw = x[NV * L];
+        s->stage.cs_w = s->stage.qgen_w = s->stage.qdiss_w = s->stage.tauw_s = 0.0;
     } else if (c->model.wall_model == WALL_JENKINS_LOUGE) {
         /* sliding: the wall shear is mu_w P_s against the slip, with P_s = P0
          * (uniform across the pipe). The theory holds while the slip is large
@@ -395,38 +404,38 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
         const double UN = x[NV * L];
         /* the particle pressure at the wall: P0, or with a uniform solids
          * fraction the wall cell's own */
-        const double Pw = c->model.radial_momentum ? e->P0 : s->pc[L] * s->T[L];
-        if ((st = ktc_jl_wall(&jlp, Pw, s->T[L], NULL, &qg, &qd)) ||
-            (st = ktc_jl_wall_shear(&jlp, Pw, s->T[L], UN, 1e-6 * e->Vs, &s->tauw_s, NULL)))
+        const double Pw = c->model.radial_momentum ? e->P0 : s->stage.pc[L] * s->stage.T[L];
+        if ((st = ktc_jl_wall(&jlp, Pw, s->stage.T[L], NULL, &qg, &qd)) ||
+            (st = ktc_jl_wall_shear(&jlp, Pw, s->stage.T[L], UN, 1e-6 * e->Vs, &s->stage.tauw_s, NULL)))
             return st;
-        s->Uw = s->mus[L] > 0.0 ? UN - s->tauw_s * dw / s->mus[L] : UN;
-        s->cs_w = s->Uw != 0.0 ? s->tauw_s / s->Uw : 0.0;
-        s->qgen_w = qg;
-        s->qdiss_w = qd;
+        s->stage.Uw = s->stage.mus[L] > 0.0 ? UN - s->stage.tauw_s * dw / s->stage.mus[L] : UN;
+        s->stage.cs_w = s->stage.Uw != 0.0 ? s->stage.tauw_s / s->stage.Uw : 0.0;
+        s->stage.qgen_w = qg;
+        s->stage.qdiss_w = qd;
     } else {
         double cs, qg, qd;
-        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phys.phi, c->phys.e_w, c->phys.eps_max}, s->eps[L], s->g0[L], c->phys.rho_s,
-                              s->T[L], 0.0, &cs, NULL, NULL)))
+        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phys.phi, c->phys.e_w, c->phys.eps_max}, s->stage.eps[L],
+                              s->stage.g0[L], c->phys.rho_s, s->stage.T[L], 0.0, &cs, NULL, NULL)))
             return st;
-        const double k = s->mus[L];
-        s->Uw = k * x[NV * L] / (k + cs * dw);
-        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phys.phi, c->phys.e_w, c->phys.eps_max}, s->eps[L], s->g0[L], c->phys.rho_s,
-                              s->T[L], s->Uw, &cs, &qg, &qd)))
+        const double k = s->stage.mus[L];
+        s->stage.Uw = k * x[NV * L] / (k + cs * dw);
+        if ((st = ktc_jj_wall(&(ktc_jj_params){c->phys.phi, c->phys.e_w, c->phys.eps_max}, s->stage.eps[L],
+                              s->stage.g0[L], c->phys.rho_s, s->stage.T[L], s->stage.Uw, &cs, &qg, &qd)))
             return st;
-        s->cs_w = cs;
-        s->qgen_w = qg;
-        s->qdiss_w = qd;
-        s->tauw_s = cs * s->Uw;
+        s->stage.cs_w = cs;
+        s->stage.qgen_w = qg;
+        s->stage.qdiss_w = qd;
+        s->stage.tauw_s = cs * s->stage.Uw;
     }
     const double VN = x[NV * L + 1];
     if (c->model.gas_wall == GASWALL_RESOLVED) {
-        s->tauw_g = (1.0 - s->eps[L]) * c->phys.mu * VN / dw;
+        s->stage.tauw_g = (1.0 - s->stage.eps[L]) * c->phys.mu * VN / dw;
     } else if (e->ke) {
         double tw;
-        if ((st = ktc_ke_wall(&e->kep, c->phys.rho_g, e->nu_g, dw, VN, s->kk[L], &tw, &s->Pk_w, &s->Dk_w, &s->eps_w,
-                              NULL)))
+        if ((st = ktc_ke_wall(&e->kep, c->phys.rho_g, e->nu_g, dw, VN, s->stage.kk[L], &tw, &s->stage.Pk_w,
+                              &s->stage.Dk_w, &s->stage.eps_w, NULL)))
             return st;
-        s->tauw_g = (1.0 - s->eps[L]) * tw;
+        s->stage.tauw_g = (1.0 - s->stage.eps[L]) * tw;
     } else {
         /* Spalding's continuous law of the wall (OpenFOAM's nutUSpaldingWallFunction);
          * k-l keeps the log law of its k wall function (k = u_tau^2/sqrt(C_mu)) */
@@ -438,7 +447,7 @@ static int wall_stage(riser_solver *s, const eval_ctx *e, const double *x)
         if ((st = e->kl ? ktc_loglaw_utau(&lp, fabs(VN), dw, e->nu_g, &us, NULL, NULL)
                         : ktc_spalding_utau(&sp, fabs(VN), dw, e->nu_g, &us, NULL, NULL)))
             return st;
-        s->tauw_g = (1.0 - s->eps[L]) * c->phys.rho_g * us * us * (VN >= 0 ? 1.0 : -1.0);
+        s->stage.tauw_g = (1.0 - s->stage.eps[L]) * c->phys.rho_g * us * us * (VN >= 0 ? 1.0 : -1.0);
     }
     return KTC_OK;
 }
@@ -450,31 +459,33 @@ static int assemble_k_rows(riser_solver *s, const eval_ctx *e, const double *x, 
 {
     const riser_case *c = e->c;
     const int N = s->N, ke = e->ke;
-    const double eps = s->eps[i], vol = s->vol[i];
+    const double eps = s->stage.eps[i], vol = s->mesh.vol[i];
     /* k equation: diffusion + eps_g mu_t* |dV/dr|^2 - eps_g rho_g eps_k - Pi_k */
-    double Pk = (1.0 - eps) * s->mutc[i] * 0.5 * (gV_l * gV_l + gV_r * gV_r);
+    double Pk = (1.0 - eps) * s->stage.mutc[i] * 0.5 * (gV_l * gV_l + gV_r * gV_r);
     if (ke && i == N - 1) {
         /* the wall functions replace the wall cell's production and
          * dissipation, and drop its particle term (MFiX's form) */
-        Pk = (1.0 - eps) * s->Pk_w;
-        s->Dk[i] = (1.0 - eps) * s->Dk_w;
-        s->Sk[i] = 0.0;
+        Pk = (1.0 - eps) * s->stage.Pk_w;
+        s->stage.Dk[i] = (1.0 - eps) * s->stage.Dk_w;
+        s->stage.Sk[i] = 0.0;
     }
-    s->Pk[i] = Pk;
-    F[NV * i + 3] = FK_r - FK_l + vol * (Pk - s->Dk[i] - s->Sk[i]);
+    s->stage.Pk[i] = Pk;
+    F[NV * i + 3] = FK_r - FK_l + vol * (Pk - s->stage.Dk[i] - s->stage.Sk[i]);
     if (absF)
-        absF[NV * i + 3] = fabs(FK_r) + fabs(FK_l) + vol * (Pk + s->Dk[i] + fabs(s->Sk[i]));
+        absF[NV * i + 3] = fabs(FK_r) + fabs(FK_l) + vol * (Pk + s->stage.Dk[i] + fabs(s->stage.Sk[i]));
     if (ke) {
         /* epsilon equation: (epsilon/k)(C1 P - C2 rho eps_g epsilon + C3 Pi_k), Pi_k = -Sk */
-        const double r = s->ee[i] / s->kk[i];
+        const double r = s->stage.ee[i] / s->stage.kk[i];
         const double C3 = c->model.kinetic_theory == KT_AHMADI ? 0.0 : e->kep.C_eps3; /* Ahmadi: no particle term */
-        F[NV * i + 4] = FE_r - FE_l + vol * r * (e->kep.C_eps1 * Pk - e->kep.C_eps2 * s->Dk[i] - C3 * s->Sk[i]);
+        F[NV * i + 4] =
+            FE_r - FE_l + vol * r * (e->kep.C_eps1 * Pk - e->kep.C_eps2 * s->stage.Dk[i] - C3 * s->stage.Sk[i]);
         if (absF)
-            absF[NV * i + 4] = fabs(FE_r) + fabs(FE_l) +
-                               vol * r * (e->kep.C_eps1 * Pk + e->kep.C_eps2 * s->Dk[i] + C3 * fabs(s->Sk[i]));
+            absF[NV * i + 4] =
+                fabs(FE_r) + fabs(FE_l) +
+                vol * r * (e->kep.C_eps1 * Pk + e->kep.C_eps2 * s->stage.Dk[i] + C3 * fabs(s->stage.Sk[i]));
         if (i == N - 1) {
             /* the wall cell's epsilon from its k (wall function) */
-            F[NV * i + 4] = x[NV * i + 4] - log(s->eps_w);
+            F[NV * i + 4] = x[NV * i + 4] - log(s->stage.eps_w);
             if (absF)
                 absF[NV * i + 4] = 1.0;
         }
@@ -497,32 +508,33 @@ static void right_face(const riser_solver *s, const eval_ctx *e, const double *x
 {
     const riser_case *c = e->c;
     const int N = s->N, kl = e->tk, ke = e->ke;
-    const double dw = s->delta_w;
+    const double dw = s->mesh.delta_w;
     double FU_r, FV_r, FT_r, FK_r = 0, FE_r = 0, gU_r, gV_r;
     if (i < N - 1) {
-        const double dr = s->rc[i + 1] - s->rc[i], a = s->af[i + 1];
+        const double dr = s->mesh.rc[i + 1] - s->mesh.rc[i], a = s->mesh.af[i + 1];
         gU_r = (x[NV * (i + 1)] - x[NV * i]) / dr;
         gV_r = (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
-        FU_r = a * 0.5 * (s->mus[i] + s->mus[i + 1]) * gU_r;
-        const double epsf = 0.5 * (s->eps[i] + s->eps[i + 1]);
-        FV_r = a * (1.0 - epsf) * (c->phys.mu + s->mutf[i + 1]) * (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
-        FT_r = a * 0.5 * (s->Kt[i] + s->Kt[i + 1]) * (s->T[i + 1] - s->T[i]) / dr;
+        FU_r = a * 0.5 * (s->stage.mus[i] + s->stage.mus[i + 1]) * gU_r;
+        const double epsf = 0.5 * (s->stage.eps[i] + s->stage.eps[i + 1]);
+        FV_r = a * (1.0 - epsf) * (c->phys.mu + s->stage.mutf[i + 1]) * (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
+        FT_r = a * 0.5 * (s->stage.Kt[i] + s->stage.Kt[i + 1]) * (s->stage.T[i + 1] - s->stage.T[i]) / dr;
         if (kl)
-            FK_r = a * (1.0 - epsf) * (c->phys.mu + s->mutf[i + 1] / (ke ? e->kep.sigma_k : e->klp.sigma_k)) *
-                   (s->kk[i + 1] - s->kk[i]) / dr;
+            FK_r = a * (1.0 - epsf) * (c->phys.mu + s->stage.mutf[i + 1] / (ke ? e->kep.sigma_k : e->klp.sigma_k)) *
+                   (s->stage.kk[i + 1] - s->stage.kk[i]) / dr;
         if (ke)
-            FE_r = a * (1.0 - epsf) * (c->phys.mu + s->mutf[i + 1] / e->kep.sigma_eps) * (s->ee[i + 1] - s->ee[i]) / dr;
+            FE_r = a * (1.0 - epsf) * (c->phys.mu + s->stage.mutf[i + 1] / e->kep.sigma_eps) *
+                   (s->stage.ee[i + 1] - s->stage.ee[i]) / dr;
     } else {
-        const double a = s->af[N];
-        gU_r = (s->Uw - x[NV * i]) / dw;
+        const double a = s->mesh.af[N];
+        gU_r = (s->stage.Uw - x[NV * i]) / dw;
         gV_r = -x[NV * i + 1] / dw;
         /* resolved wall: k = 0 on the wall (only the wall-function row is replaced below) */
         /* (k-epsilon: wall functions, no flux of k or epsilon through the wall) */
         if (kl && !ke)
-            FK_r = -a * (1.0 - s->eps[i]) * c->phys.mu * s->kk[i] / dw;
-        FU_r = -a * s->tauw_s;
-        FV_r = -a * s->tauw_g;
-        FT_r = a * (s->qgen_w - s->qdiss_w);
+            FK_r = -a * (1.0 - s->stage.eps[i]) * c->phys.mu * s->stage.kk[i] / dw;
+        FU_r = -a * s->stage.tauw_s;
+        FV_r = -a * s->stage.tauw_g;
+        FT_r = a * (s->stage.qgen_w - s->stage.qdiss_w);
     }
     Fr[0] = FU_r;
     Fr[1] = FV_r;
@@ -545,9 +557,9 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     double Fr[7];
     right_face(s, e, x, i, Fr);
     const double FU_r = Fr[0], FV_r = Fr[1], FT_r = Fr[2], FK_r = Fr[3], gU_r = Fr[4], gV_r = Fr[5], FE_r = Fr[6];
-    const double U = x[NV * i], V = x[NV * i + 1], eps = s->eps[i], T = s->T[i];
-    const double vol = s->vol[i];
-    const double drag = s->beta[i] * (V - U);
+    const double U = x[NV * i], V = x[NV * i + 1], eps = s->stage.eps[i], T = s->stage.T[i];
+    const double vol = s->mesh.vol[i];
+    const double drag = s->stage.beta[i] * (V - U);
     const double wU = -eps * e->G, wg = eps * c->phys.rho_s * c->phys.g;
     const double wV = -(1.0 - eps) * e->G - (c->model.gas_weight ? (1.0 - eps) * c->phys.rho_g * c->phys.g : 0.0);
     F[NV * i] = FU_r - FU_l + vol * (wU + drag - wg);
@@ -563,16 +575,16 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
          * call: bit for bit what the balance would evaluate), so that a
          * Jacobian colour re-assembling a row whose cell did not move does
          * not evaluate it again */
-        const ktc_energy_state es = {eps, T, s->g0[i], s->beta[i],
-                                     s->mus[i] * 0.5 * (gU_l * gU_l + gU_r * gU_r), s->S[i], 0.0,
-                                     0.0, 0.0, s->gcoll[i]};
+        const ktc_energy_state es = {eps, T, s->stage.g0[i], s->stage.beta[i],
+                                     s->stage.mus[i] * 0.5 * (gU_l * gU_l + gU_r * gU_r), s->stage.S[i], 0.0,
+                                     0.0, 0.0, s->stage.gcoll[i]};
         if ((st = ktc_energy_balance_cell(&e->eo, &e->part, &es, &eb)))
             return st;
     }
-    s->prod[i] = eb.terms.production;
-    s->gam[i] = eb.gamma;
+    s->stage.prod[i] = eb.terms.production;
+    s->stage.gam[i] = eb.gamma;
     F[NV * i + 2] = FT_r - FT_l + vol * eb.sum;
-    s->cond[i] = (FT_r - FT_l) / vol;
+    s->stage.cond[i] = (FT_r - FT_l) / vol;
     if (absF)
         absF[NV * i + 2] = fabs(FT_r) + fabs(FT_l) + vol * eb.magnitude;
     if (kl && (st = assemble_k_rows(s, e, x, i, gV_l, gV_r, FK_l, FK_r, FE_l, FE_r, F, absF)))
@@ -581,9 +593,10 @@ static int assemble_cell(riser_solver *s, const eval_ctx *e, const double *x, in
     /* contributions to the global constraints */
     /* (inventory mode with a uniform solids fraction holds the fraction
      * itself: its row has no cell contributions) */
-    contrib[RISER_NG * i + 0] =
-        c->op.mode == MODE_INVENTORY && !c->model.radial_momentum ? 0.0 : eps * c->phys.rho_s * U * vol / (s->Vtot * e->Gs);
-    contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->Vtot * e->Vs);
+    contrib[RISER_NG * i + 0] = c->op.mode == MODE_INVENTORY && !c->model.radial_momentum
+                                    ? 0.0
+                                    : eps * c->phys.rho_s * U * vol / (s->mesh.Vtot * e->Gs);
+    contrib[RISER_NG * i + 1] = (1.0 - eps) * V * vol / (s->mesh.Vtot * e->Vs);
     contrib[RISER_NG * i + 2] = 0.0;
     contrib[RISER_NG * i + 3] = 0.0; /* (the continuation parameter's row: augment.c) */
     return KTC_OK;
@@ -603,16 +616,16 @@ static int assemble(riser_solver *s, const eval_ctx *e, const double *x, double 
         const double VN = x[NV * L + 1];
         double target;
         if (e->c->model.gas_wall == GASWALL_RESOLVED) {
-            target = sqrt(fabs(e->nu_g * VN / s->delta_w));
+            target = sqrt(fabs(e->nu_g * VN / s->mesh.delta_w));
         } else if (e->ke) {
-            target = pow(e->kep.C_mu, 0.25) * sqrt(s->kk[L]); /* the k-epsilon wall function's u_tau */
+            target = pow(e->kep.C_mu, 0.25) * sqrt(s->stage.kk[L]); /* the k-epsilon wall function's u_tau */
         } else {
             ktc_spalding_params sp;
             ktc_spalding_params_default(&sp);
             ktc_loglaw_params lp;
             ktc_loglaw_params_default(&lp);
-            if ((st = e->kl ? ktc_loglaw_utau(&lp, fabs(VN), s->delta_w, e->nu_g, &target, NULL, NULL)
-                            : ktc_spalding_utau(&sp, fabs(VN), s->delta_w, e->nu_g, &target, NULL, NULL)))
+            if ((st = e->kl ? ktc_loglaw_utau(&lp, fabs(VN), s->mesh.delta_w, e->nu_g, &target, NULL, NULL)
+                            : ktc_spalding_utau(&sp, fabs(VN), s->mesh.delta_w, e->nu_g, &target, NULL, NULL)))
                 return st;
         }
         contrib[RISER_NG * L + 2] = (e->ut - target) / s->u_ref;
@@ -671,7 +684,7 @@ int rs_evaluate_masked(riser_solver *s, const double *x, double *F, double *absF
     const int N = s->N;
     eval_ctx e;
     int st;
-    s->stages_valid = 0;
+    s->stage.valid = 0;
     if ((st = eval_context(s, x, &e)))
         return st;
     for (int i = 0; i < N; ++i)
@@ -694,16 +707,16 @@ int rs_evaluate_masked(riser_solver *s, const double *x, double *F, double *absF
         return st;
     if ((st = assemble(s, &e, x, F, absF, contrib)))
         return st;
-    memcpy(s->x_stages, x, (size_t)s->nt * sizeof(double));
-    s->c_stages = s->c;
-    s->stages_valid = 1;
+    memcpy(s->stage.x, x, (size_t)s->nt * sizeof(double));
+    s->stage.c = s->c;
+    s->stage.valid = 1;
     return KTC_OK;
 }
 
 int rs_stages_of(const riser_solver *s, const double *x)
 {
-    return s->stages_valid && !memcmp(s->x_stages, x, (size_t)s->nt * sizeof(double)) &&
-           !memcmp(&s->c_stages, &s->c, sizeof s->c);
+    return s->stage.valid && !memcmp(s->stage.x, x, (size_t)s->nt * sizeof(double)) &&
+           !memcmp(&s->stage.c, &s->c, sizeof s->c);
 }
 
 int rs_evaluate(riser_solver *s, const double *x, double *F, double *absF, double *contrib)

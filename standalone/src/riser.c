@@ -19,16 +19,19 @@ static size_t solver_arrays(riser_solver *s, rs_array *a)
 {
     const size_t nt = (size_t)s->nt, N = (size_t)s->N;
     size_t k = 0;
-    double **vec_nt[] = {&s->x, &s->xt, &s->F, &s->Ft, &s->absF, &s->w, &s->dx, &s->h, &s->newton_w, &s->newton_m,
-                         &s->arc.t, &s->arc.x0, &s->arc.w, &s->x_stages, &s->work.solve_x0, &s->work.hom_xs,
+    double **vec_nt[] = {&s->x, &s->xt, &s->F, &s->Ft, &s->absF, &s->w, &s->dx, &s->jac.h, &s->newton_w, &s->newton_m,
+                         &s->arc.t, &s->arc.x0, &s->arc.w, &s->stage.x, &s->work.solve_x0, &s->work.hom_xs,
                          &s->work.fade_xs, &s->work.fade_xp, &s->work.fade_xl, &s->work.cont_xs,
                          &s->work.cont_xp, &s->work.parc_xa, &s->work.parc_xb, &s->work.barc_xa,
                          &s->work.barc_xb, &s->work.barc_xs};
-    double **vec_N[] = {&s->rc, &s->vol, &s->eps_guess, &s->eps, &s->T, &s->g0, &s->beta, &s->mus, &s->Kt,
-                        &s->gam, &s->S, &s->mutc, &s->prod, &s->nus, &s->kap, &s->t12x, &s->t2c, &s->nut_s,
-                        &s->nuc_s, &s->cond, &s->ur, &s->kk, &s->Pk, &s->Dk, &s->Sk, &s->pc, &s->gcoll, &s->ee,
-                        &s->hom.wT, &s->hom.lnTref, &s->work.diag_tmp};
-    double **vec_faces[] = {&s->rf, &s->af, &s->mutf, &s->mutf_raw};
+    double **vec_N[] = {&s->mesh.rc,      &s->mesh.vol,    &s->eps_guess,   &s->stage.eps,   &s->stage.T,
+                        &s->stage.g0,     &s->stage.beta,  &s->stage.mus,   &s->stage.Kt,    &s->stage.gam,
+                        &s->stage.S,      &s->stage.mutc,  &s->stage.prod,  &s->stage.nus,   &s->stage.kap,
+                        &s->stage.t12x,   &s->stage.t2c,   &s->stage.nut_s, &s->stage.nuc_s, &s->stage.cond,
+                        &s->stage.ur,     &s->stage.kk,    &s->stage.Pk,    &s->stage.Dk,    &s->stage.Sk,
+                        &s->stage.pc,     &s->stage.gcoll, &s->stage.ee,    &s->hom.wT,      &s->hom.lnTref,
+                        &s->work.diag_tmp};
+    double **vec_faces[] = {&s->mesh.rf, &s->mesh.af, &s->stage.mutf, &s->stage.mutf_raw};
     riser_profiles *p = &s->prof;
     double **vec_prof[] = {&p->r, &p->eps, &p->U, &p->V, &p->T, &p->Ps, &p->nu_s, &p->kappa, &p->mu_t,
                            &p->beta, &p->Gr, &p->prod, &p->src, &p->diss_coll, &p->diss_drag,
@@ -45,11 +48,11 @@ static size_t solver_arrays(riser_solver *s, rs_array *a)
 #undef RS_ADD
     for (int j = 0; j < RISER_PRED_MAX; ++j, ++k)
         if (a)
-            a[k] = (rs_array){&s->pred_x[j], nt};
+            a[k] = (rs_array){&s->pred.x[j], nt};
     if (a) {
         a[k++] = (rs_array){&s->contrib, N * RISER_NG};
         a[k++] = (rs_array){&s->contribt, N * RISER_NG};
-        a[k++] = (rs_array){&s->stage_save, (size_t)NSTAGE_CELL * N + 2 * (N + 1) + 9};
+        a[k++] = (rs_array){&s->jac.save, (size_t)NSTAGE_CELL * N + 2 * (N + 1) + 9};
     } else {
         k += 3;
     }
@@ -78,20 +81,23 @@ riser_solver *riser_create(const riser_case *c)
     for (size_t k = 0; k < na && ok; ++k)
         ok = (*arrays[k].p = rs_dalloc(arrays[k].n)) != NULL;
     const size_t Nz = (size_t)N;
-    ok = ok && (s->AB = rs_matrix_alloc((size_t)s->n, 2 * LB + UB + 1)) && (s->Bm = rs_matrix_alloc((size_t)s->n, RISER_NG)) &&
-         (s->Cm = rs_matrix_alloc(RISER_NG, (size_t)s->n)) && (s->Dm = rs_matrix_alloc(RISER_NG, RISER_NG)) &&
-         (s->Sm = rs_matrix_alloc(RISER_NG, RISER_NG)) && (s->piv = rs_vector_uint_alloc((size_t)s->n)) &&
-         (s->perm = rs_permutation_alloc(RISER_NG)) && (s->mask = rs_calloc(4 * Nz + 4, 1)); /* cells, faces, none, all */
+    ok = ok && (s->jac.AB = rs_matrix_alloc((size_t)s->n, 2 * LB + UB + 1)) &&
+         (s->jac.Bm = rs_matrix_alloc((size_t)s->n, RISER_NG)) &&
+         (s->jac.Cm = rs_matrix_alloc(RISER_NG, (size_t)s->n)) && (s->jac.Dm = rs_matrix_alloc(RISER_NG, RISER_NG)) &&
+         (s->jac.Sm = rs_matrix_alloc(RISER_NG, RISER_NG)) && (s->jac.piv = rs_vector_uint_alloc((size_t)s->n)) &&
+         (s->jac.perm = rs_permutation_alloc(RISER_NG)) &&
+         (s->jac.mask = rs_calloc(4 * Nz + 4, 1)); /* cells, faces, none, all */
     if (!ok) {
         riser_free(s);
         return NULL;
     }
     s->hom.theta = 1.0;
-    double **stage[NSTAGE_CELL] = {&s->eps, &s->T,  &s->g0,  &s->beta, &s->kk,   &s->nus, &s->nut_s, &s->nuc_s,
-                                   &s->ur,  &s->kap, &s->mus, &s->Kt,   &s->gam,  &s->t12x, &s->t2c, &s->mutc,
-                                   &s->S,   &s->Dk, &s->Sk,  &s->prod, &s->cond, &s->Pk,  &s->pc, &s->gcoll,
-                                   &s->ee};
-    memcpy(s->stage_cell, stage, sizeof stage);
+    double **stage[NSTAGE_CELL] = {&s->stage.eps,  &s->stage.T,     &s->stage.g0,    &s->stage.beta,  &s->stage.kk,
+                                   &s->stage.nus,  &s->stage.nut_s, &s->stage.nuc_s, &s->stage.ur,    &s->stage.kap,
+                                   &s->stage.mus,  &s->stage.Kt,    &s->stage.gam,   &s->stage.t12x,  &s->stage.t2c,
+                                   &s->stage.mutc, &s->stage.S,     &s->stage.Dk,    &s->stage.Sk,    &s->stage.prod,
+                                   &s->stage.cond, &s->stage.Pk,    &s->stage.pc,    &s->stage.gcoll, &s->stage.ee};
+    memcpy(s->stage.cell, stage, sizeof stage);
     rs_set_grid(s, c->phys.R);
     s->need_guess = 1; /* computed by the first solve (inside its timing) */
     return s;
@@ -105,14 +111,14 @@ void riser_free(riser_solver *s)
     const size_t na = solver_arrays(s, arrays);
     for (size_t k = 0; k < na; ++k)
         free(*arrays[k].p);
-    free(s->mask);
-    gsl_matrix_free(s->AB);
-    gsl_matrix_free(s->Bm);
-    gsl_matrix_free(s->Cm);
-    gsl_matrix_free(s->Dm);
-    gsl_matrix_free(s->Sm);
-    gsl_vector_uint_free(s->piv);
-    gsl_permutation_free(s->perm);
+    free(s->jac.mask);
+    gsl_matrix_free(s->jac.AB);
+    gsl_matrix_free(s->jac.Bm);
+    gsl_matrix_free(s->jac.Cm);
+    gsl_matrix_free(s->jac.Dm);
+    gsl_matrix_free(s->jac.Sm);
+    gsl_vector_uint_free(s->jac.piv);
+    gsl_permutation_free(s->jac.perm);
     free(s);
 }
 
@@ -125,25 +131,25 @@ static void predict(riser_solver *s, double *x_unpredicted)
         if (k == s->n + 3)
             continue; /* the continuation parameter is not extrapolated */
         double d = 0.0;
-        for (int j = 0; j < s->pred_m; ++j)
-            d += s->pred_w[j] * (x_unpredicted[k] - s->pred_x[j][k]);
+        for (int j = 0; j < s->pred.m; ++j)
+            d += s->pred.w[j] * (x_unpredicted[k] - s->pred.x[j][k]);
         s->x[k] += d;
     }
 }
 
 void riser_set_predictor(riser_solver *s, const double *const *x_prev, const double *w, int m)
 {
-    s->pred_m = 0;
+    s->pred.m = 0;
     if (!s->have_state || m < 1 || m > RISER_PRED_MAX)
         return;
     for (int j = 0; j < m; ++j)
         if (!x_prev[j] || !(fabs(w[j]) <= 8.0) || w[j] == 0.0)
             return;
     for (int j = 0; j < m; ++j) {
-        memcpy(s->pred_x[j], x_prev[j], (size_t)s->nt * sizeof(double));
-        s->pred_w[j] = w[j];
+        memcpy(s->pred.x[j], x_prev[j], (size_t)s->nt * sizeof(double));
+        s->pred.w[j] = w[j];
     }
-    s->pred_m = m;
+    s->pred.m = m;
 }
 
 const double *riser_state(const riser_solver *s, int *n)
@@ -191,25 +197,26 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
     const int N = s->N, Nc = cs->N, nv = NV, L = Nc - 1;
     int i = 0; /* the coarse interval of r: both grids run from the axis out */
     for (int j = 0; j < N; ++j) {
-        const double r = s->rc[j];
-        while (i + 1 < L && cs->rc[i + 1] < r)
+        const double r = s->mesh.rc[j];
+        while (i + 1 < L && cs->mesh.rc[i + 1] < r)
             ++i;
         for (int v = 0; v < nv; ++v) {
             double val;
-            if (r <= cs->rc[0]) {
+            if (r <= cs->mesh.rc[0]) {
                 val = cs->x[v];
-            } else if (r >= cs->rc[L]) {
+            } else if (r >= cs->mesh.rc[L]) {
                 /* between the last coarse centre and the wall */
-                const double a = (r - cs->rc[L]) / (c->phys.R - cs->rc[L]);
+                const double a = (r - cs->mesh.rc[L]) / (c->phys.R - cs->mesh.rc[L]);
                 const double xL = cs->x[nv * L + v];
                 if (v == 0)
-                    val = xL + a * (cs->Uw - xL);
+                    val = xL + a * (cs->stage.Uw - xL);
                 else if (v == 1 && c->model.gas_wall == GASWALL_RESOLVED)
                     val = (1.0 - a) * xL;
                 else /* q, ln k: the line through the last two coarse cells */
-                    val = xL + (r - cs->rc[L]) * (xL - cs->x[nv * (L - 1) + v]) / (cs->rc[L] - cs->rc[L - 1]);
+                    val = xL +
+                          (r - cs->mesh.rc[L]) * (xL - cs->x[nv * (L - 1) + v]) / (cs->mesh.rc[L] - cs->mesh.rc[L - 1]);
             } else {
-                const double a = (r - cs->rc[i]) / (cs->rc[i + 1] - cs->rc[i]);
+                const double a = (r - cs->mesh.rc[i]) / (cs->mesh.rc[i + 1] - cs->mesh.rc[i]);
                 val = (1.0 - a) * cs->x[nv * i + v] + a * cs->x[nv * (i + 1) + v];
             }
             s->x[nv * j + v] = val;
@@ -231,9 +238,9 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
 static void failure_reason(const riser_solver *s, const riser_case *c, int timed_out, char *buf, size_t n)
 {
     const char *geo = c->phys.geometry == GEOM_PIPE ? "pipe" : "channel";
-    switch (s->diag_kind) {
+    switch (s->diagnosis.kind) {
     case DIAG_PACKING: {
-        const double rr = s->diag_r_over_R;
+        const double rr = s->diagnosis.r_over_R;
         snprintf(buf, n,
                  "no fully developed flow at G_s = %g kg/m2/s, V_s = %g m/s in this %s: the solids pack %s on "
                  "the way there, and the model (no frictional stresses) has no packed solution",
@@ -282,10 +289,10 @@ typedef struct {
 static int first_newton(riser_solver *s, const riser_case *c, attempts *a, riser_result *res, double *x0)
 {
     int st = KTC_ENOCONV;
-    const int predicted = s->have_state && s->pred_m > 0;
+    const int predicted = s->have_state && s->pred.m > 0;
     if (predicted)
         predict(s, x0); /* x0: the previous solution, for the fallbacks below */
-    s->pred_m = 0;
+    s->pred.m = 0;
     if (s->have_state || c->ctl.newton_only || a->seq) {
         const rs_controls ctl = rs_controls_of(c, a->t_end);
         st = rs_newton(s, &ctl, res, &a->damp, &a->ptc);
@@ -314,11 +321,11 @@ static int first_newton(riser_solver *s, const riser_case *c, attempts *a, riser
  * diagnosis stands if that fails too. */
 static int fade_on_path(riser_solver *s, const riser_case *c, attempts *a, riser_result *res)
 {
-    char diag1[sizeof s->diag], cont2[96];
-    const int kind1 = s->diag_kind;
-    snprintf(diag1, sizeof diag1, "%s", s->diag);
-    s->diag_kind = DIAG_NONE;
-    s->diag[0] = 0;
+    char diag1[sizeof s->diagnosis.text], cont2[96];
+    const int kind1 = s->diagnosis.kind;
+    snprintf(diag1, sizeof diag1, "%s", s->diagnosis.text);
+    s->diagnosis.kind = DIAG_NONE;
+    s->diagnosis.text[0] = 0;
     s->fade_on_path = 1;
     double lam2;
     const int st = rs_continuation(s, c, res, a->t_diag, a->t_end, &a->damp, &a->ptc, cont2, sizeof cont2, &lam2);
@@ -329,8 +336,8 @@ static int fade_on_path(riser_solver *s, const riser_case *c, attempts *a, riser
         snprintf(a->why + strlen(a->why), sizeof a->why - strlen(a->why),
                  "; continuation with the source faded along the path reached %.3g of the way (%.200s)",
                  lam2 < 0 ? 0.0 : lam2, s->fail);
-        snprintf(s->diag, sizeof s->diag, "%s", diag1);
-        s->diag_kind = kind1;
+        snprintf(s->diagnosis.text, sizeof s->diagnosis.text, "%s", diag1);
+        s->diagnosis.kind = kind1;
     }
     return st;
 }
@@ -352,11 +359,11 @@ static int cold_attempts(riser_solver *s, const riser_case *c, attempts *a, rise
                 snprintf(a->why + strlen(a->why), sizeof a->why - strlen(a->why),
                          "%scontinuation in %s from the anchor case reached %.3g of the way (%.300s)",
                          a->why[0] ? "; " : "", a->cont, lam < 0 ? 0.0 : lam, s->fail);
-            if (st && (s->diag_kind == DIAG_NO_T || s->diag_kind == DIAG_PACKING) && !c->model.gas_source &&
+            if (st && (s->diagnosis.kind == DIAG_NO_T || s->diagnosis.kind == DIAG_PACKING) && !c->model.gas_source &&
                 rs_now_s() < a->t_diag)
                 st = fade_on_path(s, c, a, res);
         } else {
-            if (s->diag_kind == DIAG_NO_T || s->diag_kind == DIAG_PACKING)
+            if (s->diagnosis.kind == DIAG_NO_T || s->diagnosis.kind == DIAG_PACKING)
                 break; /* no solution on the paths tried (T vanishes, or the solids pack):
                         * the homotopy at the target converged none of the
                         * design-space or stability-map points after either */
@@ -387,20 +394,21 @@ static void failed_result(riser_solver *s, const riser_case *c, const attempts *
     if (!rs_evaluate(s, s->x, s->Ft, s->w, s->contribt)) {
         int im = 0, it = 0, iT = 0;
         for (int i = 0; i < s->N; ++i) {
-            if (s->eps[i] > s->eps[im])
+            if (s->stage.eps[i] > s->stage.eps[im])
                 im = i;
-            if (s->T[i] < s->T[it])
+            if (s->stage.T[i] < s->stage.T[it])
                 it = i;
-            if (s->T[i] > s->T[iT])
+            if (s->stage.T[i] > s->stage.T[iT])
                 iT = i;
         }
         snprintf(diag, sizeof diag, "; last iterate: max eps/eps_max %.4g at r/R %.3f%s, T from %.3g to %.3g m2/s2",
-                 s->eps[im] / c->phys.eps_max, s->rc[im] / c->phys.R,
-                 s->eps[im] >= PACKED_FRACTION * c->phys.eps_max ? " (packing reached: outside the model's validity)"
-                                                                 : "",
-                 s->T[it], s->T[iT]);
+                 s->stage.eps[im] / c->phys.eps_max, s->mesh.rc[im] / c->phys.R,
+                 s->stage.eps[im] >= PACKED_FRACTION * c->phys.eps_max
+                     ? " (packing reached: outside the model's validity)"
+                     : "",
+                 s->stage.T[it], s->stage.T[iT]);
     }
-    const char *lead = s->diag_kind ? s->diag
+    const char *lead = s->diagnosis.kind ? s->diagnosis.text
                        : a->cont[0] ? "numerical failure: no physical limit found (no fold on the path "
                                       "from the anchor case, T stays positive)"
                                     : "numerical failure";
@@ -417,7 +425,7 @@ static int converged_result(riser_solver *s, const riser_case *c, riser_result *
     res->converged = res->max_scaled_residual < c->ctl.tol && res->flux_error_solids < 1e-8 &&
                      res->flux_error_gas < 1e-8;
     for (int i = 0; i < s->N; ++i)
-        if (!(s->eps[i] > 0 && s->eps[i] < c->phys.eps_max && s->T[i] > 0))
+        if (!(s->stage.eps[i] > 0 && s->stage.eps[i] < c->phys.eps_max && s->stage.T[i] > 0))
             res->converged = 0;
     res->validity = 0;
     res->reason[0] = 0;
@@ -446,8 +454,8 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
     if (s->need_guess && !a.seq)
         riser_reset(s);
     s->hom.theta = 1.0;
-    s->diag_kind = DIAG_NONE;
-    s->diag[0] = 0;
+    s->diagnosis.kind = DIAG_NONE;
+    s->diagnosis.text[0] = 0;
     /* time: the continuation's natural steps until t_cont, its diagnosis
      * (pseudo-arclength along the path, the source test) until t_diag, the
      * homotopy at the target until t_end (2 % of the limit, at most 0.2 s,
@@ -495,7 +503,8 @@ static double inventory_first_gs(const riser_case *c)
     if (c->op.Gs > 0.0)
         return fmin(5000.0, c->op.Gs);
     double vt = 0.0;
-    if (ktc_terminal_velocity((ktc_drag_model)c->model.drag, c->phys.rho_g, c->phys.mu, c->phys.d, c->phys.rho_s, c->phys.g, &vt))
+    if (ktc_terminal_velocity((ktc_drag_model)c->model.drag, c->phys.rho_g, c->phys.mu, c->phys.d, c->phys.rho_s,
+                              c->phys.g, &vt))
         vt = 0.0;
     return fmin(5000.0, c->op.mean_eps_target * c->phys.rho_s * fmax(c->op.Vs - vt, 0.3 * c->op.Vs));
 }

@@ -44,7 +44,8 @@ typedef struct riser_model {
     int drag;          /* ktc_drag_model (model.drag) */
     int filtered_drag; /* 1: Igci-Sundaresan's filtered (mesoscale) drag correction (model.filteredDrag) */
     double filter_size; /* its filter size, m (model.filterSize; 0: the pipe diameter or channel width) */
-    kinetic_theory_kind kinetic_theory; /* the paper's Peirano-Leckner stresses, or Cao & Ahmadi's (model.kineticTheory) */
+    kinetic_theory_kind
+        kinetic_theory;  /* the paper's Peirano-Leckner stresses, or Cao & Ahmadi's (model.kineticTheory) */
     int radial_momentum; /* 0: solids fraction uniform across the section (no radial solids
                           * momentum; the per-cell unknown is ln T and the global one the logit of
                           * that fraction instead of ln P0) */

@@ -50,42 +50,57 @@ typedef struct riser_solver riser_solver;
 struct riser_solver {
     riser_case c;
     int N, n, nt; /* cells, band unknowns (NV N), total (n + NG) */
-    int nv, lb, ub; /* unknowns per cell (3, or 4 with k), band widths (2 nv - 1) */
-    double *kk, *Pk, *Dk, *Sk; /* k-l or k-epsilon model: k, its production, dissipation, particle sink */
-    double *ee;                /* k-epsilon: epsilon */
-    double Pk_w, Dk_w, eps_w;  /* k-epsilon wall functions: the wall cell's k production, dissipation, epsilon */
-    double *rf, *rc, *vol, *af, Vtot, delta_w;
-    double *x, *xt, *F, *Ft, *absF, *w, *contrib, *contribt, *dx, *h;
-    double *newton_w, *newton_m; /* rs_newton: merit weights, pseudo-time mass matrix */
+    int nv, lb, ub; /* unknowns per cell (3, 4 with k, 5 with k and epsilon), band widths (2 nv - 1) */
+    /* the grid of the case (grid.c) */
+    struct {
+        double *rf, *rc, *vol, *af, Vtot, delta_w;
+    } mesh;
+    /* Newton's iterate and trial (problem.c): state, residual, row scales,
+     * the global rows' cell contributions, step; the merit weights and the
+     * pseudo-time mass matrix */
+    double *x, *xt, *F, *Ft, *absF, *w, *contrib, *contribt, *dx;
+    double *newton_w, *newton_m;
     double *eps_guess;
-    /* cell and face work arrays of the last evaluation */
-    double *eps, *T, *g0, *beta, *mus, *Kt, *gam, *S, *mutc, *mutf, *prod, *nus, *kap, *t12x, *t2c;
-    double *nut_s, *nuc_s, *cond, *ur, *mutf_raw, *pc;
-    double *gcoll; /* the collisional coefficient of (7) from the cell stage */
-    double Uw, cs_w, qgen_w, qdiss_w, tauw_g, tauw_s;
-    gsl_matrix *AB, *Bm, *Cm, *Dm, *Sm;
-    gsl_vector_uint *piv;
-    gsl_permutation *perm;
+    /* the cell and face arrays of the last evaluation (residual.c): they hold
+     * the stages of x at the case c when valid; cell lists the per-cell ones
+     * (the local Jacobian saves and restores them) */
+    struct {
+        double *eps, *T, *g0, *beta, *mus, *Kt, *gam, *S, *mutc, *mutf, *prod, *nus, *kap, *t12x, *t2c;
+        double *nut_s, *nuc_s, *cond, *ur, *mutf_raw, *pc;
+        double *gcoll;             /* the collisional coefficient of (7) from the cell stage */
+        double *kk, *Pk, *Dk, *Sk; /* k-l or k-epsilon model: k, its production, dissipation, particle sink */
+        double *ee;                /* k-epsilon: epsilon */
+        double Pk_w, Dk_w, eps_w;  /* k-epsilon wall functions: the wall cell's k production, dissipation, epsilon */
+        double Uw, cs_w, qgen_w, qdiss_w, tauw_g, tauw_s; /* the wall stage */
+        int valid;
+        double *x;
+        riser_case c;
+        double **cell[NSTAGE_CELL];
+    } stage;
+    /* the Jacobian and its factorisation (jacobian.c, band.c): the band block
+     * AB, the borders Bm, Cm, Dm and the Schur complement Sm with their
+     * pivots, the finite-difference steps h, the local Jacobian's masks and
+     * its copy of the stages; factor_ok: the factorisation can serve chord
+     * steps (solver.jacobianReuse: a Newton-mode one, or with a pseudo-time
+     * step of 0.1 s or more, from a solve that converged or is running) */
+    struct {
+        gsl_matrix *AB, *Bm, *Cm, *Dm, *Sm;
+        gsl_vector_uint *piv;
+        gsl_permutation *perm;
+        double *h, *save;
+        unsigned char *mask;
+        int factor_ok;
+    } jac;
     int have_state;
-    /* the stage arrays (evaluate_masked) hold the stages of x_stages when
-     * stages_valid; the local Jacobian saves them in stage_save and re-evaluates
-     * the cells of mask only */
-    int stages_valid;
-    double *x_stages, *stage_save;
-    riser_case c_stages;
-    double **stage_cell[NSTAGE_CELL];
-    unsigned char *mask;
     /* the built-in guess of riser_reset is in x, for the case fresh_case */
     int fresh, need_guess;
-    /* the factorised Jacobian can serve chord steps (solver.jacobianReuse): a
-     * Newton-mode one, or with a pseudo-time step of 1 s or more, from a solve
-     * that converged or is running */
-    int factor_ok;
-    /* predictor for the next solve (riser_set_predictor): the earlier
-     * solutions pred_x[k] and their weights pred_w[k], k < pred_m (0: none) */
-    double *pred_x[RISER_PRED_MAX], pred_w[RISER_PRED_MAX];
-    int pred_m;
     riser_case fresh_case;
+    /* predictor for the next solve (riser_set_predictor): the earlier
+     * solutions x[k] and their weights w[k], k < m (0: none) */
+    struct {
+        double *x[RISER_PRED_MAX], w[RISER_PRED_MAX];
+        int m;
+    } pred;
     double u_ref;
     /* the augmentations of the problem (augment.c), which the strategies set
      * and the residual applies after its own rows: the homotopy, whose
@@ -107,10 +122,13 @@ struct riser_solver {
      * source along the path from the anchor case (the second attempt) instead
      * of at the target's parameters */
     int fade_on_path;
-    /* diagnosis of the last failed continuation: kind (DIAG_*) and text */
-    int diag_kind;
-    char diag[600];
-    double diag_r_over_R; /* DIAG_PACKING: where the solids packed */
+    /* diagnosis of the last failed continuation (strategy.c): kind (DIAG_*),
+     * text, and with DIAG_PACKING where the solids packed */
+    struct {
+        int kind;
+        char text[600];
+        double r_over_R;
+    } diagnosis;
     riser_profiles prof;
     char fail[1024];
     /* work vectors of the strategies, one per use (none is in use by two

@@ -19,20 +19,20 @@ static int homotopy_start(riser_solver *s)
     double Tmean = 0;
     for (int i = 0; i < N; ++i) {
         s->hom.wT[i] = s->absF[NV * i + 2];
-        Tmean += s->T[i] * s->vol[i];
+        Tmean += s->stage.T[i] * s->mesh.vol[i];
     }
-    Tmean /= s->Vtot;
+    Tmean /= s->mesh.Vtot;
     const double Th = Tmean < 0.01 ? 0.01 : Tmean > 10 ? 10 : Tmean;
     /* prescribed T of the theta = 0 problem: uniform, or (solver.guess
      * coreAnnulus) falling from the axis to a tenth at the wall, with the same
      * volume mean, so that the homotopy starts on a core-annulus profile */
     double shape_mean = 0.0;
     for (int i = 0; i < N; ++i) {
-        const double xi = s->rc[i] / s->c.phys.R;
+        const double xi = s->mesh.rc[i] / s->c.phys.R;
         s->hom.lnTref[i] = s->c.ctl.guess == GUESS_CORE_ANNULUS ? log(0.1 + 0.9 * (1.0 - xi * xi)) : 0.0;
-        shape_mean += exp(s->hom.lnTref[i]) * s->vol[i];
+        shape_mean += exp(s->hom.lnTref[i]) * s->mesh.vol[i];
     }
-    shape_mean /= s->Vtot;
+    shape_mean /= s->mesh.Vtot;
     for (int i = 0; i < N; ++i)
         s->hom.lnTref[i] += log(Th / shape_mean);
     /* start the theta = 0 problem from its own consistent state: uniform T = Th,
@@ -41,8 +41,8 @@ static int homotopy_start(riser_solver *s)
         const riser_case *c = &s->c;
         double Uq = 0;
         for (int i = 0; i < N; ++i)
-            Uq += s->x[NV * i] * s->vol[i];
-        Uq /= s->Vtot;
+            Uq += s->x[NV * i] * s->mesh.vol[i];
+        Uq /= s->mesh.Vtot;
         double eps0 = Uq > 0 ? c->op.Gs / (c->phys.rho_s * Uq) : 1e-3;
         if (eps0 > 0.5 * c->phys.eps_max)
             eps0 = 0.5 * c->phys.eps_max;
@@ -151,8 +151,20 @@ static const char *const cont_names[NCONT] = {"e", "G_s", "V_s", "specularity", 
 
 static void cont_values(const riser_case *c, double *v)
 {
-    const double vv[NCONT] = {c->phys.e, c->op.Gs, c->op.Vs, c->phys.phi, c->phys.e_w, c->phys.d, c->model.gas_source ? c->model.c_source : 0.0,
-                              c->model.conduction ? c->path.cond_scale : 0.0, c->model.kl_sink ? c->path.sink_scale : 0.0, c->phys.R, c->phys.rho_s, c->phys.rho_g, c->phys.mu, c->phys.eps_max};
+    const double vv[NCONT] = {c->phys.e,
+                              c->op.Gs,
+                              c->op.Vs,
+                              c->phys.phi,
+                              c->phys.e_w,
+                              c->phys.d,
+                              c->model.gas_source ? c->model.c_source : 0.0,
+                              c->model.conduction ? c->path.cond_scale : 0.0,
+                              c->model.kl_sink ? c->path.sink_scale : 0.0,
+                              c->phys.R,
+                              c->phys.rho_s,
+                              c->phys.rho_g,
+                              c->phys.mu,
+                              c->phys.eps_max};
     memcpy(v, vv, sizeof vv);
 }
 
@@ -201,15 +213,19 @@ static void anchor_case(const riser_case *target, int which, riser_case *anchor)
     anchor->path.cond_scale = 1.0;
     /* with a transported gas k, the anchor without the particle term of its
      * equation (it converges there; the path switches the term on) */
-    anchor->path.sink_scale = (target->model.eddy_model == KTC_EDDY_KL || target->model.eddy_model == KTC_EDDY_K_EPSILON) && target->model.kl_sink ? 0.0 : 1.0;
+    anchor->path.sink_scale =
+        (target->model.eddy_model == KTC_EDDY_KL || target->model.eddy_model == KTC_EDDY_K_EPSILON) &&
+                target->model.kl_sink
+            ? 0.0
+            : 1.0;
 }
 
 /* minimum of T over the cells of the last evaluation */
 static double min_T(const riser_solver *s)
 {
-    double m = s->T[0];
+    double m = s->stage.T[0];
     for (int i = 1; i < s->N; ++i)
-        m = fmin(m, s->T[i]);
+        m = fmin(m, s->stage.T[i]);
     return m;
 }
 
@@ -240,13 +256,13 @@ static int packed_state(riser_solver *s, packing *p)
         return 0;
     int ip = 0, iT = 0;
     for (int i = 0; i < s->N; ++i) {
-        if (s->eps[i] > s->eps[ip])
+        if (s->stage.eps[i] > s->stage.eps[ip])
             ip = i;
-        if (s->T[i] > s->T[iT])
+        if (s->stage.T[i] > s->stage.T[iT])
             iT = i;
     }
-    *p = (packing){s->rc[ip] / s->c.phys.R, s->eps[ip] / s->c.phys.eps_max, s->T[ip], s->T[iT]};
-    return s->eps[ip] >= PACKED_FRACTION * s->c.phys.eps_max;
+    *p = (packing){s->mesh.rc[ip] / s->c.phys.R, s->stage.eps[ip] / s->c.phys.eps_max, s->stage.T[ip], s->stage.T[iT]};
+    return s->stage.eps[ip] >= PACKED_FRACTION * s->c.phys.eps_max;
 }
 
 /* The diagnoses of a fade-out of the gas source that failed (fade_source),
@@ -266,21 +282,22 @@ static void diagnose_fade_share(riser_solver *s, const riser_case *goal, double 
         int im = 0;
         double sh = 0.0;
         for (int i = 0; i < s->N; ++i) {
-            const double v = s->vol[i] * s->S[i] / (s->absF[NV * i + 2] + 1e-300);
+            const double v = s->mesh.vol[i] * s->stage.S[i] / (s->absF[NV * i + 2] + 1e-300);
             if (v > sh) {
                 sh = v;
                 im = i;
             }
         }
         if (sh > 0.01) {
-            snprintf(s->diag, sizeof s->diag,
+            snprintf(s->diagnosis.text, sizeof s->diagnosis.text,
                      "no fully developed solution: without the gas source the granular temperature vanishes "
                      "near r/R = %.2f (the source faded out at the target's parameters to cSource = %.2g, %.0f "
                      "decades down, still supplies %.0f %% of the energy terms there, where T = %.3g m2/s2 "
                      "against %.3g at the wall): shear production and the wall do not sustain T > 0 there on "
                      "the branch followed from the anchor case",
-                     s->rc[im] / s->c.phys.R, c_last, log10(c0 / c_last), 100.0 * sh, s->T[im], s->T[s->N - 1]);
-            s->diag_kind = DIAG_NO_T;
+                     s->mesh.rc[im] / s->c.phys.R, c_last, log10(c0 / c_last), 100.0 * sh, s->stage.T[im],
+                     s->stage.T[s->N - 1]);
+            s->diagnosis.kind = DIAG_NO_T;
         }
     }
 }
@@ -303,14 +320,14 @@ static void diagnose_fade_power(riser_solver *s, const double *hm, const double 
     const double span = j >= 0 ? hm[nh - 1] - hm[j] : 0.0;
     const double a = span >= 3.0 - 1e-9 ? log10(hT[j] / hT[nh - 1]) / span : 0.0;
     if (a > 0.35) {
-        snprintf(s->diag, sizeof s->diag,
+        snprintf(s->diagnosis.text, sizeof s->diagnosis.text,
                  "no fully developed solution: without the gas source the granular temperature vanishes "
                  "(the source faded out at the target's parameters to cSource = %.2g: min T falls as "
                  "cSource^%.2f, from %.3g to %.3g m2/s2 as the source constant falls from %.3g to %.3g; shear "
                  "production and the wall do not sustain T > 0 on their own, on the branch followed from the "
                  "anchor case)",
                  c_reached, a, hT[j], hT[nh - 1], c0 * pow(10.0, -hm[j]), c_reached);
-        s->diag_kind = DIAG_NO_T;
+        s->diagnosis.kind = DIAG_NO_T;
     }
 }
 
@@ -324,13 +341,13 @@ static void diagnose_fade_packing(riser_solver *s, const riser_case *goal, doubl
     memcpy(s->x, xl, bytes);
     packing pk;
     if (packed_state(s, &pk)) {
-        snprintf(s->diag, sizeof s->diag,
+        snprintf(s->diagnosis.text, sizeof s->diagnosis.text,
                  "packed: as the gas source fades out at the target's parameters the solids pack at r/R = "
                  "%.4g (eps = %.5g of eps_max at cSource = %.2g; T there %.2g m2/s2, at most %.3g): a packed "
                  "layer needs frictional stresses, which the model does not have",
                  pk.r_over_R, pk.eps_ratio, c_last, pk.T, pk.T_max);
-        s->diag_kind = DIAG_PACKING;
-        s->diag_r_over_R = pk.r_over_R;
+        s->diagnosis.kind = DIAG_PACKING;
+        s->diagnosis.r_over_R = pk.r_over_R;
     }
 }
 
@@ -419,13 +436,13 @@ static int fade_arclength(riser_solver *s, fade_state *f, riser_result *res, dou
         return 1;
     }
     if (nfolds > 0) {
-        snprintf(s->diag, sizeof s->diag,
+        snprintf(s->diagnosis.text, sizeof s->diagnosis.text,
                  "no fully developed solution: without the gas source the branch with T > 0 folds at cSource = "
                  "%.2g (pseudo-arclength continuation of the source fade-out at the target's parameters, %d "
                  "turning point%s): shear production and the wall do not sustain T > 0 on their own, on the "
                  "branch followed from the anchor case",
                  f->c0 * pow(10.0, -FADE_DECADES * lam_fold), nfolds, nfolds > 1 ? "s" : "");
-        s->diag_kind = DIAG_NO_T;
+        s->diagnosis.kind = DIAG_NO_T;
     } else {
         snprintf(f->why, sizeof f->why, "stalled at cSource = %.2g, and the pseudo-arclength continuation in the "
                  "source constant found no turning point (up to cSource = %.2g)", f->c0 * pow(10.0, -f->m),
@@ -483,11 +500,11 @@ static int fade_source(riser_solver *s, const riser_case *goal, const riser_case
         if (f.m_prev < 0.0 || !fade_arclength(s, &f, res, t_end, damp, ptc, c_reached))
             break;
     }
-    if (rc && !s->diag_kind && f.c_last <= 1e-6 * f.c0)
+    if (rc && !s->diagnosis.kind && f.c_last <= 1e-6 * f.c0)
         diagnose_fade_share(s, goal, f.c0, f.c_last, xl);
-    if (rc && !s->diag_kind && f.nh >= 2)
+    if (rc && !s->diagnosis.kind && f.nh >= 2)
         diagnose_fade_power(s, f.hm, f.hT, f.nh, f.c0, *c_reached);
-    if (rc && !s->diag_kind)
+    if (rc && !s->diagnosis.kind)
         diagnose_fade_packing(s, goal, f.c_last, xl);
     if (rc)
         snprintf(s->fail, sizeof s->fail, "the source fade-out at the target reached cSource = %.2g (%s)", *c_reached,
@@ -538,33 +555,34 @@ static void diagnose_path(riser_solver *s, const riser_case *anchor, const riser
         snprintf(what + strlen(what), whatlen - strlen(what), "+arclength");
         *lam = 1.0;
         *lam_reached = 1.0;
-    } else if (nfolds > 0 && !goal->model.gas_source && (1.0 - lam_fold) * anchor->model.c_source < 0.01 * anchor->model.c_source) {
+    } else if (nfolds > 0 && !goal->model.gas_source &&
+               (1.0 - lam_fold) * anchor->model.c_source < 0.01 * anchor->model.c_source) {
         /* the source faded along the path: the fold is where its constant has almost vanished */
-        snprintf(s->diag, sizeof s->diag,
+        snprintf(s->diagnosis.text, sizeof s->diagnosis.text,
                  "no fully developed solution: without the gas source the branch with T > 0 folds at "
                  "cSource = %.2g (pseudo-arclength continuation along the path from the anchor case, %d "
                  "turning point%s): shear production does not sustain T > 0 on its own",
                  (1.0 - lam_fold) * anchor->model.c_source, nfolds, nfolds > 1 ? "s" : "");
-        s->diag_kind = DIAG_NO_T;
+        s->diagnosis.kind = DIAG_NO_T;
     } else if (nfolds > 0) {
         char at[300];
         describe_path_point(anchor, goal, lam_fold, at, sizeof at);
-        snprintf(s->diag, sizeof s->diag,
+        snprintf(s->diagnosis.text, sizeof s->diagnosis.text,
                  "choked: the solution branch on the path from the anchor case folds at %.3g of the way "
                  "(%s%s); the target lies on the far side of the fold (pseudo-arclength continuation "
                  "followed the branch around %d turning point%s, up to %.3g of the way)",
                  lam_fold, at, fade ? ", the gas source on" : "", nfolds, nfolds > 1 ? "s" : "", lam_max);
-        s->diag_kind = DIAG_FOLD;
+        s->diagnosis.kind = DIAG_FOLD;
     } else if (packed) {
         char at[300];
         describe_path_point(anchor, goal, *lam, at, sizeof at);
-        snprintf(s->diag, sizeof s->diag,
+        snprintf(s->diagnosis.text, sizeof s->diagnosis.text,
                  "packed: on the path from the anchor case the solids pack at r/R = %.4g (eps = %.5g of "
                  "eps_max at %.3g of the way, %.150s; T there %.2g m2/s2, at most %.3g): a packed layer needs "
                  "frictional stresses, which the model does not have (no fold on the path)",
                  pk.r_over_R, pk.eps_ratio, *lam, at, pk.T, pk.T_max);
-        s->diag_kind = DIAG_PACKING;
-        s->diag_r_over_R = pk.r_over_R;
+        s->diagnosis.kind = DIAG_PACKING;
+        s->diagnosis.r_over_R = pk.r_over_R;
     }
 }
 
@@ -577,8 +595,9 @@ static void diagnose_path(riser_solver *s, const riser_case *anchor, const riser
 static int solve_anchor(riser_solver *s, const riser_case *target, riser_case *anchor, riser_result *res,
                         double t_end, int *damp, int *ptc, char *what, size_t whatlen)
 {
-    const int sink_first = (target->model.eddy_model == KTC_EDDY_KL || target->model.eddy_model == KTC_EDDY_K_EPSILON) && target->model.kl_sink &&
-                           target->path.sink_scale > 0.0;
+    const int sink_first =
+        (target->model.eddy_model == KTC_EDDY_KL || target->model.eddy_model == KTC_EDDY_K_EPSILON) &&
+        target->model.kl_sink && target->path.sink_scale > 0.0;
     anchor_case(target, sink_first ? 2 : 0, anchor);
     what[0] = 0;
     double da[NCONT], dt[NCONT];
@@ -626,7 +645,8 @@ int rs_continuation(riser_solver *s, const riser_case *target, riser_result *res
      * the path leaves T without a source where the operating point still
      * differs from the target's (measured: the natural steps stall there). */
     riser_case goal = *target;
-    const int fade = !target->model.gas_source && anchor.model.gas_source && anchor.model.c_source > 0.0 && !s->fade_on_path;
+    const int fade =
+        !target->model.gas_source && anchor.model.gas_source && anchor.model.c_source > 0.0 && !s->fade_on_path;
     if (fade) {
         goal.model.gas_source = 1;
         goal.model.c_source = anchor.model.c_source;

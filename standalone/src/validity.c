@@ -36,7 +36,9 @@ unsigned riser_validity(const riser_case *c, const riser_profiles *p, int ncells
 {
     unsigned v = 0;
     double vt = NAN;
-    if (ktc_terminal_velocity((ktc_drag_model)c->model.drag, c->phys.rho_g, c->phys.mu, c->phys.d, c->phys.rho_s, c->phys.g, &vt) == 0 && c->op.Vs < vt)
+    if (ktc_terminal_velocity((ktc_drag_model)c->model.drag, c->phys.rho_g, c->phys.mu, c->phys.d, c->phys.rho_s,
+                              c->phys.g, &vt) == 0 &&
+        c->op.Vs < vt)
         v |= RISER_VALID_TERMINAL;
     res->terminal_velocity = vt;
     int im = 0;
@@ -56,14 +58,16 @@ unsigned riser_validity(const riser_case *c, const riser_profiles *p, int ncells
         v |= RISER_VALID_FREE_PATH;
     /* Spalding's law holds at any y+; the k-l and k-epsilon wall functions
      * (k from u_tau, the log law) need the log layer */
-    if (c->model.gas_wall == GASWALL_FUNCTION && (c->model.eddy_model == KTC_EDDY_KL || c->model.eddy_model == KTC_EDDY_K_EPSILON) &&
+    if (c->model.gas_wall == GASWALL_FUNCTION &&
+        (c->model.eddy_model == KTC_EDDY_KL || c->model.eddy_model == KTC_EDDY_K_EPSILON) &&
         res->first_cell_yplus < RISER_LOG_LAYER_YPLUS)
         v |= RISER_VALID_LOG_LAYER;
     /* (1e-6: above the budget closure of a converged state) */
     if (res->source_over_available > 1.0 + 1e-6)
         v |= RISER_VALID_ENERGY;
     if (!in(c->phys.R, VALIDATED.R_lo, VALIDATED.R_hi) || !in(c->phys.d, VALIDATED.d_lo, VALIDATED.d_hi) ||
-        !in(c->phys.rho_s, VALIDATED.rho_lo, VALIDATED.rho_hi) || !in(loading(c, p->Gs), VALIDATED.load_lo, VALIDATED.load_hi))
+        !in(c->phys.rho_s, VALIDATED.rho_lo, VALIDATED.rho_hi) ||
+        !in(loading(c, p->Gs), VALIDATED.load_lo, VALIDATED.load_hi))
         v |= RISER_VALID_RANGE;
     res->validity = v;
     return v;
@@ -91,8 +95,8 @@ const char *riser_validity_check(int k, const riser_case *c, const riser_result 
         snprintf(buf, n,
                  "the solids fraction reaches %.3g (%.0f %% of packing %.3g) at r/R = %.2f: frictional "
                  "stresses, which the model lacks, matter above about %.0f %% of packing",
-                 r->max_eps_over_packing * c->phys.eps_max, 100 * r->max_eps_over_packing, c->phys.eps_max, r->r_max_eps,
-                 100 * RISER_FRICTION_ONSET);
+                 r->max_eps_over_packing * c->phys.eps_max, 100 * r->max_eps_over_packing, c->phys.eps_max,
+                 r->r_max_eps, 100 * RISER_FRICTION_ONSET);
         break;
     case RISER_VALID_FREE_PATH:
         snprintf(buf, n,
@@ -114,15 +118,18 @@ const char *riser_validity_check(int k, const riser_case *c, const riser_result 
                  "W/m the gas has to give (%s): this model set creates energy",
                  r->granular_gain, r->granular_gain != r->energy_source ? " net of their drag dissipation" : "",
                  r->source_over_available, r->gas_available,
-                 c->model.eddy_model == KTC_EDDY_KL || c->model.eddy_model == KTC_EDDY_K_EPSILON ? "the particle sink of its k equation" : "drag work + gas-stress work");
+                 c->model.eddy_model == KTC_EDDY_KL || c->model.eddy_model == KTC_EDDY_K_EPSILON
+                     ? "the particle sink of its k equation"
+                     : "drag work + gas-stress work");
         break;
     case RISER_VALID_RANGE:
         snprintf(buf, n,
                  "R = %.4g m, d = %.3g um, rho_s = %.4g kg/m3, loading G_s/(rho_g V_s) = %.3g: outside the "
                  "validated range (R %.4g-%.3g m, d %.0f-%.0f um, rho_s %.0f-%.0f kg/m3, loading %.0f-%.0f; "
                  "docs/guide.md)",
-                 c->phys.R, 1e6 * c->phys.d, c->phys.rho_s, loading(c, r->Gs), VALIDATED.R_lo, VALIDATED.R_hi, 1e6 * VALIDATED.d_lo,
-                 1e6 * VALIDATED.d_hi, VALIDATED.rho_lo, VALIDATED.rho_hi, VALIDATED.load_lo, VALIDATED.load_hi);
+                 c->phys.R, 1e6 * c->phys.d, c->phys.rho_s, loading(c, r->Gs), VALIDATED.R_lo, VALIDATED.R_hi,
+                 1e6 * VALIDATED.d_lo, 1e6 * VALIDATED.d_hi, VALIDATED.rho_lo, VALIDATED.rho_hi, VALIDATED.load_lo,
+                 VALIDATED.load_hi);
         break;
     default:
         break;
