@@ -435,34 +435,56 @@ static int gas_eddy_viscosity(ktc_eddy_model model, size_t n, const double *y, d
         const int sy = wall_distance(y[i], R, &yc);
         if (sy)
             return ktc_array_fail(sy, i, ibad);
-        double m = 0.0, psi = 1.0, f = 1.0;
-        int st = 0;
-        if (A_plus > 0.0) {
-            st = ktc_check_pos(nu[i]);
-            if (!st)
-                st = ktc_van_driest(yc * fabs(u_tau[i]) / nu[i], A_plus, &f);
-        }
-        if (!st && model != KTC_EDDY_REICHARDT) {
-            double l;
-            st = ktc_mixing_length_nikuradse(yc, R, &l);
-            if (!st)
-                st = ktc_mixing_length_viscosity(rho[i], l * f, strain[i], &m);
-        }
-        if (!st && model != KTC_EDDY_MIXING_LENGTH) {
-            double mR;
-            st = ktc_eddy_viscosity_reichardt(rho[i], kappa, u_tau[i], R, yc, &mR);
-            /* (riser1d's face stage: mu_R f^2 as (mu_R f) f in the floor, mu_R (f f) alone) */
-            if (!st && A_plus > 0.0)
-                mR = model == KTC_EDDY_REICHARDT ? mR * (f * f) : mR * f * f;
-            if (!st)
-                st = model == KTC_EDDY_REICHARDT ? (m = mR, 0) : ktc_eddy_viscosity_floor(m, mR, &m);
-        }
+        double m = 0.0, psi = 1.0;
+        /* (the array forms' domain: u_tau >= 0, where the point form takes its magnitude) */
+        int st = model != KTC_EDDY_MIXING_LENGTH && u_tau[i] < 0.0 ? KTC_EPARAM : 0;
+        if (!st)
+            st = ktc_gas_eddy_viscosity_point(model, yc, R, kappa, A_plus, rho[i], A_plus > 0.0 ? nu[i] : 1.0,
+                                              strain[i], model == KTC_EDDY_MIXING_LENGTH && A_plus <= 0.0 ? 0.0
+                                                                                                          : u_tau[i],
+                                              &m);
         if (!st && eps_s)
             st = ktc_psi(eps_s[i], &psi, NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);
         mu_t[i] = psi * m;
     }
+    return KTC_OK;
+}
+
+int ktc_gas_eddy_viscosity_point(ktc_eddy_model model, double y, double R, double kappa, double A_plus, double rho,
+                                 double nu, double strain, double u_tau, double *mu_t)
+{
+    KTC_REQUIRE(model == KTC_EDDY_MIXING_LENGTH || model == KTC_EDDY_MIXING_LENGTH_FLOOR ||
+                    model == KTC_EDDY_REICHARDT,
+                KTC_EMODEL);
+    KTC_FINITE(u_tau);
+    double m = 0.0, f = 1.0;
+    int st = 0;
+    if (A_plus > 0.0) {
+        st = ktc_check_pos(nu);
+        if (!st)
+            st = ktc_van_driest(y * fabs(u_tau) / nu, A_plus, &f);
+    }
+    if (!st && model != KTC_EDDY_REICHARDT) {
+        double l;
+        st = ktc_mixing_length_nikuradse(y, R, &l);
+        if (!st)
+            st = ktc_mixing_length_viscosity(rho, l * f, strain, &m);
+    }
+    if (!st && model != KTC_EDDY_MIXING_LENGTH) {
+        double mR;
+        st = ktc_eddy_viscosity_reichardt(rho, kappa, fabs(u_tau), R, y, &mR);
+        /* (mu_R f^2 as (mu_R f) f in the floor and mu_R (f f) alone: the
+         * operations of the composition as first written, kept for bit parity) */
+        if (!st && A_plus > 0.0)
+            mR = model == KTC_EDDY_REICHARDT ? mR * (f * f) : mR * f * f;
+        if (!st)
+            st = model == KTC_EDDY_REICHARDT ? (m = mR, 0) : ktc_eddy_viscosity_floor(m, mR, &m);
+    }
+    if (st)
+        return st;
+    ktc_put(mu_t, m);
     return KTC_OK;
 }
 

@@ -250,16 +250,7 @@ static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f
     const riser_case *c = e->c;
     int st;
     const double y = c->phys.R - s->mesh.rf[f];
-    double l, fvd = 1.0, mut, psi = 1.0;
-    if ((st = ktc_mixing_length_nikuradse(y, c->phys.R, &l)))
-        return st;
-    /* van Driest damping for the resolved wall and for Spalding's wall
-     * function (continuous to the wall, it needs the damped length in the
-     * buffer layer); not for k-l and k-epsilon (their own damping or wall functions) */
-    if (!e->tk &&
-        (st = ktc_van_driest(y * fabs(e->ut) / e->nu_g, c->model.A_plus, &fvd)))
-        return st;
-    l *= fvd;
+    double mut, psi = 1.0;
     const double dVdr = (x[NV * f + 1] - x[NV * (f - 1) + 1]) / (s->mesh.rc[f] - s->mesh.rc[f - 1]);
     if (e->ke) {
         /* k and epsilon at the face: arithmetic means of the cells; Cao &
@@ -276,21 +267,18 @@ static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f
         if ((st = ktc_ke_viscosity(&kp, c->phys.rho_g, kf, ef, &mut)))
             return st;
     } else if (e->kl) {
-        /* k at the face: arithmetic mean of the cells */
-        if ((st = ktc_kl_viscosity(&e->klp, c->phys.rho_g, e->nu_g, l, y, 0.5 * (s->stage.kk[f - 1] + s->stage.kk[f]),
+        /* k at the face: arithmetic mean of the cells (k-l's own near-wall damping) */
+        double l;
+        if ((st = ktc_mixing_length_nikuradse(y, c->phys.R, &l)) ||
+            (st = ktc_kl_viscosity(&e->klp, c->phys.rho_g, e->nu_g, l, y, 0.5 * (s->stage.kk[f - 1] + s->stage.kk[f]),
                                    &mut, NULL)))
             return st;
-    } else if (c->model.eddy_model == KTC_EDDY_REICHARDT) {
-        if ((st = ktc_eddy_viscosity_reichardt(c->phys.rho_g, e->lp_w.kappa, fabs(e->ut), c->phys.R, y, &mut)))
-            return st;
-        mut *= fvd * fvd;
-    } else if ((st = ktc_mixing_length_viscosity(c->phys.rho_g, l, dVdr, &mut))) {
+    } else if ((st = ktc_gas_eddy_viscosity_point(c->model.eddy_model, y, c->phys.R, e->lp_w.kappa, c->model.A_plus,
+                                                  c->phys.rho_g, e->nu_g, dVdr, e->ut, &mut))) {
+        /* the algebraic models, closures-c's one composition, with van Driest's
+         * damping for the resolved wall and for Spalding's wall function
+         * (continuous to the wall, it needs the damped length in the buffer layer) */
         return st;
-    } else if (c->model.eddy_model == KTC_EDDY_MIXING_LENGTH_FLOOR) {
-        double mR;
-        if ((st = ktc_eddy_viscosity_reichardt(c->phys.rho_g, e->lp_w.kappa, fabs(e->ut), c->phys.R, y, &mR)) ||
-            (st = ktc_eddy_viscosity_floor(mut, mR * fvd * fvd, &mut)))
-            return st;
     }
     if (c->model.psi && (st = ktc_psi(0.5 * (s->stage.eps[f - 1] + s->stage.eps[f]), &psi, NULL)))
         return st;

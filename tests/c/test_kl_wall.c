@@ -221,6 +221,38 @@ int main(void)
         check_true("gev_err_index", ib == 1);
         check_status("gev_err_utau_null", ktc_gas_eddy_viscosity_array(KTC_EDDY_REICHARDT, 2, y, R, kap, rho, S, NULL, NULL, a, NULL), KTC_EARG);
         check_status("gev_err_kappa", ktc_gas_eddy_viscosity_array(KTC_EDDY_MIXING_LENGTH_FLOOR, 2, y, R, 1.2, rho, S, ut, NULL, a, NULL), KTC_EPARAM);
+        /* the point form (riser1d's faces) is the arrays' composition, bit for
+         * bit: with psi off and on, damped and not; transported models refused */
+        {
+            int okp = 1;
+            const double nu1[4] = {1.5e-5, 1.5e-5, 1.5e-5, 1.5e-5};
+            const ktc_eddy_model pm[3] = {KTC_EDDY_MIXING_LENGTH, KTC_EDDY_MIXING_LENGTH_FLOOR, KTC_EDDY_REICHARDT};
+            for (int k = 0; k < 3; ++k)
+                for (int damped = 0; damped < 2; ++damped) {
+                    double arr[4];
+                    if (damped)
+                        ktc_gas_eddy_viscosity_vd_array(pm[k], 4, y, R, kap, 26.0, rho, nu1, S, ut, es, arr, NULL);
+                    else
+                        ktc_gas_eddy_viscosity_array(pm[k], 4, y, R, kap, rho, S, ut, es, arr, NULL);
+                    for (int i = 0; i < 4; ++i) {
+                        double pt, psi;
+                        const int sp = ktc_gas_eddy_viscosity_point(pm[k], y[i] < R ? y[i] : R, R, kap,
+                                                                    damped ? 26.0 : 0.0, rho[i], nu1[i], S[i],
+                                                                    ut[i], &pt);
+                        ktc_psi(es[i], &psi, NULL);
+                        okp = okp && sp == KTC_OK && arr[i] == psi * pt;
+                    }
+                }
+            check_true("gev_point_equals_arrays", okp);
+            double pt, pn;
+            /* |u_tau|: the sign of the wall shear does not matter */
+            ktc_gas_eddy_viscosity_point(KTC_EDDY_REICHARDT, 0.01, R, kap, 26.0, 1.2, 1.5e-5, 10.0, 0.5, &pt);
+            ktc_gas_eddy_viscosity_point(KTC_EDDY_REICHARDT, 0.01, R, kap, 26.0, 1.2, 1.5e-5, 10.0, -0.5, &pn);
+            check_true("gev_point_utau_magnitude", pt == pn && pt > 0.0);
+            check_status("gev_point_err_kl", ktc_gas_eddy_viscosity_point(KTC_EDDY_KL, 0.01, R, kap, 26.0, 1.2, 1.5e-5, 10.0, 0.5, &pt), KTC_EMODEL);
+            check_status("gev_point_err_nu", ktc_gas_eddy_viscosity_point(KTC_EDDY_MIXING_LENGTH, 0.01, R, kap, 26.0, 1.2, 0.0, 10.0, 0.5, &pt), KTC_EDENS);
+            check_status("gev_point_err_nan", ktc_gas_eddy_viscosity_point(KTC_EDDY_REICHARDT, 0.01, R, kap, 26.0, 1.2, 1.5e-5, 10.0, NAN, &pt), KTC_ENAN);
+        }
         /* van Driest-damped form: riser1d's face composition (f l, f^2 mu_R), bit for bit */
         const double nu[4] = {1.5e-5, 1.5e-5, 1.5e-5, 1.5e-5}, Ap = 26.0;
         const ktc_eddy_model models[3] = {KTC_EDDY_MIXING_LENGTH, KTC_EDDY_MIXING_LENGTH_FLOOR, KTC_EDDY_REICHARDT};

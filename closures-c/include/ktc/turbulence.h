@@ -112,6 +112,25 @@ int ktc_gas_eddy_viscosity_array(ktc_eddy_model model, size_t n, const double *y
                                  size_t *ibad);
 
 /**
+ * One point of the composition of the arrays below and above, without psi:
+ * the gas eddy viscosity mu_t (Pa s) of model at wall distance y (m) in a pipe
+ * or channel of radius (half-width) R (m), with van Driest's damping of the
+ * mixing length when A_plus > 0 (f = 1 - exp(-y+/A+), y+ = y |u_tau| / nu;
+ * A_plus <= 0: none, nu not read):
+ *   mu_ml = rho (f l(y))^2 |S|,  l Nikuradse's        (KTC_EDDY_MIXING_LENGTH)
+ *   mu_R  = f^2 rho kappa |u_tau| R (1 - xi^2)(1 + 2 xi^2)/6   (KTC_EDDY_REICHARDT)
+ *   ktc_eddy_viscosity_floor(mu_ml, mu_R)              (KTC_EDDY_MIXING_LENGTH_FLOOR)
+ * Sources: Nikuradse's mixing length and Reichardt's distribution (Schlichting,
+ * Boundary-Layer Theory, ch. 19-20), van Driest (1956). The one composition of
+ * the algebraic models: riser1d's faces and foam-wrapper's cells call it.
+ * Domain: 0 <= y <= R, R > 0, 0 < kappa < 1, rho > 0, nu > 0 (with damping),
+ * S and u_tau finite (|u_tau| taken). KTC_EMODEL for a transported model
+ * (k-l, k-epsilon: their own viscosities), else the components' statuses.
+ */
+int ktc_gas_eddy_viscosity_point(ktc_eddy_model model, double y, double R, double kappa, double A_plus, double rho,
+                                 double nu, double strain, double u_tau, double *mu_t);
+
+/**
  * The same with van Driest's damping of the mixing length (a resolved wall, or
  * a continuous wall function such as Spalding's whose first cell may lie in
  * the buffer layer), as the 1D solver composes it at its faces:
