@@ -5,6 +5,21 @@
 static void arc_weights(riser_solver *s);
 static double arc_norm(const riser_solver *s, const double *a, const double *b);
 
+/* the secant tangent through the last two points xa, xb, the arclength row
+ * about xb with step ds, and the predictor x = xb + ds t (the corrector is
+ * Newton on the augmented problem) */
+static void arc_predict(riser_solver *s, const double *xa, const double *xb, double ds)
+{
+    const int nt = s->nt;
+    const double len = arc_norm(s, xb, xa);
+    for (int k = 0; k < nt; ++k)
+        s->arc.t[k] = (xb[k] - xa[k]) / len;
+    memcpy(s->arc.x0, xb, (size_t)nt * sizeof(double));
+    s->arc.ds = ds;
+    for (int k = 0; k < nt; ++k)
+        s->x[k] = xb[k] + ds * s->arc.t[k];
+}
+
 /* Pseudo-arclength continuation along the path anchor -> target in its
  * parameter lam, from two converged states xa (at la) and xb (at lb): follows
  * the branch around folds of the path. Returns 0 when lam = 1 is reached and
@@ -42,13 +57,7 @@ int rs_path_arclength(riser_solver *s, const riser_case *anchor, const riser_cas
     *lam_max = lb;
     int rc = 1;
     for (int npts = 0; npts < 300 && rs_now_s() < t_end; ++npts) {
-        const double len = arc_norm(s, xb, xa);
-        for (int k = 0; k < nt; ++k)
-            s->arc.t[k] = (xb[k] - xa[k]) / len;
-        memcpy(s->arc.x0, xb, (size_t)nt * sizeof(double));
-        s->arc.ds = ds;
-        for (int k = 0; k < nt; ++k)
-            s->x[k] = xb[k] + ds * s->arc.t[k];
+        arc_predict(s, xa, xb, ds);
         const int it0 = res->newton_iterations;
         int st = rs_newton(s, &ctl, res, damp, ptc);
         if (st) {
@@ -141,14 +150,7 @@ int rs_branch_arclength(riser_solver *s, const riser_case *c, int key, double p0
     s->c = *c;
     s->arc.key = key;
     while (npts < max_points) {
-        /* secant tangent, predictor, corrector */
-        const double len = arc_norm(s, xb, xa);
-        for (int k = 0; k < nt; ++k)
-            s->arc.t[k] = (xb[k] - xa[k]) / len;
-        memcpy(s->arc.x0, xb, (size_t)nt * sizeof(double));
-        s->arc.ds = ds;
-        for (int k = 0; k < nt; ++k)
-            s->x[k] = xb[k] + ds * s->arc.t[k];
+        arc_predict(s, xa, xb, ds);
         memcpy(xs, s->x, (size_t)nt * sizeof(double));
         riser_result r2;
         memset(&r2, 0, sizeof r2);
