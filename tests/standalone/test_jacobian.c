@@ -17,7 +17,7 @@ static double check_jacobian(riser_solver *s, unsigned seed)
         rs_guess_reset(s);
     if (rs_evaluate(s, s->x, s->F, s->absF, s->contrib))
         return INFINITY;
-    memcpy(s->eps_guess, s->eps, (size_t)s->N * sizeof(double));
+    memcpy(s->eps_guess, s->stage.eps, (size_t)s->N * sizeof(double));
     if (rs_jacobian_assemble(s, s->x, s->F, s->contrib, 0))
         return INFINITY;
     double *v = malloc((size_t)nt * sizeof(double)), *Jv = calloc((size_t)nt, sizeof(double));
@@ -27,15 +27,15 @@ static double check_jacobian(riser_solver *s, unsigned seed)
     for (int i = 0; i < n; ++i) {
         for (int j = i - LB; j <= i + UB; ++j)
             if (j >= 0 && j < n)
-                Jv[i] += gsl_matrix_get(s->AB, (size_t)j, (size_t)(UB + LB + i - j)) * v[j];
+                Jv[i] += gsl_matrix_get(s->jac.AB, (size_t)j, (size_t)(UB + LB + i - j)) * v[j];
         for (int g = 0; g < RISER_NG; ++g)
-            Jv[i] += gsl_matrix_get(s->Bm, (size_t)i, (size_t)g) * v[n + g];
+            Jv[i] += gsl_matrix_get(s->jac.Bm, (size_t)i, (size_t)g) * v[n + g];
     }
     for (int k = 0; k < RISER_NG; ++k) {
         for (int j = 0; j < n; ++j)
-            Jv[n + k] += gsl_matrix_get(s->Cm, (size_t)k, (size_t)j) * v[j];
+            Jv[n + k] += gsl_matrix_get(s->jac.Cm, (size_t)k, (size_t)j) * v[j];
         for (int g = 0; g < RISER_NG; ++g)
-            Jv[n + k] += gsl_matrix_get(s->Dm, (size_t)k, (size_t)g) * v[n + g];
+            Jv[n + k] += gsl_matrix_get(s->jac.Dm, (size_t)k, (size_t)g) * v[n + g];
     }
     const double t = 1e-6;
     for (int k = 0; k < nt; ++k)
@@ -63,7 +63,7 @@ static double check_jacobian(riser_solver *s, unsigned seed)
  * solver.jacobian local. */
 static long compare_jacobians(riser_solver *s)
 {
-    gsl_matrix *m[4] = {s->AB, s->Bm, s->Cm, s->Dm}, *copy[4];
+    gsl_matrix *m[4] = {s->jac.AB, s->jac.Bm, s->jac.Cm, s->jac.Dm}, *copy[4];
     long ndiff = -1;
     if (s->need_guess)
         rs_guess_reset(s);
