@@ -29,11 +29,13 @@ def tutorial_case(name, overrides=()):
 
 def solve(case):
     """Solve a ktc.Case in-process, like run(): (status as riser1d's exit
-    status 0 / 1 / 3, ktc.Result or None, message)."""
+    status 0 / 1 / 3, ktc.Result or None, message). A failed solve's message
+    is the library's (its diagnosis first, which design.classify reads), not
+    the exception's text (the one-line reason, then the library's message)."""
     ktc = module()
     try:
         return 0, ktc.Solver(case).solve(), ""
     except ktc.CaseError as e:
         return 1, None, str(e)
     except ktc.SolveError as e:
-        return 3, e.result, str(e)
+        return 3, e.result, e.details
