@@ -54,6 +54,15 @@ static void p_mass(void *ctx, double *M)
         if (NV > 4) /* epsilon = exp(z_e), its equation divided by nothing: d epsilon / d z_e = epsilon */
             M[NV * i + 4] = (1.0 - e) * s->c.phys.rho_g * s->mesh.vol[i] * s->stage.ee[i];
     }
+    /* the wall cell's algebraic rows hold at every pseudo-time step (no mass):
+     * epsilon from k by k-epsilon's wall functions, k from u_tau by k-l's (a
+     * mass there let them lag behind k and u_tau, and the pseudo-transient
+     * phase stalled on them) */
+    const int L = s->N - 1;
+    if (s->c.model.eddy_model == KTC_EDDY_K_EPSILON)
+        M[NV * L + 4] = 0.0;
+    else if (s->c.model.eddy_model == KTC_EDDY_KL && s->c.model.gas_wall == GASWALL_FUNCTION)
+        M[NV * L + 3] = 0.0;
 }
 
 /* bounds: q, ln k, ln epsilon and ln P0 change by at most 2 per step,
