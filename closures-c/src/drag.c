@@ -33,17 +33,11 @@ int ktc_drag_wenyu(double eps, double rho_g, double mu, double d, double ur, dou
     return wenyu_eval(eps, rho_g, mu, d, ur, beta, beta_over_eps);
 }
 
-int ktc_drag_wenyu_array(size_t n, const double *eps, double rho_g, double mu, double d,
-                         const double *ur, double *beta, double *beta_over_eps, size_t *ibad)
+int ktc_drag_wenyu_array(size_t n, const double *eps, double rho_g, double mu,
+                         const ktc_cell_props *pp, const double *ur, double *beta,
+                         double *beta_over_eps, size_t *ibad)
 {
-    KTC_REQUIRE(n == 0 || (eps && ur), KTC_EARG);
-    for (size_t i = 0; i < n; ++i) {
-        int st = wenyu_eval(eps[i], rho_g, mu, d, ur[i], beta ? beta + i : NULL,
-                            beta_over_eps ? beta_over_eps + i : NULL);
-        if (st)
-            return ktc_array_fail(st, i, ibad);
-    }
-    return KTC_OK;
+    return ktc_drag_array(KTC_DRAG_WEN_YU, n, eps, rho_g, mu, pp, ur, beta, beta_over_eps, ibad);
 }
 
 static int ergun_eval(double eps, double rho_g, double mu, double d, double ur, double *beta,
@@ -100,12 +94,13 @@ int ktc_drag(ktc_drag_model m, double eps, double rho_g, double mu, double d, do
     return KTC_EMODEL;
 }
 
-int ktc_drag_array(ktc_drag_model m, size_t n, const double *eps, double rho_g, double mu, double d,
-                   const double *ur, double *beta, double *beta_over_eps, size_t *ibad)
+int ktc_drag_array(ktc_drag_model m, size_t n, const double *eps, double rho_g, double mu,
+                   const ktc_cell_props *pp, const double *ur, double *beta,
+                   double *beta_over_eps, size_t *ibad)
 {
-    KTC_REQUIRE(n == 0 || (eps && ur), KTC_EARG);
+    KTC_REQUIRE(n == 0 || (eps && ur && pp && pp->d), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
-        int st = ktc_drag(m, eps[i], rho_g, mu, d, ur[i], beta ? beta + i : NULL,
+        int st = ktc_drag(m, eps[i], rho_g, mu, ktc_cell_d(pp, i), ur[i], beta ? beta + i : NULL,
                           beta_over_eps ? beta_over_eps + i : NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);
@@ -274,15 +269,15 @@ int ktc_foam_drag_K(const ktc_foam_drag_params *p, double alpha_d, double alpha_
 }
 
 int ktc_foam_drag_K_array(const ktc_foam_drag_params *p, size_t n, const double *alpha_d,
-                          const double *alpha_c, const double *magUr, double d,
+                          const double *alpha_c, const double *magUr, const ktc_cell_props *pp,
                           const double *rho_c, const double *nu_c, double *K, size_t *ibad)
 {
     int st = foam_drag_params_check(p);
     if (st)
         return ktc_array_fail(st, 0, ibad);
-    KTC_REQUIRE(n == 0 || (alpha_d && alpha_c && magUr && rho_c && nu_c), KTC_EARG);
+    KTC_REQUIRE(n == 0 || (alpha_d && alpha_c && magUr && rho_c && nu_c && pp && pp->d), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
-        st = foam_drag_eval(p, alpha_d[i], alpha_c[i], magUr[i], d, rho_c[i], nu_c[i],
+        st = foam_drag_eval(p, alpha_d[i], alpha_c[i], magUr[i], ktc_cell_d(pp, i), rho_c[i], nu_c[i],
                             K ? K + i : NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);

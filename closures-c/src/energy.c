@@ -35,12 +35,13 @@ int ktc_collisional_dissipation(double eps, double T, double g0, double rho_s, d
 }
 
 int ktc_collisional_dissipation_array(size_t n, const double *eps, const double *T,
-                                      const double *g0, double rho_s, double d, double e,
+                                      const double *g0, const ktc_cell_props *pp, double e,
                                       double *gamma, double *I, size_t *ibad)
 {
-    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    KTC_REQUIRE(n == 0 || (eps && T && g0 && pp && pp->d && pp->rho_s), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
-        int st = ktc_collisional_dissipation(eps[i], T[i], g0[i], rho_s, d, e,
+        int st = ktc_collisional_dissipation(eps[i], T[i], g0[i], ktc_cell_rho(pp, i),
+                                             ktc_cell_d(pp, i), e,
                                              gamma ? gamma + i : NULL, I ? I + i : NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);
@@ -55,12 +56,13 @@ int ktc_foam_gamma_coeff(double eps, double T, double g0, double rho, double d, 
 }
 
 int ktc_foam_gamma_coeff_array(size_t n, const double *eps, const double *T, const double *g0,
-                               double rho, double d, double e, double residual_alpha,
+                               const ktc_cell_props *pp, double e, double residual_alpha,
                                double *gamma, size_t *ibad)
 {
-    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    KTC_REQUIRE(n == 0 || (eps && T && g0 && pp && pp->d && pp->rho_s), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
-        int st = gamma_eval(eps[i], T[i], g0[i], rho, d, e, residual_alpha,
+        int st = gamma_eval(eps[i], T[i], g0[i], ktc_cell_rho(pp, i), ktc_cell_d(pp, i), e,
+                            residual_alpha,
                             gamma ? gamma + i : NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);
@@ -110,14 +112,14 @@ int ktc_foam_J2(double beta, double d, double slip2, double eps, double rho, dou
     return J2_eval(beta, d, slip2, eps, rho, T, residual_alpha, theta_small, J2);
 }
 
-int ktc_foam_J2_array(size_t n, const double *beta, double d, const double *slip2,
-                      const double *eps, double rho, const double *T, double residual_alpha,
+int ktc_foam_J2_array(size_t n, const double *beta, const double *slip2, const double *eps,
+                      const double *T, const ktc_cell_props *pp, double residual_alpha,
                       double theta_small, double *J2, size_t *ibad)
 {
-    KTC_REQUIRE(n == 0 || (beta && slip2 && eps && T), KTC_EARG);
+    KTC_REQUIRE(n == 0 || (beta && slip2 && eps && T && pp && pp->d && pp->rho_s), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
-        int st = J2_eval(beta[i], d, slip2[i], eps[i], rho, T[i], residual_alpha, theta_small,
-                         J2 ? J2 + i : NULL);
+        int st = J2_eval(beta[i], ktc_cell_d(pp, i), slip2[i], eps[i], ktc_cell_rho(pp, i), T[i],
+                         residual_alpha, theta_small, J2 ? J2 + i : NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);
     }
@@ -180,13 +182,13 @@ int ktc_gas_source(const ktc_gas_source_params *p, double eps, double mu_eff, do
 }
 
 int ktc_gas_source_array(const ktc_gas_source_params *p, size_t n, const double *eps,
-                         const double *mu_eff, double rho_s, double d, const double *slip2,
+                         const double *mu_eff, const ktc_cell_props *pp, const double *slip2,
                          const double *T, double *S, double *dS_dT, size_t *ibad)
 {
-    KTC_REQUIRE(n == 0 || (eps && mu_eff && slip2 && T), KTC_EARG);
+    KTC_REQUIRE(n == 0 || (eps && mu_eff && slip2 && T && pp && pp->d && pp->rho_s), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
-        int st = source_eval(p, eps[i], mu_eff[i], rho_s, d, slip2[i], T[i], S ? S + i : NULL,
-                             dS_dT ? dS_dT + i : NULL);
+        int st = source_eval(p, eps[i], mu_eff[i], ktc_cell_rho(pp, i), ktc_cell_d(pp, i),
+                             slip2[i], T[i], S ? S + i : NULL, dS_dT ? dS_dT + i : NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);
     }
@@ -210,13 +212,14 @@ int ktc_drag_dissipation_array(size_t n, const double *beta, const double *T, do
 }
 
 int ktc_gas_source_coeff_array(const ktc_gas_source_params *p, size_t n, const double *eps,
-                               const double *mu_eff, double rho_s, double d, double *a,
+                               const double *mu_eff, const ktc_cell_props *pp, double *a,
                                size_t *ibad)
 {
-    KTC_REQUIRE(n == 0 || (eps && mu_eff), KTC_EARG);
+    KTC_REQUIRE(n == 0 || (eps && mu_eff && pp && pp->d && pp->rho_s), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
         double v;
-        int st = ktc_gas_source_coeff(p, eps[i], mu_eff[i], rho_s, d, &v);
+        int st = ktc_gas_source_coeff(p, eps[i], mu_eff[i], ktc_cell_rho(pp, i),
+                                      ktc_cell_d(pp, i), &v);
         if (st)
             return ktc_array_fail(st, i, ibad);
         ktc_put(a ? a + i : NULL, v);
@@ -314,11 +317,12 @@ static double at(const double *a, size_t i)
     return a ? a[i] : 0.0;
 }
 
-int ktc_energy_balance_array(const ktc_energy_options *o, const ktc_particle *p, size_t n,
-                             const ktc_energy_cells *in, const ktc_energy_fields *out,
-                             size_t *nclipped, size_t *ibad)
+int ktc_energy_balance_array(const ktc_energy_options *o, const ktc_particle *p,
+                             const ktc_cell_props *pp, size_t n, const ktc_energy_cells *in,
+                             const ktc_energy_fields *out, size_t *nclipped, size_t *ibad)
 {
     KTC_REQUIRE(o && p && in && out, KTC_EARG);
+    KTC_REQUIRE(n == 0 || !o->collisional_dissipation || (pp && pp->d && pp->rho_s), KTC_EARG);
     KTC_REQUIRE(n == 0 || in->T, KTC_EARG);
     KTC_REQUIRE(n == 0 || !o->collisional_dissipation || (in->eps && in->g0), KTC_EARG);
     KTC_REQUIRE(n == 0 || !o->drag_dissipation || in->beta, KTC_EARG);
@@ -329,8 +333,13 @@ int ktc_energy_balance_array(const ktc_energy_options *o, const ktc_particle *p,
                                     at(in->shear_work, i), at(in->source, i),
                                     at(in->dsource_dT, i), at(in->conduction, i),
                                     at(in->pressure_work, i), 0.0};
+        ktc_particle q = *p;
+        if (o->collisional_dissipation) {
+            q.d = ktc_cell_d(pp, i);
+            q.rho_s = ktc_cell_rho(pp, i);
+        }
         ktc_energy_balance b;
-        int st = ktc_energy_balance_cell(o, p, &s, &b);
+        int st = ktc_energy_balance_cell(o, &q, &s, &b);
         if (st)
             return ktc_array_fail(st, i, ibad);
         nc += (size_t)b.production_clipped;

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stddef.h>
 #include "ktc/status.h"
+#include "ktc/particle.h"
 
 #define KTC_SQRT_PI 1.7724538509055160273
 #define KTC_PI 3.14159265358979323846
@@ -62,6 +63,17 @@ static inline void ktc_put(double *p, double v)
 {
     if (p)
         *p = v;
+}
+
+/* The diameter and the density of cell i of an array form (ktc_cell_props). */
+static inline double ktc_cell_d(const ktc_cell_props *pp, size_t i)
+{
+    return pp->d[i * pp->stride];
+}
+
+static inline double ktc_cell_rho(const ktc_cell_props *pp, size_t i)
+{
+    return pp->rho_s[i * pp->stride];
 }
 
 /* Report the first failing index of an array call. */

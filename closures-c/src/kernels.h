@@ -17,6 +17,7 @@
 #ifndef KTC_KERNELS_H
 #define KTC_KERNELS_H
 
+#include <float.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <string.h>
@@ -101,6 +102,19 @@ static inline int ktc_any_nonfinite(const double *x, size_t n)
     uint64_t bad = 0;
     for (size_t i = 0; i < n; ++i)
         bad |= ktc_nonfinite(x[i]);
+    return ktc_flagged(bad);
+}
+
+/* Pass 1 for a particle property of the array forms (ktc_cell_props): nonzero
+ * when some x[i * s], i < n, is outside (0, inf), the domain of a diameter or
+ * a density (stride 0: the one value x[0], when n > 0). */
+static inline int ktc_props_bad(size_t n, const double *x, size_t s)
+{
+    const ktc_range rp = ktc_range_of(DBL_TRUE_MIN, INFINITY);
+    uint64_t bad = 0;
+    const size_t m = s ? n : (n > 0);
+    for (size_t i = 0; i < m; ++i)
+        bad |= ktc_outside(x[i * s], rp);
     return ktc_flagged(bad);
 }
 

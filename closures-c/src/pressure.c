@@ -84,32 +84,33 @@ int ktc_pressure_coeff(ktc_pressure_model m, double eps, double g0, double g0p, 
  * have AVX2 clones (KTC_KERNEL): 2.2 us instead of 5.0 us for both passes
  * over 6000 cells (docs/foam-wrapper.md, "Current figures"). */
 KTC_KERNEL static int pressure_loops(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
-                          const double *g0p, double rho, double e, double *coeff, double *dcoeff)
+                          const double *g0p, const double *rho_s, size_t s, double e, double *coeff,
+                          double *dcoeff)
 {
     uint64_t bad = 0;
     if (m == KTC_PRESSURE_LUN) {
         if (coeff)
             for (size_t i = 0; i < n; ++i) {
-                const double v = lun_c(eps[i], g0[i], rho, e);
+                const double v = lun_c(eps[i], g0[i], rho_s[i * s], e);
                 coeff[i] = v;
                 bad |= ktc_nonfinite(v);
             }
         if (dcoeff)
             for (size_t i = 0; i < n; ++i) {
-                const double v = lun_dc(eps[i], g0[i], g0p[i], rho, e);
+                const double v = lun_dc(eps[i], g0[i], g0p[i], rho_s[i * s], e);
                 dcoeff[i] = v;
                 bad |= ktc_nonfinite(v);
             }
     } else {
         if (coeff)
             for (size_t i = 0; i < n; ++i) {
-                const double v = sro_c(eps[i], g0[i], rho, e);
+                const double v = sro_c(eps[i], g0[i], rho_s[i * s], e);
                 coeff[i] = v;
                 bad |= ktc_nonfinite(v);
             }
         if (dcoeff)
             for (size_t i = 0; i < n; ++i) {
-                const double v = sro_dc(eps[i], g0[i], g0p[i], rho, e);
+                const double v = sro_dc(eps[i], g0[i], g0p[i], rho_s[i * s], e);
                 dcoeff[i] = v;
                 bad |= ktc_nonfinite(v);
             }
@@ -133,22 +134,21 @@ KTC_KERNEL static int pressure_inputs_bad(size_t n, const double *eps, const dou
 }
 
 int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
-                             const double *g0p, double rho_s, double e, double *coeff,
+                             const double *g0p, const ktc_cell_props *pp, double e, double *coeff,
                              double *dcoeff, size_t *ibad)
 {
-    int st0 = pressure_params(m, rho_s, e);
-    if (st0)
-        return ktc_array_fail(st0, 0, ibad);
-    KTC_REQUIRE(n == 0 || (eps && g0 && (g0p || !dcoeff)), KTC_EARG);
+    KTC_REQUIRE(n == 0 || (eps && g0 && (g0p || !dcoeff) && pp && pp->rho_s), KTC_EARG);
     /* pass 1: the domain, branch-free (kernels.h); pass 2: the formulas and the
      * results' finiteness; pass 3, only if either found something: the
-     * checked loop, which finds the status and the first bad index */
-    if (!pressure_inputs_bad(n, eps, g0, dcoeff ? g0p : NULL) &&
-        !pressure_loops(m, n, eps, g0, g0p, rho_s, e, coeff, dcoeff))
+     * checked loop (the scalar form per cell), which finds the status and
+     * the first bad index */
+    if (n > 0 && pressure_params(m, 1.0, e) == KTC_OK && !ktc_props_bad(n, pp->rho_s, pp->stride) &&
+        !pressure_inputs_bad(n, eps, g0, dcoeff ? g0p : NULL) &&
+        !pressure_loops(m, n, eps, g0, g0p, pp->rho_s, pp->stride, e, coeff, dcoeff))
         return KTC_OK;
     for (size_t i = 0; i < n; ++i) {
-        int st = pressure_eval(m, eps[i], g0[i], g0p ? g0p[i] : 0.0, rho_s, e,
-                               coeff ? coeff + i : NULL, dcoeff ? dcoeff + i : NULL);
+        int st = ktc_pressure_coeff(m, eps[i], g0[i], g0p ? g0p[i] : 0.0, ktc_cell_rho(pp, i), e,
+                                    coeff ? coeff + i : NULL, dcoeff ? dcoeff + i : NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);
     }
@@ -182,12 +182,13 @@ int ktc_particle_pressure(const ktc_radial_params *rp, double eps, double T, dou
 }
 
 int ktc_particle_pressure_array(const ktc_radial_params *rp, size_t n, const double *eps,
-                                const double *T, double rho_s, double e, double *Ps,
+                                const double *T, const ktc_cell_props *pp, double e, double *Ps,
                                 double *dPs_deps, double *dPs_dT, size_t *ibad)
 {
-    KTC_REQUIRE(n == 0 || (eps && T), KTC_EARG);
+    KTC_REQUIRE(n == 0 || (eps && T && pp && pp->rho_s), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
-        int st = particle_pressure_eval(rp, eps[i], T[i], rho_s, e, Ps ? Ps + i : NULL,
+        int st = particle_pressure_eval(rp, eps[i], T[i], ktc_cell_rho(pp, i), e,
+                                        Ps ? Ps + i : NULL,
                                         dPs_deps ? dPs_deps + i : NULL,
                                         dPs_dT ? dPs_dT + i : NULL);
         if (st)

@@ -94,12 +94,12 @@ int ktc_relaxation_time(double rho_s, double beta_over_eps, double *t12x)
     return KTC_OK;
 }
 
-int ktc_relaxation_time_array(size_t n, double rho_s, const double *beta_over_eps, double *t12x,
-                              size_t *ibad)
+int ktc_relaxation_time_array(size_t n, const ktc_cell_props *pp, const double *beta_over_eps,
+                              double *t12x, size_t *ibad)
 {
-    KTC_REQUIRE(n == 0 || beta_over_eps, KTC_EARG);
+    KTC_REQUIRE(n == 0 || (beta_over_eps && pp && pp->rho_s), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
-        int st = ktc_relaxation_time(rho_s, beta_over_eps[i], t12x ? t12x + i : NULL);
+        int st = ktc_relaxation_time(ktc_cell_rho(pp, i), beta_over_eps[i], t12x ? t12x + i : NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);
     }
@@ -148,12 +148,12 @@ int ktc_particle_reynolds(double eps, double rho_g, double mu, double d, double 
 }
 
 int ktc_particle_reynolds_array(size_t n, const double *eps, const double *rho_g,
-                                const double *mu, double d, const double *slip_speed,
-                                double *Re_p, size_t *ibad)
+                                const double *mu, const ktc_cell_props *pp,
+                                const double *slip_speed, double *Re_p, size_t *ibad)
 {
-    KTC_REQUIRE(n == 0 || (eps && rho_g && mu && slip_speed), KTC_EARG);
+    KTC_REQUIRE(n == 0 || (eps && rho_g && mu && slip_speed && pp && pp->d), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
-        int st = ktc_particle_reynolds(eps[i], rho_g[i], mu[i], d, slip_speed[i],
+        int st = ktc_particle_reynolds(eps[i], rho_g[i], mu[i], ktc_cell_d(pp, i), slip_speed[i],
                                        Re_p ? Re_p + i : NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);

@@ -45,11 +45,11 @@ int ktc_bulk_viscosity(double eps, double T, double g0, double d, double e, doub
 }
 
 int ktc_bulk_viscosity_array(size_t n, const double *eps, const double *T, const double *g0,
-                             double d, double e, double *lambda, size_t *ibad)
+                             const ktc_cell_props *pp, double e, double *lambda, size_t *ibad)
 {
-    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    KTC_REQUIRE(n == 0 || (eps && T && g0 && pp && pp->d), KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
-        int st = bulk_eval(eps[i], T[i], g0[i], d, e, lambda ? lambda + i : NULL);
+        int st = bulk_eval(eps[i], T[i], g0[i], ktc_cell_d(pp, i), e, lambda ? lambda + i : NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);
     }
@@ -127,15 +127,27 @@ int ktc_pl_transport(const ktc_pl_params *p, double eps, double T, double g0, do
     return pl_eval(p, eps, T, g0, inv_t12x, k12, t12t, out);
 }
 
-int ktc_pl_transport_array(const ktc_pl_params *p, size_t n, const double *eps, const double *T,
-                           const double *g0, const double *inv_t12x, const double *k12,
-                           const double *t12t, double *nu_t, double *nu_c, double *zeta,
-                           double *kappa_t, double *kappa_c, double *inv_t2c, size_t *ibad)
+/* p with the diameter and the density of cell i of an array form */
+static ktc_pl_params pl_cell_params(const ktc_pl_params *p, const ktc_cell_props *pp, size_t i)
 {
-    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    ktc_pl_params q = *p;
+    q.d = ktc_cell_d(pp, i);
+    q.rho_s = ktc_cell_rho(pp, i);
+    return q;
+}
+
+int ktc_pl_transport_array(const ktc_pl_params *p, const ktc_cell_props *pp, size_t n,
+                           const double *eps, const double *T, const double *g0,
+                           const double *inv_t12x, const double *k12, const double *t12t,
+                           double *nu_t, double *nu_c, double *zeta, double *kappa_t,
+                           double *kappa_c, double *inv_t2c, size_t *ibad)
+{
+    KTC_REQUIRE(n == 0 || (eps && T && g0 && pp && pp->d && pp->rho_s), KTC_EARG);
+    KTC_REQUIRE(n == 0 || p != NULL, KTC_EARG);
     for (size_t i = 0; i < n; ++i) {
         ktc_pl_result r;
-        int st = pl_eval(p, eps[i], T[i], g0[i], inv_t12x ? inv_t12x[i] : 0.0, k12 ? k12[i] : 0.0,
+        const ktc_pl_params q = pl_cell_params(p, pp, i);
+        int st = pl_eval(&q, eps[i], T[i], g0[i], inv_t12x ? inv_t12x[i] : 0.0, k12 ? k12[i] : 0.0,
                          t12t ? t12t[i] : 0.0, &r);
         if (st)
             return ktc_array_fail(st, i, ibad);
@@ -334,36 +346,49 @@ int ktc_foam_viscosity(ktc_foam_transport_model m, double L, double eps, double 
     return st ? st : foam_nu_eval(m, L, eps, T, g0, d, e, nu);
 }
 
-KTC_KERNEL int ktc_foam_viscosity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
-                             const double *T, const double *g0, double d, double e, double *nu,
-                             size_t *ibad)
+/* pass 2 of ktc_foam_viscosity_array with the diameter D of cell i: one loop
+ * per model (the switch outside the loop) */
+#define KTC_FOAM_NU_LOOPS(D)                                                  \
+    switch (m) {                                                              \
+    case KTC_FOAM_TRANSPORT_GIDASPOW:                                         \
+        KTC_LOOP(nu, nu_gidaspow(eps[i], T[i], g0[i], (D), e));               \
+        break;                                                                \
+    case KTC_FOAM_TRANSPORT_SYAMLAL:                                          \
+        KTC_LOOP(nu, nu_syamlal(eps[i], T[i], g0[i], (D), e));                \
+        break;                                                                \
+    case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR:                                  \
+        KTC_LOOP(nu, nu_hrenya_sinclair(L, eps[i], T[i], g0[i], (D), e));     \
+        break;                                                                \
+    default:                                                                  \
+        KTC_LOOP(nu, 0.0);                                                    \
+    }
+
+KTC_KERNEL int ktc_foam_viscosity_array(ktc_foam_transport_model m, double L, size_t n,
+                                        const double *eps, const double *T, const double *g0,
+                                        const ktc_cell_props *pp, double e, double *nu,
+                                        size_t *ibad)
 {
-    int st0 = foam_params(m, L, d, e);
-    if (st0)
-        return ktc_array_fail(st0, 0, ibad);
-    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
-    /* pass 1: domain; pass 2: one loop per model (the switch outside the
-     * loop) and the results' finiteness; pass 3: the checked loop */
-    if (nu && foam_cells_ok(n, eps, T, g0)) {
+    KTC_REQUIRE(n == 0 || (eps && T && g0 && pp && pp->d), KTC_EARG);
+    /* pass 1: domain (the model, L and e once, d per cell); pass 2: the
+     * loops and the results' finiteness; pass 3: the checked loop, the
+     * scalar form per cell */
+    if (nu && foam_params(m, L, 1.0, e) == KTC_OK && !ktc_props_bad(n, pp->d, pp->stride) &&
+        foam_cells_ok(n, eps, T, g0)) {
         uint64_t bad = 0;
-        switch (m) {
-        case KTC_FOAM_TRANSPORT_GIDASPOW:
-            KTC_LOOP(nu, nu_gidaspow(eps[i], T[i], g0[i], d, e));
-            break;
-        case KTC_FOAM_TRANSPORT_SYAMLAL:
-            KTC_LOOP(nu, nu_syamlal(eps[i], T[i], g0[i], d, e));
-            break;
-        case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR:
-            KTC_LOOP(nu, nu_hrenya_sinclair(L, eps[i], T[i], g0[i], d, e));
-            break;
-        default:
-            KTC_LOOP(nu, 0.0);
+        const size_t s = pp->stride;
+        if (s == 0) {
+            const double d0 = pp->d[0];
+            KTC_FOAM_NU_LOOPS(d0);
+        } else {
+            const double *d = pp->d;
+            KTC_FOAM_NU_LOOPS(d[i * s]);
         }
         if (!ktc_flagged(bad))
             return KTC_OK;
     }
     for (size_t i = 0; i < n; ++i) {
-        int st = foam_nu_eval(m, L, eps[i], T[i], g0[i], d, e, nu ? nu + i : NULL);
+        int st = ktc_foam_viscosity(m, L, eps[i], T[i], g0[i], ktc_cell_d(pp, i), e,
+                                    nu ? nu + i : NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);
     }
@@ -379,36 +404,46 @@ int ktc_foam_conductivity(ktc_foam_transport_model m, double L, double eps, doub
     return st ? st : foam_kappa_eval(m, L, eps, T, g0, rho, d, e, kappa);
 }
 
-KTC_KERNEL int ktc_foam_conductivity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
-                                const double *T, const double *g0, double rho, double d, double e,
-                                double *kappa, size_t *ibad)
+/* pass 2 of ktc_foam_conductivity_array with the density R and the diameter
+ * D of cell i */
+#define KTC_FOAM_KAPPA_LOOPS(R, D)                                                 \
+    switch (m) {                                                                   \
+    case KTC_FOAM_TRANSPORT_GIDASPOW:                                              \
+        KTC_LOOP(kappa, kappa_gidaspow(eps[i], T[i], g0[i], (R), (D), e));         \
+        break;                                                                     \
+    case KTC_FOAM_TRANSPORT_SYAMLAL:                                               \
+        KTC_LOOP(kappa, kappa_syamlal(eps[i], T[i], g0[i], (R), (D), e));          \
+        break;                                                                     \
+    case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR:                                       \
+        KTC_LOOP(kappa, kappa_hrenya_sinclair(L, eps[i], T[i], g0[i], (R), (D), e)); \
+        break;                                                                     \
+    default:                                                                       \
+        KTC_LOOP(kappa, 0.0);                                                      \
+    }
+
+KTC_KERNEL int ktc_foam_conductivity_array(ktc_foam_transport_model m, double L, size_t n,
+                                           const double *eps, const double *T, const double *g0,
+                                           const ktc_cell_props *pp, double e, double *kappa,
+                                           size_t *ibad)
 {
-    int st0 = foam_params(m, L, d, e);
-    if (!st0)
-        st0 = ktc_check_pos(rho);
-    if (st0)
-        return ktc_array_fail(st0, 0, ibad);
-    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
-    if (kappa && foam_cells_ok(n, eps, T, g0)) {
+    KTC_REQUIRE(n == 0 || (eps && T && g0 && pp && pp->d && pp->rho_s), KTC_EARG);
+    if (kappa && foam_params(m, L, 1.0, e) == KTC_OK && !ktc_props_bad(n, pp->d, pp->stride) &&
+        !ktc_props_bad(n, pp->rho_s, pp->stride) && foam_cells_ok(n, eps, T, g0)) {
         uint64_t bad = 0;
-        switch (m) {
-        case KTC_FOAM_TRANSPORT_GIDASPOW:
-            KTC_LOOP(kappa, kappa_gidaspow(eps[i], T[i], g0[i], rho, d, e));
-            break;
-        case KTC_FOAM_TRANSPORT_SYAMLAL:
-            KTC_LOOP(kappa, kappa_syamlal(eps[i], T[i], g0[i], rho, d, e));
-            break;
-        case KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR:
-            KTC_LOOP(kappa, kappa_hrenya_sinclair(L, eps[i], T[i], g0[i], rho, d, e));
-            break;
-        default:
-            KTC_LOOP(kappa, 0.0);
+        const size_t s = pp->stride;
+        if (s == 0) {
+            const double rho0 = pp->rho_s[0], d0 = pp->d[0];
+            KTC_FOAM_KAPPA_LOOPS(rho0, d0);
+        } else {
+            const double *rho = pp->rho_s, *d = pp->d;
+            KTC_FOAM_KAPPA_LOOPS(rho[i * s], d[i * s]);
         }
         if (!ktc_flagged(bad))
             return KTC_OK;
     }
     for (size_t i = 0; i < n; ++i) {
-        int st = foam_kappa_eval(m, L, eps[i], T[i], g0[i], rho, d, e, kappa ? kappa + i : NULL);
+        int st = ktc_foam_conductivity(m, L, eps[i], T[i], g0[i], ktc_cell_rho(pp, i),
+                                       ktc_cell_d(pp, i), e, kappa ? kappa + i : NULL);
         if (st)
             return ktc_array_fail(st, i, ibad);
     }
@@ -446,27 +481,30 @@ void ktc_pl_foam_options_default(ktc_pl_foam_options *o)
     o->eps_floor = 0.0;
 }
 
-int ktc_pl_foam_array(const ktc_pl_params *p, size_t n, const double *eps, const double *T,
-                      const double *g0, const double *beta, double eps_floor, double *nu,
-                      double *kappa, double *inv_t12x_out, size_t *ibad)
+int ktc_pl_foam_array(const ktc_pl_params *p, const ktc_cell_props *pp, size_t n,
+                      const double *eps, const double *T, const double *g0, const double *beta,
+                      double eps_floor, double *nu, double *kappa, double *inv_t12x_out,
+                      size_t *ibad)
 {
     const ktc_pl_foam_options o = {1, 1, eps_floor};
     const ktc_pl_foam_fields out = {nu, kappa, inv_t12x_out, NULL, NULL, NULL};
-    return ktc_pl_foam_opts_array(p, &o, n, eps, T, g0, beta, &out, ibad);
+    return ktc_pl_foam_opts_array(p, pp, &o, n, eps, T, g0, beta, &out, ibad);
 }
 
-int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_pl_foam_options *o, size_t n,
-                           const double *eps, const double *T, const double *g0,
-                           const double *beta, const ktc_pl_foam_fields *out, size_t *ibad)
+int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_cell_props *pp,
+                           const ktc_pl_foam_options *o, size_t n, const double *eps,
+                           const double *T, const double *g0, const double *beta,
+                           const ktc_pl_foam_fields *out, size_t *ibad)
 {
     KTC_REQUIRE(p != NULL && o != NULL && out != NULL, KTC_EARG);
     const double eps_floor = o->eps_floor;
-    KTC_REQUIRE(n == 0 || (eps && T && g0), KTC_EARG);
+    KTC_REQUIRE(n == 0 || (eps && T && g0 && pp && pp->d && pp->rho_s), KTC_EARG);
     if (!isfinite(eps_floor))
         return ktc_array_fail(KTC_ENAN, 0, ibad);
     if (!(eps_floor >= 0.0))
         return ktc_array_fail(KTC_EPARAM, 0, ibad);
     for (size_t i = 0; i < n; ++i) {
+        const ktc_pl_params q = pl_cell_params(p, pp, i);
         double inv_t12x = 0.0;
         if (beta) {
             if (!isfinite(beta[i]))
@@ -477,20 +515,20 @@ int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_pl_foam_options *o,
             if (beta[i] > 0.0) {
                 if (!(ef > 0.0))
                     return ktc_array_fail(KTC_ESINGULAR, i, ibad);
-                inv_t12x = beta[i] / (ef * p->rho_s);
+                inv_t12x = beta[i] / (ef * q.rho_s);
                 if (!isfinite(inv_t12x)) { /* bad rho_s, or an overflowing rate */
-                    const int sr = ktc_check_pos(p->rho_s);
+                    const int sr = ktc_check_pos(q.rho_s);
                     return ktc_array_fail(sr ? sr : KTC_ERANGE, i, ibad);
                 }
             }
         }
         ktc_pl_result r;
-        int st = pl_eval(p, eps[i], T[i], g0[i], o->gas_in_stresses ? inv_t12x : 0.0, 0.0, 0.0,
+        int st = pl_eval(&q, eps[i], T[i], g0[i], o->gas_in_stresses ? inv_t12x : 0.0, 0.0, 0.0,
                          &r);
         if (st)
             return ktc_array_fail(st, i, ibad);
         const double nu_c = o->collisional ? r.nu_c : 0.0;
-        const double k = ktc_pl_conductivity(eps[i], p->rho_s,
+        const double k = ktc_pl_conductivity(eps[i], q.rho_s,
                                              o->collisional ? r.kappa_t + r.kappa_c : r.kappa_t);
         if (!isfinite(k))
             return ktc_array_fail(KTC_ERANGE, i, ibad);

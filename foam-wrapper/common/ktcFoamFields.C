@@ -5,8 +5,6 @@
 #include "ktcFoamFields.H"
 #include "calculatedFvPatchFields.H"
 #include "ktc/status.h"
-#include <cstdint>
-#include <cstring>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -18,74 +16,33 @@ using namespace Foam;
 //- Names of the inputs, built only when a status has to be reported
 typedef std::function<void(wordList& names)> nameFunction;
 
-//- True if every x[i] has the bit pattern of x[0]: then every x[i] equals
-//  x[0], so a run that passes is exact. Stricter than == only for -0.0
-//  against 0.0 (split into runs, still exact) and for NaNs of one pattern
-//  (passed on as the value, which libktc then rejects). Integer XOR and OR
-//  with no early exit, into eight independent accumulators: the compiler
-//  vectorises it, and the OR chains do not wait on each other (the bool
-//  accumulation of == it replaces was not vectorised; docs/foam-wrapper.md,
-//  "Current figures", has the timings).
-bool allEqual(const scalar* x, const label n)
-{
-    constexpr label nAcc = 8;
-    std::uint64_t x0;
-    std::memcpy(&x0, x, sizeof x0);
-    std::uint64_t acc[nAcc] = {};
-    label i = 0;
-    for (; i + nAcc <= n; i += nAcc)
-    {
-        for (label j = 0; j < nAcc; ++j)
-        {
-            std::uint64_t xi;
-            std::memcpy(&xi, x + i + j, sizeof xi);
-            acc[j] |= xi ^ x0;
-        }
-    }
-    std::uint64_t diff = 0;
-    for (; i < n; ++i)
-    {
-        std::uint64_t xi;
-        std::memcpy(&xi, x + i, sizeof xi);
-        diff |= xi ^ x0;
-    }
-    for (label j = 0; j < nAcc; ++j)
-    {
-        diff |= acc[j];
-    }
-    return diff == 0;
-}
-
-
-//- Most inputs, "uniform" fields and outputs of one call (each list): the
-//  pointers live on the stack, so a call allocates nothing but its result
-//  fields
+//- Most inputs and outputs of one call (each list): the pointers live on
+//  the stack, so a call allocates nothing but its result fields
 constexpr std::size_t maxArgs = 16;
 
 //- The raw pointers of one part (internal field or one patch)
 struct partPointers
 {
     const scalar* in[maxArgs];
-    const scalar* uni[maxArgs];
     scalar* out[maxArgs];
-    std::size_t nIn = 0, nUni = 0, nOut = 0;
+    std::size_t nIn = 0, nOut = 0;
 };
 
 
 //- FatalError unless every list of a call fits partPointers
-void checkArgCounts(const word& what, std::size_t nIn, std::size_t nUni, std::size_t nOut)
+void checkArgCounts(const word& what, std::size_t nIn, std::size_t nOut)
 {
-    if (nIn > maxArgs || nUni > maxArgs || nOut > maxArgs)
+    if (nIn > maxArgs || nOut > maxArgs)
     {
         FatalErrorInFunction
-            << what << ": " << nIn << " inputs, " << nUni << " uniform fields, "
-            << nOut << " outputs; at most " << maxArgs << " each" << nl
+            << what << ": " << nIn << " inputs, " << nOut << " outputs; at most "
+            << maxArgs << " each" << nl
             << exit(FatalError);
     }
 }
 
 
-// One part (internal field or one patch) with raw pointers
+// One part (internal field or one patch) with raw pointers: one libktc call
 void evaluatePart
 (
     const word& what,
@@ -98,73 +55,20 @@ void evaluatePart
 {
     if (n == 0) return;
 
-    const std::size_t nIn = p.nIn;
-    const std::size_t nUni = p.nUni;
-    const std::size_t nOut = p.nOut;
-    const scalar* const* in = p.in;
-    const scalar* const* uni = p.uni;
-    scalar* const* out = p.out;
+    std::size_t ibad = 0;
+    const int status = k(std::size_t(n), p.in, p.out, &ibad);
 
-    const double* pin[maxArgs];
-    double* pout[maxArgs];
-    double vuni[maxArgs];
-
-    // The usual case, every "uniform" field constant over the part: one call
-    bool allUniform = true;
-    for (std::size_t u = 0; u < nUni && allUniform; ++u)
+    if (status != KTC_OK)
     {
-        allUniform = allEqual(uni[u], n);
-    }
-
-    label start = 0;
-    while (start < n)
-    {
-        // Run [start, end) over which every "uniform" field is constant
-        label end = start + 1;
-        if (allUniform)
+        const label cell = label(ibad);
+        wordList nm;
+        names(nm);
+        scalarList values(p.nIn);
+        for (std::size_t i = 0; i < p.nIn; ++i)
         {
-            end = n;
+            values[i] = p.in[i][cell];
         }
-        else
-        {
-            while (end < n)
-            {
-                bool same = true;
-                for (std::size_t u = 0; u < nUni; ++u)
-                {
-                    if (uni[u][end] != uni[u][start]) { same = false; break; }
-                }
-                if (!same) break;
-                ++end;
-            }
-        }
-
-        for (std::size_t i = 0; i < nIn; ++i) pin[i] = in[i] + start;
-        for (std::size_t i = 0; i < nOut; ++i) pout[i] = out[i] + start;
-        for (std::size_t u = 0; u < nUni; ++u) vuni[u] = uni[u][start];
-
-        std::size_t ibad = 0;
-        const int status =
-            k(std::size_t(end - start), pin, vuni, pout, &ibad);
-
-        if (status != KTC_OK)
-        {
-            const label cell = start + label(ibad);
-            wordList nm;
-            names(nm);
-            scalarList values(nIn + nUni);
-            for (std::size_t i = 0; i < nIn; ++i)
-            {
-                values[i] = in[i][cell];
-            }
-            for (std::size_t u = 0; u < nUni; ++u)
-            {
-                values[nIn + u] = uni[u][cell];
-            }
-            ktcFoam::fatalStatus(status, what, part(), cell, nm, values);
-        }
-
-        start = end;
+        ktcFoam::fatalStatus(status, what, part(), cell, nm, values);
     }
 }
 
@@ -264,31 +168,26 @@ void Foam::ktcFoam::evaluate
 (
     const word& what,
     std::initializer_list<const volScalarField*> in,
-    std::initializer_list<const volScalarField*> uniform,
     std::initializer_list<volScalarField*> out,
     const kernel& k
 )
 {
-    checkArgCounts(what, in.size(), uniform.size(), out.size());
+    checkArgCounts(what, in.size(), out.size());
 
     // Names of the inputs, only for an error message
-    const nameFunction names = [&in, &uniform](wordList& nm)
+    const nameFunction names = [&in](wordList& nm)
     {
         for (const volScalarField* f : in) nm.append(f->name());
-        for (const volScalarField* f : uniform) nm.append(f->name());
     };
 
     partPointers p;
     p.nIn = in.size();
-    p.nUni = uniform.size();
     p.nOut = out.size();
 
     // Internal field
     {
         std::size_t i = 0;
         for (const volScalarField* f : in) p.in[i++] = f->primitiveField().cdata();
-        i = 0;
-        for (const volScalarField* f : uniform) p.uni[i++] = f->primitiveField().cdata();
         i = 0;
         label n = -1;
         for (volScalarField* f : out)
@@ -315,11 +214,6 @@ void Foam::ktcFoam::evaluate
         for (const volScalarField* f : in)
         {
             p.in[i++] = f->boundaryField()[patchi].cdata();
-        }
-        i = 0;
-        for (const volScalarField* f : uniform)
-        {
-            p.uni[i++] = f->boundaryField()[patchi].cdata();
         }
         i = 0;
         label n = 0;
@@ -354,28 +248,23 @@ void Foam::ktcFoam::evaluateInternal
 (
     const word& what,
     std::initializer_list<const scalarField*> in,
-    std::initializer_list<const scalarField*> uniform,
     std::initializer_list<scalarField*> out,
     const kernel& k
 )
 {
-    checkArgCounts(what, in.size(), uniform.size(), out.size());
+    checkArgCounts(what, in.size(), out.size());
 
-    const std::size_t nIn = in.size(), nUni = uniform.size();
-    const nameFunction names = [nIn, nUni](wordList& nm)
+    const std::size_t nIn = in.size();
+    const nameFunction names = [nIn](wordList& nm)
     {
         for (std::size_t i = 0; i < nIn; ++i) nm.append("in" + Foam::name(label(i)));
-        for (std::size_t i = 0; i < nUni; ++i) nm.append("param" + Foam::name(label(i)));
     };
 
     partPointers p;
     p.nIn = nIn;
-    p.nUni = nUni;
     p.nOut = out.size();
     std::size_t i = 0;
     for (const scalarField* f : in) p.in[i++] = f->cdata();
-    i = 0;
-    for (const scalarField* f : uniform) p.uni[i++] = f->cdata();
     i = 0;
     label n = 0;
     for (scalarField* f : out)

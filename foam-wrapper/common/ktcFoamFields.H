@@ -12,10 +12,10 @@ Description
 
     No closure formula lives here.
 
-    Values that libktc takes as scalar parameters (rho_s, d) are passed as
-    fields in the "uniform" list: the part is split into runs over which
-    those fields are constant (one run per part for a uniform field), so a
-    non-uniform density or diameter stays exact.
+    The particle density and diameter are inputs like any other field: the
+    libktc array forms take them per cell (ktc_cell_props, stride 1), so a
+    non-uniform density or diameter needs no special handling and every
+    part (internal field, patch) is one libktc call.
 
 SourceFiles
     ktcFoamFields.C
@@ -26,6 +26,7 @@ SourceFiles
 #define ktcFoamFields_H
 
 #include "volFields.H"
+#include "ktc/particle.h"
 #include <functional>
 #include <initializer_list>
 #include <cstddef>
@@ -37,9 +38,8 @@ namespace Foam
 namespace ktcFoam
 {
 
-//- Kernel: one libktc array call over n entries.
+//- Kernel: one libktc array call over the n entries of one part.
 //  in:  pointers to the inputs (same order as the input list)
-//  uni: values of the "uniform" fields over this run
 //  out: pointers to the outputs
 //  Returns the ktc status; sets *ibad to the first failing index.
 typedef std::function
@@ -48,11 +48,23 @@ typedef std::function
     (
         std::size_t n,
         const double* const* in,
-        const double* uni,
         double* const* out,
         std::size_t* ibad
     )
 > kernel;
+
+
+//- The cell properties (ktc_cell_props) of a kernel's inputs: diameter
+//  in[iD] and density in[iRho], one value per entry
+inline ktc_cell_props cellProps
+(
+    const double* const* in,
+    const std::size_t iD,
+    const std::size_t iRho
+)
+{
+    return ktc_cell_props{in[iD], in[iRho], 1};
+}
 
 
 //- Evaluate a kernel over the internal field and all patches
@@ -60,7 +72,6 @@ void evaluate
 (
     const word& what,
     std::initializer_list<const volScalarField*> in,
-    std::initializer_list<const volScalarField*> uniform,
     std::initializer_list<volScalarField*> out,
     const kernel& k
 );
@@ -71,7 +82,6 @@ void evaluateInternal
 (
     const word& what,
     std::initializer_list<const scalarField*> in,
-    std::initializer_list<const scalarField*> uniform,
     std::initializer_list<scalarField*> out,
     const kernel& k
 );

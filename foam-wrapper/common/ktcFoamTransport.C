@@ -53,18 +53,18 @@ void Foam::ktcFoam::FoamTransport::evaluate
         ktcFoam::evaluate
         (
             what,
-            {&alpha1, &Theta, &g0},
-            {&da},
+            {&alpha1, &Theta, &g0, &da},
             {nu},
             [m, L, ev]
             (
-                std::size_t n, const double* const* in, const double* uni,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
+                const ktc_cell_props pp{in[3], nullptr, 1};
                 return ktc_foam_viscosity_array
                 (
-                    m, L, n, in[0], in[1], in[2], uni[0], ev, out[0], ibad
+                    m, L, n, in[0], in[1], in[2], &pp, ev, out[0], ibad
                 );
             }
         );
@@ -74,18 +74,18 @@ void Foam::ktcFoam::FoamTransport::evaluate
         ktcFoam::evaluate
         (
             what,
-            {&alpha1, &Theta, &g0},
-            {&rho1, &da},
+            {&alpha1, &Theta, &g0, &rho1, &da},
             {kappa},
             [m, L, ev]
             (
-                std::size_t n, const double* const* in, const double* uni,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
+                const ktc_cell_props pp(ktcFoam::cellProps(in, 4, 3));
                 return ktc_foam_conductivity_array
                 (
-                    m, L, n, in[0], in[1], in[2], uni[0], uni[1], ev, out[0],
+                    m, L, n, in[0], in[1], in[2], &pp, ev, out[0],
                     ibad
                 );
             }

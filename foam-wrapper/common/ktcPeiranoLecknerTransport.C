@@ -119,19 +119,19 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
         ktcFoam::evaluate
         (
             what,
-            {&alpha1, &Theta, &g0, &tK()},
-            {&rho1, &da},
+            {&alpha1, &Theta, &g0, &tK(), &rho1, &da},
             {pnu, pkappa},
             [ev, epsFloor, useNu, useKappa]
             (
-                std::size_t n, const double* const* in, const double* uni,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
-                ktc_pl_params p{uni[1], uni[0], ev, 0.0};
+                ktc_pl_params p{0.0, 0.0, ev, 0.0};
+                const ktc_cell_props pp(ktcFoam::cellProps(in, 5, 4));
                 return ktc_pl_foam_array
                 (
-                    &p, n, in[0], in[1], in[2], in[3], epsFloor,
+                    &p, &pp, n, in[0], in[1], in[2], in[3], epsFloor,
                     useNu ? out[0] : nullptr, useKappa ? out[1] : nullptr,
                     nullptr, ibad
                 );
@@ -143,19 +143,19 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
         ktcFoam::evaluate
         (
             what,
-            {&alpha1, &Theta, &g0},
-            {&rho1, &da},
+            {&alpha1, &Theta, &g0, &rho1, &da},
             {pnu, pkappa},
             [ev, useNu, useKappa]
             (
-                std::size_t n, const double* const* in, const double* uni,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
-                ktc_pl_params p{uni[1], uni[0], ev, 0.0};
+                ktc_pl_params p{0.0, 0.0, ev, 0.0};
+                const ktc_cell_props pp(ktcFoam::cellProps(in, 4, 3));
                 return ktc_pl_foam_array
                 (
-                    &p, n, in[0], in[1], in[2], nullptr, 0,
+                    &p, &pp, n, in[0], in[1], in[2], nullptr, 0,
                     useNu ? out[0] : nullptr, useKappa ? out[1] : nullptr,
                     nullptr, ibad
                 );

@@ -19,6 +19,14 @@
 #include <string.h>
 #include "ktc/ktc.h"
 
+#ifndef KTC_PP
+/* Cell properties (ktc_cell_props) of one diameter d and density rho for
+ * every cell (stride 0); _D and _RHO leave the member the call does not read NULL. */
+#define KTC_PP(d, rho) (&(const ktc_cell_props){(const double[]){(d)}, (const double[]){(rho)}, 0})
+#define KTC_PP_D(d) (&(const ktc_cell_props){(const double[]){(d)}, NULL, 0})
+#define KTC_PP_RHO(rho) (&(const ktc_cell_props){NULL, (const double[]){(rho)}, 0})
+#endif
+
 #define KC_MAXARG 10
 #define KC_MAXOUT 6
 #define KC_N 3 /* cells of the array forms */
@@ -46,6 +54,12 @@ struct kc_case {
 };
 
 /* ---- wrappers ------------------------------------------------------------ */
+
+/* The array forms take the particle diameter and density per cell
+ * (ktc_cell_props): the columns of arguments k (diameter) and j (density) */
+#define KC_PP(k, j) (&(const ktc_cell_props){c[k], c[j], 1})
+#define KC_PP_D(k) (&(const ktc_cell_props){c[k], NULL, 1})
+#define KC_PP_RHO(j) (&(const ktc_cell_props){NULL, c[j], 1})
 
 static int kc_radial(const double *a, int m, double *o)
 {
@@ -86,8 +100,8 @@ static int kc_pcoeff(const double *a, int m, double *o)
 }
 static int kc_pcoeff_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
-    return ktc_pressure_coeff_array((ktc_pressure_model)m, KC_N, c[0], c[1], c[2], a[3], a[4], o,
-                                    o + KC_N, ib);
+    return ktc_pressure_coeff_array((ktc_pressure_model)m, KC_N, c[0], c[1], c[2], KC_PP_RHO(3), a[4],
+                                    o, o + KC_N, ib);
 }
 /* coefficient only: g0p is documented as ignored */
 static int kc_pcoeff0(const double *a, int m, double *o)
@@ -96,8 +110,8 @@ static int kc_pcoeff0(const double *a, int m, double *o)
 }
 static int kc_pcoeff0_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
-    return ktc_pressure_coeff_array((ktc_pressure_model)m, KC_N, c[0], c[1], NULL, a[3], a[4], o,
-                                    NULL, ib);
+    return ktc_pressure_coeff_array((ktc_pressure_model)m, KC_N, c[0], c[1], NULL, KC_PP_RHO(3), a[4],
+                                    o, NULL, ib);
 }
 
 /* derivative only */
@@ -107,7 +121,7 @@ static int kc_pcoeffd(const double *a, int m, double *o)
 }
 static int kc_pcoeffd_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
-    return ktc_pressure_coeff_array((ktc_pressure_model)m, KC_N, c[0], c[1], c[2], a[3], a[4],
+    return ktc_pressure_coeff_array((ktc_pressure_model)m, KC_N, c[0], c[1], c[2], KC_PP_RHO(3), a[4],
                                     NULL, o, ib);
 }
 
@@ -119,7 +133,7 @@ static int kc_ppress(const double *a, int m, double *o)
 static int kc_ppress_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     ktc_radial_params p = {(ktc_radial_model)m, a[0], a[1]};
-    return ktc_particle_pressure_array(&p, KC_N, c[2], c[3], a[4], a[5], o, o + KC_N,
+    return ktc_particle_pressure_array(&p, KC_N, c[2], c[3], KC_PP_RHO(4), a[5], o, o + KC_N,
                                        o + 2 * KC_N, ib);
 }
 
@@ -137,10 +151,12 @@ static int kc_pl(const double *a, int m, double *o)
 }
 static int kc_pl_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
-    (void)m;
-    ktc_pl_params p = {a[0], a[1], a[2], 0.0};
-    return ktc_pl_transport_array(&p, KC_N, c[3], c[4], c[5], c[6], c[7], c[8], o, o + KC_N,
-                                  o + 2 * KC_N, o + 3 * KC_N, o + 4 * KC_N, o + 5 * KC_N, ib);
+    (void)m, (void)a;
+    /* d and rho_s per cell from columns 0 and 1; the struct's are not read */
+    ktc_pl_params p = {NAN, NAN, a[2], 0.0};
+    return ktc_pl_transport_array(&p, KC_PP(0, 1), KC_N, c[3], c[4], c[5], c[6], c[7], c[8], o,
+                                  o + KC_N, o + 2 * KC_N, o + 3 * KC_N, o + 4 * KC_N,
+                                  o + 5 * KC_N, ib);
 }
 
 static int kc_bulk(const double *a, int m, double *o)
@@ -151,7 +167,7 @@ static int kc_bulk(const double *a, int m, double *o)
 static int kc_bulk_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     (void)m;
-    return ktc_bulk_viscosity_array(KC_N, c[0], c[1], c[2], a[3], a[4], o, ib);
+    return ktc_bulk_viscosity_array(KC_N, c[0], c[1], c[2], KC_PP_D(3), a[4], o, ib);
 }
 
 static int kc_fnu(const double *a, int m, double *o)
@@ -161,7 +177,7 @@ static int kc_fnu(const double *a, int m, double *o)
 static int kc_fnu_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     return ktc_foam_viscosity_array((ktc_foam_transport_model)m, a[0], KC_N, c[1], c[2], c[3],
-                                    a[4], a[5], o, ib);
+                                    KC_PP_D(4), a[5], o, ib);
 }
 
 static int kc_fkappa(const double *a, int m, double *o)
@@ -172,14 +188,14 @@ static int kc_fkappa(const double *a, int m, double *o)
 static int kc_fkappa_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     return ktc_foam_conductivity_array((ktc_foam_transport_model)m, a[0], KC_N, c[1], c[2], c[3],
-                                       a[4], a[5], a[6], o, ib);
+                                       KC_PP(5, 4), a[6], o, ib);
 }
 
 static int kc_plfoam_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
-    ktc_pl_params p = {a[0], a[1], a[2], 0.0};
-    return ktc_pl_foam_array(&p, KC_N, c[3], c[4], c[5], m == 0 ? c[6] : NULL, a[7], o, o + KC_N,
-                             o + 2 * KC_N, ib);
+    ktc_pl_params p = {NAN, NAN, a[2], 0.0}; /* d, rho_s from the cells */
+    return ktc_pl_foam_array(&p, KC_PP(0, 1), KC_N, c[3], c[4], c[5], m == 0 ? c[6] : NULL, a[7],
+                             o, o + KC_N, o + 2 * KC_N, ib);
 }
 
 static int kc_coll(const double *a, int m, double *o)
@@ -190,7 +206,7 @@ static int kc_coll(const double *a, int m, double *o)
 static int kc_coll_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     (void)m;
-    return ktc_collisional_dissipation_array(KC_N, c[0], c[1], c[2], a[3], a[4], a[5], o,
+    return ktc_collisional_dissipation_array(KC_N, c[0], c[1], c[2], KC_PP(4, 3), a[5], o,
                                              o + KC_N, ib);
 }
 
@@ -202,7 +218,7 @@ static int kc_gamma(const double *a, int m, double *o)
 static int kc_gamma_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     (void)m;
-    return ktc_foam_gamma_coeff_array(KC_N, c[0], c[1], c[2], a[3], a[4], a[5], a[6], o, ib);
+    return ktc_foam_gamma_coeff_array(KC_N, c[0], c[1], c[2], KC_PP(4, 3), a[5], a[6], o, ib);
 }
 
 static int kc_dragdiss(const double *a, int m, double *o)
@@ -224,7 +240,7 @@ static int kc_J2(const double *a, int m, double *o)
 static int kc_J2_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     (void)m;
-    return ktc_foam_J2_array(KC_N, c[0], a[1], c[2], c[3], a[4], c[5], a[6], a[7], o, ib);
+    return ktc_foam_J2_array(KC_N, c[0], c[2], c[3], c[5], KC_PP(1, 4), a[6], a[7], o, ib);
 }
 
 static int kc_gscoeff(const double *a, int m, double *o)
@@ -235,7 +251,7 @@ static int kc_gscoeff(const double *a, int m, double *o)
 static int kc_gscoeff_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     ktc_gas_source_params p = {a[0], m, KTC_SOURCE_PAPER};
-    return ktc_gas_source_coeff_array(&p, KC_N, c[1], c[2], a[3], a[4], o, ib);
+    return ktc_gas_source_coeff_array(&p, KC_N, c[1], c[2], KC_PP(4, 3), o, ib);
 }
 
 static int kc_gs(const double *a, int m, double *o)
@@ -246,7 +262,7 @@ static int kc_gs(const double *a, int m, double *o)
 static int kc_gs_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     ktc_gas_source_params p = {a[0], m, KTC_SOURCE_PAPER};
-    return ktc_gas_source_array(&p, KC_N, c[1], c[2], a[3], a[4], c[5], c[6], o, o + KC_N, ib);
+    return ktc_gas_source_array(&p, KC_N, c[1], c[2], KC_PP(4, 3), c[5], c[6], o, o + KC_N, ib);
 }
 
 static int kc_wenyu(const double *a, int m, double *o)
@@ -257,7 +273,7 @@ static int kc_wenyu(const double *a, int m, double *o)
 static int kc_wenyu_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     (void)m;
-    return ktc_drag_wenyu_array(KC_N, c[0], a[1], a[2], a[3], c[4], o, o + KC_N, ib);
+    return ktc_drag_wenyu_array(KC_N, c[0], a[1], a[2], KC_PP_D(3), c[4], o, o + KC_N, ib);
 }
 
 static int kc_slip(const double *a, int m, double *o)
@@ -273,7 +289,7 @@ static int kc_fdrag(const double *a, int m, double *o)
 static int kc_fdrag_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
     ktc_foam_drag_params p = {(ktc_foam_drag_model)m, a[0], a[1], a[2]};
-    return ktc_foam_drag_K_array(&p, KC_N, c[3], c[4], c[5], a[6], c[7], c[8], o, ib);
+    return ktc_foam_drag_K_array(&p, KC_N, c[3], c[4], c[5], KC_PP_D(6), c[7], c[8], o, ib);
 }
 
 static int kc_psi(const double *a, int m, double *o)
@@ -351,11 +367,11 @@ static int kc_jj(const double *a, int m, double *o)
 /* regime.h and the options form of ktc_pl_foam_array */
 static int kc_plfoamo_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
-    ktc_pl_params p = {a[0], a[1], a[2], 0.0};
+    ktc_pl_params p = {NAN, NAN, a[2], 0.0}; /* d, rho_s from the cells */
     ktc_pl_foam_options opt = {m & 1 ? 0 : 1, m & 2 ? 0 : 1, a[7]};
     const ktc_pl_foam_fields out = {o, o + KC_N, o + 2 * KC_N, o + 3 * KC_N, o + 4 * KC_N,
                                     o + 5 * KC_N};
-    return ktc_pl_foam_opts_array(&p, &opt, KC_N, c[3], c[4], c[5], c[6], &out, ib);
+    return ktc_pl_foam_opts_array(&p, KC_PP(0, 1), &opt, KC_N, c[3], c[4], c[5], c[6], &out, ib);
 }
 static int kc_tscale(const double *a, int m, double *o)
 {
@@ -384,8 +400,8 @@ static int kc_t12x(const double *a, int m, double *o)
 }
 static int kc_t12x_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
-    (void)m;
-    return ktc_relaxation_time_array(KC_N, a[0], c[1], o, ib);
+    (void)a, (void)m;
+    return ktc_relaxation_time_array(KC_N, KC_PP_RHO(0), c[1], o, ib);
 }
 static int kc_stokes(const double *a, int m, double *o)
 {
@@ -404,8 +420,8 @@ static int kc_rep(const double *a, int m, double *o)
 }
 static int kc_rep_a(const double *a, double c[][KC_N], int m, double *o, size_t *ib)
 {
-    (void)m;
-    return ktc_particle_reynolds_array(KC_N, c[0], c[1], c[2], a[3], c[4], o, ib);
+    (void)a, (void)m;
+    return ktc_particle_reynolds_array(KC_N, c[0], c[1], c[2], KC_PP_D(3), c[4], o, ib);
 }
 static int kc_cratio(const double *a, int m, double *o)
 {
@@ -489,11 +505,11 @@ static int kc_ebal_a(const double *a, double c[][KC_N], int m, double *o, size_t
     ktc_energy_options eo;
     ktc_energy_options_default(&eo);
     eo.clip_production = m;
-    const ktc_particle p = {a[0], a[1], a[2], 0.645};
+    const ktc_particle p = {NAN, NAN, a[2], 0.645}; /* d, rho_s from the cells */
     const ktc_energy_cells in = {c[3], c[4], c[5], c[6], c[7], c[8], NULL, c[9], NULL};
     const ktc_energy_fields out = {o, NULL, NULL, NULL, NULL, NULL, o + KC_N, o + 2 * KC_N,
                                    o + 3 * KC_N};
-    return ktc_energy_balance_array(&eo, &p, KC_N, &in, &out, NULL, ib);
+    return ktc_energy_balance_array(&eo, &p, KC_PP(0, 1), KC_N, &in, &out, NULL, ib);
 }
 
 #define B(k) (1u << (k))
@@ -504,48 +520,48 @@ static const kc_case kc_cases[] = {
     {"radial_g0", 3, {"eps_max", "eps_min_friction", "eps"}, {0.645, 0.5, 0.05}, 4, 2,
      {B(1), B(1), B(1), 0}, kc_radial, kc_radial_a, B(2), 0},
     {"pressure_coeff", 5, {"eps", "g0", "g0p", "rho_s", "e"}, {0.05, 1.2, 3.0, 2540, 0.98}, 2, 2,
-     {0}, kc_pcoeff, kc_pcoeff_a, B(0) | B(1) | B(2), 0},
+     {0}, kc_pcoeff, kc_pcoeff_a, B(0) | B(1) | B(2) | B(3), 0},
     {"pressure_coeff_only", 5, {"eps", "g0", "g0p", "rho_s", "e"}, {0.05, 1.2, 3.0, 2540, 0.98},
-     2, 1, {B(2), B(2)}, kc_pcoeff0, kc_pcoeff0_a, B(0) | B(1) | B(2), 0},
+     2, 1, {B(2), B(2)}, kc_pcoeff0, kc_pcoeff0_a, B(0) | B(1) | B(2) | B(3), 0},
     {"particle_pressure", 6, {"eps_max", "eps_min_friction", "eps", "T", "rho_s", "e"},
      {0.645, 0.5, 0.05, 0.1, 2540, 0.98}, 4, 3, {B(1), B(1), B(1), 0}, kc_ppress, kc_ppress_a,
-     B(2) | B(3), 0},
+     B(2) | B(3) | B(4), 0},
     {"pl_transport", 9, {"d", "rho_s", "e", "eps", "T", "g0", "inv_t12x", "k12", "t12t"},
      {129e-6, 2540, 0.98, 0.05, 0.1, 1.2, 50.0, 0.01, 0.02}, 1, 6, {0}, kc_pl, kc_pl_a,
-     B(3) | B(4) | B(5) | B(6) | B(7) | B(8), 0},
+     B(0) | B(1) | B(3) | B(4) | B(5) | B(6) | B(7) | B(8), 0},
     {"bulk_viscosity", 5, {"eps", "T", "g0", "d", "e"}, {0.05, 0.1, 1.2, 129e-6, 0.98}, 1, 1,
-     {0}, kc_bulk, kc_bulk_a, B(0) | B(1) | B(2), 0},
+     {0}, kc_bulk, kc_bulk_a, B(0) | B(1) | B(2) | B(3), 0},
     {"foam_viscosity", 6, {"L", "eps", "T", "g0", "d", "e"}, {0.05, 0.05, 0.1, 1.2, 129e-6, 0.98},
-     4, 1, {B(0), B(0), B(0), 0}, kc_fnu, kc_fnu_a, B(1) | B(2) | B(3), 0},
+     4, 1, {B(0), B(0), B(0), 0}, kc_fnu, kc_fnu_a, B(1) | B(2) | B(3) | B(4), 0},
     {"foam_conductivity", 7, {"L", "eps", "T", "g0", "rho", "d", "e"},
      {0.05, 0.05, 0.1, 1.2, 2540, 129e-6, 0.98}, 4, 1, {B(0), B(0), B(0), 0}, kc_fkappa,
-     kc_fkappa_a, B(1) | B(2) | B(3), 0},
+     kc_fkappa_a, B(1) | B(2) | B(3) | B(4) | B(5), 0},
     {"pl_foam_array", 8, {"d", "rho_s", "e", "eps", "T", "g0", "beta", "eps_floor"},
      {129e-6, 2540, 0.98, 0.05, 0.1, 1.2, 5000, 1e-6}, 2, 3, {0, B(6)}, NULL, kc_plfoam_a,
-     B(3) | B(4) | B(5) | B(6), 1},
+     B(0) | B(1) | B(3) | B(4) | B(5) | B(6), 1},
     {"collisional_dissipation", 6, {"eps", "T", "g0", "rho_s", "d", "e"},
-     {0.05, 0.1, 1.2, 2540, 129e-6, 0.98}, 1, 2, {0}, kc_coll, kc_coll_a, B(0) | B(1) | B(2), 0},
+     {0.05, 0.1, 1.2, 2540, 129e-6, 0.98}, 1, 2, {0}, kc_coll, kc_coll_a, B(0) | B(1) | B(2) | B(3) | B(4), 0},
     {"foam_gamma_coeff", 7, {"eps", "T", "g0", "rho", "d", "e", "residual_alpha"},
      {0.05, 0.1, 1.2, 2540, 129e-6, 0.98, 1e-6}, 1, 1, {0}, kc_gamma, kc_gamma_a,
-     B(0) | B(1) | B(2), 0},
+     B(0) | B(1) | B(2) | B(3) | B(4), 0},
     {"drag_dissipation", 2, {"beta", "T"}, {5000, 0.1}, 1, 2, {0}, kc_dragdiss, kc_dragdiss_a,
      B(0) | B(1), 0},
     {"foam_J2", 8, {"beta", "d", "slip2", "eps", "rho", "T", "residual_alpha", "theta_small"},
      {5000, 129e-6, 0.64, 0.05, 2540, 0.1, 1e-6, 1e-6}, 1, 1, {0}, kc_J2, kc_J2_a,
-     B(0) | B(2) | B(3) | B(5), 0},
+     B(0) | B(1) | B(2) | B(3) | B(4) | B(5), 0},
     {"gas_source_coeff", 5, {"c_source", "eps", "mu_eff", "rho_s", "d"},
-     {1.0, 0.05, 1e-3, 2540, 129e-6}, 2, 1, {0}, kc_gscoeff, kc_gscoeff_a, B(1) | B(2), 1},
+     {1.0, 0.05, 1e-3, 2540, 129e-6}, 2, 1, {0}, kc_gscoeff, kc_gscoeff_a, B(1) | B(2) | B(3) | B(4), 1},
     {"gas_source", 7, {"c_source", "eps", "mu_eff", "rho_s", "d", "slip2", "T"},
      {1.0, 0.05, 1e-3, 2540, 129e-6, 0.64, 0.1}, 2, 2, {0}, kc_gs, kc_gs_a,
-     B(1) | B(2) | B(5) | B(6), 1},
+     B(1) | B(2) | B(3) | B(4) | B(5) | B(6), 1},
     {"drag_wenyu", 5, {"eps", "rho_g", "mu", "d", "ur"}, {0.05, 1.2, 1.8e-5, 129e-6, 0.8}, 1, 2,
-     {0}, kc_wenyu, kc_wenyu_a, B(0) | B(4), 0},
+     {0}, kc_wenyu, kc_wenyu_a, B(0) | B(3) | B(4), 0},
     {"slip_speed", 2, {"dU", "T"}, {0.8, 0.1}, 2, 1, {0}, kc_slip, NULL, 0, 1},
     {"foam_drag_K", 9,
      {"residual_Re", "residual_alpha_d", "residual_alpha_c", "alpha_d", "alpha_c", "magUr", "d",
       "rho_c", "nu_c"},
      {1e-3, 1e-6, 1e-6, 0.05, 0.95, 0.8, 129e-6, 1.2, 1.5e-5}, 5, 1, {0}, kc_fdrag, kc_fdrag_a,
-     B(3) | B(4) | B(5) | B(7) | B(8), 0},
+     B(3) | B(4) | B(5) | B(6) | B(7) | B(8), 0},
     {"psi", 1, {"eps"}, {0.05}, 1, 1, {0}, kc_psi, kc_psi_a, B(0), 0},
     {"psi_derivative", 1, {"eps"}, {0.05}, 1, 2, {0}, kc_dpsi, NULL, 0, 0},
     {"mixing_length_nikuradse", 2, {"y", "R"}, {0.005, 0.027}, 1, 1, {0}, kc_nik, NULL, 0, 0},
@@ -567,23 +583,23 @@ static const kc_case kc_cases[] = {
      {0.3, 0.9, 0.645, 0.05, 1.2, 2540, 0.1, 0.5}, 1, 3, {0}, kc_jj, NULL, 0, 0},
     /* appended last so that the fuzz corpus keeps its function indices */
     {"pressure_dcoeff_only", 5, {"eps", "g0", "g0p", "rho_s", "e"}, {0.05, 1.2, 3.0, 2540, 0.98},
-     2, 1, {0}, kc_pcoeffd, kc_pcoeffd_a, 1u | 2u | 4u, 0},
+     2, 1, {0}, kc_pcoeffd, kc_pcoeffd_a, 1u | 2u | 4u | 8u, 0},
     {"radial_g0_only", 3, {"eps_max", "eps_min_friction", "eps"}, {0.645, 0.5, 0.05}, 4, 1,
      {2u, 2u, 2u, 0}, kc_radial_g, kc_radial_g_a, 4u, 0},
     {"radial_dg0_only", 3, {"eps_max", "eps_min_friction", "eps"}, {0.645, 0.5, 0.05}, 4, 1,
      {2u, 2u, 2u, 0}, kc_radial_d, kc_radial_d_a, 4u, 0},
     {"pl_foam_opts_array", 8, {"d", "rho_s", "e", "eps", "T", "g0", "beta", "eps_floor"},
      {129e-6, 2540, 0.98, 0.05, 0.1, 1.2, 5000, 1e-6}, 4, 6, {0}, NULL, kc_plfoamo_a,
-     B(3) | B(4) | B(5) | B(6), 1},
+     B(0) | B(1) | B(3) | B(4) | B(5) | B(6), 1},
     {"time_scale", 2, {"rate", "t_max"}, {50.0, 1e3}, 1, 1, {0}, kc_tscale, kc_tscale_a, B(0), 0},
     {"eddy_time", 2, {"shear_rate", "t_max"}, {300.0, 0.0}, 1, 1, {0}, kc_teddy, kc_teddy_a, B(0),
      0},
     {"relaxation_time", 2, {"rho_s", "beta_over_eps"}, {2540, 1e5}, 1, 1, {0}, kc_t12x, kc_t12x_a,
-     B(1), 0},
+     B(0) | B(1), 0},
     {"stokes_number", 2, {"t12x", "t_eddy"}, {0.02, 0.003}, 1, 1, {0}, kc_stokes, kc_stokes_a,
      B(0) | B(1), 0},
     {"particle_reynolds", 5, {"eps", "rho_g", "mu", "d", "slip_speed"},
-     {0.05, 1.2, 1.8e-5, 129e-6, 0.8}, 1, 1, {0}, kc_rep, kc_rep_a, B(0) | B(1) | B(2) | B(4), 0},
+     {0.05, 1.2, 1.8e-5, 129e-6, 0.8}, 1, 1, {0}, kc_rep, kc_rep_a, B(0) | B(1) | B(2) | B(3) | B(4), 0},
     {"collisional_ratio", 2, {"nu_c", "nu_t"}, {1e-4, 5e-3}, 1, 1, {0}, kc_cratio, kc_cratio_a,
      B(0) | B(1), 0},
     {"collisional_share", 2, {"nu_c", "nu_t"}, {1e-4, 5e-3}, 1, 1, {0}, kc_cshare, NULL, 0, 0},
@@ -598,7 +614,7 @@ static const kc_case kc_cases[] = {
     {"energy_balance", 10,
      {"d", "rho_s", "e", "eps", "T", "g0", "beta", "shear_work", "source", "conduction"},
      {129e-6, 2540, 0.98, 0.05, 0.1, 1.2, 5000, 100.0, 20.0, -10.0}, 2, 4, {0}, kc_ebal, kc_ebal_a,
-     B(3) | B(4) | B(5) | B(6) | B(7) | B(8) | B(9), 1},
+     B(0) | B(1) | B(3) | B(4) | B(5) | B(6) | B(7) | B(8) | B(9), 1},
 };
 #undef B
 #define KC_NCASES ((int)(sizeof kc_cases / sizeof kc_cases[0]))

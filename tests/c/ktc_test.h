@@ -11,6 +11,14 @@
 #include <string.h>
 #include "ktc/ktc.h"
 
+#ifndef KTC_PP
+/* Cell properties (ktc_cell_props) of one diameter d and density rho for
+ * every cell (stride 0); _D and _RHO leave the member the call does not read NULL. */
+#define KTC_PP(d, rho) (&(const ktc_cell_props){(const double[]){(d)}, (const double[]){(rho)}, 0})
+#define KTC_PP_D(d) (&(const ktc_cell_props){(const double[]){(d)}, NULL, 0})
+#define KTC_PP_RHO(rho) (&(const ktc_cell_props){NULL, (const double[]){(rho)}, 0})
+#endif
+
 static const char *ktc_test_suite = "?";
 static int ktc_test_npass, ktc_test_nfail;
 

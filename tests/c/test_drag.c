@@ -78,12 +78,12 @@ int main(void)
     }
     for (int m = 0; m < 5; ++m) {
         p.model = (ktc_foam_drag_model)m;
-        ktc_foam_drag_K_array(&p, N, a_d, a_c, mU, d, rho, nuc, A, NULL);
+        ktc_foam_drag_K_array(&p, N, a_d, a_c, mU, KTC_PP_D(d), rho, nuc, A, NULL);
         for (int i = 0; i < N; ++i)
             ktc_foam_drag_K(&p, a_d[i], a_c[i], mU[i], d, rho[i], nuc[i], B + i);
         check_bits("foam_drag_array_equals_scalar", A, B, N);
     }
-    ktc_drag_wenyu_array(N, eps, 1.2, 1.8e-5, d, mU, A, NULL, NULL);
+    ktc_drag_wenyu_array(N, eps, 1.2, 1.8e-5, KTC_PP_D(d), mU, A, NULL, NULL);
     for (int i = 0; i < N; ++i)
         ktc_drag_wenyu(eps[i], 1.2, 1.8e-5, d, mU[i], B + i, NULL);
     check_bits("wenyu_array_equals_scalar", A, B, N);
@@ -103,7 +103,7 @@ int main(void)
     check_status("err_foam_model", ktc_foam_drag_K(&bp, 0.1, 0.9, 1, d, 1.2, 1e-5, &K), KTC_EMODEL);
     size_t ib = 0;
     nuc[3] = 0;
-    check_status("err_array", ktc_foam_drag_K_array(&p, N, a_d, a_c, mU, d, rho, nuc, A, &ib), KTC_EDENS);
+    check_status("err_array", ktc_foam_drag_K_array(&p, N, a_d, a_c, mU, KTC_PP_D(d), rho, nuc, A, &ib), KTC_EDENS);
     check_true("err_array_index", ib == 3);
     ktc_foam_drag_model dm;
     check_status("name_lookup", ktc_foam_drag_model_from_name("GidaspowErgunWenYu", &dm), KTC_OK);
@@ -140,7 +140,7 @@ int main(void)
         check_rel("syamlal_obrien_zero_slip", b1, 0.75 * 0.1 * 0.9 * 1.8e-5 * 4.8 * 4.8 / (pow(0.9, 4.14) * 129e-6 * 129e-6), 1e-13);
         double A[3], B[3];
         const double ea[3] = {0.01, 0.25, 0.5}, ua[3] = {0.5, 1.0, 3.0};
-        ktc_drag_array(KTC_DRAG_SYAMLAL_OBRIEN, 3, ea, 1.2, 1.8e-5, 129e-6, ua, A, NULL, NULL);
+        ktc_drag_array(KTC_DRAG_SYAMLAL_OBRIEN, 3, ea, 1.2, 1.8e-5, KTC_PP_D(129e-6), ua, A, NULL, NULL);
         for (int i = 0; i < 3; ++i)
             ktc_drag(KTC_DRAG_SYAMLAL_OBRIEN, ea[i], 1.2, 1.8e-5, 129e-6, ua[i], B + i, NULL);
         check_bits("drag_array_equals_scalar", A, B, 3);

@@ -159,7 +159,7 @@ static void test_energy_balance(void)
         const ktc_energy_cells in = {e5, T5, g5, b5, W5, S5, NULL, NULL, NULL};
         const ktc_energy_fields out = {prod, src, NULL, NULL, dc, dd, sum, ga, j1};
         size_t nclip = 0, ib = 99;
-        check_status("balance_array", ktc_energy_balance_array(&oc, &p, M, &in, &out, &nclip, &ib),
+        check_status("balance_array", ktc_energy_balance_array(&oc, &p, KTC_PP(p.d, p.rho_s), M, &in, &out, &nclip, &ib),
                      KTC_OK);
         check_true("balance_array_clipped", nclip == 1);
         int same = 1;
@@ -172,12 +172,12 @@ static void test_energy_balance(void)
         }
         check_true("balance_array_equals_scalar", same);
         T5[3] = -1.0;
-        check_status("err_balance_array", ktc_energy_balance_array(&oc, &p, M, &in, &out, NULL, &ib),
+        check_status("err_balance_array", ktc_energy_balance_array(&oc, &p, KTC_PP(p.d, p.rho_s), M, &in, &out, NULL, &ib),
                      KTC_ETEMP);
         check_true("err_balance_array_index", ib == 3);
         const ktc_energy_cells nobeta = {e5, T5, g5, NULL, W5, S5, NULL, NULL, NULL};
         check_status("err_balance_array_beta",
-                     ktc_energy_balance_array(&oc, &p, M, &nobeta, &out, NULL, &ib), KTC_EARG);
+                     ktc_energy_balance_array(&oc, &p, KTC_PP(p.d, p.rho_s), M, &nobeta, &out, NULL, &ib), KTC_EARG);
     }
 }
 
@@ -273,19 +273,19 @@ int main(void)
         beta[i] = 10.0 * i;
         ktc_radial_g0(&rp, eps[i], g0 + i, NULL);
     }
-    ktc_collisional_dissipation_array(N, eps, T, g0, 2540, 129e-6, 0.9, NULL, A, NULL);
+    ktc_collisional_dissipation_array(N, eps, T, g0, KTC_PP(129e-6, 2540), 0.9, NULL, A, NULL);
     for (int i = 0; i < N; ++i)
         ktc_collisional_dissipation(eps[i], T[i], g0[i], 2540, 129e-6, 0.9, NULL, B + i);
     check_bits("array_equals_scalar_diss", A, B, N);
-    ktc_foam_gamma_coeff_array(N, eps, T, g0, 2540, 129e-6, 0.9, 1e-4, A, NULL);
+    ktc_foam_gamma_coeff_array(N, eps, T, g0, KTC_PP(129e-6, 2540), 0.9, 1e-4, A, NULL);
     for (int i = 0; i < N; ++i)
         ktc_foam_gamma_coeff(eps[i], T[i], g0[i], 2540, 129e-6, 0.9, 1e-4, B + i);
     check_bits("array_equals_scalar_gamma", A, B, N);
-    ktc_foam_J2_array(N, beta, 129e-6, sl, eps, 2540, T, 1e-4, 1e-6, A, NULL);
+    ktc_foam_J2_array(N, beta, sl, eps, T, KTC_PP(129e-6, 2540), 1e-4, 1e-6, A, NULL);
     for (int i = 0; i < N; ++i)
         ktc_foam_J2(beta[i], 129e-6, sl[i], eps[i], 2540, T[i], 1e-4, 1e-6, B + i);
     check_bits("array_equals_scalar_J2", A, B, N);
-    ktc_gas_source_array(&sp, N, eps, mu, 2540, 129e-6, sl, T, A, NULL, NULL);
+    ktc_gas_source_array(&sp, N, eps, mu, KTC_PP(129e-6, 2540), sl, T, A, NULL, NULL);
     for (int i = 0; i < N; ++i)
         ktc_gas_source(&sp, eps[i], mu[i], 2540, 129e-6, sl[i], T[i], B + i, NULL);
     check_bits("array_equals_scalar_source", A, B, N);
@@ -304,7 +304,7 @@ int main(void)
     check_status("err_J2_inf", ktc_foam_J2(INFINITY, 1e-4, 1, 0.1, 2500, 0.1, 1e-4, 1e-6, &J2), KTC_ENAN);
     size_t ib = 0;
     T[7] = -1;
-    check_status("err_array", ktc_gas_source_array(&sp, N, eps, mu, 2540, 129e-6, sl, T, A, NULL, &ib), KTC_ETEMP);
+    check_status("err_array", ktc_gas_source_array(&sp, N, eps, mu, KTC_PP(129e-6, 2540), sl, T, A, NULL, &ib), KTC_ETEMP);
     check_true("err_array_index", ib == 7);
     test_energy_balance();
     return ktc_test_done();

@@ -174,29 +174,28 @@ static void test_null(void)
     check_status("null/particle_pressure_params", ktc_particle_pressure(NULL, 0.1, 0.1, 2540, 0.9, o, o2, o3),
                  KTC_EARG);
     check_status("null/particle_pressure_array_params",
-                 ktc_particle_pressure_array(NULL, 3, x, T, 2540, 0.9, o, o2, o3, &ib), KTC_EARG);
+                 ktc_particle_pressure_array(NULL, 3, x, T, KTC_PP_RHO(2540), 0.9, o, o2, o3, &ib), KTC_EARG);
     check_status("null/pl_transport_params", ktc_pl_transport(NULL, 0.1, 0.1, 1.2, 0, 0, 0, &r),
                  KTC_EARG);
     check_status("null/pl_transport_out", ktc_pl_transport(&pl, 0.1, 0.1, 1.2, 0, 0, 0, NULL),
                  KTC_EARG);
     check_status("null/pl_transport_array_params",
-                 ktc_pl_transport_array(NULL, 3, x, T, g, NULL, NULL, NULL, o, o2, o3, NULL, NULL,
-                                        NULL, &ib),
+                 ktc_pl_transport_array(NULL, KTC_PP(1e-4, 2540.0), 3, x, T, g, NULL, NULL, NULL, o, o2, o3, NULL, NULL, NULL, &ib),
                  KTC_EARG);
     check_status("null/pl_foam_array_params",
-                 ktc_pl_foam_array(NULL, 3, x, T, g, NULL, 0.0, o, o2, o3, &ib), KTC_EARG);
+                 ktc_pl_foam_array(NULL, KTC_PP(1e-4, 2540.0), 3, x, T, g, NULL, 0.0, o, o2, o3, &ib), KTC_EARG);
     check_status("null/gas_source_coeff_params", ktc_gas_source_coeff(NULL, 0.1, 1e-3, 2540, 1e-4, o),
                  KTC_EARG);
     check_status("null/gas_source_params", ktc_gas_source(NULL, 0.1, 1e-3, 2540, 1e-4, 0.6, 0.1, o, o2),
                  KTC_EARG);
     check_status("null/gas_source_array_params",
-                 ktc_gas_source_array(NULL, 3, x, x, 2540, 1e-4, x, T, o, o2, &ib), KTC_EARG);
+                 ktc_gas_source_array(NULL, 3, x, x, KTC_PP(1e-4, 2540), x, T, o, o2, &ib), KTC_EARG);
     check_status("null/gas_source_coeff_array_params",
-                 ktc_gas_source_coeff_array(NULL, 3, x, x, 2540, 1e-4, o, &ib), KTC_EARG);
+                 ktc_gas_source_coeff_array(NULL, 3, x, x, KTC_PP(1e-4, 2540), o, &ib), KTC_EARG);
     check_status("null/foam_drag_K_params", ktc_foam_drag_K(NULL, 0.05, 0.95, 1, 1e-4, 1.2, 1.5e-5, o),
                  KTC_EARG);
     check_status("null/foam_drag_K_array_params",
-                 ktc_foam_drag_K_array(NULL, 3, x, g, x, 1e-4, g, x, o, &ib), KTC_EARG);
+                 ktc_foam_drag_K_array(NULL, 3, x, g, x, KTC_PP_D(1e-4), g, x, o, &ib), KTC_EARG);
     check_status("null/loglaw_yplus_lam_params", ktc_loglaw_yplus_lam(NULL, o), KTC_EARG);
     check_status("null/loglaw_utau_params", ktc_loglaw_utau(NULL, 10, 1e-3, 1.5e-5, o, o2, o3),
                  KTC_EARG);
@@ -213,51 +212,51 @@ static void test_null(void)
         }                             \
     } while (0)
     EXPECT_EARG(ktc_radial_g0_array(&rp, 3, NULL, o, o2, &ib));
-    EXPECT_EARG(ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 3, NULL, g, g, 2540, 0.9, o, o2, &ib));
-    EXPECT_EARG(ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 3, x, NULL, g, 2540, 0.9, o, o2, &ib));
-    EXPECT_EARG(ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 3, x, g, NULL, 2540, 0.9, o, o2, &ib));
-    EXPECT_EARG(ktc_particle_pressure_array(&rp, 3, NULL, T, 2540, 0.9, o, o2, o3, &ib));
-    EXPECT_EARG(ktc_particle_pressure_array(&rp, 3, x, NULL, 2540, 0.9, o, o2, o3, &ib));
-    EXPECT_EARG(ktc_pl_transport_array(&pl, 3, NULL, T, g, NULL, NULL, NULL, o, o, o, o, o, o, &ib));
-    EXPECT_EARG(ktc_pl_transport_array(&pl, 3, x, NULL, g, NULL, NULL, NULL, o, o, o, o, o, o, &ib));
-    EXPECT_EARG(ktc_pl_transport_array(&pl, 3, x, T, NULL, NULL, NULL, NULL, o, o, o, o, o, o, &ib));
-    EXPECT_EARG(ktc_pl_foam_array(&pl, 3, NULL, T, g, NULL, 0.0, o, o2, o3, &ib));
-    EXPECT_EARG(ktc_pl_foam_array(&pl, 3, x, NULL, g, NULL, 0.0, o, o2, o3, &ib));
-    EXPECT_EARG(ktc_pl_foam_array(&pl, 3, x, T, NULL, NULL, 0.0, o, o2, o3, &ib));
-    EXPECT_EARG(ktc_bulk_viscosity_array(3, NULL, T, g, 1e-4, 0.9, o, &ib));
-    EXPECT_EARG(ktc_bulk_viscosity_array(3, x, NULL, g, 1e-4, 0.9, o, &ib));
-    EXPECT_EARG(ktc_bulk_viscosity_array(3, x, T, NULL, 1e-4, 0.9, o, &ib));
-    EXPECT_EARG(ktc_foam_viscosity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, NULL, T, g, 1e-4, 0.9, o, &ib));
-    EXPECT_EARG(ktc_foam_viscosity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, NULL, g, 1e-4, 0.9, o, &ib));
-    EXPECT_EARG(ktc_foam_viscosity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, T, NULL, 1e-4, 0.9, o, &ib));
-    EXPECT_EARG(ktc_foam_conductivity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, NULL, T, g, 2540, 1e-4, 0.9, o, &ib));
-    EXPECT_EARG(ktc_foam_conductivity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, NULL, g, 2540, 1e-4, 0.9, o, &ib));
-    EXPECT_EARG(ktc_foam_conductivity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, T, NULL, 2540, 1e-4, 0.9, o, &ib));
-    EXPECT_EARG(ktc_collisional_dissipation_array(3, NULL, T, g, 2540, 1e-4, 0.9, o, o2, &ib));
-    EXPECT_EARG(ktc_collisional_dissipation_array(3, x, NULL, g, 2540, 1e-4, 0.9, o, o2, &ib));
-    EXPECT_EARG(ktc_collisional_dissipation_array(3, x, T, NULL, 2540, 1e-4, 0.9, o, o2, &ib));
-    EXPECT_EARG(ktc_foam_gamma_coeff_array(3, NULL, T, g, 2540, 1e-4, 0.9, 1e-6, o, &ib));
-    EXPECT_EARG(ktc_foam_gamma_coeff_array(3, x, NULL, g, 2540, 1e-4, 0.9, 1e-6, o, &ib));
-    EXPECT_EARG(ktc_foam_gamma_coeff_array(3, x, T, NULL, 2540, 1e-4, 0.9, 1e-6, o, &ib));
+    EXPECT_EARG(ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 3, NULL, g, g, KTC_PP_RHO(2540), 0.9, o, o2, &ib));
+    EXPECT_EARG(ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 3, x, NULL, g, KTC_PP_RHO(2540), 0.9, o, o2, &ib));
+    EXPECT_EARG(ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 3, x, g, NULL, KTC_PP_RHO(2540), 0.9, o, o2, &ib));
+    EXPECT_EARG(ktc_particle_pressure_array(&rp, 3, NULL, T, KTC_PP_RHO(2540), 0.9, o, o2, o3, &ib));
+    EXPECT_EARG(ktc_particle_pressure_array(&rp, 3, x, NULL, KTC_PP_RHO(2540), 0.9, o, o2, o3, &ib));
+    EXPECT_EARG(ktc_pl_transport_array(&pl, KTC_PP(pl.d, pl.rho_s), 3, NULL, T, g, NULL, NULL, NULL, o, o, o, o, o, o, &ib));
+    EXPECT_EARG(ktc_pl_transport_array(&pl, KTC_PP(pl.d, pl.rho_s), 3, x, NULL, g, NULL, NULL, NULL, o, o, o, o, o, o, &ib));
+    EXPECT_EARG(ktc_pl_transport_array(&pl, KTC_PP(pl.d, pl.rho_s), 3, x, T, NULL, NULL, NULL, NULL, o, o, o, o, o, o, &ib));
+    EXPECT_EARG(ktc_pl_foam_array(&pl, KTC_PP(pl.d, pl.rho_s), 3, NULL, T, g, NULL, 0.0, o, o2, o3, &ib));
+    EXPECT_EARG(ktc_pl_foam_array(&pl, KTC_PP(pl.d, pl.rho_s), 3, x, NULL, g, NULL, 0.0, o, o2, o3, &ib));
+    EXPECT_EARG(ktc_pl_foam_array(&pl, KTC_PP(pl.d, pl.rho_s), 3, x, T, NULL, NULL, 0.0, o, o2, o3, &ib));
+    EXPECT_EARG(ktc_bulk_viscosity_array(3, NULL, T, g, KTC_PP_D(1e-4), 0.9, o, &ib));
+    EXPECT_EARG(ktc_bulk_viscosity_array(3, x, NULL, g, KTC_PP_D(1e-4), 0.9, o, &ib));
+    EXPECT_EARG(ktc_bulk_viscosity_array(3, x, T, NULL, KTC_PP_D(1e-4), 0.9, o, &ib));
+    EXPECT_EARG(ktc_foam_viscosity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, NULL, T, g, KTC_PP_D(1e-4), 0.9, o, &ib));
+    EXPECT_EARG(ktc_foam_viscosity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, NULL, g, KTC_PP_D(1e-4), 0.9, o, &ib));
+    EXPECT_EARG(ktc_foam_viscosity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, T, NULL, KTC_PP_D(1e-4), 0.9, o, &ib));
+    EXPECT_EARG(ktc_foam_conductivity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, NULL, T, g, KTC_PP(1e-4, 2540), 0.9, o, &ib));
+    EXPECT_EARG(ktc_foam_conductivity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, NULL, g, KTC_PP(1e-4, 2540), 0.9, o, &ib));
+    EXPECT_EARG(ktc_foam_conductivity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, T, NULL, KTC_PP(1e-4, 2540), 0.9, o, &ib));
+    EXPECT_EARG(ktc_collisional_dissipation_array(3, NULL, T, g, KTC_PP(1e-4, 2540), 0.9, o, o2, &ib));
+    EXPECT_EARG(ktc_collisional_dissipation_array(3, x, NULL, g, KTC_PP(1e-4, 2540), 0.9, o, o2, &ib));
+    EXPECT_EARG(ktc_collisional_dissipation_array(3, x, T, NULL, KTC_PP(1e-4, 2540), 0.9, o, o2, &ib));
+    EXPECT_EARG(ktc_foam_gamma_coeff_array(3, NULL, T, g, KTC_PP(1e-4, 2540), 0.9, 1e-6, o, &ib));
+    EXPECT_EARG(ktc_foam_gamma_coeff_array(3, x, NULL, g, KTC_PP(1e-4, 2540), 0.9, 1e-6, o, &ib));
+    EXPECT_EARG(ktc_foam_gamma_coeff_array(3, x, T, NULL, KTC_PP(1e-4, 2540), 0.9, 1e-6, o, &ib));
     EXPECT_EARG(ktc_drag_dissipation_array(3, NULL, T, o, o2, &ib));
     EXPECT_EARG(ktc_drag_dissipation_array(3, g, NULL, o, o2, &ib)); /* T needed for rate */
-    EXPECT_EARG(ktc_foam_J2_array(3, NULL, 1e-4, x, x, 2540, T, 1e-6, 1e-6, o, &ib));
-    EXPECT_EARG(ktc_foam_J2_array(3, g, 1e-4, NULL, x, 2540, T, 1e-6, 1e-6, o, &ib));
-    EXPECT_EARG(ktc_foam_J2_array(3, g, 1e-4, x, NULL, 2540, T, 1e-6, 1e-6, o, &ib));
-    EXPECT_EARG(ktc_foam_J2_array(3, g, 1e-4, x, x, 2540, NULL, 1e-6, 1e-6, o, &ib));
-    EXPECT_EARG(ktc_gas_source_coeff_array(&gs, 3, NULL, x, 2540, 1e-4, o, &ib));
-    EXPECT_EARG(ktc_gas_source_coeff_array(&gs, 3, x, NULL, 2540, 1e-4, o, &ib));
-    EXPECT_EARG(ktc_gas_source_array(&gs, 3, NULL, x, 2540, 1e-4, x, T, o, o2, &ib));
-    EXPECT_EARG(ktc_gas_source_array(&gs, 3, x, NULL, 2540, 1e-4, x, T, o, o2, &ib));
-    EXPECT_EARG(ktc_gas_source_array(&gs, 3, x, x, 2540, 1e-4, NULL, T, o, o2, &ib));
-    EXPECT_EARG(ktc_gas_source_array(&gs, 3, x, x, 2540, 1e-4, x, NULL, o, o2, &ib));
-    EXPECT_EARG(ktc_drag_wenyu_array(3, NULL, 1.2, 1.8e-5, 1e-4, g, o, o2, &ib));
-    EXPECT_EARG(ktc_drag_wenyu_array(3, x, 1.2, 1.8e-5, 1e-4, NULL, o, o2, &ib));
-    EXPECT_EARG(ktc_foam_drag_K_array(&fd, 3, NULL, g, x, 1e-4, g, x, o, &ib));
-    EXPECT_EARG(ktc_foam_drag_K_array(&fd, 3, x, NULL, x, 1e-4, g, x, o, &ib));
-    EXPECT_EARG(ktc_foam_drag_K_array(&fd, 3, x, g, NULL, 1e-4, g, x, o, &ib));
-    EXPECT_EARG(ktc_foam_drag_K_array(&fd, 3, x, g, x, 1e-4, NULL, x, o, &ib));
-    EXPECT_EARG(ktc_foam_drag_K_array(&fd, 3, x, g, x, 1e-4, g, NULL, o, &ib));
+    EXPECT_EARG(ktc_foam_J2_array(3, NULL, x, x, T, KTC_PP(1e-4, 2540), 1e-6, 1e-6, o, &ib));
+    EXPECT_EARG(ktc_foam_J2_array(3, g, NULL, x, T, KTC_PP(1e-4, 2540), 1e-6, 1e-6, o, &ib));
+    EXPECT_EARG(ktc_foam_J2_array(3, g, x, NULL, T, KTC_PP(1e-4, 2540), 1e-6, 1e-6, o, &ib));
+    EXPECT_EARG(ktc_foam_J2_array(3, g, x, x, NULL, KTC_PP(1e-4, 2540), 1e-6, 1e-6, o, &ib));
+    EXPECT_EARG(ktc_gas_source_coeff_array(&gs, 3, NULL, x, KTC_PP(1e-4, 2540), o, &ib));
+    EXPECT_EARG(ktc_gas_source_coeff_array(&gs, 3, x, NULL, KTC_PP(1e-4, 2540), o, &ib));
+    EXPECT_EARG(ktc_gas_source_array(&gs, 3, NULL, x, KTC_PP(1e-4, 2540), x, T, o, o2, &ib));
+    EXPECT_EARG(ktc_gas_source_array(&gs, 3, x, NULL, KTC_PP(1e-4, 2540), x, T, o, o2, &ib));
+    EXPECT_EARG(ktc_gas_source_array(&gs, 3, x, x, KTC_PP(1e-4, 2540), NULL, T, o, o2, &ib));
+    EXPECT_EARG(ktc_gas_source_array(&gs, 3, x, x, KTC_PP(1e-4, 2540), x, NULL, o, o2, &ib));
+    EXPECT_EARG(ktc_drag_wenyu_array(3, NULL, 1.2, 1.8e-5, KTC_PP_D(1e-4), g, o, o2, &ib));
+    EXPECT_EARG(ktc_drag_wenyu_array(3, x, 1.2, 1.8e-5, KTC_PP_D(1e-4), NULL, o, o2, &ib));
+    EXPECT_EARG(ktc_foam_drag_K_array(&fd, 3, NULL, g, x, KTC_PP_D(1e-4), g, x, o, &ib));
+    EXPECT_EARG(ktc_foam_drag_K_array(&fd, 3, x, NULL, x, KTC_PP_D(1e-4), g, x, o, &ib));
+    EXPECT_EARG(ktc_foam_drag_K_array(&fd, 3, x, g, NULL, KTC_PP_D(1e-4), g, x, o, &ib));
+    EXPECT_EARG(ktc_foam_drag_K_array(&fd, 3, x, g, x, KTC_PP_D(1e-4), NULL, x, o, &ib));
+    EXPECT_EARG(ktc_foam_drag_K_array(&fd, 3, x, g, x, KTC_PP_D(1e-4), g, NULL, o, &ib));
     EXPECT_EARG(ktc_psi_array(3, NULL, o, &ib));
     EXPECT_EARG(ktc_mixing_length_psi_array(3, NULL, 0.027, g, T, x, o, o2, o3, &ib));
     EXPECT_EARG(ktc_mixing_length_psi_array(3, x, 0.027, NULL, T, x, o, o2, o3, &ib));
@@ -274,21 +273,21 @@ static void test_null(void)
         }                             \
     } while (0)
     EXPECT_OK0(ktc_radial_g0_array(&rp, 0, NULL, NULL, NULL, NULL));
-    EXPECT_OK0(ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 0, NULL, NULL, NULL, 2540, 0.9, NULL, NULL, NULL));
-    EXPECT_OK0(ktc_particle_pressure_array(&rp, 0, NULL, NULL, 2540, 0.9, NULL, NULL, NULL, NULL));
-    EXPECT_OK0(ktc_pl_transport_array(&pl, 0, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
-    EXPECT_OK0(ktc_pl_foam_array(&pl, 0, NULL, NULL, NULL, NULL, 0.0, NULL, NULL, NULL, NULL));
-    EXPECT_OK0(ktc_bulk_viscosity_array(0, NULL, NULL, NULL, 1e-4, 0.9, NULL, NULL));
-    EXPECT_OK0(ktc_foam_viscosity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 0, NULL, NULL, NULL, 1e-4, 0.9, NULL, NULL));
-    EXPECT_OK0(ktc_foam_conductivity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 0, NULL, NULL, NULL, 2540, 1e-4, 0.9, NULL, NULL));
-    EXPECT_OK0(ktc_collisional_dissipation_array(0, NULL, NULL, NULL, 2540, 1e-4, 0.9, NULL, NULL, NULL));
-    EXPECT_OK0(ktc_foam_gamma_coeff_array(0, NULL, NULL, NULL, 2540, 1e-4, 0.9, 1e-6, NULL, NULL));
+    EXPECT_OK0(ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 0, NULL, NULL, NULL, KTC_PP_RHO(2540), 0.9, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_particle_pressure_array(&rp, 0, NULL, NULL, KTC_PP_RHO(2540), 0.9, NULL, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_pl_transport_array(&pl, KTC_PP(pl.d, pl.rho_s), 0, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_pl_foam_array(&pl, KTC_PP(pl.d, pl.rho_s), 0, NULL, NULL, NULL, NULL, 0.0, NULL, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_bulk_viscosity_array(0, NULL, NULL, NULL, KTC_PP_D(1e-4), 0.9, NULL, NULL));
+    EXPECT_OK0(ktc_foam_viscosity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 0, NULL, NULL, NULL, KTC_PP_D(1e-4), 0.9, NULL, NULL));
+    EXPECT_OK0(ktc_foam_conductivity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 0, NULL, NULL, NULL, KTC_PP(1e-4, 2540), 0.9, NULL, NULL));
+    EXPECT_OK0(ktc_collisional_dissipation_array(0, NULL, NULL, NULL, KTC_PP(1e-4, 2540), 0.9, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_foam_gamma_coeff_array(0, NULL, NULL, NULL, KTC_PP(1e-4, 2540), 0.9, 1e-6, NULL, NULL));
     EXPECT_OK0(ktc_drag_dissipation_array(0, NULL, NULL, NULL, NULL, NULL));
-    EXPECT_OK0(ktc_foam_J2_array(0, NULL, 1e-4, NULL, NULL, 2540, NULL, 1e-6, 1e-6, NULL, NULL));
-    EXPECT_OK0(ktc_gas_source_coeff_array(&gs, 0, NULL, NULL, 2540, 1e-4, NULL, NULL));
-    EXPECT_OK0(ktc_gas_source_array(&gs, 0, NULL, NULL, 2540, 1e-4, NULL, NULL, NULL, NULL, NULL));
-    EXPECT_OK0(ktc_drag_wenyu_array(0, NULL, 1.2, 1.8e-5, 1e-4, NULL, NULL, NULL, NULL));
-    EXPECT_OK0(ktc_foam_drag_K_array(&fd, 0, NULL, NULL, NULL, 1e-4, NULL, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_foam_J2_array(0, NULL, NULL, NULL, NULL, KTC_PP(1e-4, 2540), 1e-6, 1e-6, NULL, NULL));
+    EXPECT_OK0(ktc_gas_source_coeff_array(&gs, 0, NULL, NULL, KTC_PP(1e-4, 2540), NULL, NULL));
+    EXPECT_OK0(ktc_gas_source_array(&gs, 0, NULL, NULL, KTC_PP(1e-4, 2540), NULL, NULL, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_drag_wenyu_array(0, NULL, 1.2, 1.8e-5, KTC_PP_D(1e-4), NULL, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_foam_drag_K_array(&fd, 0, NULL, NULL, NULL, KTC_PP_D(1e-4), NULL, NULL, NULL, NULL));
     EXPECT_OK0(ktc_psi_array(0, NULL, NULL, NULL));
     EXPECT_OK0(ktc_mixing_length_psi_array(0, NULL, 0.027, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
     check_true("null/n0_with_NULL_arrays", all);
@@ -298,31 +297,31 @@ static void test_null(void)
     EXPECT_OK0(ktc_radial_g0(&rp, 0.1, NULL, NULL));
     EXPECT_OK0(ktc_radial_g0_array(&rp, 3, x, NULL, NULL, NULL));
     EXPECT_OK0(ktc_pressure_coeff(KTC_PRESSURE_LUN, 0.1, 1.2, 3, 2540, 0.9, NULL, NULL));
-    EXPECT_OK0(ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 3, x, g, NULL, 2540, 0.9, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 3, x, g, NULL, KTC_PP_RHO(2540), 0.9, NULL, NULL, NULL));
     EXPECT_OK0(ktc_particle_pressure(&rp, 0.1, 0.1, 2540, 0.9, NULL, NULL, NULL));
-    EXPECT_OK0(ktc_particle_pressure_array(&rp, 3, x, T, 2540, 0.9, NULL, NULL, NULL, NULL));
-    EXPECT_OK0(ktc_pl_transport_array(&pl, 3, x, T, g, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
-    EXPECT_OK0(ktc_pl_foam_array(&pl, 3, x, T, g, NULL, 0.0, NULL, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_particle_pressure_array(&rp, 3, x, T, KTC_PP_RHO(2540), 0.9, NULL, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_pl_transport_array(&pl, KTC_PP(pl.d, pl.rho_s), 3, x, T, g, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_pl_foam_array(&pl, KTC_PP(pl.d, pl.rho_s), 3, x, T, g, NULL, 0.0, NULL, NULL, NULL, NULL));
     EXPECT_OK0(ktc_bulk_viscosity(0.1, 0.1, 1.2, 1e-4, 0.9, NULL));
-    EXPECT_OK0(ktc_bulk_viscosity_array(3, x, T, g, 1e-4, 0.9, NULL, NULL));
+    EXPECT_OK0(ktc_bulk_viscosity_array(3, x, T, g, KTC_PP_D(1e-4), 0.9, NULL, NULL));
     EXPECT_OK0(ktc_foam_viscosity(KTC_FOAM_TRANSPORT_HRENYA_SINCLAIR, 1, 0.1, 0.1, 1.2, 1e-4, 0.9, NULL));
-    EXPECT_OK0(ktc_foam_viscosity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, T, g, 1e-4, 0.9, NULL, NULL));
+    EXPECT_OK0(ktc_foam_viscosity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, T, g, KTC_PP_D(1e-4), 0.9, NULL, NULL));
     EXPECT_OK0(ktc_foam_conductivity(KTC_FOAM_TRANSPORT_SYAMLAL, 1, 0.1, 0.1, 1.2, 2540, 1e-4, 0.9, NULL));
-    EXPECT_OK0(ktc_foam_conductivity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, T, g, 2540, 1e-4, 0.9, NULL, NULL));
+    EXPECT_OK0(ktc_foam_conductivity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, T, g, KTC_PP(1e-4, 2540), 0.9, NULL, NULL));
     EXPECT_OK0(ktc_collisional_dissipation(0.1, 0.1, 1.2, 2540, 1e-4, 0.9, NULL, NULL));
-    EXPECT_OK0(ktc_collisional_dissipation_array(3, x, T, g, 2540, 1e-4, 0.9, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_collisional_dissipation_array(3, x, T, g, KTC_PP(1e-4, 2540), 0.9, NULL, NULL, NULL));
     EXPECT_OK0(ktc_foam_gamma_coeff(0.1, 0.1, 1.2, 2540, 1e-4, 0.9, 1e-6, NULL));
-    EXPECT_OK0(ktc_foam_gamma_coeff_array(3, x, T, g, 2540, 1e-4, 0.9, 1e-6, NULL, NULL));
+    EXPECT_OK0(ktc_foam_gamma_coeff_array(3, x, T, g, KTC_PP(1e-4, 2540), 0.9, 1e-6, NULL, NULL));
     EXPECT_OK0(ktc_drag_dissipation(100, 0.1, NULL, NULL));
     EXPECT_OK0(ktc_drag_dissipation_array(3, g, NULL, NULL, NULL, NULL)); /* T NULL allowed without rate */
     EXPECT_OK0(ktc_foam_J2(100, 1e-4, 0.6, 0.1, 2540, 0.1, 1e-6, 1e-6, NULL));
-    EXPECT_OK0(ktc_foam_J2_array(3, g, 1e-4, x, x, 2540, T, 1e-6, 1e-6, NULL, NULL));
+    EXPECT_OK0(ktc_foam_J2_array(3, g, x, x, T, KTC_PP(1e-4, 2540), 1e-6, 1e-6, NULL, NULL));
     EXPECT_OK0(ktc_gas_source_coeff(&gs, 0.1, 1e-3, 2540, 1e-4, NULL));
-    EXPECT_OK0(ktc_gas_source_coeff_array(&gs, 3, x, x, 2540, 1e-4, NULL, NULL));
+    EXPECT_OK0(ktc_gas_source_coeff_array(&gs, 3, x, x, KTC_PP(1e-4, 2540), NULL, NULL));
     EXPECT_OK0(ktc_gas_source(&gs, 0.1, 1e-3, 2540, 1e-4, 0.6, 0.1, NULL, NULL));
-    EXPECT_OK0(ktc_gas_source_array(&gs, 3, x, x, 2540, 1e-4, x, T, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_gas_source_array(&gs, 3, x, x, KTC_PP(1e-4, 2540), x, T, NULL, NULL, NULL));
     EXPECT_OK0(ktc_drag_wenyu(0.1, 1.2, 1.8e-5, 1e-4, 0.5, NULL, NULL));
-    EXPECT_OK0(ktc_drag_wenyu_array(3, x, 1.2, 1.8e-5, 1e-4, g, NULL, NULL, NULL));
+    EXPECT_OK0(ktc_drag_wenyu_array(3, x, 1.2, 1.8e-5, KTC_PP_D(1e-4), g, NULL, NULL, NULL));
     EXPECT_OK0(ktc_slip_speed(0.5, 0.1, 1, NULL));
     EXPECT_OK0(ktc_foam_drag_K(&fd, 0.05, 0.95, 1, 1e-4, 1.2, 1.5e-5, NULL));
     EXPECT_OK0(ktc_psi(0.1, NULL, NULL));
@@ -388,9 +387,72 @@ static void test_null(void)
     check_true("names/unknown_status_text", all);
 }
 
+/* Every array form over KC_N cells in which every per-cell argument (the
+ * particle diameter and density included, ktc_cell_props) differs from cell
+ * to cell, against the scalar form at each cell, bit for bit: an array form
+ * that read one cell's d or rho_s for all (or the parameter struct's d and
+ * rho_s, which the wrappers set to NaN) fails here. */
+static void test_cell_props(void)
+{
+    static const double f[KC_N] = {0.97, 1.0, 1.04};
+    for (int ci = 0; ci < KC_NCASES; ++ci) {
+        const kc_case *c = &kc_cases[ci];
+        if (!c->array || !c->scalar)
+            continue;
+        for (int m = 0; m < c->nmodels; ++m) {
+            double col[KC_MAXARG][KC_N], pt[KC_N][KC_MAXARG];
+            for (int k = 0; k < c->nargs; ++k)
+                for (int i = 0; i < KC_N; ++i) {
+                    /* g0 >= 1 and eps < 1 stay in the domain for these factors */
+                    const int cell = (c->percell >> k) & 1u;
+                    col[k][i] = cell ? c->nom[k] * f[i] : c->nom[k];
+                    pt[i][k] = col[k][i];
+                }
+            double aout[KC_MAXOUT * KC_N], sout[KC_MAXOUT];
+            size_t ib = 99;
+            char name[96];
+            snprintf(name, sizeof name, "cell_props/%s/model%d", c->name, m);
+            int st = c->array(c->nom, col, m, aout, &ib);
+            int same = st == KTC_OK;
+            for (int i = 0; i < KC_N && same; ++i) {
+                same = c->scalar(pt[i], m, sout) == KTC_OK;
+                for (int j = 0; j < c->nout && same; ++j)
+                    same = memcmp(&aout[j * KC_N + i], &sout[j], sizeof(double)) == 0;
+            }
+            check_true(name, same);
+        }
+    }
+    /* the pointers: pp NULL, or a member the function reads NULL */
+    const double x[3] = {0.1, 0.1, 0.1}, T[3] = {0.1, 0.1, 0.1}, g[3] = {1.2, 1.2, 1.2};
+    double o[3];
+    size_t ib;
+    const ktc_cell_props no_d = {NULL, x, 1}, no_rho = {x, NULL, 1};
+    check_status("cell_props/null_pp",
+                 ktc_foam_viscosity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, T, g, NULL, 0.9,
+                                          o, &ib),
+                 KTC_EARG);
+    check_status("cell_props/null_d",
+                 ktc_foam_conductivity_array(KTC_FOAM_TRANSPORT_GIDASPOW, 1, 3, x, T, g, &no_d,
+                                             0.9, o, &ib),
+                 KTC_EARG);
+    check_status("cell_props/null_rho",
+                 ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 3, x, g, NULL, &no_rho, 0.9, o, NULL,
+                                          &ib),
+                 KTC_EARG);
+    /* a bad diameter in one cell: that cell's status and index */
+    const double dd[3] = {1e-4, 1e-4, -1e-4};
+    const ktc_cell_props bad_d = {dd, NULL, 1};
+    check_status("cell_props/bad_d_cell",
+                 ktc_foam_viscosity_array(KTC_FOAM_TRANSPORT_SYAMLAL, 1, 3, x, T, g, &bad_d, 0.9, o,
+                                          &ib),
+                 KTC_EDIAM);
+    check_true("cell_props/bad_d_index", ib == 2);
+}
+
 int main(void)
 {
     ktc_test_suite = "extremes";
+    test_cell_props();
     for (int i = 0; i < KC_NCASES; ++i)
         test_case(&kc_cases[i]);
     test_null();

@@ -36,8 +36,8 @@ int main(void)
     }
     for (int m = 0; m < 2; ++m) {
         size_t ib = 99;
-        int st1 = ktc_pressure_coeff_array((ktc_pressure_model)m, N, eps, g0v, g0p, 2540, 0.9, out, NULL, &ib);
-        int st2 = ktc_pressure_coeff_array((ktc_pressure_model)m, N, eps, g0v, g0p, 2540, 0.9, NULL, out, &ib);
+        int st1 = ktc_pressure_coeff_array((ktc_pressure_model)m, N, eps, g0v, g0p, KTC_PP_RHO(2540), 0.9, out, NULL, &ib);
+        int st2 = ktc_pressure_coeff_array((ktc_pressure_model)m, N, eps, g0v, g0p, KTC_PP_RHO(2540), 0.9, NULL, out, &ib);
         check_true(m ? "sro_bad_cells_status" : "lun_bad_cells_status", st1 == KTC_EEPS && st2 == KTC_EEPS && ib == 4);
     }
     /* reaching this line means no trap fired */

@@ -39,8 +39,7 @@ static int pressure_scalar(const closure *c, size_t i, double *v) {
 }
 static int pressure_array(const closure *c, size_t n, double *out, size_t *ibad) {
     const int d = c->which & 1;
-    return ktc_pressure_coeff_array((ktc_pressure_model)(c->which >> 1), n, c->eps, c->g0, c->g0p,
-                                    2540.0, 0.9, d ? NULL : out, d ? out : NULL, ibad);
+    return ktc_pressure_coeff_array((ktc_pressure_model)(c->which >> 1), n, c->eps, c->g0, c->g0p, KTC_PP_RHO(2540.0), 0.9, d ? NULL : out, d ? out : NULL, ibad);
 }
 /* foam transport: which = 2 model + (0 nu, 1 kappa) */
 static int transport_scalar(const closure *c, size_t i, double *v) {
@@ -52,9 +51,8 @@ static int transport_scalar(const closure *c, size_t i, double *v) {
 static int transport_array(const closure *c, size_t n, double *out, size_t *ibad) {
     const ktc_foam_transport_model m = (ktc_foam_transport_model)(c->which >> 1);
     if (c->which & 1)
-        return ktc_foam_conductivity_array(m, 1e-2, n, c->eps, c->T, c->g0, 2500.0, 3e-4, 0.8, out,
-                                           ibad);
-    return ktc_foam_viscosity_array(m, 1e-2, n, c->eps, c->T, c->g0, 3e-4, 0.8, out, ibad);
+        return ktc_foam_conductivity_array(m, 1e-2, n, c->eps, c->T, c->g0, KTC_PP(3e-4, 2500.0), 0.8, out, ibad);
+    return ktc_foam_viscosity_array(m, 1e-2, n, c->eps, c->T, c->g0, KTC_PP_D(3e-4), 0.8, out, ibad);
 }
 
 static double eps_[N], T_[N], g0_[N], g0p_[N];

@@ -70,29 +70,29 @@ int main(void)
         T[i] = 1e-4 + i * 0.01;
         ktc_radial_g0(&c.rp, eps[i], g0 + i, g0p + i);
     }
-    check_status("array_status", ktc_particle_pressure_array(&c.rp, 50, eps, T, 2540, 0.98, Pa, NULL, NULL, NULL), KTC_OK);
+    check_status("array_status", ktc_particle_pressure_array(&c.rp, 50, eps, T, KTC_PP_RHO(2540), 0.98, Pa, NULL, NULL, NULL), KTC_OK);
     for (int i = 0; i < 50; ++i)
         ktc_particle_pressure(&c.rp, eps[i], T[i], 2540, 0.98, Pb + i, NULL, NULL);
     check_bits("array_equals_scalar_Ps", Pa, Pb, 50);
-    ktc_pressure_coeff_array(KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN, 50, eps, g0, g0p, 2540, 0.8, ca, NULL, NULL);
+    ktc_pressure_coeff_array(KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN, 50, eps, g0, g0p, KTC_PP_RHO(2540), 0.8, ca, NULL, NULL);
     for (int i = 0; i < 50; ++i)
         ktc_pressure_coeff(KTC_PRESSURE_SYAMLAL_ROGERS_OBRIEN, eps[i], g0[i], g0p[i], 2540, 0.8, cb + i, NULL);
     check_bits("array_equals_scalar_coeff", ca, cb, 50);
     /* every single-output fast path, both models, against the scalar form */
     for (int m = 0; m < 2; ++m) {
         double sa[50], sb[50];
-        ktc_pressure_coeff_array((ktc_pressure_model)m, 50, eps, g0, g0p, 2540, 0.8, sa, NULL, NULL);
+        ktc_pressure_coeff_array((ktc_pressure_model)m, 50, eps, g0, g0p, KTC_PP_RHO(2540), 0.8, sa, NULL, NULL);
         for (int i = 0; i < 50; ++i)
             ktc_pressure_coeff((ktc_pressure_model)m, eps[i], g0[i], g0p[i], 2540, 0.8, sb + i, NULL);
         check_bits("array_coeff_only_equals_scalar", sa, sb, 50);
-        ktc_pressure_coeff_array((ktc_pressure_model)m, 50, eps, g0, g0p, 2540, 0.8, NULL, sa, NULL);
+        ktc_pressure_coeff_array((ktc_pressure_model)m, 50, eps, g0, g0p, KTC_PP_RHO(2540), 0.8, NULL, sa, NULL);
         for (int i = 0; i < 50; ++i)
             ktc_pressure_coeff((ktc_pressure_model)m, eps[i], g0[i], g0p[i], 2540, 0.8, NULL, sb + i);
         check_bits("array_dcoeff_only_equals_scalar", sa, sb, 50);
         size_t ibx = 0;
         double keep = eps[21];
         eps[21] = -0.5;
-        check_status("array_fast_path_error", ktc_pressure_coeff_array((ktc_pressure_model)m, 50, eps, g0, g0p, 2540, 0.8, sa, NULL, &ibx), KTC_EEPS);
+        check_status("array_fast_path_error", ktc_pressure_coeff_array((ktc_pressure_model)m, 50, eps, g0, g0p, KTC_PP_RHO(2540), 0.8, sa, NULL, &ibx), KTC_EEPS);
         check_true("array_fast_path_error_index", ibx == 21);
         eps[21] = keep;
     }
@@ -107,9 +107,9 @@ int main(void)
     check_status("err_nan_T", ktc_particle_pressure(&c.rp, 0.1, NAN, 2540, 0.9, &P, NULL, NULL), KTC_ENAN);
     size_t ib = 0;
     T[33] = -1;
-    check_status("err_array", ktc_particle_pressure_array(&c.rp, 50, eps, T, 2540, 0.98, Pa, NULL, NULL, &ib), KTC_ETEMP);
+    check_status("err_array", ktc_particle_pressure_array(&c.rp, 50, eps, T, KTC_PP_RHO(2540), 0.98, Pa, NULL, NULL, &ib), KTC_ETEMP);
     check_true("err_array_index", ib == 33);
-    check_status("err_array_null_g0p", ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 5, eps, g0, NULL, 2540, 0.9, ca, cb, NULL), KTC_EARG);
+    check_status("err_array_null_g0p", ktc_pressure_coeff_array(KTC_PRESSURE_LUN, 5, eps, g0, NULL, KTC_PP_RHO(2540), 0.9, ca, cb, NULL), KTC_EARG);
     ktc_pressure_model pm;
     check_status("name_lookup", ktc_pressure_model_from_name("SyamlalRogersOBrien", &pm), KTC_OK);
     check_status("name_unknown", ktc_pressure_model_from_name("lun", &pm), KTC_EMODEL);

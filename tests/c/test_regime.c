@@ -1,6 +1,8 @@
 /* Tests of ktc/regime.h (time scales, Stokes and Reynolds numbers, stress
  * ratios, energy shares) and of ktc_pl_foam_opts_array (the reduced models'
- * options of ktc_pl_foam_array). Values are hand-computed; the error paths
+ * options of ktc_pl_foam_array, KTC_PP((the reduced models'
+ * options of ktc_pl_foam_array)->d, (the reduced models'
+ * options of ktc_pl_foam_array)->rho_s)). Values are hand-computed; the error paths
  * run with FE_INVALID, FE_DIVBYZERO and FE_OVERFLOW trapped, as in OpenFOAM. */
 #define _GNU_SOURCE
 #include <fenv.h>
@@ -182,7 +184,7 @@ static void arrays(void)
 
     const double bpe[N] = {1.27e5, 2e4, 5e5, 1e3};
     double t12[N], te[N], St[N];
-    ktc_relaxation_time_array(N, 2540, bpe, t12, NULL);
+    ktc_relaxation_time_array(N, KTC_PP_RHO(2540), bpe, t12, NULL);
     ktc_eddy_time_array(N, rate, 1e15, te, NULL);
     check_status("stokes_array_status", ktc_stokes_number_array(N, t12, te, St, &ib), KTC_OK);
     int ok = 1;
@@ -198,12 +200,12 @@ static void arrays(void)
     const double eps[N] = {0.01, 0.05, 0.3, 0.7}, rg[N] = {1.2, 1.2, 1.1, 1.0},
                  mu[N] = {1.8e-5, 1.8e-5, 1.9e-5, 2e-5}, ur[N] = {0.8, 0.5, 0.1, 0.0};
     double re[N], rs;
-    check_status("reynolds_array_status", ktc_particle_reynolds_array(N, eps, rg, mu, 129e-6, ur, re, &ib),
+    check_status("reynolds_array_status", ktc_particle_reynolds_array(N, eps, rg, mu, KTC_PP_D(129e-6), ur, re, &ib),
                  KTC_OK);
     ktc_particle_reynolds(eps[2], rg[2], mu[2], 129e-6, ur[2], &rs);
     check_bits("reynolds_array_bits", &re[2], &rs, 1);
     const double epsbad[N] = {0.01, 0.05, 1.0, 0.7};
-    check_status("reynolds_array_bad", ktc_particle_reynolds_array(N, epsbad, rg, mu, 129e-6, ur, re, &ib),
+    check_status("reynolds_array_bad", ktc_particle_reynolds_array(N, epsbad, rg, mu, KTC_PP_D(129e-6), ur, re, &ib),
                  KTC_EEPS);
     check_true("reynolds_array_ibad", ib == 2);
 
@@ -227,10 +229,9 @@ static void pl_options(void)
     check_true("pl_options_default",
                o.gas_in_stresses == 1 && o.collisional == 1 && o.eps_floor == 0.0);
     o.eps_floor = 1e-6;
-    ktc_pl_foam_array(&p, N, eps, T, g0, beta, 1e-6, nu0, ka0, it0, NULL);
+    ktc_pl_foam_array(&p, KTC_PP(p.d, p.rho_s), N, eps, T, g0, beta, 1e-6, nu0, ka0, it0, NULL);
     check_status("pl_options_full_status",
-                 ktc_pl_foam_opts_array(&p, &o, N, eps, T, g0, beta,
-                                        &(ktc_pl_foam_fields){nu, ka, it, nut, nuc, i2c}, NULL),
+                 ktc_pl_foam_opts_array(&p, KTC_PP(p.d, p.rho_s), &o, N, eps, T, g0, beta, &(ktc_pl_foam_fields){nu, ka, it, nut, nuc, i2c}, NULL),
                  KTC_OK);
     check_bits("pl_options_full_nu_bits", nu, nu0, N);
     check_bits("pl_options_full_kappa_bits", ka, ka0, N);
@@ -246,8 +247,7 @@ static void pl_options(void)
 
     /* kineticStresses: nu = eps nu_t, kappa = 1.5 eps rho_s kappa_t, nu_c reported 0 */
     o.collisional = 0;
-    ktc_pl_foam_opts_array(&p, &o, N, eps, T, g0, beta,
-                                        &(ktc_pl_foam_fields){nu, ka, it, nut, nuc, NULL}, NULL);
+    ktc_pl_foam_opts_array(&p, KTC_PP(p.d, p.rho_s), &o, N, eps, T, g0, beta, &(ktc_pl_foam_fields){nu, ka, it, nut, nuc, NULL}, NULL);
     ok = 1;
     for (int i = 0; i < N; ++i) {
         ktc_pl_result r;
@@ -260,20 +260,17 @@ static void pl_options(void)
     /* jenkinsRichman: the stresses as with beta = NULL, inv_t12x still the drag's */
     o.collisional = 1;
     o.gas_in_stresses = 0;
-    ktc_pl_foam_array(&p, N, eps, T, g0, NULL, 1e-6, nu0, ka0, NULL, NULL);
-    ktc_pl_foam_opts_array(&p, &o, N, eps, T, g0, beta,
-                                        &(ktc_pl_foam_fields){nu, ka, it, NULL, NULL, NULL}, NULL);
+    ktc_pl_foam_array(&p, KTC_PP(p.d, p.rho_s), N, eps, T, g0, NULL, 1e-6, nu0, ka0, NULL, NULL);
+    ktc_pl_foam_opts_array(&p, KTC_PP(p.d, p.rho_s), &o, N, eps, T, g0, beta, &(ktc_pl_foam_fields){nu, ka, it, NULL, NULL, NULL}, NULL);
     check_bits("pl_options_jr_nu_bits", nu, nu0, N);
     check_bits("pl_options_jr_kappa_bits", ka, ka0, N);
     check_bits("pl_options_jr_inv_t12x_drag", it, it0, N);
 
     size_t ib = 99;
-    check_status("pl_options_null", ktc_pl_foam_opts_array(&p, NULL, N, eps, T, g0, beta,
-                                        &(ktc_pl_foam_fields){nu, ka, it, NULL, NULL, NULL}, &ib),
+    check_status("pl_options_null", ktc_pl_foam_opts_array(&p, KTC_PP(p.d, p.rho_s), NULL, N, eps, T, g0, beta, &(ktc_pl_foam_fields){nu, ka, it, NULL, NULL, NULL}, &ib),
                  KTC_EARG);
     const double Tbad[N] = {0.05, -1.0, 0.3};
-    check_status("pl_options_bad_T", ktc_pl_foam_opts_array(&p, &o, N, eps, Tbad, g0, beta,
-                                        &(ktc_pl_foam_fields){nu, ka, it, NULL, NULL, NULL}, &ib),
+    check_status("pl_options_bad_T", ktc_pl_foam_opts_array(&p, KTC_PP(p.d, p.rho_s), &o, N, eps, Tbad, g0, beta, &(ktc_pl_foam_fields){nu, ka, it, NULL, NULL, NULL}, &ib),
                  KTC_ETEMP);
     check_true("pl_options_bad_T_ibad", ib == 1);
 }

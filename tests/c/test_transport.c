@@ -94,7 +94,7 @@ int main(void)
         tt[i] = 1e-3;
         ktc_radial_g0(&rp, eps[i], g0 + i, NULL);
     }
-    check_status("array_status", ktc_pl_transport_array(&p, N, eps, T, g0, it, k12, tt, a[0], a[1], a[2], a[3], a[4], a[5], NULL), KTC_OK);
+    check_status("array_status", ktc_pl_transport_array(&p, KTC_PP(p.d, p.rho_s), N, eps, T, g0, it, k12, tt, a[0], a[1], a[2], a[3], a[4], a[5], NULL), KTC_OK);
     for (int i = 0; i < N; ++i) {
         ktc_pl_transport(&p, eps[i], T[i], g0[i], it[i], k12[i], tt[i], &r);
         b[0][i] = r.nu_t; b[1][i] = r.nu_c; b[2][i] = r.zeta;
@@ -141,11 +141,11 @@ int main(void)
     }
     for (int m = 0; m < 4; ++m) {
         double A[N], B[N];
-        ktc_foam_viscosity_array((ktc_foam_transport_model)m, 1e-3, N, eps, T, g0, 2e-4, 0.9, A, NULL);
+        ktc_foam_viscosity_array((ktc_foam_transport_model)m, 1e-3, N, eps, T, g0, KTC_PP_D(2e-4), 0.9, A, NULL);
         for (int i = 0; i < N; ++i)
             ktc_foam_viscosity((ktc_foam_transport_model)m, 1e-3, eps[i], T[i], g0[i], 2e-4, 0.9, B + i);
         check_bits("foam_nu_array_equals_scalar", A, B, N);
-        ktc_foam_conductivity_array((ktc_foam_transport_model)m, 1e-3, N, eps, T, g0, 2500, 2e-4, 0.9, A, NULL);
+        ktc_foam_conductivity_array((ktc_foam_transport_model)m, 1e-3, N, eps, T, g0, KTC_PP(2e-4, 2500), 0.9, A, NULL);
         for (int i = 0; i < N; ++i)
             ktc_foam_conductivity((ktc_foam_transport_model)m, 1e-3, eps[i], T[i], g0[i], 2500, 2e-4, 0.9, B + i);
         check_bits("foam_kappa_array_equals_scalar", A, B, N);
@@ -168,7 +168,7 @@ int main(void)
     check_status("err_foam_model", ktc_foam_conductivity((ktc_foam_transport_model)9, 0, 0.1, 1, 1.2, 1, 1e-4, 0.9, &x), KTC_EMODEL);
     size_t ib = 0;
     T[5] = NAN;
-    check_status("err_array", ktc_pl_transport_array(&p, N, eps, T, g0, NULL, NULL, NULL, a[0], NULL, NULL, NULL, NULL, NULL, &ib), KTC_ENAN);
+    check_status("err_array", ktc_pl_transport_array(&p, KTC_PP(p.d, p.rho_s), N, eps, T, g0, NULL, NULL, NULL, a[0], NULL, NULL, NULL, NULL, NULL, &ib), KTC_ENAN);
     check_true("err_array_index", ib == 5);
     ktc_foam_transport_model fm;
     check_status("name_lookup", ktc_foam_transport_model_from_name("HrenyaSinclair", &fm), KTC_OK);

@@ -31,19 +31,29 @@
 
 #include <stddef.h>
 #include "ktc/status.h"
+#include "ktc/particle.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 /**
- * Wen & Yu drag. beta or beta_over_eps may be NULL.
- * Domain: 0 <= eps < 1, rho_g > 0, mu > 0, d > 0, ur >= 0.
+ * Wen & Yu (1966) drag: beta/eps = (3/4) C_D Re mu eps_g^-2.65 / d^2 with
+ * Re = eps_g rho_g |u_r| d / mu and Schiller-Naumann's C_D Re (kg/(m3 s)).
+ * beta or beta_over_eps may be NULL.
+ * Units: rho_g kg/m3, mu Pa s, d m, ur m/s.
+ * Domain: 0 <= eps < 1 (KTC_EEPS), rho_g > 0, mu > 0 (KTC_EDENS), d > 0
+ * (KTC_EDIAM), ur >= 0 (KTC_EPARAM); NaN/inf KTC_ENAN; overflow KTC_ERANGE.
+ * Array form: d from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
  */
 int ktc_drag_wenyu(double eps, double rho_g, double mu, double d, double ur, double *beta,
                    double *beta_over_eps);
-int ktc_drag_wenyu_array(size_t n, const double *eps, double rho_g, double mu, double d,
-                         const double *ur, double *beta, double *beta_over_eps, size_t *ibad);
+int ktc_drag_wenyu_array(size_t n, const double *eps, double rho_g, double mu,
+                         const ktc_cell_props *pp, const double *ur, double *beta,
+                         double *beta_over_eps, size_t *ibad);
 
 /**
  * Relative speed |u_r| = sqrt(dU^2 + f 8T/pi), f = 1 if fluctuations else 0.
@@ -80,11 +90,18 @@ typedef enum ktc_drag_model {
 } ktc_drag_model;
 
 /** beta (may be NULL) and beta/eps (may be NULL) of the drag law m. Status
- * as ktc_drag_wenyu; KTC_EMODEL for an unknown m. */
+ * as ktc_drag_wenyu; KTC_EMODEL for an unknown m; KTC_ERANGE where Syamlal &
+ * O'Brien's V_r is not positive.
+ * Array form: d from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
+ */
 int ktc_drag(ktc_drag_model m, double eps, double rho_g, double mu, double d, double ur, double *beta,
              double *beta_over_eps);
-int ktc_drag_array(ktc_drag_model m, size_t n, const double *eps, double rho_g, double mu, double d,
-                   const double *ur, double *beta, double *beta_over_eps, size_t *ibad);
+int ktc_drag_array(ktc_drag_model m, size_t n, const double *eps, double rho_g, double mu,
+                   const ktc_cell_props *pp, const double *ur, double *beta,
+                   double *beta_over_eps, size_t *ibad);
 /** "wenYu", "gidaspow", "syamlalOBrien" (riser1d's model.drag words); NULL if unknown. */
 const char *ktc_drag_model_name(ktc_drag_model m);
 
@@ -137,11 +154,15 @@ void ktc_foam_drag_params_default(ktc_foam_drag_params *p);
 /**
  * OpenFOAM drag coefficient K (kg/(m3 s)).
  * Domain: 0 <= alpha_d <= 1, 0 <= alpha_c <= 1, magUr >= 0, d > 0, rho_c > 0, nu_c > 0.
+ * Array form: d from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
  */
 int ktc_foam_drag_K(const ktc_foam_drag_params *p, double alpha_d, double alpha_c, double magUr,
                     double d, double rho_c, double nu_c, double *K);
 int ktc_foam_drag_K_array(const ktc_foam_drag_params *p, size_t n, const double *alpha_d,
-                          const double *alpha_c, const double *magUr, double d,
+                          const double *alpha_c, const double *magUr, const ktc_cell_props *pp,
                           const double *rho_c, const double *nu_c, double *K, size_t *ibad);
 
 /** "SchillerNaumann", "WenYu", "Ergun", "GidaspowErgunWenYu", "GidaspowSchillerNaumann". */

@@ -37,22 +37,30 @@ extern "C" {
  * the rate I = -gamma T (W/m3, <= 0). gamma or I may be NULL.
  * Domain: 0 <= eps < 1, T >= 0, g0 >= 1, rho_s > 0, d > 0, 0 < e <= 1.
  * e = 1 gives exactly 0.
+ * Array form: rho_s and d from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
  */
 int ktc_collisional_dissipation(double eps, double T, double g0, double rho_s, double d, double e,
                                 double *gamma, double *I);
 int ktc_collisional_dissipation_array(size_t n, const double *eps, const double *T,
-                                      const double *g0, double rho_s, double d, double e,
+                                      const double *g0, const ktc_cell_props *pp, double e,
                                       double *gamma, double *I, size_t *ibad);
 
 /**
  * OpenFOAM v1912 kineticTheoryModel gammaCoeff (Eq. 3.24 of van Wachem's thesis):
  *   12 (1 - e^2) max(eps^2, residual_alpha) rho g0 (1/d) sqrt(T)/sqrt(pi)
- * Domain as ktc_collisional_dissipation plus residual_alpha >= 0.
+ * Domain as ktc_collisional_dissipation plus residual_alpha >= 0 (KTC_EPARAM).
+ * Array form: rho (pp->rho_s) and d from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
  */
 int ktc_foam_gamma_coeff(double eps, double T, double g0, double rho, double d, double e,
                          double residual_alpha, double *gamma);
 int ktc_foam_gamma_coeff_array(size_t n, const double *eps, const double *T, const double *g0,
-                               double rho, double d, double e, double residual_alpha,
+                               const ktc_cell_props *pp, double e, double residual_alpha,
                                double *gamma, size_t *ibad);
 
 /**
@@ -73,12 +81,18 @@ int ktc_drag_dissipation_array(size_t n, const double *beta, const double *T, do
  *   J2 = 0.25 beta^2 d |U - Uc|^2 / (max(eps, residual_alpha) rho sqrt(pi) (sqrt(T) + sqrt(theta_small)))
  * Domain: beta >= 0, d > 0, slip2 >= 0, 0 <= eps < 1, rho > 0, T >= 0,
  * residual_alpha > 0 or eps > 0, theta_small >= 0 (OpenFOAM: 1e-6) with
- * T + theta_small > 0.
+ * T + theta_small > 0. Units: beta kg/(m3 s), d m, slip2 m2/s2, rho kg/m3, T and
+ * theta_small m2/s2; J2 kg/(m3 s). Errors: KTC_EPARAM, KTC_EDIAM, KTC_EEPS,
+ * KTC_EDENS, KTC_ETEMP, KTC_ENAN; a zero denominator KTC_ESINGULAR; overflow KTC_ERANGE.
+ * Array form: d and rho (pp->rho_s) from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
  */
 int ktc_foam_J2(double beta, double d, double slip2, double eps, double rho, double T,
                 double residual_alpha, double theta_small, double *J2);
-int ktc_foam_J2_array(size_t n, const double *beta, double d, const double *slip2,
-                      const double *eps, double rho, const double *T, double residual_alpha,
+int ktc_foam_J2_array(size_t n, const double *beta, const double *slip2, const double *eps,
+                      const double *T, const ktc_cell_props *pp, double residual_alpha,
                       double theta_small, double *J2, size_t *ibad);
 
 /** Constant of the gas-turbulence source (10): the two readings of the paper. */
@@ -125,19 +139,29 @@ int ktc_gas_source_coeff(const ktc_gas_source_params *p, double eps, double mu_e
 /**
  * Array form of ktc_gas_source_coeff (coefficient a of the gas-turbulence
  * source (10)-(11), kg/(m2 s2)): a = c_source 162 eps mu_eff^2 / (rho_s d^3).
+ * Array form: rho_s and d from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
  */
 int ktc_gas_source_coeff_array(const ktc_gas_source_params *p, size_t n, const double *eps,
-                               const double *mu_eff, double rho_s, double d, double *a,
+                               const double *mu_eff, const ktc_cell_props *pp, double *a,
                                size_t *ibad);
 
 /**
  * Gas-turbulence source S (W/m3, >= 0) of eqs. (10)-(11) and dS/dT.
  * slip2 = (U - V)^2 (m2/s2, >= 0); T > 0 (KTC_ETEMP otherwise). S or dS_dT may be NULL.
+ * S = a (slip2/sqrt(T) + f (8/pi) sqrt(T)) with a of ktc_gas_source_coeff (its
+ * domain and errors), f = 1 with p->fluctuations; dS/dT in W/(m3 m2/s2).
+ * Array form: rho_s and d from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
  */
 int ktc_gas_source(const ktc_gas_source_params *p, double eps, double mu_eff, double rho_s,
                    double d, double slip2, double T, double *S, double *dS_dT);
 int ktc_gas_source_array(const ktc_gas_source_params *p, size_t n, const double *eps,
-                         const double *mu_eff, double rho_s, double d, const double *slip2,
+                         const double *mu_eff, const ktc_cell_props *pp, const double *slip2,
                          const double *T, double *S, double *dS_dT, size_t *ibad);
 
 /**
@@ -258,13 +282,15 @@ typedef struct ktc_energy_fields {
 
 /**
  * Array form of ktc_energy_balance_cell over n cells, bit for bit the scalar
- * form per cell. nclipped (may be NULL) counts the cells whose production was
- * clipped. A required input NULL with n > 0: KTC_EARG. Errors as the scalar
- * form, with the first failing cell in *ibad.
+ * form per cell. p gives e; with o->collisional_dissipation the diameter and
+ * the density of each cell come from pp (ktc_cell_props, particle.h; p->d and
+ * p->rho_s are not read; without it pp may be NULL). nclipped (may be NULL)
+ * counts the cells whose production was clipped. A required input NULL with
+ * n > 0: KTC_EARG. Errors as the scalar form, with the first failing cell in *ibad.
  */
-int ktc_energy_balance_array(const ktc_energy_options *o, const ktc_particle *p, size_t n,
-                             const ktc_energy_cells *in, const ktc_energy_fields *out,
-                             size_t *nclipped, size_t *ibad);
+int ktc_energy_balance_array(const ktc_energy_options *o, const ktc_particle *p,
+                             const ktc_cell_props *pp, size_t n, const ktc_energy_cells *in,
+                             const ktc_energy_fields *out, size_t *nclipped, size_t *ibad);
 
 #ifdef __cplusplus
 }

@@ -25,6 +25,7 @@
 #include <stddef.h>
 #include "ktc/radial.h"
 #include "ktc/status.h"
+#include "ktc/particle.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -40,9 +41,14 @@ typedef enum ktc_pressure_model {
 int ktc_pressure_coeff(ktc_pressure_model m, double eps, double g0, double g0p, double rho_s,
                        double e, double *coeff, double *dcoeff);
 
-/** Array form; g0p may be NULL only when dcoeff is NULL. Bit-identical to the scalar form. */
+/** Array form; g0p may be NULL only when dcoeff is NULL. Bit-identical to the scalar form.
+ * Array form: rho_s from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
+ */
 int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, const double *g0,
-                             const double *g0p, double rho_s, double e, double *coeff,
+                             const double *g0p, const ktc_cell_props *pp, double e, double *coeff,
                              double *dcoeff, size_t *ibad);
 
 /**
@@ -53,9 +59,14 @@ int ktc_pressure_coeff_array(ktc_pressure_model m, size_t n, const double *eps, 
 int ktc_particle_pressure(const ktc_radial_params *rp, double eps, double T, double rho_s, double e,
                           double *Ps, double *dPs_deps, double *dPs_dT);
 
-/** Array form of ktc_particle_pressure. */
+/** Array form of ktc_particle_pressure.
+ * Array form: rho_s from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
+ */
 int ktc_particle_pressure_array(const ktc_radial_params *rp, size_t n, const double *eps,
-                                const double *T, double rho_s, double e, double *Ps,
+                                const double *T, const ktc_cell_props *pp, double e, double *Ps,
                                 double *dPs_deps, double *dPs_dT, size_t *ibad);
 
 /** "Lun" or "SyamlalRogersOBrien". */

@@ -75,10 +75,14 @@ int ktc_eddy_time_array(size_t n, const double *shear_rate, double t_max, double
  * drag's beta/eps (kg/(m3 s), ktc_drag_wenyu's beta_over_eps, finite at eps = 0).
  * Domain: rho_s > 0 (KTC_EDENS), beta_over_eps >= 0 (KTC_EPARAM);
  * beta_over_eps = 0 (no gas): KTC_ESINGULAR; overflow: KTC_ERANGE.
+ * Array form: rho_s from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
  */
 int ktc_relaxation_time(double rho_s, double beta_over_eps, double *t12x);
-int ktc_relaxation_time_array(size_t n, double rho_s, const double *beta_over_eps, double *t12x,
-                              size_t *ibad);
+int ktc_relaxation_time_array(size_t n, const ktc_cell_props *pp, const double *beta_over_eps,
+                              double *t12x, size_t *ibad);
 
 /**
  * Particle Stokes number St = t12_x / t_eddy (dimensionless).
@@ -95,13 +99,16 @@ int ktc_stokes_number_array(size_t n, const double *t12x, const double *t_eddy, 
  * the Reynolds number of the Wen-Yu drag (drag.h).
  * Domain: 0 <= eps < 1 (KTC_EEPS), rho_g > 0 and mu > 0 (KTC_EDENS), d > 0
  * (KTC_EDIAM), slip_speed = |u_r| >= 0 (m/s, KTC_EPARAM); overflow: KTC_ERANGE.
- * Array form: eps, rho_g, mu, slip_speed per cell; d shared.
+ * Array form: eps, rho_g, mu, slip_speed per cell; d from pp (ktc_cell_props,
+ * particle.h, stride 0 for one diameter); results bit for bit the scalar
+ * form's at each cell; errors as the scalar form at the first failing cell
+ * (*ibad); pp or pp->d NULL with n > 0: KTC_EARG.
  */
 int ktc_particle_reynolds(double eps, double rho_g, double mu, double d, double slip_speed,
                           double *Re_p);
 int ktc_particle_reynolds_array(size_t n, const double *eps, const double *rho_g,
-                                const double *mu, double d, const double *slip_speed,
-                                double *Re_p, size_t *ibad);
+                                const double *mu, const ktc_cell_props *pp,
+                                const double *slip_speed, double *Re_p, size_t *ibad);
 
 /**
  * Ratio of collisional to kinetic viscosity nu_c / nu_t (dimensionless), (A2)

@@ -43,6 +43,7 @@
 
 #include <stddef.h>
 #include "ktc/status.h"
+#include "ktc/particle.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -87,24 +88,34 @@ int ktc_pl_transport(const ktc_pl_params *p, double eps, double T, double g0, do
                      double k12, double t12t, ktc_pl_result *out);
 
 /**
- * Array form, struct of arrays over n cells. inv_t12x, k12, t12t may be NULL
- * (taken as 0). Any output array may be NULL (skipped). Bit-identical to the
- * scalar form.
+ * Array form, struct of arrays over n cells. p gives e and L_free; the
+ * diameter and the density of each cell come from pp (ktc_cell_props,
+ * particle.h; p->d and p->rho_s are not read). inv_t12x, k12, t12t may be
+ * NULL (taken as 0). Any output array may be NULL (skipped). Bit-identical to
+ * the scalar form at each cell's d and rho_s; errors as the scalar form at the
+ * first failing cell (*ibad); p, pp, pp->d or pp->rho_s NULL with n > 0: KTC_EARG.
  */
-int ktc_pl_transport_array(const ktc_pl_params *p, size_t n, const double *eps, const double *T,
-                           const double *g0, const double *inv_t12x, const double *k12,
-                           const double *t12t, double *nu_t, double *nu_c, double *zeta,
-                           double *kappa_t, double *kappa_c, double *inv_t2c, size_t *ibad);
+int ktc_pl_transport_array(const ktc_pl_params *p, const ktc_cell_props *pp, size_t n,
+                           const double *eps, const double *T, const double *g0,
+                           const double *inv_t12x, const double *k12, const double *t12t,
+                           double *nu_t, double *nu_c, double *zeta, double *kappa_t,
+                           double *kappa_c, double *inv_t2c, size_t *ibad);
 
 /**
  * Kinematic bulk viscosity (Lun et al. 1984; paper (A1) divided by rho_s;
  * OpenFOAM v1912 kineticTheoryModel lambda):
  *   lambda = (4/3) eps^2 d g0 (1+e) sqrt(T) / sqrt(pi)     [m2/s]
  * Domain: 0 <= eps < 1, T >= 0, g0 >= 1, d > 0, 0 < e <= 1.
+ * Errors: KTC_EEPS, KTC_ETEMP, KTC_EPARAM (g0), KTC_EDIAM, KTC_EREST, KTC_ENAN;
+ * overflow KTC_ERANGE.
+ * Array form: d from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
  */
 int ktc_bulk_viscosity(double eps, double T, double g0, double d, double e, double *lambda);
 int ktc_bulk_viscosity_array(size_t n, const double *eps, const double *T, const double *g0,
-                             double d, double e, double *lambda, size_t *ibad);
+                             const ktc_cell_props *pp, double e, double *lambda, size_t *ibad);
 
 /** OpenFOAM v1912 kinetic-theory viscosity and conductivity sub-models. */
 typedef enum ktc_foam_transport_model {
@@ -127,12 +138,18 @@ typedef enum ktc_foam_transport_model {
  *            + (10/96) sqrtPi/((1+e)(3-e)/2 g0 lamda) ]
  * Domain: 0 <= eps < 1, T >= 0, g0 >= 1, d > 0, 0 < e <= 1, L > 0 (HrenyaSinclair
  * only; ignored otherwise). Gidaspow's dilute term is finite at eps = 0.
+ * Errors: KTC_EDIAM, KTC_EREST, KTC_EMODEL (unknown m), KTC_EPARAM (L, g0),
+ * KTC_EEPS, KTC_ETEMP, KTC_ENAN; overflow KTC_ERANGE.
+ * Array form: d from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
  */
 int ktc_foam_viscosity(ktc_foam_transport_model m, double L, double eps, double T, double g0,
                        double d, double e, double *nu);
 int ktc_foam_viscosity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
-                             const double *T, const double *g0, double d, double e, double *nu,
-                             size_t *ibad);
+                             const double *T, const double *g0, const ktc_cell_props *pp,
+                             double e, double *nu, size_t *ibad);
 
 /**
  * OpenFOAM v1912 conductivityModel::kappa (dynamic, kg/(m s); enters the
@@ -145,13 +162,17 @@ int ktc_foam_viscosity_array(ktc_foam_transport_model m, double L, size_t n, con
  *  HrenyaSinclair: as Syamlal with the third term
  *            (15/16) sqrtPi eps (e^2/2 + e/4 - 3/4 + lamda)/((49/16 - 33e/16) lamda)
  *            and a fourth (25/64) sqrtPi/((1+e)(49/16 - 33e/16) lamda g0).
- * Domain as ktc_foam_viscosity plus rho > 0.
+ * Domain and errors as ktc_foam_viscosity plus rho > 0 (KTC_EDENS).
+ * Array form: rho (pp->rho_s) and d from pp per cell (ktc_cell_props, particle.h); the
+ * other arguments shared. Results bit for bit the scalar form's at each cell;
+ * errors as the scalar form at the first failing cell (*ibad); pp NULL, or
+ * one of its arrays read NULL, with n > 0: KTC_EARG.
  */
 int ktc_foam_conductivity(ktc_foam_transport_model m, double L, double eps, double T, double g0,
                           double rho, double d, double e, double *kappa);
 int ktc_foam_conductivity_array(ktc_foam_transport_model m, double L, size_t n, const double *eps,
-                                const double *T, const double *g0, double rho, double d, double e,
-                                double *kappa, size_t *ibad);
+                                const double *T, const double *g0, const ktc_cell_props *pp,
+                                double e, double *kappa, size_t *ibad);
 
 /** "none", "Gidaspow", "Syamlal", "HrenyaSinclair". */
 const char *ktc_foam_transport_model_name(ktc_foam_transport_model m);
@@ -179,10 +200,14 @@ int ktc_foam_transport_model_from_name(const char *name, ktc_foam_transport_mode
  * Domain as ktc_pl_transport, plus beta >= 0 and eps_floor >= 0 (eps_floor > 0
  * keeps inv_t12x finite where eps = 0 with beta > 0).
  * Errors as ktc_pl_transport; KTC_EPARAM for beta < 0 or eps_floor < 0.
+ * p gives e and L_free; the diameter and the density of each cell come from
+ * pp (ktc_cell_props, particle.h; p->d and p->rho_s are not read); p, pp,
+ * pp->d or pp->rho_s NULL with n > 0: KTC_EARG.
  */
-int ktc_pl_foam_array(const ktc_pl_params *p, size_t n, const double *eps, const double *T,
-                      const double *g0, const double *beta, double eps_floor, double *nu,
-                      double *kappa, double *inv_t12x_out, size_t *ibad);
+int ktc_pl_foam_array(const ktc_pl_params *p, const ktc_cell_props *pp, size_t n,
+                      const double *eps, const double *T, const double *g0, const double *beta,
+                      double eps_floor, double *nu, double *kappa, double *inv_t12x_out,
+                      size_t *ibad);
 
 /** Options of ktc_pl_foam_opts_array: which physics the coefficients keep. */
 typedef struct ktc_pl_foam_options {
@@ -217,11 +242,12 @@ typedef struct ktc_pl_foam_fields {
  * nu, kappa, inv_t12x are bit for bit those of ktc_pl_foam_array with
  * eps_floor = o->eps_floor; beta == NULL is ktc_pl_foam_array's
  * Jenkins-Richman limit (inv_t12x 0).
- * o or out NULL: KTC_EARG. Domain and errors as ktc_pl_foam_array.
+ * o or out NULL: KTC_EARG. Domain, errors and pp as ktc_pl_foam_array.
  */
-int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_pl_foam_options *o, size_t n,
-                           const double *eps, const double *T, const double *g0,
-                           const double *beta, const ktc_pl_foam_fields *out, size_t *ibad);
+int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_cell_props *pp,
+                           const ktc_pl_foam_options *o, size_t n, const double *eps,
+                           const double *T, const double *g0, const double *beta,
+                           const ktc_pl_foam_fields *out, size_t *ibad);
 
 /**
  * Simonin's eddy-particle interaction time (Simonin 1996, VKI Lecture Series

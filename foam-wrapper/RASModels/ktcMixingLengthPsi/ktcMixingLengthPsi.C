@@ -199,12 +199,11 @@ void Foam::RASModels::ktcMixingLengthPsi::correctNut()
         (
             typeName + "::eddyViscosityVanDriest",
             {&y, &rho_, &nu, &strain, &uTau, &alphaS},
-            {},
             {&mut},
             [R, usePsi, model, kappa, Aplus]
             (
-                std::size_t n, const double* const* in, const double*,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
                 return ktc_gas_eddy_viscosity_vd_array
@@ -221,12 +220,11 @@ void Foam::RASModels::ktcMixingLengthPsi::correctNut()
         (
             typeName + "::mixingLength",
             {&y, &rho_, &strain, &alphaS},
-            {},
             {&mut},
             [R, usePsi]
             (
-                std::size_t n, const double* const* in, const double*,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
                 return ktc_mixing_length_psi_array
@@ -246,12 +244,11 @@ void Foam::RASModels::ktcMixingLengthPsi::correctNut()
         (
             typeName + "::eddyViscosity",
             {&y, &rho_, &strain, &uTau, &alphaS},
-            {},
             {&mut},
             [R, usePsi, model, kappa]
             (
-                std::size_t n, const double* const* in, const double*,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
                 return ktc_gas_eddy_viscosity_array

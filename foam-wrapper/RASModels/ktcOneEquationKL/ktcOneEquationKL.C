@@ -129,12 +129,11 @@ Foam::RASModels::ktcOneEquationKL::mixingLength() const
     (
         typeName + "::mixingLength",
         {&y},
-        {},
         {&tl.ref()},
         [R]
         (
-            std::size_t n, const double* const* in, const double*,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
             for (std::size_t i = 0; i < n; ++i)
@@ -177,12 +176,11 @@ Foam::RASModels::ktcOneEquationKL::muT() const
     (
         typeName + "::viscosity",
         {&y, &this->rho_, &nu, &k_, &l, &alphaS},
-        {},
         {&tmu.ref()},
         [kl, usePsi]
         (
-            std::size_t n, const double* const* in, const double*,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
             for (std::size_t i = 0; i < n; ++i)
@@ -298,14 +296,18 @@ Foam::RASModels::ktcOneEquationKL::epsilon() const
     ktcFoam::evaluateInternal
     (
         typeName + "::dissipation",
-        {&rhoOne.primitiveField(), &nu.primitiveField(), &l.primitiveField(),
-         &y.primitiveField(), &k_.primitiveField()},
-        {},
+        {
+            &rhoOne.primitiveField(),
+            &nu.primitiveField(),
+            &l.primitiveField(),
+            &y.primitiveField(),
+            &k_.primitiveField()
+        },
         {&e},
         [kl]
         (
-            std::size_t n, const double* const* in, const double*,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
             for (std::size_t i = 0; i < n; ++i)
@@ -384,15 +386,20 @@ void Foam::RASModels::ktcOneEquationKL::correct()
     ktcFoam::evaluateInternal
     (
         typeName + "::dissipationAndSink",
-        {&rho.primitiveField(), &nu.primitiveField(), &l.primitiveField(),
-         &y.primitiveField(), &k_.primitiveField(), &beta.primitiveField(),
-         &invT12x.primitiveField()},
-        {},
+        {
+            &rho.primitiveField(),
+            &nu.primitiveField(),
+            &l.primitiveField(),
+            &y.primitiveField(),
+            &k_.primitiveField(),
+            &beta.primitiveField(),
+            &invT12x.primitiveField()
+        },
         {&dk, &pk},
         [kl, sink]
         (
-            std::size_t n, const double* const* in, const double*,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
             for (std::size_t i = 0; i < n; ++i)

@@ -198,12 +198,11 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::radial
     (
         typeName + "::radial",
         {&alpha},
-        {},
         {g0, g0prime},
         [&p, wantG0, wantG0p]
         (
-            std::size_t n, const double* const* in, const double*,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
             return ktc_radial_g0_array
@@ -247,23 +246,23 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
     ktcFoam::evaluate
     (
         typeName + "::PeiranoLeckner",
-        {&alpha, &Theta_, &gs0_, &beta},
-        {&rho, &da},
+        {&alpha, &Theta_, &gs0_, &beta, &rho, &da},
         {&nut_, &kappa_},
         [ev, fromDrag, opts, Lfree]
         (
-            std::size_t n, const double* const* in, const double* uni,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
-            const ktc_pl_params p{uni[1], uni[0], ev, Lfree};
+            const ktc_pl_params p{0.0, 0.0, ev, Lfree};
+            const ktc_cell_props pp(ktcFoam::cellProps(in, 5, 4));
             const ktc_pl_foam_fields f
             {
                 out[0], out[1], nullptr, nullptr, nullptr, nullptr
             };
             return ktc_pl_foam_opts_array
             (
-                &p, &opts, n, in[0], in[1], in[2], fromDrag ? in[3] : nullptr,
+                &p, &pp, &opts, n, in[0], in[1], in[2], fromDrag ? in[3] : nullptr,
                 &f, ibad
             );
         }
@@ -272,18 +271,18 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
     ktcFoam::evaluate
     (
         typeName + "::bulkViscosity",
-        {&alpha, &Theta_, &gs0_},
-        {&da},
+        {&alpha, &Theta_, &gs0_, &da},
         {&lambda_},
         [ev]
         (
-            std::size_t n, const double* const* in, const double* uni,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
+            const ktc_cell_props pp{in[3], nullptr, 1};
             return ktc_bulk_viscosity_array
             (
-                n, in[0], in[1], in[2], uni[0], ev, out[0], ibad
+                n, in[0], in[1], in[2], &pp, ev, out[0], ibad
             );
         }
     );
@@ -367,18 +366,18 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::pPrime() const
     ktcFoam::evaluate
     (
         typeName + "::pPrime",
-        {&alpha, &tg0(), &tg0p()},
-        {&rho},
+        {&alpha, &tg0(), &tg0p(), &rho},
         {&tdc.ref()},
         [ev]
         (
-            std::size_t n, const double* const* in, const double* uni,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
+            const ktc_cell_props pp{nullptr, in[3], 1};
             return ktc_pressure_coeff_array
             (
-                KTC_PRESSURE_LUN, n, in[0], in[1], in[2], uni[0], ev,
+                KTC_PRESSURE_LUN, n, in[0], in[1], in[2], &pp, ev,
                 nullptr, out[0], ibad
             );
         }

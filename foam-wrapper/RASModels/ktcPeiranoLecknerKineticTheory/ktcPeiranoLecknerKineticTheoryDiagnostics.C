@@ -79,23 +79,23 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
     ktcFoam::evaluate
     (
         typeName + "::diagnostics::PeiranoLeckner",
-        {&alpha, &Theta_, &gs0_, &beta},
-        {&rho, &da},
+        {&alpha, &Theta_, &gs0_, &beta, &rho, &da},
         {&invT12x, &nuT, &nuC, &invT2c},
         [ev, opts, Lfree]
         (
-            std::size_t n, const double* const* in, const double* uni,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
-            const ktc_pl_params p{uni[1], uni[0], ev, Lfree};
+            const ktc_pl_params p{0.0, 0.0, ev, Lfree};
+            const ktc_cell_props pp(ktcFoam::cellProps(in, 5, 4));
             const ktc_pl_foam_fields f
             {
                 nullptr, nullptr, out[0], out[1], out[2], out[3]
             };
             return ktc_pl_foam_opts_array
             (
-                &p, &opts, n, in[0], in[1], in[2], in[3], &f, ibad
+                &p, &pp, &opts, n, in[0], in[1], in[2], in[3], &f, ibad
             );
         }
     );
@@ -103,8 +103,8 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
     // Time scales
     const auto timeScale = [tMax]
     (
-        std::size_t n, const double* const* in, const double*,
-        double* const* out, std::size_t* ibad
+        std::size_t n, const double* const* in, double* const* out,
+        std::size_t* ibad
     )
     {
         return ktc_time_scale_array(n, in[0], tMax, out[0], ibad);
@@ -112,12 +112,12 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
     volScalarField& t12x = diagnosticField(0, "t12x", dimTime);
     ktcFoam::evaluate
     (
-        typeName + "::diagnostics::t12x", {&invT12x}, {}, {&t12x}, timeScale
+        typeName + "::diagnostics::t12x", {&invT12x}, {&t12x}, timeScale
     );
     volScalarField& t2c = diagnosticField(1, "t2c", dimTime);
     ktcFoam::evaluate
     (
-        typeName + "::diagnostics::t2c", {&invT2c}, {}, {&t2c}, timeScale
+        typeName + "::diagnostics::t2c", {&invT2c}, {&t2c}, timeScale
     );
     const volScalarField shearGas("magGradUGas", mag(fvc::grad(gas.U())));
     volScalarField& tEddy = diagnosticField(2, "tEddy", dimTime);
@@ -125,12 +125,11 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
     (
         typeName + "::diagnostics::tEddy",
         {&shearGas},
-        {},
         {&tEddy},
         [tMax]
         (
-            std::size_t n, const double* const* in, const double*,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
             return ktc_eddy_time_array(n, in[0], tMax, out[0], ibad);
@@ -143,12 +142,11 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
     (
         typeName + "::diagnostics::St",
         {&t12x, &tEddy},
-        {},
         {&St},
         []
         (
-            std::size_t n, const double* const* in, const double*,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
             return ktc_stokes_number_array(n, in[0], in[1], out[0], ibad);
@@ -161,18 +159,18 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
     ktcFoam::evaluate
     (
         typeName + "::diagnostics::Rep",
-        {&alpha, &rhoGas, &muGas, &magUr},
-        {&da},
+        {&alpha, &rhoGas, &muGas, &magUr, &da},
         {&Rep},
         []
         (
-            std::size_t n, const double* const* in, const double* uni,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
+            const ktc_cell_props pp{in[4], nullptr, 1};
             return ktc_particle_reynolds_array
             (
-                n, in[0], in[1], in[2], uni[0], in[3], out[0], ibad
+                n, in[0], in[1], in[2], &pp, in[3], out[0], ibad
             );
         }
     );
@@ -181,12 +179,11 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
     (
         typeName + "::diagnostics::nucByNut",
         {&nuC, &nuT},
-        {},
         {&nucByNut},
         []
         (
-            std::size_t n, const double* const* in, const double*,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
             // Theta = 0 (nu_t = 0, documented singular limit): 0

@@ -29,18 +29,18 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::PsCoeff
     ktcFoam::evaluate
     (
         typeName + "::PsCoeff",
-        {&alpha, &g0},
-        {&rho},
+        {&alpha, &g0, &rho},
         {&tPsCoeff.ref()},
         [ev]
         (
-            std::size_t n, const double* const* in, const double* uni,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
+            const ktc_cell_props pp{nullptr, in[2], 1};
             return ktc_pressure_coeff_array
             (
-                KTC_PRESSURE_LUN, n, in[0], in[1], nullptr, uni[0], ev,
+                KTC_PRESSURE_LUN, n, in[0], in[1], nullptr, &pp, ev,
                 out[0], nullptr, ibad
             );
         }
@@ -103,18 +103,18 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::gasSource
     ktcFoam::evaluate
     (
         typeName + "::gasTurbulenceSource",
-        {&alpha, &muEff, &slip2, &ThetaEval},
-        {&rho, &da},
+        {&alpha, &muEff, &slip2, &ThetaEval, &rho, &da},
         {&tS.ref()},
         [&gp]
         (
-            std::size_t n, const double* const* in, const double* uni,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
+            const ktc_cell_props pp(ktcFoam::cellProps(in, 5, 4));
             return ktc_gas_source_array
             (
-                &gp, n, in[0], in[1], uni[0], uni[1], in[2], in[3],
+                &gp, n, in[0], in[1], &pp, in[2], in[3],
                 out[0], nullptr, ibad
             );
         }
@@ -151,14 +151,16 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::energyTerms
     const ktc_energy_options opts(terms_);
     std::size_t nc = 0;
 
-    // closures-c ktc_energy_balance_array over one run of cells
+    // closures-c ktc_energy_balance_array over one part: inputs in the order
+    // of the lists below, the density in[8] and the diameter in[9]
     const ktcFoam::kernel balance = [&opts, ev, amax, &nc]
     (
-        std::size_t n, const double* const* in, const double* uni,
-        double* const* o, std::size_t* ibad
+        std::size_t n, const double* const* in, double* const* o,
+        std::size_t* ibad
     )
     {
-        const ktc_particle p{uni[1], uni[0], ev, amax};
+        const ktc_particle p{0.0, 0.0, ev, amax};
+        const ktc_cell_props pp(ktcFoam::cellProps(in, 9, 8));
         const ktc_energy_cells c
         {
             in[0], in[1], in[2], in[3], in[4], in[5], nullptr, in[6], in[7]
@@ -168,7 +170,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::energyTerms
             o[0], o[1], o[2], o[3], o[4], o[5], nullptr, o[6], o[7]
         };
         std::size_t k = 0;
-        const int st = ktc_energy_balance_array(&opts, &p, n, &c, &f, &k, ibad);
+        const int st = ktc_energy_balance_array(&opts, &p, &pp, n, &c, &f, &k, ibad);
         nc += k;
         return st;
     };
@@ -181,12 +183,17 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::energyTerms
         (
             what,
             {
-                &alpha.primitiveField(), &Theta_.primitiveField(),
-                &gs0_.primitiveField(), &beta.primitiveField(),
-                &shearWork.primitiveField(), &source.primitiveField(),
-                &conduction.primitiveField(), &pressureWork.primitiveField()
+                &alpha.primitiveField(),
+                &Theta_.primitiveField(),
+                &gs0_.primitiveField(),
+                &beta.primitiveField(),
+                &shearWork.primitiveField(),
+                &source.primitiveField(),
+                &conduction.primitiveField(),
+                &pressureWork.primitiveField(),
+                &rho.primitiveField(),
+                &da.primitiveField()
             },
-            {&rho.primitiveField(), &da.primitiveField()},
             {
                 &out.production.primitiveFieldRef(),
                 &out.source.primitiveFieldRef(),
@@ -207,10 +214,17 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::energyTerms
         (
             what,
             {
-                &alpha, &Theta_, &gs0_, &beta, &shearWork, &source,
-                &conduction, &pressureWork
+                &alpha,
+                &Theta_,
+                &gs0_,
+                &beta,
+                &shearWork,
+                &source,
+                &conduction,
+                &pressureWork,
+                &rho,
+                &da
             },
-            {&rho, &da},
             {
                 &out.production, &out.source, &out.conduction,
                 &out.pressureWork, &out.collisional, &out.drag, &out.gamma,

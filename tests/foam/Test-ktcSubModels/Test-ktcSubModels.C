@@ -456,7 +456,7 @@ int main(int argc, char *argv[])
     compareAll("case", alpha, Theta, rho, da, e, alphaMinFriction, alphaMax, tol);
 
     // Synthetic sweep over the whole range, and a non-uniform density and
-    // diameter (exercises the run-splitting of uniform parameters)
+    // diameter (per cell in the libktc calls, ktc_cell_props)
     {
         volScalarField alphaS("alphaSweep", alpha);
         volScalarField ThetaS("ThetaSweep", Theta);

@@ -45,18 +45,18 @@ granularPressureCoeff
     ktcFoam::evaluate
     (
         coeffName_,
-        {&alpha1, &g0},
-        {&rho1},
+        {&alpha1, &g0, &rho1},
         {&tc.ref()},
         [m, ev]
         (
-            std::size_t n, const double* const* in, const double* uni,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
+            const ktc_cell_props pp{nullptr, in[2], 1};
             return ktc_pressure_coeff_array
             (
-                m, n, in[0], in[1], nullptr, uni[0], ev, out[0], nullptr, ibad
+                m, n, in[0], in[1], nullptr, &pp, ev, out[0], nullptr, ibad
             );
         }
     );
@@ -87,18 +87,18 @@ granularPressureCoeffPrime
     ktcFoam::evaluate
     (
         coeffPrimeName_,
-        {&alpha1, &g0, &g0prime},
-        {&rho1},
+        {&alpha1, &g0, &g0prime, &rho1},
         {&tc.ref()},
         [m, ev]
         (
-            std::size_t n, const double* const* in, const double* uni,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
+            const ktc_cell_props pp{nullptr, in[3], 1};
             return ktc_pressure_coeff_array
             (
-                m, n, in[0], in[1], in[2], uni[0], ev, nullptr, out[0], ibad
+                m, n, in[0], in[1], in[2], &pp, ev, nullptr, out[0], ibad
             );
         }
     );

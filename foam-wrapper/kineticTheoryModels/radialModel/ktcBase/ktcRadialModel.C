@@ -69,12 +69,11 @@ Foam::kineticTheoryModels::radialModels::ktcRadialModel::eval
     (
         type() + (derivative ? "::g0prime" : "::g0"),
         {&alpha},
-        {},
         {&tres.ref()},
         [&p, derivative]
         (
-            std::size_t n, const double* const* in, const double*,
-            double* const* out, std::size_t* ibad
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
         )
         {
             return ktc_radial_g0_array
