@@ -3,6 +3,7 @@
 
 Class
     Foam::ktcFoam::FoamTransport
+    Foam::ktcFoam::FoamTransportOf
 
 Description
     The Transport (ktcTransportModel.H) of the C twins of OpenFOAM v1912's
@@ -10,6 +11,8 @@ Description
     HrenyaSinclair): nu from ktc_foam_viscosity_array, kappa from
     ktc_foam_conductivity_array (closures-c transport.h), on the fields' own
     memory. HrenyaSinclair's length L is read from <TypeName>Coeffs.
+    FoamTransportOf<model> is the Transport of one model (constructed from
+    the coefficients dictionary alone, as ktcTransportModel.H expects).
 
 SourceFiles
     ktcFoamTransport.C
@@ -71,6 +74,22 @@ public:
             volScalarField* nu,
             volScalarField* kappa
         ) const;
+};
+
+
+//- The FoamTransport of one OpenFOAM model
+template<ktc_foam_transport_model Model>
+class FoamTransportOf
+:
+    public FoamTransport
+{
+public:
+
+    //- Construct from the <TypeName>Coeffs dictionary
+    explicit FoamTransportOf(const dictionary& coeffDict)
+    :
+        FoamTransport(coeffDict, Model)
+    {}
 };
 
 

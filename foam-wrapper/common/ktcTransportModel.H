@@ -2,28 +2,40 @@
     foam-wrapper: OpenFOAM shim over closures-c (libktc)
 
 Class
-    Foam::ktcFoam::transportModel
-    Foam::ktcFoam::viscosityModelOf
-    Foam::ktcFoam::conductivityModelOf
+    Foam::kineticTheoryModels::ktcTransportModel
 
 Description
     The C-backed viscosity and conductivity models of OpenFOAM v1912's
     kineticTheory differ only in the quantity they return (viscosityModel::nu,
-    conductivityModel::kappa). Both are one template over a Transport, which
-    holds the closure's coefficients and makes the libktc call:
+    conductivityModel::kappa). Both are one class template over the
+    sub-model family ModelBase (viscosityModel or conductivityModel) and a
+    Transport, which holds the closure's coefficients and makes the libktc
+    call:
 
-        Transport(const dictionary& coeffDict, args...)   // from <TypeName>Coeffs
+        Transport(const dictionary& coeffDict)   // from <TypeName>Coeffs
         void read(const dictionary& coeffDict)
         void evaluate(const word& what, alpha1, Theta, g0, rho1, da, e,
                       volScalarField* nu, volScalarField* kappa) const
                                       // fills every cell and patch face of
                                       // the non-null outputs
 
-    transportModel<ModelBase, Transport> keeps the <TypeName>Coeffs
-    dictionary (re-read by read()) and the Transport; viscosityModelOf and
-    conductivityModelOf add nu and kappa. The Transports are
-    ktcFoam::FoamTransport (the twins of OpenFOAM's Gidaspow, Syamlal,
-    HrenyaSinclair) and ktcFoam::PeiranoLecknerTransport (the seed paper's).
+    The template keeps the <TypeName>Coeffs dictionary (re-read by read())
+    and the Transport, and defines both nu and kappa: an instance over
+    viscosityModel overrides viscosityModel::nu, one over conductivityModel
+    conductivityModel::kappa (the other function is not virtual there and is
+    never instantiated). A selectable model is one instance, made in
+    ktcTransportModels.C by
+
+        makeKtcTransportModel(ModelBase, CppName, "TypeName", Transport);
+
+    which names it, gives it its debug switch and adds it to ModelBase's
+    run-time selection table, as OpenFOAM's makePatchTypeField does for
+    patch fields. The Transports are ktcFoam::FoamTransportOf<model> (the
+    twins of OpenFOAM's Gidaspow, Syamlal, HrenyaSinclair) and
+    ktcFoam::PeiranoLecknerTransport (the seed paper's).
+
+SourceFiles
+    ktcTransportModels.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -38,20 +50,15 @@ Description
 
 namespace Foam
 {
-namespace ktcFoam
+namespace kineticTheoryModels
 {
 
 template<class ModelBase, class Transport>
-class transportModel
+class ktcTransportModel
 :
     public ModelBase
 {
-protected:
-
-    // Protected data
-
-        //- The model's type name (for <TypeName>Coeffs and messages)
-        const word type_;
+    // Private data
 
         //- Coefficients dictionary (<TypeName>Coeffs)
         dictionary coeffDict_;
@@ -60,7 +67,7 @@ protected:
         Transport transport_;
 
 
-    // Protected Member Functions
+    // Private Member Functions
 
         //- A new field name (nu or kappa) of dimensions dims, evaluated
         tmp<volScalarField> quantity
@@ -76,10 +83,10 @@ protected:
             const dimensionedScalar& e
         ) const
         {
-            tmp<volScalarField> tres(newResultField(name, alpha1, dims));
+            tmp<volScalarField> tres(ktcFoam::newResultField(name, alpha1, dims));
             transport_.evaluate
             (
-                type_ + "::" + name, alpha1, Theta, g0, rho1, da, e,
+                typeName + "::" + name, alpha1, Theta, g0, rho1, da, e,
                 isNu ? &tres.ref() : nullptr,
                 isNu ? nullptr : &tres.ref()
             );
@@ -89,106 +96,87 @@ protected:
 
 public:
 
+    //- Runtime type information (each instance's own:
+    //  makeKtcTransportModel)
+    TypeName("ktcTransportModel");
+
+
     // Constructors
 
-        //- Construct from the model dictionary, the type name and the
-        //  Transport's arguments after its coefficients dictionary
-        template<class... Args>
-        transportModel
-        (
-            const dictionary& dict,
-            const word& type,
-            const Args&... args
-        )
+        //- Construct from the model dictionary
+        ktcTransportModel(const dictionary& dict)
         :
             ModelBase(dict),
-            type_(type),
-            coeffDict_(dict.optionalSubDict(type + "Coeffs")),
-            transport_(coeffDict_, args...)
+            coeffDict_(dict.optionalSubDict(typeName + "Coeffs")),
+            transport_(coeffDict_)
         {}
 
 
     //- Destructor
-    virtual ~transportModel() = default;
+    virtual ~ktcTransportModel() = default;
 
 
     // Member Functions
 
         virtual bool read()
         {
-            coeffDict_ <<= this->dict_.optionalSubDict(type_ + "Coeffs");
+            coeffDict_ <<= this->dict_.optionalSubDict(typeName + "Coeffs");
             transport_.read(coeffDict_);
             return true;
+        }
+
+        //- viscosityModel::nu [m2/s]
+        tmp<volScalarField> nu
+        (
+            const volScalarField& alpha1,
+            const volScalarField& Theta,
+            const volScalarField& g0,
+            const volScalarField& rho1,
+            const volScalarField& da,
+            const dimensionedScalar& e
+        ) const
+        {
+            return quantity
+            (
+                "nu", da.dimensions()*sqrt(Theta.dimensions()), true,
+                alpha1, Theta, g0, rho1, da, e
+            );
+        }
+
+        //- conductivityModel::kappa [kg/m/s]
+        tmp<volScalarField> kappa
+        (
+            const volScalarField& alpha1,
+            const volScalarField& Theta,
+            const volScalarField& g0,
+            const volScalarField& rho1,
+            const volScalarField& da,
+            const dimensionedScalar& e
+        ) const
+        {
+            return quantity
+            (
+                "kappa",
+                rho1.dimensions()*da.dimensions()*sqrt(Theta.dimensions()),
+                false, alpha1, Theta, g0, rho1, da, e
+            );
         }
 };
 
 
-//- A viscosityModel: nu [m2/s]
-template<class Transport>
-class viscosityModelOf
-:
-    public transportModel<kineticTheoryModels::viscosityModel, Transport>
-{
-public:
-
-    using transportModel
-    <
-        kineticTheoryModels::viscosityModel, Transport
-    >::transportModel;
-
-    tmp<volScalarField> nu
-    (
-        const volScalarField& alpha1,
-        const volScalarField& Theta,
-        const volScalarField& g0,
-        const volScalarField& rho1,
-        const volScalarField& da,
-        const dimensionedScalar& e
-    ) const
-    {
-        return this->quantity
-        (
-            "nu", da.dimensions()*sqrt(Theta.dimensions()), true,
-            alpha1, Theta, g0, rho1, da, e
-        );
-    }
-};
-
-
-//- A conductivityModel: kappa [kg/m/s]
-template<class Transport>
-class conductivityModelOf
-:
-    public transportModel<kineticTheoryModels::conductivityModel, Transport>
-{
-public:
-
-    using transportModel
-    <
-        kineticTheoryModels::conductivityModel, Transport
-    >::transportModel;
-
-    tmp<volScalarField> kappa
-    (
-        const volScalarField& alpha1,
-        const volScalarField& Theta,
-        const volScalarField& g0,
-        const volScalarField& rho1,
-        const volScalarField& da,
-        const dimensionedScalar& e
-    ) const
-    {
-        return this->quantity
-        (
-            "kappa", rho1.dimensions()*da.dimensions()*sqrt(Theta.dimensions()),
-            false, alpha1, Theta, g0, rho1, da, e
-        );
-    }
-};
-
-
-} // End namespace ktcFoam
+} // End namespace kineticTheoryModels
 } // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+//- The ModelBase model CppName over Transport, selected as Name: type name,
+//  debug switch and run-time selection (inside namespace kineticTheoryModels)
+#define makeKtcTransportModel(ModelBase, CppName, Name, Transport)            \
+    typedef ktcTransportModel<ModelBase, Transport> CppName;                  \
+    defineTemplateTypeNameAndDebugWithName(CppName, Name, 0);                 \
+    addToRunTimeSelectionTable(ModelBase, CppName, dictionary)
+
 
 #endif
 

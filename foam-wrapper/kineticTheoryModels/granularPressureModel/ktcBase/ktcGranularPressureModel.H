@@ -3,14 +3,24 @@
 
 Class
     Foam::kineticTheoryModels::granularPressureModels::ktcGranularPressureModel
+    Foam::kineticTheoryModels::granularPressureModels::ktcGranularPressureModelOf
 
 Description
     Base of the C-backed granular pressure models: the coefficient in front
     of Theta and its alpha-derivative come from ktc_pressure_coeff_array
     (closures-c pressure.h) on the fields' own memory.
 
+    ktcGranularPressureModelOf<model> is the model of one ktc_pressure_model;
+    ktcGranularPressureModels.C makes each selectable one with
+
+        makeKtcGranularPressureModel(Name, model);
+
+    (its TypeName Name and its entry in granularPressureModel's run-time
+    selection table, as OpenFOAM's makePatchTypeField does for patch fields).
+
 SourceFiles
     ktcGranularPressureModel.C
+    ktcGranularPressureModels.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -82,8 +92,46 @@ public:
 };
 
 
+//- The granular pressure model of one ktc_pressure_model
+template<ktc_pressure_model Model>
+class ktcGranularPressureModelOf
+:
+    public ktcGranularPressureModel
+{
+public:
+
+    //- Runtime type information (each instance's own:
+    //  makeKtcGranularPressureModel)
+    TypeName("ktcGranularPressureModelOf");
+
+
+    // Constructors
+
+        ktcGranularPressureModelOf(const dictionary& dict)
+        :
+            ktcGranularPressureModel(dict, typeName, Model)
+        {}
+
+
+    //- Destructor
+    virtual ~ktcGranularPressureModelOf() = default;
+};
+
+
 } // End namespace granularPressureModels
 } // End namespace kineticTheoryModels
 } // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+//- The granular pressure model Name of ktc_pressure_model Model: type name,
+//  debug switch and run-time selection (inside namespace
+//  granularPressureModels)
+#define makeKtcGranularPressureModel(Name, Model)                             \
+    typedef ktcGranularPressureModelOf<Model> Name;                           \
+    defineTemplateTypeNameAndDebugWithName(Name, #Name, 0);                   \
+    addToRunTimeSelectionTable(granularPressureModel, Name, dictionary)
+
 
 #endif

@@ -3,6 +3,7 @@
 
 Class
     Foam::kineticTheoryModels::radialModels::ktcRadialModel
+    Foam::kineticTheoryModels::radialModels::ktcRadialModelOf
 
 Description
     Base of the C-backed radial distribution models: g0 and g0prime come
@@ -10,8 +11,17 @@ Description
     for the internal field and every patch. Concrete models only choose the
     ktc_radial_model and, if they like, their own alphaMax.
 
+    ktcRadialModelOf<model> is a model that only chooses its
+    ktc_radial_model; ktcRadialModels.C makes each selectable one with
+
+        makeKtcRadialModel(Name, model);
+
+    (its TypeName Name and its entry in radialModel's run-time selection
+    table, as OpenFOAM's makePatchTypeField does for patch fields).
+
 SourceFiles
     ktcRadialModel.C
+    ktcRadialModels.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -93,8 +103,44 @@ public:
 };
 
 
+//- A radial model that only chooses its ktc_radial_model
+template<ktc_radial_model Model>
+class ktcRadialModelOf
+:
+    public ktcRadialModel
+{
+public:
+
+    //- Runtime type information (each instance's own: makeKtcRadialModel)
+    TypeName("ktcRadialModelOf");
+
+
+    // Constructors
+
+        ktcRadialModelOf(const dictionary& dict)
+        :
+            ktcRadialModel(dict, Model)
+        {}
+
+
+    //- Destructor
+    virtual ~ktcRadialModelOf() = default;
+};
+
+
 } // End namespace radialModels
 } // End namespace kineticTheoryModels
 } // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+//- The radial model Name of ktc_radial_model Model: type name, debug switch
+//  and run-time selection (inside namespace radialModels)
+#define makeKtcRadialModel(Name, Model)                                       \
+    typedef ktcRadialModelOf<Model> Name;                                     \
+    defineTemplateTypeNameAndDebugWithName(Name, #Name, 0);                   \
+    addToRunTimeSelectionTable(radialModel, Name, dictionary)
+
 
 #endif
