@@ -30,6 +30,59 @@ const Foam::phaseModel& phaseOf(const Foam::fvPatchField<Type>& pf)
 }
 
 
+void Foam::ktcFoam::wallError
+(
+    const wallSite& site,
+    const word& closure,
+    const int status,
+    const label facei,
+    std::initializer_list<wallInput> inputs,
+    const dictionary* dict
+)
+{
+    OStringStream os;
+    for (const wallInput& in : inputs)
+    {
+        os  << nl << "    '" << in.name << "' = " << in.value
+            << " (allowed " << in.range << ")";
+    }
+    const std::string where
+    (
+        "field " + site.field
+      + (site.type.empty() ? std::string() : " (" + site.type + ")")
+      + " on patch " + site.patch
+    );
+    if (dict)
+    {
+        FatalIOErrorInFunction(*dict)
+            << "Coefficient outside the allowed range, " << where.c_str()
+            << ":" << os.str().c_str() << nl << exit(FatalIOError);
+    }
+    FatalErrorInFunction
+        << closure << " returned " << status << " ("
+        << statusText(status).c_str() << "), " << where.c_str()
+        << ", face " << facei << "; inputs:" << os.str().c_str() << nl
+        << exit(FatalError);
+}
+
+
+void Foam::ktcFoam::checkWallCoeff
+(
+    const wallSite& site,
+    const dictionary& dict,
+    const char* name,
+    const scalar value,
+    const char* range,
+    const bool ok
+)
+{
+    if (!ok)
+    {
+        wallError(site, "dictionary", KTC_EPARAM, -1, {{name, value, range}}, &dict);
+    }
+}
+
+
 const Foam::phaseModel& Foam::ktcFoam::patchPhase
 (
     const fvPatchField<scalar>& pf
@@ -66,7 +119,7 @@ Foam::scalar Foam::ktcFoam::particleRestitution
 
 Foam::tmp<Foam::scalarField> Foam::ktcFoam::wallParticlePressure
 (
-    const word& what,
+    const wallSite& site,
     const fvPatch& patch,
     const phaseModel& phase,
     const scalarField& Theta,
@@ -102,11 +155,16 @@ Foam::tmp<Foam::scalarField> Foam::ktcFoam::wallParticlePressure
         );
         if (st != KTC_OK)
         {
-            fatalStatus
+            wallError
             (
-                st, what + "::particlePressure", patch.name(), facei,
-                {"alpha", "gs0", "rho", "e"},
-                {alpha[facei], gs0[facei], rho[facei], e}
+                site, "ktc_pressure_coeff (the wall particle pressure)", st,
+                facei,
+                {
+                    {"alpha", alpha[facei], "[0, 1)"},
+                    {"gs0", gs0[facei], ">= 1"},
+                    {"rho", rho[facei], "> 0"},
+                    {"e", e, "(0, 1]"}
+                }
             );
         }
         Ps[facei] = coeff*Theta[facei];

@@ -6,12 +6,15 @@ Namespace
 
 Description
     What the particle wall conditions share: the phase of a patch field, the
-    particle-particle restitution coefficient of its turbulence model, and
-    the particle pressure on the wall faces from closures-c (the paper's
+    particle-particle restitution coefficient of its turbulence model, the
+    particle pressure on the wall faces from closures-c (the paper's
     eq. 4, ktc_pressure_coeff with KTC_PRESSURE_LUN, the pressure of
     ktcPeiranoLecknerKineticTheory), at the face solids fraction and radial
     function (gs0.<phase>) and the wall cells' Theta, as riser1d takes it
-    in its wall cell.
+    in its wall cell, and the one report of their errors (wallError): a
+    closures-c status at a face, or a coefficient of the condition's
+    dictionary outside its range, as a FatalError naming the condition, the
+    field, the patch, and every input with its value and allowed range.
 
     No closure formula lives here.
 
@@ -25,6 +28,7 @@ SourceFiles
 
 #include "fvPatchFields.H"
 #include "phaseModel.H"
+#include <initializer_list>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -32,6 +36,57 @@ namespace Foam
 {
 namespace ktcFoam
 {
+
+//- Where a wall condition reports from: its type, its field and its patch
+struct wallSite
+{
+    word type;
+    word field;
+    word patch;
+};
+
+//- The wallSite of a patch field
+template<class Type>
+wallSite siteOf(const fvPatchField<Type>& pf)
+{
+    return wallSite{pf.type(), pf.internalField().name(), pf.patch().name()};
+}
+
+//- One input of a wall closure in an error report: its name, its value and
+//  its allowed range ("[0, 1]", ">= 0", ...)
+struct wallInput
+{
+    const char* name;
+    scalar value;
+    const char* range;
+};
+
+//- The one report of a wall condition's errors: FatalError for the closures-c
+//  status of `closure` (ktc_jl_wall, ...) at face facei of the site, or,
+//  with dict (facei ignored), FatalIOError for a coefficient of the
+//  condition's dictionary outside its range; both name the condition, the
+//  field, the patch and every input with its value and allowed range
+void wallError
+(
+    const wallSite& site,
+    const word& closure,
+    const int status,
+    const label facei,
+    std::initializer_list<wallInput> inputs,
+    const dictionary* dict = nullptr
+);
+
+//- A coefficient of a wall condition's dictionary: wallError (KTC_EPARAM)
+//  unless ok, the coefficient's value being within range
+void checkWallCoeff
+(
+    const wallSite& site,
+    const dictionary& dict,
+    const char* name,
+    const scalar value,
+    const char* range,
+    const bool ok
+);
 
 //- The phase of a patch field (its internal field's group)
 const phaseModel& patchPhase(const fvPatchField<scalar>& pf);
@@ -42,11 +97,11 @@ const phaseModel& patchPhase(const fvPatchField<vector>& pf);
 scalar particleRestitution(const objectRegistry& db, const phaseModel& phase);
 
 //- Particle pressure P_s [Pa] on the patch faces at the given Theta; a
-//  closure status other than KTC_OK stops with the face and its inputs.
-//  0 on faces where gs0 is 0 (not evaluated yet, at start-up)
+//  closure status other than KTC_OK stops (wallError) with the face and its
+//  inputs. 0 on faces where gs0 is 0 (not evaluated yet, at start-up)
 tmp<scalarField> wallParticlePressure
 (
-    const word& what,
+    const wallSite& site,
     const fvPatch& patch,
     const phaseModel& phase,
     const scalarField& Theta,

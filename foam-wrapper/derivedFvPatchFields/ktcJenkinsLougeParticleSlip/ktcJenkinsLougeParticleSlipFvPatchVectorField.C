@@ -33,20 +33,16 @@ void Foam::ktcJenkinsLougeParticleSlipFvPatchVectorField::readCoeffs
     frictionCoefficient_ = dict.get<scalar>("frictionCoefficient");
     uSmall_ = dict.getOrDefault<scalar>("uSmall", 1e-6);
 
-    if (!(frictionCoefficient_ >= 0 && frictionCoefficient_ <= 1))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Coefficient 'frictionCoefficient' = " << frictionCoefficient_
-            << " on patch " << patch().name()
-            << " is outside the allowed range [0, 1]" << exit(FatalIOError);
-    }
-    if (!(uSmall_ >= 0 && uSmall_ < GREAT))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Coefficient 'uSmall' = " << uSmall_
-            << " on patch " << patch().name()
-            << " is outside the allowed range [0, inf)" << exit(FatalIOError);
-    }
+    const ktcFoam::wallSite site(ktcFoam::siteOf(*this));
+    ktcFoam::checkWallCoeff
+    (
+        site, dict, "frictionCoefficient", frictionCoefficient_, "[0, 1]",
+        frictionCoefficient_ >= 0 && frictionCoefficient_ <= 1
+    );
+    ktcFoam::checkWallCoeff
+    (
+        site, dict, "uSmall", uSmall_, "[0, inf)", uSmall_ >= 0 && uSmall_ < GREAT
+    );
 }
 
 
@@ -190,7 +186,7 @@ void Foam::ktcJenkinsLougeParticleSlipFvPatchVectorField::updateCoeffs()
     const scalar e = ktcFoam::particleRestitution(db(), phase);
     const scalarField Ps
     (
-        ktcFoam::wallParticlePressure(type(), patch(), phase, Theta, e)
+        ktcFoam::wallParticlePressure(ktcFoam::siteOf(*this), patch(), phase, Theta, e)
     );
 
     // e_w does not enter the shear (ktc_jl_wall checks it: any valid value)
@@ -213,11 +209,16 @@ void Foam::ktcJenkinsLougeParticleSlipFvPatchVectorField::updateCoeffs()
         );
         if (st != KTC_OK)
         {
-            ktcFoam::fatalStatus
+            ktcFoam::wallError
             (
-                st, type() + "::ktc_jl_wall_shear", patch().name(), facei,
-                {"Ps", "Theta", "u", "uSmall", "frictionCoefficient"},
-                {Ps[facei], Theta[facei], u[facei], uSmall_, jl.mu_w}
+                ktcFoam::siteOf(*this), "ktc_jl_wall_shear", st, facei,
+                {
+                    {"Ps", Ps[facei], ">= 0"},
+                    {"Theta", Theta[facei], ">= 0"},
+                    {"u", u[facei], "finite"},
+                    {"uSmall", uSmall_, ">= 0, > 0 where Theta = 0"},
+                    {"frictionCoefficient", jl.mu_w, "[0, 1]"}
+                }
             );
         }
 

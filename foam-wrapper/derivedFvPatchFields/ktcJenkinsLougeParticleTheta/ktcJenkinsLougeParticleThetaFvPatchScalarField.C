@@ -62,7 +62,7 @@ void Foam::ktcJenkinsLougeParticleThetaFvPatchScalarField::wallFluxes
     const scalar e = ktcFoam::particleRestitution(db(), phase);
     const scalarField Ps
     (
-        ktcFoam::wallParticlePressure(type(), patch(), phase, Theta, e)
+        ktcFoam::wallParticlePressure(ktcFoam::siteOf(*this), patch(), phase, Theta, e)
     );
 
     const ktc_jl_params jl{wallCoeff(), restitutionCoefficient()};
@@ -77,11 +77,15 @@ void Foam::ktcJenkinsLougeParticleThetaFvPatchScalarField::wallFluxes
         );
         if (st != KTC_OK)
         {
-            ktcFoam::fatalStatus
+            ktcFoam::wallError
             (
-                st, type() + "::ktc_jl_wall", patch().name(), facei,
-                {"Ps", "Theta", "frictionCoefficient", "restitutionCoefficient"},
-                {Ps[facei], Theta[facei], jl.mu_w, jl.e_w}
+                ktcFoam::siteOf(*this), "ktc_jl_wall", st, facei,
+                {
+                    {"Ps", Ps[facei], ">= 0"},
+                    {"Theta", Theta[facei], ">= 0"},
+                    {"frictionCoefficient", jl.mu_w, "[0, 1]"},
+                    {"restitutionCoefficient", jl.e_w, "(0, 1]"}
+                }
             );
         }
     }

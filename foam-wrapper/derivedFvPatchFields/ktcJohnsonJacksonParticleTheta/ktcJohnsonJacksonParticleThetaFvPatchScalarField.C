@@ -5,6 +5,7 @@
 #include "ktcJohnsonJacksonParticleThetaFvPatchScalarField.H"
 #include "addToRunTimeSelectionTable.H"
 #include "twoPhaseSystem.H"
+#include "ktcParticleWall.H"
 
 #include "ktc/status.h"
 #include "ktc/wall.h"
@@ -90,14 +91,20 @@ void Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::wallFluxes
         );
         if (st != KTC_OK)
         {
-            FatalErrorInFunction
-                << type() << " on patch " << patch().name() << ": ktc_jj_wall"
-                << " returned " << st << " (" << ktc_status_name(st) << ": "
-                << ktc_strerror(st) << ") at face " << facei
-                << nl << "    inputs: alpha=" << alpha[facei]
-                << " gs0=" << gs0[facei] << " rho=" << rho[facei]
-                << " Theta=" << Theta[facei] << " |U|=" << mag(U[facei])
-                << " alphaMax=" << jj.eps_max << exit(FatalError);
+            ktcFoam::wallError
+            (
+                ktcFoam::siteOf(*this), "ktc_jj_wall", st, facei,
+                {
+                    {"alpha", alpha[facei], "[0, alphaMax)"},
+                    {"gs0", gs0[facei], ">= 1"},
+                    {"rho", rho[facei], "> 0"},
+                    {"Theta", Theta[facei], ">= 0"},
+                    {"|U|", mag(U[facei]), ">= 0"},
+                    {"specularityCoefficient", jj.phi, "[0, 1]"},
+                    {"restitutionCoefficient", jj.e_w, "(0, 1]"},
+                    {"alphaMax", jj.eps_max, "(0, 1)"}
+                }
+            );
         }
     }
 }

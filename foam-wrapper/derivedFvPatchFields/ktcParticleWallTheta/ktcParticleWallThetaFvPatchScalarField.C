@@ -16,20 +16,22 @@ void Foam::ktcParticleWallThetaFvPatchScalarField::readCoeffs
     restitutionCoefficient_ = dict.get<scalar>("restitutionCoefficient");
     wallCoeff_ = dict.get<scalar>(wallCoeffName_);
 
-    if (!(restitutionCoefficient_ > 0 && restitutionCoefficient_ <= 1))
+    // read in the base's constructor: the condition's own type() is not
+    // known yet
+    const ktcFoam::wallSite site
     {
-        FatalIOErrorInFunction(dict)
-            << "Coefficient 'restitutionCoefficient' = "
-            << restitutionCoefficient_ << " on patch " << patch().name()
-            << " is outside the allowed range (0, 1]" << exit(FatalIOError);
-    }
-    if (!(wallCoeff_ >= 0 && wallCoeff_ <= 1))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Coefficient '" << wallCoeffName_ << "' = "
-            << wallCoeff_ << " on patch " << patch().name()
-            << " is outside the allowed range [0, 1]" << exit(FatalIOError);
-    }
+        word::null, internalField().name(), patch().name()
+    };
+    ktcFoam::checkWallCoeff
+    (
+        site, dict, "restitutionCoefficient", restitutionCoefficient_,
+        "(0, 1]", restitutionCoefficient_ > 0 && restitutionCoefficient_ <= 1
+    );
+    ktcFoam::checkWallCoeff
+    (
+        site, dict, wallCoeffName_.c_str(), wallCoeff_, "[0, 1]",
+        wallCoeff_ >= 0 && wallCoeff_ <= 1
+    );
 }
 
 
