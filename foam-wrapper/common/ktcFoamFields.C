@@ -115,24 +115,9 @@ Foam::tmp<Foam::volScalarField> Foam::ktcFoam::newField
     const dimensionSet& dims
 )
 {
-    return tmp<volScalarField>
-    (
-        new volScalarField
-        (
-            IOobject
-            (
-                name,
-                ref.mesh().time().timeName(),
-                ref.mesh(),
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            ref.mesh(),
-            dimensionedScalar(dims, Zero),
-            calculatedFvPatchScalarField::typeName
-        )
-    );
+    tmp<volScalarField> tf(newResultField(name, ref, dims));
+    tf.ref() = dimensionedScalar(dims, Zero);
+    return tf;
 }
 
 

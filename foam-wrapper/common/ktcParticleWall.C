@@ -127,15 +127,9 @@ Foam::tmp<Foam::scalarField> Foam::ktcFoam::wallParticlePressure
 )
 {
     const fvPatchScalarField& alpha =
-        patch.lookupPatchField<volScalarField, scalar>
-        (
-            IOobject::groupName("alpha", phase.name())
-        );
+        ktcFoam::phasePatchField<scalar>(patch, "alpha", phase);
     const fvPatchScalarField& gs0 =
-        patch.lookupPatchField<volScalarField, scalar>
-        (
-            IOobject::groupName("gs0", phase.name())
-        );
+        ktcFoam::phasePatchField<scalar>(patch, "gs0", phase);
     const scalarField& rho = phase.rho().boundaryField()[patch.index()];
 
     tmp<scalarField> tPs(new scalarField(Theta.size(), Zero));

@@ -27,6 +27,7 @@ SourceFiles
 #define ktcParticleWall_H
 
 #include "fvPatchFields.H"
+#include "volFields.H"
 #include "phaseModel.H"
 #include <initializer_list>
 
@@ -91,6 +92,21 @@ void checkWallCoeff
 //- The phase of a patch field (its internal field's group)
 const phaseModel& patchPhase(const fvPatchField<scalar>& pf);
 const phaseModel& patchPhase(const fvPatchField<vector>& pf);
+
+//- The patch field of the phase's field name.<phase> on patch
+template<class Type>
+const fvPatchField<Type>& phasePatchField
+(
+    const fvPatch& patch,
+    const word& name,
+    const phaseModel& phase
+)
+{
+    return patch.lookupPatchField
+    <
+        GeometricField<Type, fvPatchField, volMesh>, Type
+    >(IOobject::groupName(name, phase.name()));
+}
 
 //- Particle-particle restitution coefficient 'e' of the phase's RAS model
 //  (turbulenceProperties.<phase>: RAS/<RASModel>Coeffs/e)

@@ -289,22 +289,10 @@ bool Foam::RASModels::ktcMixingLengthPsi::read()
 Foam::tmp<Foam::volScalarField>
 Foam::RASModels::ktcMixingLengthPsi::k() const
 {
-    return tmp<volScalarField>
+    // a zero-equation model: zero, calculated patches
+    return ktcFoam::newField
     (
-        new volScalarField
-        (
-            IOobject
-            (
-                IOobject::groupName("k", U_.group()),
-                runTime_.timeName(),
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            mesh_,
-            dimensionedScalar(sqr(dimVelocity), Zero)
-        )
+        IOobject::groupName("k", U_.group()), nut_, sqr(dimVelocity)
     );
 }
 
@@ -312,22 +300,10 @@ Foam::RASModels::ktcMixingLengthPsi::k() const
 Foam::tmp<Foam::volScalarField>
 Foam::RASModels::ktcMixingLengthPsi::epsilon() const
 {
-    return tmp<volScalarField>
+    // a zero-equation model: zero, calculated patches
+    return ktcFoam::newField
     (
-        new volScalarField
-        (
-            IOobject
-            (
-                IOobject::groupName("epsilon", U_.group()),
-                runTime_.timeName(),
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            mesh_,
-            dimensionedScalar(sqr(dimVelocity)/dimTime, Zero)
-        )
+        IOobject::groupName("epsilon", U_.group()), nut_, sqr(dimVelocity)/dimTime
     );
 }
 

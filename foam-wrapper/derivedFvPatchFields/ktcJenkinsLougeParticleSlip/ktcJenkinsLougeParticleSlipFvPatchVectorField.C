@@ -146,16 +146,10 @@ void Foam::ktcJenkinsLougeParticleSlipFvPatchVectorField::updateCoeffs()
     const phaseModel& phase = ktcFoam::patchPhase(*this);
 
     const fvPatchScalarField& gs0 =
-        patch().lookupPatchField<volScalarField, scalar>
-        (
-            IOobject::groupName("gs0", phase.name())
-        );
+        ktcFoam::phasePatchField<scalar>(patch(), "gs0", phase);
     const scalarField nut
     (
-        patch().lookupPatchField<volScalarField, scalar>
-        (
-            IOobject::groupName("nut", phase.name())
-        )
+        ktcFoam::phasePatchField<scalar>(patch(), "nut", phase)
     );
     const word nuFricName(IOobject::groupName("nuFric", phase.name()));
     const scalarField nuFric

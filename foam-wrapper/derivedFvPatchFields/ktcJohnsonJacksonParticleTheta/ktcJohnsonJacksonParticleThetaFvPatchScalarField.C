@@ -59,15 +59,9 @@ void Foam::ktcJohnsonJacksonParticleThetaFvPatchScalarField::wallFluxes
 ) const
 {
     const fvPatchScalarField& alpha =
-        patch().lookupPatchField<volScalarField, scalar>
-        (
-            IOobject::groupName("alpha", phase.name())
-        );
+        ktcFoam::phasePatchField<scalar>(patch(), "alpha", phase);
     const fvPatchVectorField& U =
-        patch().lookupPatchField<volVectorField, vector>
-        (
-            IOobject::groupName("U", phase.name())
-        );
+        ktcFoam::phasePatchField<vector>(patch(), "U", phase);
     const scalarField& rho = phase.rho().boundaryField()[patch().index()];
 
     ktc_jj_params jj;

@@ -146,15 +146,9 @@ void Foam::ktcParticleWallThetaFvPatchScalarField::updateCoeffs()
     const phaseModel& phase = ktcFoam::patchPhase(*this);
 
     const fvPatchScalarField& gs0 =
-        patch().lookupPatchField<volScalarField, scalar>
-        (
-            IOobject::groupName("gs0", phase.name())
-        );
+        ktcFoam::phasePatchField<scalar>(patch(), "gs0", phase);
     const fvPatchScalarField& kappa =
-        patch().lookupPatchField<volScalarField, scalar>
-        (
-            IOobject::groupName("kappa", phase.name())
-        );
+        ktcFoam::phasePatchField<scalar>(patch(), "kappa", phase);
     const scalarField Theta(patchInternalField());
     const scalarField& delta = patch().deltaCoeffs();
 

@@ -55,6 +55,19 @@ protected:
         const word coeffPrimeName_;
 
 
+    // Protected Member Functions
+
+        //- The coefficient (g0prime nullptr) or its alpha-derivative
+        tmp<volScalarField> coeff
+        (
+            const volScalarField& alpha1,
+            const volScalarField& g0,
+            const volScalarField* g0prime,
+            const volScalarField& rho1,
+            const dimensionedScalar& e
+        ) const;
+
+
 public:
 
     // Constructors
