@@ -35,25 +35,20 @@ void Foam::ktcFoam::FoamTransport::read(const dictionary& coeffDict)
 void Foam::ktcFoam::FoamTransport::evaluate
 (
     const word& what,
-    const volScalarField& alpha1,
-    const volScalarField& Theta,
-    const volScalarField& g0,
-    const volScalarField& rho1,
-    const volScalarField& da,
-    const dimensionedScalar& e,
+    const transportInputs& args,
     volScalarField* nu,
     volScalarField* kappa
 ) const
 {
     const ktc_foam_transport_model m = model_;
     const double L = L_.value();
-    const double ev = e.value();
+    const double ev = args.e.value();
     if (nu)
     {
         ktcFoam::evaluate
         (
             what,
-            {&alpha1, &Theta, &g0, &da},
+            {&args.alpha1, &args.Theta, &args.g0, &args.da},
             {nu},
             [m, L, ev]
             (
@@ -74,7 +69,7 @@ void Foam::ktcFoam::FoamTransport::evaluate
         ktcFoam::evaluate
         (
             what,
-            {&alpha1, &Theta, &g0, &rho1, &da},
+            {&args.alpha1, &args.Theta, &args.g0, &args.rho1, &args.da},
             {kappa},
             [m, L, ev]
             (

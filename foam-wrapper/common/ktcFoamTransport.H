@@ -24,6 +24,7 @@ SourceFiles
 
 #include "volFields.H"
 #include "dictionary.H"
+#include "ktcTransportInputs.H"
 #include "ktc/transport.h"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -65,12 +66,7 @@ public:
         void evaluate
         (
             const word& what,
-            const volScalarField& alpha1,
-            const volScalarField& Theta,
-            const volScalarField& g0,
-            const volScalarField& rho1,
-            const volScalarField& da,
-            const dimensionedScalar& e,
+            const transportInputs& args,
             volScalarField* nu,
             volScalarField* kappa
         ) const;

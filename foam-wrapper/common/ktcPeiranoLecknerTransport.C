@@ -38,17 +38,12 @@ void Foam::ktcFoam::PeiranoLecknerTransport::read(const dictionary& coeffDict)
 void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
 (
     const word& what,
-    const volScalarField& alpha1,
-    const volScalarField& Theta,
-    const volScalarField& g0,
-    const volScalarField& rho1,
-    const volScalarField& da,
-    const dimensionedScalar& e,
+    const transportInputs& args,
     volScalarField* nu,
     volScalarField* kappa
 ) const
 {
-    const fvMesh& mesh = alpha1.mesh();
+    const fvMesh& mesh = args.alpha1.mesh();
 
     // Drag coefficient K of the case, if wanted and available
     tmp<volScalarField> tK;
@@ -66,7 +61,7 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
                 if
                 (
                     (phaseName_.size() && ph->name() == phaseName_)
-                 || (phaseName_.empty() && alpha1.name().find(ph->name()) != std::string::npos)
+                 || (phaseName_.empty() && args.alpha1.name().find(ph->name()) != std::string::npos)
                 )
                 {
                     dispersed = ph;
@@ -76,7 +71,7 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
             {
                 FatalErrorInFunction
                     << what << ": cannot tell the dispersed phase from the field "
-                    << alpha1.name() << "; set 'phase' in ktcPeiranoLecknerCoeffs"
+                    << args.alpha1.name() << "; set 'phase' in ktcPeiranoLecknerCoeffs"
                     << " to one of (" << fluid.phase1().name() << ' '
                     << fluid.phase2().name() << ")" << exit(FatalError);
             }
@@ -101,16 +96,16 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
     volScalarField* pkappa = kappa;
     if (!pnu)
     {
-        tnu = ktcFoam::newField("nuScratch", alpha1, dimViscosity);
+        tnu = ktcFoam::newField("nuScratch", args.alpha1, dimViscosity);
         pnu = &tnu.ref();
     }
     if (!pkappa)
     {
-        tkappa = ktcFoam::newField("kappaScratch", alpha1, dimDynamicViscosity);
+        tkappa = ktcFoam::newField("kappaScratch", args.alpha1, dimDynamicViscosity);
         pkappa = &tkappa.ref();
     }
 
-    const double ev = e.value();
+    const double ev = args.e.value();
     const bool useNu = nu != nullptr;
     const bool useKappa = kappa != nullptr;
 
@@ -119,7 +114,7 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
         ktcFoam::evaluate
         (
             what,
-            {&alpha1, &Theta, &g0, &tK(), &rho1, &da},
+            {&args.alpha1, &args.Theta, &args.g0, &tK(), &args.rho1, &args.da},
             {pnu, pkappa},
             [ev, epsFloor, useNu, useKappa]
             (
@@ -143,7 +138,7 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
         ktcFoam::evaluate
         (
             what,
-            {&alpha1, &Theta, &g0, &rho1, &da},
+            {&args.alpha1, &args.Theta, &args.g0, &args.rho1, &args.da},
             {pnu, pkappa},
             [ev, useNu, useKappa]
             (

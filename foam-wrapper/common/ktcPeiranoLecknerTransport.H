@@ -37,6 +37,7 @@ SourceFiles
 
 #include "volFields.H"
 #include "dictionary.H"
+#include "ktcTransportInputs.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -75,12 +76,7 @@ public:
         void evaluate
         (
             const word& what,
-            const volScalarField& alpha1,
-            const volScalarField& Theta,
-            const volScalarField& g0,
-            const volScalarField& rho1,
-            const volScalarField& da,
-            const dimensionedScalar& e,
+            const transportInputs& args,
             volScalarField* nu,
             volScalarField* kappa
         ) const;

@@ -14,7 +14,7 @@ Description
 
         Transport(const dictionary& coeffDict)   // from <TypeName>Coeffs
         void read(const dictionary& coeffDict)
-        void evaluate(const word& what, alpha1, Theta, g0, rho1, da, e,
+        void evaluate(const word& what, const transportInputs& args,
                       volScalarField* nu, volScalarField* kappa) const
                                       // fills every cell and patch face of
                                       // the non-null outputs
@@ -45,6 +45,7 @@ SourceFiles
 #include "viscosityModel.H"
 #include "conductivityModel.H"
 #include "ktcFoamFields.H"
+#include "ktcTransportInputs.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -75,18 +76,16 @@ class ktcTransportModel
             const word& name,
             const dimensionSet& dims,
             const bool isNu,
-            const volScalarField& alpha1,
-            const volScalarField& Theta,
-            const volScalarField& g0,
-            const volScalarField& rho1,
-            const volScalarField& da,
-            const dimensionedScalar& e
+            const ktcFoam::transportInputs& args
         ) const
         {
-            tmp<volScalarField> tres(ktcFoam::newResultField(name, alpha1, dims));
+            tmp<volScalarField> tres
+            (
+                ktcFoam::newResultField(name, args.alpha1, dims)
+            );
             transport_.evaluate
             (
-                typeName + "::" + name, alpha1, Theta, g0, rho1, da, e,
+                typeName + "::" + name, args,
                 isNu ? &tres.ref() : nullptr,
                 isNu ? nullptr : &tres.ref()
             );
@@ -139,7 +138,7 @@ public:
             return quantity
             (
                 "nu", da.dimensions()*sqrt(Theta.dimensions()), true,
-                alpha1, Theta, g0, rho1, da, e
+                {alpha1, Theta, g0, rho1, da, e}
             );
         }
 
@@ -158,7 +157,7 @@ public:
             (
                 "kappa",
                 rho1.dimensions()*da.dimensions()*sqrt(Theta.dimensions()),
-                false, alpha1, Theta, g0, rho1, da, e
+                false, {alpha1, Theta, g0, rho1, da, e}
             );
         }
 };
