@@ -35,36 +35,31 @@ void Foam::ktcFoam::FoamTransport::read(const dictionary& coeffDict)
 void Foam::ktcFoam::FoamTransport::evaluate
 (
     const word& what,
-    const volScalarField& alpha1,
-    const volScalarField& Theta,
-    const volScalarField& g0,
-    const volScalarField& rho1,
-    const volScalarField& da,
-    const dimensionedScalar& e,
+    const transportInputs& args,
     volScalarField* nu,
     volScalarField* kappa
 ) const
 {
     const ktc_foam_transport_model m = model_;
     const double L = L_.value();
-    const double ev = e.value();
+    const double ev = args.e.value();
     if (nu)
     {
         ktcFoam::evaluate
         (
             what,
-            {&alpha1, &Theta, &g0},
-            {&da},
+            {&args.alpha1, &args.Theta, &args.g0, &args.da},
             {nu},
             [m, L, ev]
             (
-                std::size_t n, const double* const* in, const double* uni,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
+                const ktc_cell_props pp{in[3], nullptr, 1};
                 return ktc_foam_viscosity_array
                 (
-                    m, L, n, in[0], in[1], in[2], uni[0], ev, out[0], ibad
+                    m, L, n, in[0], in[1], in[2], &pp, ev, out[0], ibad
                 );
             }
         );
@@ -74,18 +69,18 @@ void Foam::ktcFoam::FoamTransport::evaluate
         ktcFoam::evaluate
         (
             what,
-            {&alpha1, &Theta, &g0},
-            {&rho1, &da},
+            {&args.alpha1, &args.Theta, &args.g0, &args.rho1, &args.da},
             {kappa},
             [m, L, ev]
             (
-                std::size_t n, const double* const* in, const double* uni,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
+                const ktc_cell_props pp(ktcFoam::cellProps(in, 4, 3));
                 return ktc_foam_conductivity_array
                 (
-                    m, L, n, in[0], in[1], in[2], uni[0], uni[1], ev, out[0],
+                    m, L, n, in[0], in[1], in[2], &pp, ev, out[0],
                     ibad
                 );
             }

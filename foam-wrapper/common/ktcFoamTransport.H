@@ -3,6 +3,7 @@
 
 Class
     Foam::ktcFoam::FoamTransport
+    Foam::ktcFoam::FoamTransportOf
 
 Description
     The Transport (ktcTransportModel.H) of the C twins of OpenFOAM v1912's
@@ -10,6 +11,8 @@ Description
     HrenyaSinclair): nu from ktc_foam_viscosity_array, kappa from
     ktc_foam_conductivity_array (closures-c transport.h), on the fields' own
     memory. HrenyaSinclair's length L is read from <TypeName>Coeffs.
+    FoamTransportOf<model> is the Transport of one model (constructed from
+    the coefficients dictionary alone, as ktcTransportModel.H expects).
 
 SourceFiles
     ktcFoamTransport.C
@@ -21,6 +24,7 @@ SourceFiles
 
 #include "volFields.H"
 #include "dictionary.H"
+#include "ktcTransportInputs.H"
 #include "ktc/transport.h"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -62,15 +66,26 @@ public:
         void evaluate
         (
             const word& what,
-            const volScalarField& alpha1,
-            const volScalarField& Theta,
-            const volScalarField& g0,
-            const volScalarField& rho1,
-            const volScalarField& da,
-            const dimensionedScalar& e,
+            const transportInputs& args,
             volScalarField* nu,
             volScalarField* kappa
         ) const;
+};
+
+
+//- The FoamTransport of one OpenFOAM model
+template<ktc_foam_transport_model Model>
+class FoamTransportOf
+:
+    public FoamTransport
+{
+public:
+
+    //- Construct from the <TypeName>Coeffs dictionary
+    explicit FoamTransportOf(const dictionary& coeffDict)
+    :
+        FoamTransport(coeffDict, Model)
+    {}
 };
 
 

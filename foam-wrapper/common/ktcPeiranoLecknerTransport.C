@@ -38,17 +38,12 @@ void Foam::ktcFoam::PeiranoLecknerTransport::read(const dictionary& coeffDict)
 void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
 (
     const word& what,
-    const volScalarField& alpha1,
-    const volScalarField& Theta,
-    const volScalarField& g0,
-    const volScalarField& rho1,
-    const volScalarField& da,
-    const dimensionedScalar& e,
+    const transportInputs& args,
     volScalarField* nu,
     volScalarField* kappa
 ) const
 {
-    const fvMesh& mesh = alpha1.mesh();
+    const fvMesh& mesh = args.alpha1.mesh();
 
     // Drag coefficient K of the case, if wanted and available
     tmp<volScalarField> tK;
@@ -66,7 +61,7 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
                 if
                 (
                     (phaseName_.size() && ph->name() == phaseName_)
-                 || (phaseName_.empty() && alpha1.name().find(ph->name()) != std::string::npos)
+                 || (phaseName_.empty() && args.alpha1.name().find(ph->name()) != std::string::npos)
                 )
                 {
                     dispersed = ph;
@@ -76,7 +71,7 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
             {
                 FatalErrorInFunction
                     << what << ": cannot tell the dispersed phase from the field "
-                    << alpha1.name() << "; set 'phase' in ktcPeiranoLecknerCoeffs"
+                    << args.alpha1.name() << "; set 'phase' in ktcPeiranoLecknerCoeffs"
                     << " to one of (" << fluid.phase1().name() << ' '
                     << fluid.phase2().name() << ")" << exit(FatalError);
             }
@@ -101,16 +96,16 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
     volScalarField* pkappa = kappa;
     if (!pnu)
     {
-        tnu = ktcFoam::newField("nuScratch", alpha1, dimViscosity);
+        tnu = ktcFoam::newField("nuScratch", args.alpha1, dimViscosity);
         pnu = &tnu.ref();
     }
     if (!pkappa)
     {
-        tkappa = ktcFoam::newField("kappaScratch", alpha1, dimDynamicViscosity);
+        tkappa = ktcFoam::newField("kappaScratch", args.alpha1, dimDynamicViscosity);
         pkappa = &tkappa.ref();
     }
 
-    const double ev = e.value();
+    const double ev = args.e.value();
     const bool useNu = nu != nullptr;
     const bool useKappa = kappa != nullptr;
 
@@ -119,19 +114,19 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
         ktcFoam::evaluate
         (
             what,
-            {&alpha1, &Theta, &g0, &tK()},
-            {&rho1, &da},
+            {&args.alpha1, &args.Theta, &args.g0, &tK(), &args.rho1, &args.da},
             {pnu, pkappa},
             [ev, epsFloor, useNu, useKappa]
             (
-                std::size_t n, const double* const* in, const double* uni,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
-                ktc_pl_params p{uni[1], uni[0], ev, 0.0};
+                ktc_pl_params p{0.0, 0.0, ev, 0.0};
+                const ktc_cell_props pp(ktcFoam::cellProps(in, 5, 4));
                 return ktc_pl_foam_array
                 (
-                    &p, n, in[0], in[1], in[2], in[3], epsFloor,
+                    &p, &pp, n, in[0], in[1], in[2], in[3], epsFloor,
                     useNu ? out[0] : nullptr, useKappa ? out[1] : nullptr,
                     nullptr, ibad
                 );
@@ -143,19 +138,19 @@ void Foam::ktcFoam::PeiranoLecknerTransport::evaluate
         ktcFoam::evaluate
         (
             what,
-            {&alpha1, &Theta, &g0},
-            {&rho1, &da},
+            {&args.alpha1, &args.Theta, &args.g0, &args.rho1, &args.da},
             {pnu, pkappa},
             [ev, useNu, useKappa]
             (
-                std::size_t n, const double* const* in, const double* uni,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
-                ktc_pl_params p{uni[1], uni[0], ev, 0.0};
+                ktc_pl_params p{0.0, 0.0, ev, 0.0};
+                const ktc_cell_props pp(ktcFoam::cellProps(in, 4, 3));
                 return ktc_pl_foam_array
                 (
-                    &p, n, in[0], in[1], in[2], nullptr, 0,
+                    &p, &pp, n, in[0], in[1], in[2], nullptr, 0,
                     useNu ? out[0] : nullptr, useKappa ? out[1] : nullptr,
                     nullptr, ibad
                 );

@@ -199,12 +199,11 @@ void Foam::RASModels::ktcMixingLengthPsi::correctNut()
         (
             typeName + "::eddyViscosityVanDriest",
             {&y, &rho_, &nu, &strain, &uTau, &alphaS},
-            {},
             {&mut},
             [R, usePsi, model, kappa, Aplus]
             (
-                std::size_t n, const double* const* in, const double*,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
                 return ktc_gas_eddy_viscosity_vd_array
@@ -221,12 +220,11 @@ void Foam::RASModels::ktcMixingLengthPsi::correctNut()
         (
             typeName + "::mixingLength",
             {&y, &rho_, &strain, &alphaS},
-            {},
             {&mut},
             [R, usePsi]
             (
-                std::size_t n, const double* const* in, const double*,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
                 return ktc_mixing_length_psi_array
@@ -246,12 +244,11 @@ void Foam::RASModels::ktcMixingLengthPsi::correctNut()
         (
             typeName + "::eddyViscosity",
             {&y, &rho_, &strain, &uTau, &alphaS},
-            {},
             {&mut},
             [R, usePsi, model, kappa]
             (
-                std::size_t n, const double* const* in, const double*,
-                double* const* out, std::size_t* ibad
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
             )
             {
                 return ktc_gas_eddy_viscosity_array
@@ -292,22 +289,10 @@ bool Foam::RASModels::ktcMixingLengthPsi::read()
 Foam::tmp<Foam::volScalarField>
 Foam::RASModels::ktcMixingLengthPsi::k() const
 {
-    return tmp<volScalarField>
+    // a zero-equation model: zero, calculated patches
+    return ktcFoam::newField
     (
-        new volScalarField
-        (
-            IOobject
-            (
-                IOobject::groupName("k", U_.group()),
-                runTime_.timeName(),
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            mesh_,
-            dimensionedScalar(sqr(dimVelocity), Zero)
-        )
+        IOobject::groupName("k", U_.group()), nut_, sqr(dimVelocity)
     );
 }
 
@@ -315,22 +300,10 @@ Foam::RASModels::ktcMixingLengthPsi::k() const
 Foam::tmp<Foam::volScalarField>
 Foam::RASModels::ktcMixingLengthPsi::epsilon() const
 {
-    return tmp<volScalarField>
+    // a zero-equation model: zero, calculated patches
+    return ktcFoam::newField
     (
-        new volScalarField
-        (
-            IOobject
-            (
-                IOobject::groupName("epsilon", U_.group()),
-                runTime_.timeName(),
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            mesh_,
-            dimensionedScalar(sqr(dimVelocity)/dimTime, Zero)
-        )
+        IOobject::groupName("epsilon", U_.group()), nut_, sqr(dimVelocity)/dimTime
     );
 }
 
