@@ -8,6 +8,7 @@
 #include "ktcPeiranoLecknerKineticTheory.H"
 #include "ktcCoeffs.H"
 #include "ktcFoamFields.H"
+#include "ktc/reduced.h"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -100,36 +101,40 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::readReducedModel
     const dictionary& d
 )
 {
-    // The 1D solver's model.reduced (standalone/src/case.c), same names
-    static const wordList names
-    ({
-        "full", "jenkinsRichman", "kineticStresses", "algebraicT", "noGasSource"
-    });
+    // The names and switches: closures-c's table of the reduced models
+    // (ktc/reduced.h), the same as the 1D solver's model.reduced
+    wordList names(ktc_reduced_count());
+    forAll(names, i)
+    {
+        names[i] = ktc_reduced_get(i)->name;
+    }
 
     reducedModel_ = ktcFoam::readChoice(d, "reducedModel", "full", names);
+    const unsigned drops = ktc_reduced_get(ktc_reduced_index(reducedModel_.c_str()))->drops;
 
-    // The switch the reduced model sets, and its value
+    // The switch the reduced model sets (each model of the table sets one),
+    // with the name and value of this model's coefficient for it
     word key;
     word value;
-    if (reducedModel_ == "jenkinsRichman")
+    if (drops & KTC_REDUCED_DROP_GAS_IN_STRESSES)
     {
         key = "relaxationTime";
         value = "none";
         relaxationFromDrag_ = false;
     }
-    else if (reducedModel_ == "kineticStresses")
+    else if (drops & KTC_REDUCED_DROP_COLLISIONAL_STRESSES)
     {
         key = "collisionalStresses";
         value = "off";
         collisionalStresses_ = false;
     }
-    else if (reducedModel_ == "algebraicT")
+    else if (drops & KTC_REDUCED_DROP_CONDUCTION)
     {
         key = "conduction";
         value = "off";
         terms_.conduction = 0;
     }
-    else if (reducedModel_ == "noGasSource")
+    else if (drops & KTC_REDUCED_DROP_GAS_SOURCE)
     {
         key = "gasTurbulenceSource";
         value = "off";
