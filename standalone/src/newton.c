@@ -38,14 +38,15 @@ static double max_scaled(int n, const double *F, const double *absF)
 static const double DT0 = 1e-4, DT_NEWTON = 1e3, NEWTON_R = 1e-4, NEWTON_DT = 0.1;
 
 /* the pseudo-time step after an accepted step of relative size chg: aim at
- * chg = 1, at most doubled or halved; 0 (Newton) when it is large enough */
-static double next_dt(double dt, double chg, double r_trial, double *dt_back)
+ * chg = 1, at most doubled or halved; 0 (Newton) when it is large enough
+ * (the trial's scaled residual, from w, only then) */
+static double next_dt(int n, const nl_work *w, double dt, double chg, double *dt_back)
 {
     double f = chg > 0 ? 1.0 / chg : 2.0;
     dt *= f > 2.0 ? 2.0 : f < 0.5 ? 0.5 : f;
     if (dt > DT_NEWTON)
         return 0.0;
-    if (dt >= NEWTON_DT && r_trial < NEWTON_R) {
+    if (dt >= NEWTON_DT && max_scaled(n, w->Ft, w->absF) < NEWTON_R) {
         *dt_back = dt;
         return 0.0;
     }
@@ -70,8 +71,7 @@ static int line_search(const nl_problem *p, nl_work *w, int chord, double *dt, d
             *m1 = merit(n, w->Ft, w->w);
             if (*dt > 0 || (chord ? *m1 <= 0.25 * m0 : *m1 <= (1.0 - 1e-4 * *lam) * m0)) {
                 if (*dt > 0)
-                    *dt = next_dt(*dt, p->change(p->ctx, w->x, w->dx, *lam), max_scaled(n, w->Ft, w->absF),
-                                  dt_back);
+                    *dt = next_dt(n, w, *dt, p->change(p->ctx, w->x, w->dx, *lam), dt_back);
                 return 1;
             }
         }

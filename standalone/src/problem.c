@@ -35,12 +35,12 @@ static int p_solve(void *ctx, const double *F, double *dx)
 static void p_mass(void *ctx, double *M)
 {
     const riser_solver *s = ((riser_problem *)ctx)->s;
+    ktc_radial_params rp;
+    rs_radial_params(&s->c, &rp);
     for (int i = 0; i < s->N; ++i) {
         M[NV * i] = s->stage.eps[i] * s->c.phys.rho_s * s->mesh.vol[i];
         M[NV * i + 1] = (1.0 - s->stage.eps[i]) * s->c.phys.rho_g * s->mesh.vol[i];
         /* T = P0/coeff(eps(q)): dT/dq = -T coeff'(eps)/coeff(eps) deps/dq */
-        ktc_radial_params rp;
-        rs_radial_params(&s->c, &rp);
         double g0, g0p, co, dco;
         const double e = s->stage.eps[i];
         ktc_radial_g0(&rp, e, &g0, &g0p);
