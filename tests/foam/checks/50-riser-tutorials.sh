@@ -10,17 +10,21 @@
 #       velocity held, profiles and pressure gradient within a stated
 #       distance of the 1D twin; and without the Theta part of the particle
 #       pressure gradient the solids fraction profile is further from it;
-#     - periodic: the recommended model set is selected by name;
+#     - periodic: riser1d's default set (model.preset recommended) is
+#       selected by name;
 #     - ktcJenkinsLougeParticleTheta: e_w = 1.5 and ktcJenkinsLougeParticleSlip:
 #       mu_w = 1.5 stop with the key and range.
 #     Tolerances (measured values are printed with each PASS):
 #       mass balance |G_out - G_in|/G_in              < 1e-2
 #       periodic inventory variation in the window    < 1e-4 (measured 3e-7)
 #       periodic V_s                                  within 1 % of 10 m/s
-#       periodic against 1D (1.5 s of a 24-cell slice): relative L2 of U
-#       < 0.03, V < 0.05, Theta < 0.06, eps < 0.35; -dP/dz within 5 %
-#       (measured with the recommended set 0.001, 0.002, 0.015, 0.008 and
-#       +1.4 %; with the paper's set before 0.007, 0.022, 0.023, 0.28, -1.4 %)
+#       periodic against 1D (1.5 s of a 24-cell slice from the twin's
+#       profiles): relative L2 of U < 0.03, V < 0.05, Theta < 0.06,
+#       eps < 0.35; -dP/dz within 5 % (measured with model.preset
+#       recommended 0.0004, 0.0013, 0.010, 0.007 and +0.2 %; with
+#       zhangReese2003Tuned from a uniform solids fraction 0.001, 0.002,
+#       0.015, 0.008 and +1.4 %; with the paper's set before 0.007, 0.022,
+#       0.023, 0.28, -1.4 %)
 #       serial against parallel profiles (fixed time step) relative L2 < 1e-2
 #       (measured 3.5e-3, in V; the time-averaged profiles of a developing
 #       transient amplify the decomposed pressure solve's differences; an
@@ -216,13 +220,13 @@ then
     fi
 fi
 
-#--- the periodic case selects the zhangReese2003Tuned set by name -------------
+#--- the periodic case selects the recommended set by name --------------------
 if [ -f "$p/log.twoPhaseEulerFoam" ]
 then
     missing=""
     for pat in "Selecting RAS turbulence model ktcMixingLengthPsi" "eddyViscosity   mixingLengthFloor" \
                "psi             off" "Selecting RAS turbulence model ktcPeiranoLecknerKineticTheory" \
-               "freePath        hrenyaSinclairAllKinetic" "sourceForm      paper"
+               "freePath        hrenyaSinclair;" "sourceForm      simonin"
     do
         grep -qF -- "$pat" "$p/log.twoPhaseEulerFoam" || missing="$missing '$pat'"
     done
@@ -232,7 +236,7 @@ then
     done
     if [ -z "$missing" ]
     then
-        ktcPass foam-riser-periodic-recommended-set "ktcMixingLengthPsi mixingLengthFloor psi off, ktcPeiranoLecknerKineticTheory freePath hrenyaSinclairAllKinetic sourceForm paper, ktcJenkinsLouge walls (riser1d model.preset zhangReese2003Tuned)"
+        ktcPass foam-riser-periodic-recommended-set "ktcMixingLengthPsi mixingLengthFloor psi off, ktcPeiranoLecknerKineticTheory freePath hrenyaSinclair sourceForm simonin, ktcJenkinsLouge walls (riser1d model.preset recommended)"
     else
         ktcFail foam-riser-periodic-recommended-set "not found:$missing"
     fi

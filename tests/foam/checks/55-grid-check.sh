@@ -6,12 +6,14 @@
 #     and 24 radial cells (wallGrading 0.01, 4 axial cells), 0.4 s (about 600
 #     steps) from the 1D twin's profiles, averaged over the last 0.2 s.
 #     Checks: each run ends without NaN; the -dP/dz of each is within 12 % of
-#     its own 1D twin (scripts/compare-cfd-1d; at 0.4 s the slice is still in
-#     its initial transient: measured -8.7 % on 24 cells, -3 % at 1 s, +2 %
-#     developed), and the two meshes' -dP/dz are within 6 % of each other
-#     (measured 1.5 %; 1D twins: 1190 and 1238 Pa/m, 4 %;
-#     with the former log-law nutUWallFunction, an undamped mixing length and
-#     wallGrading 0.25 the twins of 12 and 24 cells gave 681 and 737 Pa/m).
+#     its own 1D twin (scripts/compare-cfd-1d), and the two meshes' -dP/dz
+#     are within 6 % of each other. Measured with model.preset recommended:
+#     +0.19 % and +0.22 % against the twins (406.1 and 410.7 Pa/m), the
+#     meshes 1.1 % apart; with zhangReese2003Tuned, whose wall annulus is
+#     still forming at 0.4 s: -8.7 % on 24 cells (-3 % at 1 s, +2 %
+#     developed), 1.5 % apart (twins 1190 and 1238 Pa/m); with the former
+#     log-law nutUWallFunction, an undamped mixing length and wallGrading
+#     0.25 the twins of 12 and 24 cells gave 681 and 737 Pa/m.
 #     The full grid study (24, 48, 96 cells to steady state) is
 #     scripts/cfd-cross-check --run --grid, outside ./Alltest.
 #------------------------------------------------------------------------------

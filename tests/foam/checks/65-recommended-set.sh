@@ -1,43 +1,28 @@
 #------------------------------------------------------------------------------
 # tests/foam/checks/65-recommended-set.sh: sourced by tests/foam/Alltest
-#     riser1d's default model set (model.preset recommended: Simonin's
-#     covariance source, Hrenya & Sinclair's dilute-term bound) in
-#     twoPhaseEulerFoam: the periodic slice written by scripts/foam-case from
-#     its riserDict with the preset changed, its small variant run, against
-#     its 1D twin. It must select sourceForm simonin and freePath
-#     hrenyaSinclair, run to its end without NaN, and stay near the twin at
-#     1.5 s, where it has not developed yet (measured: -dP/dz +9 %, relative
-#     L2 of eps 0.04, U 0.006; Theta 0.36 is still far, so it is not checked).
-#     The full tutorial-size run (48 radial cells, 6 s, developed) gave
-#     -dP/dz 412.7 against the twin's 400.6 Pa/m, L2 eps 0.003, U 0.000,
-#     V 0.001, Theta 0.004 (docs/cross-check-notes.md). With writeDiagnostics
-#     on, the model logs the two-phase exchange budget at each write time:
-#     the particles' gain from the gas over what the gas has to give (drag
-#     work plus gas-stress work) must be <= 1 and within 25 % of the twin's
-#     summary.json source_over_available (measured 0.0241 against 0.0234).
+#     The two-phase exchange budget in twoPhaseEulerFoam, and the earlier
+#     default model set still selectable by name.
+#     - The periodic tutorial (riser1d's default, model.preset recommended:
+#       Simonin's covariance source, Hrenya & Sinclair's dilute-term bound)
+#       with writeDiagnostics on: the model logs the budget at each write
+#       time; the particles' gain from the gas over what the gas has to give
+#       (drag work plus gas-stress work) must be <= 1 and within 25 % of the
+#       twin's summary.json source_over_available.
+#     - The same slice written by scripts/foam-case with model.preset
+#       zhangReese2003Tuned (the paper's source, eq. 10, which gives the
+#       particles more energy than the gas has): it must select sourceForm
+#       paper and freePath hrenyaSinclairAllKinetic by name, run to its end
+#       without NaN, stay near its own twin (relative L2 of U < 0.03 and of
+#       eps < 0.35, -dP/dz within 5 %, the tutorials' tolerances of
+#       50-riser-tutorials.sh), and its logged budget must be above 1 like
+#       its twin's: the diagnostic tells a set that creates energy from one
+#       that does not. Measured values are printed with each PASS.
 #------------------------------------------------------------------------------
 
-rs="$work/riser-periodic-recommended"
-ktcRiserCopy periodic "$rs"
-sed -i 's/^\( *preset *\)zhangReese2003Tuned;.*/\1recommended;/' "$rs/riserDict"
-if ! grep -q "preset *recommended;" "$rs/riserDict" \
-   || ! "$KTC_TOP/scripts/foam-case" --update "$rs" > "$rs/log.foam-case" 2>&1 \
-   || ! sed -i 's/^\( *\)sourceForm\( *\)simonin;/\1sourceForm\2simonin;\n\1writeDiagnostics on;/' \
-            "$rs/constant/turbulenceProperties.particles" \
-   || ! grep -q "writeDiagnostics on;" "$rs/constant/turbulenceProperties.particles" \
-   || ! "$KTC_TOP/scripts/foam-case" --restamp "$rs" > /dev/null 2>&1
-then
-    ktcFail foam-recommended-setup "could not write the periodic case with model.preset recommended: $(tail -1 "$rs/log.foam-case" 2>/dev/null)"
-elif ktcRiserRun "$rs" foam-recommended-periodic
-then
-    if grep -q "sourceForm *simonin" "$rs/log.twoPhaseEulerFoam" \
-       && grep -q "freePath *hrenyaSinclair;" "$rs/log.twoPhaseEulerFoam"
-    then
-        ktcPass foam-recommended-selected "sourceForm simonin, freePath hrenyaSinclair selected by name"
-    else
-        ktcFail foam-recommended-selected "sourceForm simonin or freePath hrenyaSinclair not in the run's coefficients"
-    fi
-    budget=$(python3 - "$rs/log.twoPhaseEulerFoam" "$rs/oneD/summary.json" << 'EOF2'
+# ktcBudget case: "<CFD source/available> <twin's source_over_available>"
+ktcBudget()
+{
+    python3 - "$1/log.twoPhaseEulerFoam" "$1/oneD/summary.json" << 'EOF2'
 import json, re, sys
 lines = [l for l in open(sys.argv[1]) if l.startswith("ktc energy budget")]
 one = json.load(open(sys.argv[2]))["energy_budget_W_per_m"]["source_over_available"]
@@ -46,7 +31,25 @@ if not lines:
 else:
     print("%s %s" % (re.search(r"source/available (\S+)", lines[-1]).group(1), one))
 EOF2
-)
+}
+
+# ktcDiagnosticsOn case: writeDiagnostics on in the particle model's coefficients
+ktcDiagnosticsOn()
+{
+    foamDictionary "$1/constant/turbulenceProperties.particles" \
+        -entry RAS/ktcPeiranoLecknerKineticTheoryCoeffs/writeDiagnostics -add on > /dev/null 2>&1 \
+    && grep -q "writeDiagnostics *on;" "$1/constant/turbulenceProperties.particles"
+}
+
+#--- the default set's budget ------------------------------------------------
+rs="$work/riser-periodic-budget"
+ktcRiserCopy periodic "$rs"
+if ! ktcDiagnosticsOn "$rs"
+then
+    ktcFail foam-recommended-setup "could not set writeDiagnostics in the periodic tutorial's copy"
+elif ktcRiserRun "$rs" foam-recommended-periodic
+then
+    budget=$(ktcBudget "$rs")
     cfdr=${budget%% *}; oner=${budget##* }
     if [ "$cfdr" != none ] && awk -v c="$cfdr" -v o="$oner" 'BEGIN { d = (c - o) / o; if (d < 0) d = -d; exit !(c <= 1 && d < 0.25) }'
     then
@@ -54,21 +57,50 @@ EOF2
     else
         ktcFail foam-recommended-energy-budget "source/available $cfdr in the CFD's log, $oner in the twin's summary.json (<= 1 and within 25 % expected)"
     fi
-    "$KTC_TOP/scripts/compare-cfd-1d" --json "$rs/compare.json" "$rs" > "$rs/log.compare" 2>&1
-    if [ -f "$rs/compare.json" ]
+fi
+
+#--- the earlier default, zhangReese2003Tuned ----------------------------------
+rz="$work/riser-periodic-zhangReese2003Tuned"
+ktcRiserCopy periodic "$rz"
+sed -i 's/^\( *preset *\)recommended;.*/\1zhangReese2003Tuned;/' "$rz/riserDict"
+if ! grep -q "preset *zhangReese2003Tuned;" "$rz/riserDict" \
+   || ! "$KTC_TOP/scripts/foam-case" --update "$rz" > "$rz/log.foam-case" 2>&1 \
+   || ! ktcDiagnosticsOn "$rz" \
+   || ! "$KTC_TOP/scripts/foam-case" --restamp "$rz" > /dev/null 2>&1
+then
+    ktcFail foam-zhangReese-setup "could not write the periodic case with model.preset zhangReese2003Tuned: $(tail -1 "$rz/log.foam-case" 2>/dev/null)"
+elif ktcRiserRun "$rz" foam-zhangReese-periodic
+then
+    if grep -q "sourceForm *paper" "$rz/log.twoPhaseEulerFoam" \
+       && grep -q "freePath *hrenyaSinclairAllKinetic;" "$rz/log.twoPhaseEulerFoam"
     then
-        c="$rs/compare.json"
-        for q in U:0.03 eps:0.10
+        ktcPass foam-zhangReese-selected "sourceForm paper, freePath hrenyaSinclairAllKinetic selected by name"
+    else
+        ktcFail foam-zhangReese-selected "sourceForm paper or freePath hrenyaSinclairAllKinetic not in the run's coefficients"
+    fi
+    budget=$(ktcBudget "$rz")
+    cfdr=${budget%% *}; oner=${budget##* }
+    if [ "$cfdr" != none ] && awk -v c="$cfdr" -v o="$oner" 'BEGIN { exit !(c > 1 && o > 1) }'
+    then
+        ktcPass foam-zhangReese-energy-budget "source/available $cfdr in the CFD's log, $oner in the twin's summary.json (both above 1: the set creates energy)"
+    else
+        ktcFail foam-zhangReese-energy-budget "source/available $cfdr in the CFD's log, $oner in the twin's summary.json (both > 1 expected)"
+    fi
+    "$KTC_TOP/scripts/compare-cfd-1d" --json "$rz/compare.json" "$rz" > "$rz/log.compare" 2>&1
+    if [ -f "$rz/compare.json" ]
+    then
+        c="$rz/compare.json"
+        for q in U:0.03 eps:0.35
         do
             k="${q%%:*}"; tol="${q##*:}"
-            ktcBelow "foam-recommended-periodic-vs-1d-$k" \
+            ktcBelow "foam-zhangReese-periodic-vs-1d-$k" \
                 "$(python3 -c "import json; print('%.4g' % json.load(open('$c'))['cases'][0]['l2']['$k'])")" \
-                "$tol" "relative L2 of $k against the 1D twin at 1.5 s"
+                "$tol" "relative L2 of $k against the 1D twin"
         done
-        ktcBelow foam-recommended-periodic-vs-1d-dpdz \
+        ktcBelow foam-zhangReese-periodic-vs-1d-dpdz \
             "$(python3 -c "import json; r=json.load(open('$c'))['cases'][0]; print('%.4g' % ((r['dpdz_cfd'] - r['dpdz_1d'])/r['dpdz_1d']))")" \
-            0.15 "(dP/dz CFD - 1D)/1D at 1.5 s"
+            0.05 "(dP/dz CFD - 1D)/1D"
     else
-        ktcFail foam-recommended-periodic-vs-1d "compare-cfd-1d failed: $(tail -3 "$rs/log.compare" | tr '\n' ' ')"
+        ktcFail foam-zhangReese-periodic-vs-1d "compare-cfd-1d failed: $(tail -3 "$rz/log.compare" | tr '\n' ' ')"
     fi
 fi
