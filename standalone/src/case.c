@@ -80,6 +80,7 @@ static const key_spec SPEC[] = {
     {"model.cSource", K_NUM, "1", 0, 100, 0, 0, NULL, OFF(model.c_source), "multiplier of the paper's source constant", NULL},
     {"model.eddyViscosity", K_WORD, "mixingLengthFloor", 0, 0, 0, 0, "mixingLength|reichardt|mixingLengthFloor|kl|kEpsilon", OFF(model.eddy_model), "gas eddy viscosity: Nikuradse mixing length, Reichardt (u_tau), mixing length with Reichardt floor, one-equation k-l, standard k-epsilon with wall functions (Launder-Spalding; needs wall.gas wallFunction)", EDDY_VALUES},
     {"model.klParticleSink", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.kl_sink), "particle sink 2 beta k/(1+eta) in the k equation (kl)", NULL},
+    {"model.kFaceDiffusivity", K_WORD, "arithmetic", 0, 0, 0, 0, "arithmetic|harmonic", OFF(model.k_face), "k-epsilon's k and epsilon diffusion coefficient at a face: (1 - eps) (mu_g + mu_t/sigma) with mu_t from the arithmetic means of the two cells' k and epsilon; or the harmonic mean of the two cells' (1 - eps) (mu_g + mu_t/sigma), each with its own cell's mu_t, as MFiX 21.3.2 writes it (conv_dif_phi.f; a discretisation choice for code-to-code comparison; needs model.eddyViscosity kEpsilon)", NULL},
     {"model.freePath", K_WORD, "hrenyaSinclair", 0, 0, 0, 0, "unbounded|hrenyaSinclair|hrenyaSinclairAllKinetic", OFF(model.free_path), "kinetic stresses: as (A3), (A7); bounded by the mean free path over R as Hrenya & Sinclair (1997) (their dilute term divided by 1 + lambda_mfp/R); or the whole kinetic nu_t and kappa_t so divided (the zhangReese2003Tuned form)", NULL},
     {"model.sourceForm", K_WORD, "simonin", 0, 0, 0, 0, "paper|koch|simonin", OFF(model.source_form), "gas source beta <u'.v'>: eq. (10) as printed, its Koch (9) limit (paper / (2 sqrt(pi))), or Simonin's beta k12", NULL},
     {"model.particleStresses", K_BOOL, "on", 0, 0, 0, 0, NULL, OFF(model.particle_stresses), "solids viscosity and solids wall shear (off: test of the drag-weight limit)", NULL},
@@ -352,6 +353,11 @@ int case_check_rules(const riser_case *c, const char *file, char *err, size_t er
     if (c->model.kinetic_theory == KT_AHMADI && c->model.eddy_model != KTC_EDDY_K_EPSILON) {
         snprintf(err, errlen, "%s: model.kineticTheory ahmadi needs model.eddyViscosity kEpsilon (its gas eddy time "
                  "3/2 C_mu k/epsilon)", file);
+        return -1;
+    }
+    if (c->model.k_face == KFACE_HARMONIC && c->model.eddy_model != KTC_EDDY_K_EPSILON) {
+        snprintf(err, errlen, "%s: model.kFaceDiffusivity harmonic needs model.eddyViscosity kEpsilon (the face "
+                 "form of its k and epsilon equations)", file);
         return -1;
     }
     if (strcmp(c->sweep.key, "none")) {

@@ -1453,6 +1453,7 @@ static const sum_spec SUMS[] = {
      NULL},
     {{"model.kineticTheory", "model.kineticTheory", "", "model.kineticTheory"}, WORD("model.kineticTheory")},
     {{"model.gasWeight", "model.gasWeight", "-", "model.gasWeight"}, CI(model.gas_weight), "%d", 0, NULL, NULL},
+    {{"model.kFaceDiffusivity", "model.kFaceDiffusivity", "", "model.kFaceDiffusivity"}, WORD("model.kFaceDiffusivity")},
     {{"closures", "closures", "", "the closures library and its version"}, FN(e_closures)},
 };
 #define NSUMS ((int)(sizeof SUMS / sizeof SUMS[0]))

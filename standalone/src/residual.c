@@ -239,6 +239,23 @@ static int other_transport(riser_solver *s, const eval_ctx *e, int i, double eps
     return KTC_OK;
 }
 
+/* the k-epsilon eddy viscosity rho_g C_mu k^2/epsilon at k, epsilon, and
+ * with Cao & Ahmadi's C_mu, reduced by the particles, at the solids fraction
+ * eps and t12_x */
+static int ke_viscosity(const eval_ctx *e, double k, double epsilon, double eps, double t12x, double *mut)
+{
+    const riser_case *c = e->c;
+    int st;
+    ktc_ke_params kp = e->kep;
+    if (c->model.kinetic_theory == KT_AHMADI) {
+        double tau1;
+        if ((st = ktc_ke_lagrangian_time(&e->kep, k, epsilon, &tau1)) ||
+            (st = ktc_ahmadi_cmu(e->kep.C_mu, eps, c->phys.eps_max, tau1, t12x, &kp.C_mu)))
+            return st;
+    }
+    return ktc_ke_viscosity(&kp, c->phys.rho_g, k, epsilon, mut);
+}
+
 /* the closures of cell i at its eps, g0 (cell_state), its U, V and P0 */
 static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i)
 {
@@ -294,6 +311,16 @@ static int cell_stage(riser_solver *s, const eval_ctx *e, const double *x, int i
     store_transport(s, c, i, &r);
     if (c->model.kinetic_theory != KT_PEIRANO_LECKNER && (st = other_transport(s, e, i, eps, T, g0, beta)))
         return st;
+    /* model.kFaceDiffusivity harmonic: the cell's own mu_t (psi-reduced as at
+     * the faces), which that face form of k and epsilon averages (right_face) */
+    s->stage.mutk[i] = 0.0;
+    if (e->ke && c->model.k_face == KFACE_HARMONIC) {
+        double psi = 1.0;
+        if ((st = ke_viscosity(e, s->stage.kk[i], s->stage.ee[i], eps, s->stage.t12x[i], &s->stage.mutk[i])) ||
+            (c->model.psi && (st = ktc_psi(eps, &psi, NULL))))
+            return st;
+        s->stage.mutk[i] *= psi;
+    }
     /* the collisional coefficient of (7) (0 when off or elastic: the balance
      * then evaluates it, to the same 0) */
     s->stage.gcoll[i] = 0.0;
@@ -317,15 +344,8 @@ static int face_stage(riser_solver *s, const eval_ctx *e, const double *x, int f
         /* k and epsilon at the face: arithmetic means of the cells; Cao &
          * Ahmadi's C_mu reduced by the particles (their t12_x and eps, means too) */
         const double kf = 0.5 * (s->stage.kk[f - 1] + s->stage.kk[f]), ef = 0.5 * (s->stage.ee[f - 1] + s->stage.ee[f]);
-        ktc_ke_params kp = e->kep;
-        if (c->model.kinetic_theory == KT_AHMADI) {
-            double tau1;
-            if ((st = ktc_ke_lagrangian_time(&e->kep, kf, ef, &tau1)) ||
-                (st = ktc_ahmadi_cmu(e->kep.C_mu, 0.5 * (s->stage.eps[f - 1] + s->stage.eps[f]), c->phys.eps_max, tau1,
-                                     0.5 * (s->stage.t12x[f - 1] + s->stage.t12x[f]), &kp.C_mu)))
-                return st;
-        }
-        if ((st = ktc_ke_viscosity(&kp, c->phys.rho_g, kf, ef, &mut)))
+        if ((st = ke_viscosity(e, kf, ef, 0.5 * (s->stage.eps[f - 1] + s->stage.eps[f]),
+                               0.5 * (s->stage.t12x[f - 1] + s->stage.t12x[f]), &mut)))
             return st;
     } else if (e->kl) {
         /* k at the face: arithmetic mean of the cells (k-l's own near-wall damping) */
@@ -554,6 +574,21 @@ static int assemble_k_rows(riser_solver *s, const eval_ctx *e, const double *x, 
     return KTC_OK;
 }
 
+/* model.kFaceDiffusivity harmonic: the diffusion coefficient of k (sigma =
+ * sigma_k) or epsilon (sigma_eps) at the face between cells i and i + 1, the
+ * harmonic mean of the cells' (1 - eps)(mu + mu_t/sigma), each with its own
+ * mu_t, as MFiX writes it (conv_dif_phi.f with AVG_X_H, docs/mfix-forms.md
+ * section 6). Weighted by the half-cell distances, the two halves'
+ * resistances in series: on a uniform grid 2 a b/(a + b), MFiX's form on its
+ * uniform grids. */
+static double harmonic_face(const riser_solver *s, int i, double mu, double sigma)
+{
+    const double da = (1.0 - s->stage.eps[i]) * (mu + s->stage.mutk[i] / sigma),
+                 db = (1.0 - s->stage.eps[i + 1]) * (mu + s->stage.mutk[i + 1] / sigma);
+    const double la = s->mesh.rf[i + 1] - s->mesh.rc[i], lb = s->mesh.rc[i + 1] - s->mesh.rf[i + 1];
+    return (la + lb) * da * db / (la * db + lb * da);
+}
+
 /* the fluxes and gradients through the right face of cell i (the wall's for
  * the last cell), in the layout of assemble_cell's Fl */
 static void right_face(const riser_solver *s, const eval_ctx *e, const double *x, int i, double *Fr)
@@ -570,12 +605,18 @@ static void right_face(const riser_solver *s, const eval_ctx *e, const double *x
         const double epsf = 0.5 * (s->stage.eps[i] + s->stage.eps[i + 1]);
         FV_r = a * (1.0 - epsf) * (c->phys.mu + s->stage.mutf[i + 1]) * (x[NV * (i + 1) + 1] - x[NV * i + 1]) / dr;
         FT_r = a * 0.5 * (s->stage.Kt[i] + s->stage.Kt[i + 1]) * (s->stage.T[i + 1] - s->stage.T[i]) / dr;
-        if (kl)
-            FK_r = a * (1.0 - epsf) * (c->phys.mu + s->stage.mutf[i + 1] / (ke ? e->kep.sigma_k : e->klp.sigma_k)) *
-                   (s->stage.kk[i + 1] - s->stage.kk[i]) / dr;
-        if (ke)
-            FE_r = a * (1.0 - epsf) * (c->phys.mu + s->stage.mutf[i + 1] / e->kep.sigma_eps) *
-                   (s->stage.ee[i + 1] - s->stage.ee[i]) / dr;
+        if (ke && c->model.k_face == KFACE_HARMONIC) {
+            FK_r = a * harmonic_face(s, i, c->phys.mu, e->kep.sigma_k) * (s->stage.kk[i + 1] - s->stage.kk[i]) / dr;
+            FE_r = a * harmonic_face(s, i, c->phys.mu, e->kep.sigma_eps) * (s->stage.ee[i + 1] - s->stage.ee[i]) / dr;
+        } else {
+            if (kl)
+                FK_r = a * (1.0 - epsf) *
+                       (c->phys.mu + s->stage.mutf[i + 1] / (ke ? e->kep.sigma_k : e->klp.sigma_k)) *
+                       (s->stage.kk[i + 1] - s->stage.kk[i]) / dr;
+            if (ke)
+                FE_r = a * (1.0 - epsf) * (c->phys.mu + s->stage.mutf[i + 1] / e->kep.sigma_eps) *
+                       (s->stage.ee[i + 1] - s->stage.ee[i]) / dr;
+        }
     } else {
         const double a = s->mesh.af[N];
         gU_r = (s->stage.Uw - x[NV * i]) / dw;

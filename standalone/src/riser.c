@@ -30,7 +30,7 @@ static size_t solver_arrays(riser_solver *s, rs_array *a)
                         &s->stage.t12x,   &s->stage.t2c,   &s->stage.nut_s, &s->stage.nuc_s, &s->stage.cond,
                         &s->stage.ur,     &s->stage.kk,    &s->stage.Pk,    &s->stage.Dk,    &s->stage.Sk,
                         &s->stage.pc,     &s->stage.gcoll, &s->stage.ee,    &s->hom.wT,      &s->hom.lnTref,
-                        &s->work.diag_tmp};
+                        &s->work.diag_tmp, &s->stage.mutk};
     double **vec_faces[] = {&s->mesh.rf, &s->mesh.af, &s->stage.mutf, &s->stage.mutf_raw};
     riser_profiles *p = &s->prof;
     double **vec_prof[] = {&p->r, &p->eps, &p->U, &p->V, &p->T, &p->Ps, &p->nu_s, &p->kappa, &p->mu_t,
@@ -96,7 +96,8 @@ riser_solver *riser_create(const riser_case *c)
                                    &s->stage.nus,  &s->stage.nut_s, &s->stage.nuc_s, &s->stage.ur,    &s->stage.kap,
                                    &s->stage.mus,  &s->stage.Kt,    &s->stage.gam,   &s->stage.t12x,  &s->stage.t2c,
                                    &s->stage.mutc, &s->stage.S,     &s->stage.Dk,    &s->stage.Sk,    &s->stage.prod,
-                                   &s->stage.cond, &s->stage.Pk,    &s->stage.pc,    &s->stage.gcoll, &s->stage.ee};
+                                   &s->stage.cond, &s->stage.Pk,    &s->stage.pc,    &s->stage.gcoll, &s->stage.ee,
+                                   &s->stage.mutk};
     memcpy(s->stage.cell, stage, sizeof stage);
     rs_set_grid(s, c->phys.R);
     s->need_guess = 1; /* computed by the first solve (inside its timing) */

@@ -20,6 +20,8 @@ typedef enum { PRESET_AS_WRITTEN = 0, PRESET_RECOMMENDED = 1, PRESET_ZR_TUNED = 
 typedef enum { FREE_PATH_NONE = 0, FREE_PATH_HS = 1, FREE_PATH_HS_ALL_KINETIC = 2 } free_path_kind;
 typedef enum { MODE_FLUX = 0, MODE_INVENTORY = 1 } mode_kind;
 typedef enum { KT_PEIRANO_LECKNER = 0, KT_AHMADI = 1, KT_LUN_1984 = 2 } kinetic_theory_kind;
+/* model.kFaceDiffusivity: the k and epsilon diffusion coefficient at a face */
+typedef enum { KFACE_ARITHMETIC = 0, KFACE_HARMONIC = 1 } k_face_kind;
 
 /* the physics: the geometry, the gas, the particles and the wall */
 typedef struct riser_physics {
@@ -65,6 +67,7 @@ typedef struct riser_model {
     int free_path;     /* free_path_kind: the kinetic stresses' mean-free-path bound over R */
     source_kind source_form; /* constant of the gas source (model.sourceForm) */
     int kl_sink;       /* 1: particle sink in the k equation (model.klParticleSink) */
+    k_face_kind k_face; /* k-epsilon's face diffusion coefficient (model.kFaceDiffusivity) */
     int particle_stresses; /* 0: no solids viscosity and no solids wall shear (test aid) */
     preset_kind preset; /* the preset the defaults came from (model.preset) */
     int radial;        /* ktc_radial_model */

@@ -43,7 +43,7 @@
 #define LB (s->lb)
 #define UB (s->ub)
 /* per-cell arrays written by the stages of one evaluation */
-#define NSTAGE_CELL 25
+#define NSTAGE_CELL 26
 
 typedef struct riser_solver riser_solver;
 
@@ -70,6 +70,7 @@ struct riser_solver {
         double *gcoll;             /* the collisional coefficient of (7) from the cell stage */
         double *kk, *Pk, *Dk, *Sk; /* k-l or k-epsilon model: k, its production, dissipation, particle sink */
         double *ee;                /* k-epsilon: epsilon */
+        double *mutk;              /* k-epsilon, model.kFaceDiffusivity harmonic: the cell's own mu_t */
         double Pk_w, Dk_w, eps_w;  /* k-epsilon wall functions: the wall cell's k production, dissipation, epsilon */
         double Uw, cs_w, qgen_w, qdiss_w, tauw_g, tauw_s; /* the wall stage */
         int valid;

@@ -154,31 +154,39 @@ int main(int argc, char **argv)
     ktc_riser_init(); /* GSL's error handler off, as every user of riser.c needs */
     if (check_band_lu())
         return 1;
-    const char *opts[][4] = {{"grid.cells=8", "", "", ""},
-                             {"grid.cells=50", "", "", ""},
-                             {"grid.cells=200", "", "", ""},
-                             {"grid.cells=100", "wall.gas=wallFunction", "grid.clustering=0", ""},
-                             {"grid.cells=60", "model.gasSource=off", "particles.e=1", ""},
-                             {"grid.cells=60", "geometry=channel", "model.psi=off", ""},
-                             {"grid.cells=40", "model.eddyViscosity=kl", "", ""},
-                             {"grid.cells=40", "model.eddyViscosity=kl", "wall.gas=wallFunction", ""},
-                             {"grid.cells=40", "wall.model=johnsonJackson", "model.preset=asWritten", ""},
-                             {"grid.cells=40", "model.psi=on", "model.eddyViscosity=kl", ""},
-                             {"grid.cells=30", "model.sourceForm=simonin", "model.psi=on", ""},
-                             {"grid.cells=30", "model.eddyViscosity=reichardt", "model.klParticleSink=on", ""},
-                             {"grid.cells=40", "model.radialMomentum=off", "", ""},
-                             {"grid.cells=40", "model.radialMomentum=off", "wall.model=johnsonJackson", ""},
-                             {"grid.cells=30", "model.radialMomentum=off", "model.eddyViscosity=kl", ""},
-                             {"grid.cells=30", "model.drag=syamlalOBrien", "model.psi=on", ""},
-                             {"grid.cells=30", "model.sourceForm=simonin", "model.eddyViscosity=kl", ""},
-                             {"grid.cells=30", "model.sourceForm=simonin", "model.radialMomentum=off", ""},
-                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", ""},
-                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.sourceForm=simonin"},
-                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.kineticTheory=ahmadi"},
-                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.kineticTheory=lun1984"},
-                             {"grid.cells=30", "model.kineticTheory=lun1984", "model.psi=on", ""},
-                             {"grid.cells=40", "model.filteredDrag=igciSundaresan", "model.preset=asWritten", ""},
-                             {"grid.cells=5", "", "", ""}};
+    const char *opts[][5] = {{"grid.cells=8", "", "", "", ""},
+                             {"grid.cells=50", "", "", "", ""},
+                             {"grid.cells=200", "", "", "", ""},
+                             {"grid.cells=100", "wall.gas=wallFunction", "grid.clustering=0", "", ""},
+                             {"grid.cells=60", "model.gasSource=off", "particles.e=1", "", ""},
+                             {"grid.cells=60", "geometry=channel", "model.psi=off", "", ""},
+                             {"grid.cells=40", "model.eddyViscosity=kl", "", "", ""},
+                             {"grid.cells=40", "model.eddyViscosity=kl", "wall.gas=wallFunction", "", ""},
+                             {"grid.cells=40", "wall.model=johnsonJackson", "model.preset=asWritten", "", ""},
+                             {"grid.cells=40", "model.psi=on", "model.eddyViscosity=kl", "", ""},
+                             {"grid.cells=30", "model.sourceForm=simonin", "model.psi=on", "", ""},
+                             {"grid.cells=30", "model.eddyViscosity=reichardt", "model.klParticleSink=on", "", ""},
+                             {"grid.cells=40", "model.radialMomentum=off", "", "", ""},
+                             {"grid.cells=40", "model.radialMomentum=off", "wall.model=johnsonJackson", "", ""},
+                             {"grid.cells=30", "model.radialMomentum=off", "model.eddyViscosity=kl", "", ""},
+                             {"grid.cells=30", "model.drag=syamlalOBrien", "model.psi=on", "", ""},
+                             {"grid.cells=30", "model.sourceForm=simonin", "model.eddyViscosity=kl", "", ""},
+                             {"grid.cells=30", "model.sourceForm=simonin", "model.radialMomentum=off", "", ""},
+                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "", ""},
+                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.sourceForm=simonin", ""},
+                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.kineticTheory=ahmadi", ""},
+                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.kineticTheory=lun1984", ""},
+                             {"grid.cells=30", "model.kineticTheory=lun1984", "model.psi=on", "", ""},
+                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.sourceForm=simonin",
+                              "model.kFaceDiffusivity=harmonic"},
+                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.kineticTheory=ahmadi",
+                              "model.kFaceDiffusivity=harmonic"},
+                             {"grid.cells=20", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.psi=on",
+                              "model.kFaceDiffusivity=harmonic"},
+                             {"grid.cells=30", "model.eddyViscosity=kEpsilon", "wall.gas=wallFunction", "model.radialMomentum=off",
+                              "model.kFaceDiffusivity=harmonic"},
+                             {"grid.cells=40", "model.filteredDrag=igciSundaresan", "model.preset=asWritten", "", ""},
+                             {"grid.cells=5", "", "", "", ""}};
     int nfail = 0;
     for (size_t k = 0; k < sizeof opts / sizeof opts[0]; ++k) {
         static dict d;
@@ -188,7 +196,7 @@ int main(int argc, char **argv)
             printf("FAIL standalone/jacobian: %s\n", err);
             return 1;
         }
-        for (int j = 0; j < 4; ++j)
+        for (int j = 0; j < 5; ++j)
             if (opts[k][j][0] && dict_override(&d, opts[k][j], err, sizeof err))
                 return 1;
         if (case_from_dict(&c, &d, err, sizeof err)) {
@@ -204,11 +212,13 @@ int main(int argc, char **argv)
         /* FD noise with t = 1e-6 is O(1e-6); a wrong colouring gives O(1) */
         int ok = e < 1e-4;
         nfail += !ok;
-        printf("%s standalone/jacobian_%s_%s_%s%s%s: relative error %.2e\n", ok ? "PASS" : "FAIL",
-               opts[k][0], opts[k][1], opts[k][2], opts[k][3][0] ? "_" : "", opts[k][3], e);
+        char tag[512] = "";
+        for (int j = 0; j < 5; ++j)
+            if (j < 3 || opts[k][j][0])
+                snprintf(tag + strlen(tag), sizeof tag - strlen(tag), "%s%s", j ? "_" : "", opts[k][j]);
+        printf("%s standalone/jacobian_%s: relative error %.2e\n", ok ? "PASS" : "FAIL", tag, e);
         nfail += nd != 0;
-        printf("%s standalone/jacobian_local_equals_full_%s_%s_%s%s%s: %ld entries differ\n", nd == 0 ? "PASS" : "FAIL",
-               opts[k][0], opts[k][1], opts[k][2], opts[k][3][0] ? "_" : "", opts[k][3], nd);
+        printf("%s standalone/jacobian_local_equals_full_%s: %ld entries differ\n", nd == 0 ? "PASS" : "FAIL", tag, nd);
     }
     return nfail ? 1 : 0;
 }
