@@ -23,16 +23,47 @@ static void fd_steps(riser_solver *s, const double *x)
 }
 
 /* column j (a cell unknown) of the band block and of C from the perturbed
- * residual Ft; rows are those of cells i-1 .. i+1 (the stencil) */
-static void set_cell_column(riser_solver *s, int j, const double *F, const double *contrib)
+ * residual Ft against F (the base state's, or the backward state's for a
+ * central difference), dx the difference of the two states in unknown j;
+ * rows are those of cells i-1 .. i+1 (the stencil) */
+static void set_cell_column(riser_solver *s, int j, const double *F, const double *contrib, double dx)
 {
     const int n = s->n, cell = j / NV;
     const int r0 = cell > 0 ? NV * (cell - 1) : 0, r1 = cell + 2 <= s->N ? NV * (cell + 2) - 1 : n - 1;
     for (int i = r0; i <= r1; ++i)
-        gsl_matrix_set(s->jac.AB, (size_t)j, (size_t)(UB + LB + i - j), (s->Ft[i] - F[i]) / s->jac.h[j]);
+        gsl_matrix_set(s->jac.AB, (size_t)j, (size_t)(UB + LB + i - j), (s->Ft[i] - F[i]) / dx);
     for (int g = 0; g < RISER_NG; ++g)
         gsl_matrix_set(s->jac.Cm, (size_t)g, (size_t)j,
-                       (s->contribt[RISER_NG * cell + g] - contrib[RISER_NG * cell + g]) / s->jac.h[j]);
+                       (s->contribt[RISER_NG * cell + g] - contrib[RISER_NG * cell + g]) / dx);
+}
+
+/* The central differences of s->jac.central: the residual is quadratic in
+ * the differences of neighbouring cells' velocities (the shear production
+ * mu_s |dU/dr|^2 of eq. (5), the k production, the mixing-length stress
+ * l^2 |dV/dr| dV/dr), so a forward difference of a cell's own velocity
+ * carries the error h mu_s vol / dr^2 against an entry of order
+ * mu_s vol d2U/dr2: relative to the entry it grows as the square of the
+ * cell count at a fixed step h (sqrt(machine epsilon) x the velocity's
+ * size), until the Newton direction is no descent direction
+ * (docs/solver-choices.md). A central difference is exact for a quadratic.
+ * central_minus evaluates the backward states of a colour (the unknowns
+ * `cols` stepped back by h) into jac.Fm, jac.cm and returns whether it could
+ * (a closure error: the colour is differenced forward, as without central);
+ * eval is the colour's evaluation (local: masked; full: whole). */
+typedef int (*colour_eval)(riser_solver *s, const void *arg);
+static int central_minus(riser_solver *s, const double *x, int first, int stride, int last, colour_eval eval,
+                         const void *arg)
+{
+    for (int j = first; j < last; j += stride)
+        s->xt[j] = x[j] - s->jac.h[j];
+    const int st = eval(s, arg);
+    for (int j = first; j < last; j += stride)
+        s->xt[j] = x[j];
+    if (st)
+        return 0;
+    memcpy(s->jac.Fm, s->Ft, (size_t)s->nt * sizeof(double));
+    memcpy(s->jac.cm, s->contribt, (size_t)s->N * RISER_NG * sizeof(double));
+    return 1;
 }
 
 /* column n + g (a global unknown) of B and D */
@@ -76,6 +107,13 @@ static void global_column_analytic(riser_solver *s, int g)
     }
 }
 
+/* a whole evaluation at s->xt (the full Jacobian's colours) */
+static int eval_whole(riser_solver *s, const void *arg)
+{
+    (void)arg;
+    return rs_evaluate_path(s, s->xt, s->Ft, NULL, s->contribt);
+}
+
 /* The reference Jacobian (solver.jacobian full): a whole residual evaluation
  * per colour of the band (columns LB + UB + 1 apart) and per global. */
 static int jacobian_full(riser_solver *s, const double *x, const double *F, const double *contrib)
@@ -83,6 +121,7 @@ static int jacobian_full(riser_solver *s, const double *x, const double *F, cons
     const int n = s->n;
     const int ncol = LB + UB + 1;
     for (int color = 0; color < ncol; ++color) {
+        const int central = s->jac.central && central_minus(s, x, color, ncol, n, eval_whole, NULL);
         for (int j = color; j < n; j += ncol)
             s->xt[j] = x[j] + s->jac.h[j];
         int st = rs_evaluate_path(s, s->xt, s->Ft, NULL /* no row scales */, s->contribt);
@@ -95,7 +134,10 @@ static int jacobian_full(riser_solver *s, const double *x, const double *F, cons
                 return st;
         }
         for (int j = color; j < n; j += ncol) {
-            set_cell_column(s, j, F, contrib);
+            if (central && s->jac.h[j] > 0)
+                set_cell_column(s, j, s->jac.Fm, s->jac.cm, 2.0 * s->jac.h[j]);
+            else
+                set_cell_column(s, j, F, contrib, s->jac.h[j]);
             s->xt[j] = x[j];
             if (s->jac.h[j] < 0)
                 s->jac.h[j] = -s->jac.h[j];
@@ -137,6 +179,16 @@ static void stages_copy(riser_solver *s, int save)
     }
 }
 
+/* a masked evaluation at s->xt (the local Jacobian's colours) */
+typedef struct local_colour {
+    const unsigned char *state, *cells, *faces;
+} local_colour;
+static int eval_masked(riser_solver *s, const void *arg)
+{
+    const local_colour *lc = arg;
+    return rs_evaluate_masked(s, s->xt, s->Ft, NULL, s->contribt, lc->state, lc->cells, lc->faces);
+}
+
 /* The local Jacobian (solver.jacobian local, the default): the same
  * finite differences as jacobian_full, column for column, but a perturbed
  * residual re-evaluates only the stages the perturbation reaches: the
@@ -168,8 +220,13 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
                 cells[i] = 1;
                 if (moves_faces)
                     faces[i] = faces[i + 1] = 1;
-                s->xt[NV * i + v] = x[NV * i + v] + s->jac.h[NV * i + v];
             }
+            const local_colour lc = {sm, cells, faces};
+            const int central = s->jac.central && central_minus(s, x, NV * r + v, 3 * NV, n, eval_masked, &lc);
+            if (s->jac.central)
+                stages_copy(s, 0); /* the base state's stages again */
+            for (int i = r; i < N; i += 3)
+                s->xt[NV * i + v] = x[NV * i + v] + s->jac.h[NV * i + v];
             int st = rs_evaluate_masked(s, s->xt, s->Ft, NULL, s->contribt, sm, cells, faces);
             if (st) {
                 stages_copy(s, 0);
@@ -183,7 +240,10 @@ static int jacobian_local(riser_solver *s, const double *x, const double *F, con
             }
             for (int i = r; i < N; i += 3) {
                 const int j = NV * i + v;
-                set_cell_column(s, j, F, contrib);
+                if (central && s->jac.h[j] > 0)
+                    set_cell_column(s, j, s->jac.Fm, s->jac.cm, 2.0 * s->jac.h[j]);
+                else
+                    set_cell_column(s, j, F, contrib, s->jac.h[j]);
                 s->xt[j] = x[j];
                 if (s->jac.h[j] < 0)
                     s->jac.h[j] = -s->jac.h[j];

@@ -172,6 +172,16 @@ int nl_solve(const nl_problem *p, const nl_controls *ctl, nl_work *w, nl_stats *
         }
         /* a full step that reduced the residual tenfold keeps its Jacobian */
         reuse_ok = ctl->jac_reuse && accepted && dt == 0.0 && lam == lam0 && lam0 == 1.0 && m1 <= 0.01 * m0;
+        if (!accepted && dt == 0.0 && p->refine && p->refine(p->ctx)) {
+            /* a Newton direction that is no descent direction: an inaccurate
+             * Jacobian is the first suspect (before the pseudo-transient
+             * phase, which would creep with the same Jacobian) */
+            if ((st = p->eval(p->ctx, w->x, w->F, w->absF, 0))) {
+                rc = st;
+                break;
+            }
+            continue;
+        }
         if (!accepted) {
             if (ctl->newton_only) {
                 snprintf(stats->fail, sizeof stats->fail, "damped Newton found no descent step at iteration %d", it);

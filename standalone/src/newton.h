@@ -35,6 +35,11 @@ typedef struct nl_problem {
     /* the trial point was accepted (trial 1: its slot-1 data become slot 0's)
      * or, trial 0, the iterate evaluated afresh */
     void (*accept)(void *ctx, int trial);
+    /* optional (NULL: none): after a Newton step that no backtracking made a
+     * descent step, switch the problem's Jacobian to a more accurate one;
+     * returns 1 if it did (the step is then tried again with it before the
+     * pseudo-transient phase), 0 if there is none left */
+    int (*refine)(void *ctx);
     /* whether the problem's factorisation can serve chord steps; forget: it can no longer */
     int (*factor_ok)(void *ctx);
     void (*factor_forget)(void *ctx);

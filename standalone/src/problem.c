@@ -109,6 +109,17 @@ static void p_accept(void *ctx, int trial)
     memcpy(s->eps_guess, s->stage.eps, (size_t)s->N * sizeof(double));
 }
 
+/* after a refused Newton step: central differences in the cell unknowns
+ * (jacobian.c, central_minus: why), for the rest of this solve */
+static int p_refine(void *ctx)
+{
+    riser_solver *s = ((riser_problem *)ctx)->s;
+    if (s->jac.central)
+        return 0;
+    s->jac.central = 1;
+    return 1;
+}
+
 static int p_factor_ok(void *ctx) { return ((riser_problem *)ctx)->s->jac.factor_ok; }
 
 static void p_factor_forget(void *ctx) { ((riser_problem *)ctx)->s->jac.factor_ok = 0; }
@@ -194,6 +205,7 @@ int rs_newton(riser_solver *s, const rs_controls *ctl, riser_result *res, int *u
                           .step_bound = p_step_bound,
                           .change = p_change,
                           .accept = p_accept,
+                          .refine = p_refine,
                           .factor_ok = p_factor_ok,
                           .factor_forget = p_factor_forget,
                           .trace_iter = p_trace_iter,
@@ -213,7 +225,9 @@ int rs_newton(riser_solver *s, const rs_controls *ctl, riser_result *res, int *u
     nl_stats st = {res->newton_iterations, res->jacobians, res->max_scaled_residual, *used_damping, *used_ptc, ""};
     snprintf(st.fail, sizeof st.fail, "%s", s->fail);
     s->fresh = 0; /* x is about to move */
+    s->jac.central = 0; /* forward differences until a Newton step is refused */
     const int rc = nl_solve(&p, &nc, &w, &st, KTC_ENOCONV);
+    s->jac.central = 0;
     res->newton_iterations = st.iterations;
     res->jacobians = st.jacobians;
     res->max_scaled_residual = st.max_scaled_residual;

@@ -19,7 +19,7 @@ static size_t solver_arrays(riser_solver *s, rs_array *a)
 {
     const size_t nt = (size_t)s->nt, N = (size_t)s->N;
     size_t k = 0;
-    double **vec_nt[] = {&s->x, &s->xt, &s->F, &s->Ft, &s->absF, &s->w, &s->dx, &s->jac.h, &s->newton_w, &s->newton_m,
+    double **vec_nt[] = {&s->x, &s->xt, &s->F, &s->Ft, &s->absF, &s->w, &s->dx, &s->jac.h, &s->jac.Fm, &s->newton_w, &s->newton_m,
                          &s->arc.t, &s->arc.x0, &s->arc.w, &s->stage.x, &s->work.solve_x0, &s->work.hom_xs,
                          &s->work.fade_xs, &s->work.fade_xp, &s->work.fade_xl, &s->work.cont_xs,
                          &s->work.cont_xp, &s->work.parc_xa, &s->work.parc_xb, &s->work.barc_xa,
@@ -52,9 +52,10 @@ static size_t solver_arrays(riser_solver *s, rs_array *a)
     if (a) {
         a[k++] = (rs_array){&s->contrib, N * RISER_NG};
         a[k++] = (rs_array){&s->contribt, N * RISER_NG};
+        a[k++] = (rs_array){&s->jac.cm, N * RISER_NG};
         a[k++] = (rs_array){&s->jac.save, (size_t)NSTAGE_CELL * N + 2 * (N + 1) + 9};
     } else {
-        k += 3;
+        k += 4;
     }
     return k;
 }

@@ -82,14 +82,17 @@ struct riser_solver {
      * pivots, the finite-difference steps h, the local Jacobian's masks and
      * its copy of the stages; factor_ok: the factorisation can serve chord
      * steps (solver.jacobianReuse: a Newton-mode one, or with a pseudo-time
-     * step of 0.1 s or more, from a solve that converged or is running) */
+     * step of 0.1 s or more, from a solve that converged or is running);
+     * central: the cell unknowns' columns by central differences (rs_newton
+     * asks for them after a refused Newton step), Fm and cm the residual and
+     * constraint contributions of the backward states */
     struct {
         gsl_matrix *AB, *Bm, *Cm, *Dm, *Sm;
         gsl_vector_uint *piv;
         gsl_permutation *perm;
-        double *h, *save;
+        double *h, *save, *Fm, *cm;
         unsigned char *mask;
-        int factor_ok;
+        int factor_ok, central;
     } jac;
     int have_state;
     /* the built-in guess of riser_reset is in x, for the case fresh_case */
@@ -213,8 +216,9 @@ void rs_band_solve(int n, int kl, int ku, const double *ab, size_t ld, const uns
 /* jacobian.c */
 int rs_bordered_solve(riser_solver *s, const double *F, double *dx);
 /* the finite-difference Jacobian at x (full: solver.jacobian full, else
- * local), unfactorised; rs_jacobian shifts it by ptc_shift w (pseudo-time)
- * and factorises it */
+ * local; forward differences, or with s->jac.central central differences in
+ * the cell unknowns), unfactorised; rs_jacobian shifts it by ptc_shift w
+ * (pseudo-time) and factorises it */
 int rs_jacobian_assemble(riser_solver *s, const double *x, const double *F, const double *contrib, int full);
 int rs_jacobian(riser_solver *s, const double *x, const double *F, const double *contrib,
     double ptc_shift, const double *w, int full);

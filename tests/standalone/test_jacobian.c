@@ -57,12 +57,14 @@ static double check_jacobian(riser_solver *s, unsigned seed)
     return err / (jmax + 1e-300);
 }
 
-/* The local and the full finite-difference Jacobians at the current state:
- * the number of entries (band block, B, C, D) in which they differ (as
- * values: +0 and -0 are equal); -1 on a closure error: the test of
- * solver.jacobian local. */
-static long compare_jacobians(riser_solver *s)
+/* The local and the full finite-difference Jacobians at the current state
+ * (forward differences, or with central 1 the central differences a refused
+ * Newton step asks for): the number of entries (band block, B, C, D) in
+ * which they differ (as values: +0 and -0 are equal); -1 on a closure
+ * error: the test of solver.jacobian local. */
+static long compare_jacobians(riser_solver *s, int central)
 {
+    s->jac.central = central;
     gsl_matrix *m[4] = {s->jac.AB, s->jac.Bm, s->jac.Cm, s->jac.Dm}, *copy[4];
     long ndiff = -1;
     if (s->need_guess)
@@ -87,6 +89,7 @@ static long compare_jacobians(riser_solver *s)
     }
     for (int k = 0; k < 4; ++k)
         gsl_matrix_free(copy[k]);
+    s->jac.central = 0;
     return ndiff;
 }
 
@@ -199,7 +202,7 @@ int main(int argc, char **argv)
         double e = check_jacobian(s, 7u + (unsigned)k);
         /* solver.jacobian local re-evaluates the closures only where a
          * perturbation reaches: the same finite differences, entry for entry */
-        long nd = compare_jacobians(s);
+        long nd = compare_jacobians(s, 0), ndc = compare_jacobians(s, 1);
         riser_free(s);
         /* FD noise with t = 1e-6 is O(1e-6); a wrong colouring gives O(1) */
         int ok = e < 1e-4;
@@ -209,6 +212,10 @@ int main(int argc, char **argv)
         nfail += nd != 0;
         printf("%s standalone/jacobian_local_equals_full_%s_%s_%s%s%s: %ld entries differ\n", nd == 0 ? "PASS" : "FAIL",
                opts[k][0], opts[k][1], opts[k][2], opts[k][3][0] ? "_" : "", opts[k][3], nd);
+        nfail += ndc != 0;
+        printf("%s standalone/jacobian_central_local_equals_full_%s_%s_%s%s%s: %ld entries differ\n",
+               ndc == 0 ? "PASS" : "FAIL", opts[k][0], opts[k][1], opts[k][2], opts[k][3][0] ? "_" : "", opts[k][3],
+               ndc);
     }
     return nfail ? 1 : 0;
 }

@@ -2,6 +2,7 @@
  * with nothing of the riser: F = (x0^2 - 2, x0 x1 - 1), root (sqrt 2,
  * 1/sqrt 2), analytic Jacobian. Checks quadratic convergence, chord steps,
  * the pseudo-transient phase at a singular Jacobian, the refusal without it,
+ * a refused step that switches to the problem's more accurate Jacobian,
  * the iteration and time limits, a failing evaluation, and that the counters
  * accumulate. Prints PASS/FAIL lines; exit status 1 on any failure. */
 #include <math.h>
@@ -24,6 +25,7 @@ static void check(int ok, const char *name, const char *detail)
 typedef struct {
     double J[2][2];
     int have_factor, evals, fail_eval_at;
+    int coarse, refines; /* coarse: a wrong Jacobian (dF0/dx0 of the wrong sign) until refined */
 } toy;
 
 static int t_eval(void *ctx, const double *x, double *F, double *absF, int slot)
@@ -43,7 +45,7 @@ static int t_jacobian(void *ctx, const double *x, const double *F, double shift,
 {
     (void)F;
     toy *t = ctx;
-    t->J[0][0] = 2.0 * x[0] - shift * M[0];
+    t->J[0][0] = (t->coarse ? -2.0 : 2.0) * x[0] - shift * M[0];
     t->J[0][1] = 0.0;
     t->J[1][0] = x[1];
     t->J[1][1] = x[0] - shift * M[1];
@@ -94,6 +96,16 @@ static void t_accept(void *ctx, int trial)
     (void)trial;
 }
 
+static int t_refine(void *ctx)
+{
+    toy *t = ctx;
+    if (!t->coarse)
+        return 0;
+    t->coarse = 0;
+    t->refines++;
+    return 1;
+}
+
 static int t_factor_ok(void *ctx) { return ((toy *)ctx)->have_factor; }
 
 static void t_forget(void *ctx) { ((toy *)ctx)->have_factor = 0; }
@@ -109,6 +121,7 @@ static int run(toy *t, const double x0[2], nl_controls ctl, double x[2], nl_stat
                           .step_bound = t_bound,
                           .change = t_change,
                           .accept = t_accept,
+                          .refine = t->coarse ? t_refine : NULL,
                           .factor_ok = t_factor_ok,
                           .factor_forget = t_forget};
     double xt[2], F[2], Ft[2], absF[2], w[2], dx[2], M[2];
@@ -188,6 +201,19 @@ int main(void)
         snprintf(d, sizeof d, "status %d, message '%s'", rc, st.fail);
         check(rc == 11 && strstr(st.fail, "time limit 10 s reached after 3 Newton iterations") != NULL,
               "time-limit", d);
+    }
+    {
+        /* a Jacobian whose Newton direction is no descent direction: the
+         * refused step asks the problem for a better one (refine), and
+         * Newton converges with it, without the pseudo-transient phase */
+        toy t = {.coarse = 1};
+        nl_stats st = {0};
+        const int rc = run(&t, (double[]){1.2, 0.8}, controls(), x, &st);
+        const double err = fmax(fabs(x[0] - root[0]), fabs(x[1] - root[1]));
+        snprintf(d, sizeof d, "status %d, error %.2e, %d refines, used_ptc %d, %d iterations", rc, err, t.refines,
+                 st.used_ptc, st.iterations);
+        check(rc == 0 && err < 1e-12 && t.refines == 1 && !st.used_ptc && st.iterations <= 8,
+              "refused-step-refines-the-jacobian", d);
     }
     {
         toy t = {.fail_eval_at = 1};
