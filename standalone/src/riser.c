@@ -289,7 +289,7 @@ static void failure_reason(const riser_solver *s, const riser_case *c, int timed
  * sequencing's outcome, and why the attempts failed */
 typedef struct {
     double t0, t_end, t_cont, t_diag;
-    int damp, ptc, hom, seq, seq_n;
+    int damp, ptc, hom, seq, seq_n, twin;
     char seq_fail[300], first_fail[1024], cont[96], why[1024];
 } attempts;
 
@@ -477,6 +477,85 @@ static int converged_result(riser_solver *s, const riser_case *c, riser_result *
     return res->converged ? 0 : KTC_ENOCONV;
 }
 
+/* The k-l twin's start for a k-epsilon case: the same case with
+ * model.eddyViscosity kl solved by its own strategy (on the same grid, with
+ * half the time left), and its state as the k-epsilon unknowns: U, V, q and
+ * ln k as they are, ln epsilon from the k-l dissipation rate C_D k^(3/2)/l
+ * (the rate the epsilon equation transports). Simonin's model in full with
+ * k-epsilon converged on none of the paper's four cases from the anchors of
+ * the continuation, k-l on all of them, and Newton from the k-l solution
+ * converges (docs/solver-choices.md). Returns 1 with the start in s->x, 0
+ * when the twin did not converge (why in fail), -1 out of memory. */
+static int kl_twin_start(riser_solver *s, const riser_case *c, double t_end, int *its, int *jac, char *fail,
+                         size_t len)
+{
+    riser_case cc = *c;
+    cc.model.eddy_model = KTC_EDDY_KL;
+    cc.ctl.verbose = 0;
+    cc.ctl.time_limit = fmax(0.5 * (t_end - rs_now_s()), 0.01);
+    riser_solver *cs = riser_create(&cc);
+    if (!cs) {
+        snprintf(fail, len, "out of memory: cannot allocate the solver of the k-l twin");
+        return -1;
+    }
+    riser_result cr;
+    const int st = riser_solve(cs, &cc, &cr);
+    *its = cr.newton_iterations;
+    *jac = cr.jacobians;
+    if (!st && rs_evaluate(cs, cs->x, cs->Ft, NULL, cs->contribt) == KTC_OK) {
+        const int nk = cs->nv;
+        for (int i = 0; i < s->N; ++i) {
+            for (int v = 0; v < nk; ++v)
+                s->x[NV * i + v] = cs->x[nk * i + v];
+            /* the source stage's Dk is (1 - eps) rho_g times the rate */
+            const double e = cs->stage.Dk[i] / ((1.0 - cs->stage.eps[i]) * c->phys.rho_g);
+            s->x[NV * i + 4] = log(e > 1e-300 ? e : 1e-300);
+        }
+        for (int g = 0; g < RISER_NG; ++g)
+            s->x[s->n + g] = cs->x[cs->n + g];
+        s->x[s->n + 3] = 1.0;
+        s->u_ref = cs->u_ref;
+        s->need_guess = 0;
+        s->fresh = 0;
+    } else {
+        snprintf(fail, len, "the k-l twin did not converge: %.300s", cr.message);
+    }
+    riser_free(cs);
+    return st == RISER_ENOMEM ? -1 : !st;
+}
+
+/* the last cold attempt of a k-epsilon case with Peirano & Leckner's
+ * particles: Newton from the k-l twin's solution (kl_twin_start); returns
+ * the status (RISER_ENOMEM out of memory), a->why extended on a failure */
+static int twin_attempt(riser_solver *s, const riser_case *c, attempts *a, riser_result *res)
+{
+    int its = 0, jac = 0;
+    char fail[400] = "";
+    const int ok = kl_twin_start(s, c, a->t_end, &its, &jac, fail, sizeof fail);
+    res->newton_iterations += its;
+    res->jacobians += jac;
+    int st = ok < 0 ? RISER_ENOMEM : KTC_ENOCONV;
+    if (ok == 1) {
+        rs_set_case(s, c);
+        const rs_controls ctl = rs_controls_of(c, a->t_end);
+        st = rs_newton(s, &ctl, res, &a->damp, &a->ptc);
+        if (st)
+            snprintf(fail, sizeof fail, "%.300s", s->fail);
+    }
+    if (!st) {
+        /* the solution stands: what the failed attempts diagnosed does not */
+        a->twin = 1;
+        a->hom = 0;
+        a->cont[0] = 0;
+        s->diagnosis.kind = DIAG_NONE;
+        s->diagnosis.text[0] = 0;
+    } else {
+        snprintf(a->why + strlen(a->why), sizeof a->why - strlen(a->why), "%sNewton from the k-l twin's solution: %s",
+                 a->why[0] ? "; " : "", fail);
+    }
+    return st;
+}
+
 /* a solve at the G_s of the case (flux mode) */
 static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
 {
@@ -525,6 +604,13 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
         if (!st)
             snprintf(a.cont + strlen(a.cont), sizeof a.cont - strlen(a.cont), "%s", a.cont[0] ? "+guess-eq10" : "");
     }
+    if (st && c->model.eddy_model == KTC_EDDY_K_EPSILON && c->model.kinetic_theory == KT_PEIRANO_LECKNER &&
+        !c->ctl.newton_only && rs_now_s() < a.t_end && (st = twin_attempt(s, c, &a, res)) == RISER_ENOMEM) {
+        static const char oom[] = "out of memory: cannot allocate the solver of the k-l twin";
+        snprintf(res->message, sizeof res->message, "%s", oom);
+        snprintf(res->reason, sizeof res->reason, "%s", oom);
+        return st;
+    }
     if (st) {
         char tmp[1024];
         snprintf(tmp, sizeof tmp, "%s%.900s", rs_now_s() >= a.t_end ? "time limit reached; " : "",
@@ -536,9 +622,9 @@ static int solve_flux(riser_solver *s, const riser_case *c, riser_result *res)
     if (a.seq && !st && !a.hom && !a.cont[0])
         snprintf(seq_tag, sizeof seq_tag, "+grid-sequencing-from-%d-cells", a.seq_n);
     char strategy[sizeof a.cont + 160]; /* (res->strategy keeps its first 127 characters) */
-    snprintf(strategy, sizeof strategy, "%s%s%s%s%s%s%s", "newton", a.damp ? "+damping" : "",
+    snprintf(strategy, sizeof strategy, "%s%s%s%s%s%s%s%s", "newton", a.damp ? "+damping" : "",
              a.ptc ? "+pseudo-transient" : "", a.hom ? "+homotopy" : "", a.cont[0] ? "+continuation-in-" : "", a.cont,
-             seq_tag);
+             a.twin ? "+from-the-k-l-twin" : "", seq_tag);
     snprintf(res->strategy, sizeof res->strategy, "%.*s", (int)sizeof res->strategy - 1, strategy);
     res->wall_time_s = rs_now_s() - a.t0;
     if (st) {
