@@ -1,13 +1,14 @@
 #------------------------------------------------------------------------------
 # tests/foam/checks/60-kl-model.sh: sourced by tests/foam/Alltest
 #     The one-equation k-l gas model ktcOneEquationKL on the periodic riser's
-#     small variant (the recommended set otherwise), with OpenFOAM's
+#     small variant with the earlier default set (model.preset
+#     zhangReese2003Tuned: the paper's source), with OpenFOAM's
 #     kqRWallFunction / nutkWallFunction on the walls, against its 1D twin
 #     (riser1d model.eddyViscosity kl) on the CFD's grid. Without the particle
 #     sink: riser1d's k-l solve with the sink does not converge on this case.
 #     Tolerances: those of the periodic check (50-riser-tutorials.sh):
 #     relative L2 of U < 0.03, V < 0.05, Theta < 0.06, eps < 0.35, -dP/dz
-#     within 5 % (measured 0.005, 0.002, 0.029, 0.011 and -0.02 %).
+#     within 5 % (measured 0.002, 0.001, 0.021, 0.011 and -1.3 %).
 #     Also: a bad Cmu stops with the key and range. The mesh keeps
 #     wallGrading 0.25 (wall cells at y+ about 12, the log layer's edge).
 #------------------------------------------------------------------------------
@@ -16,6 +17,13 @@
 ktcKlVariant()
 {
     ktcRiserCopy periodic "$1"
+    # the earlier default set (the paper's source, eq. 10): with the default's
+    # Simonin source the CFD takes k from the mixing length even under a
+    # transported k, where riser1d's k-l with Simonin is the model in full
+    # (k12 in the stresses), so the twin would not be the same model
+    sed -i 's/^\( *preset *\)recommended;.*/\1zhangReese2003Tuned;/' "$1/riserDict"
+    grep -q "preset *zhangReese2003Tuned;" "$1/riserDict" || return 1
+    "$KTC_TOP/scripts/foam-case" --update "$1" > "$1/log.foam-case" 2>&1 || return 1
     # the k-l model's wall functions (nutkWallFunction, the 1D k wall
     # function) need the wall cell in the log layer: the former uniform-ish
     # mesh, not the tutorials' wall-graded one
