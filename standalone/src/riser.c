@@ -161,6 +161,20 @@ const double *riser_state(const riser_solver *s, int *n)
     return s->have_state ? s->x : NULL;
 }
 
+/* the start another solver's solution gives (its cell unknowns already in
+ * s->x): its global unknowns with the homotopy parameter at the target, its
+ * velocity scale; not a converged state of s (have_state 0) until s converges */
+static void adopt_start(riser_solver *s, const riser_solver *cs)
+{
+    for (int g = 0; g < RISER_NG; ++g)
+        s->x[s->n + g] = cs->x[cs->n + g];
+    s->x[s->n + 3] = 1.0;
+    s->u_ref = cs->u_ref;
+    s->need_guess = 0;
+    s->fresh = 0;
+    s->have_state = 0;
+}
+
 /* Grid sequencing (solver.gridSequencing): a cold start on N >= 4 SEQ_MIN
  * cells first solves the same case on N / 4 cells (itself by riser_solve,
  * so that 400 cells and more descend further), within a third of the time
@@ -224,13 +238,7 @@ static int coarse_start(riser_solver *s, const riser_case *c, int *its, int *jac
             s->x[nv * j + v] = val;
         }
     }
-    for (int g = 0; g < RISER_NG; ++g)
-        s->x[s->n + g] = cs->x[cs->n + g];
-    s->x[s->n + 3] = 1.0;
-    s->u_ref = cs->u_ref;
-    s->need_guess = 0;
-    s->fresh = 0;
-    s->have_state = 0;
+    adopt_start(s, cs);
     riser_free(cs);
     return 1;
 }
@@ -482,10 +490,10 @@ static int converged_result(riser_solver *s, const riser_case *c, riser_result *
  * model.eddyViscosity kl solved by its own strategy (on the same grid, with
  * half the time left), and its state as the k-epsilon unknowns: U, V, q and
  * ln k as they are, ln epsilon from the k-l dissipation rate C_D k^(3/2)/l
- * (the rate the epsilon equation transports). Simonin's model in full with
- * k-epsilon converged on none of the paper's four cases from the anchors of
- * the continuation, k-l on all of them, and Newton from the k-l solution
- * converges (docs/solver-choices.md). Returns 1 with the start in s->x, 0
+ * (the rate the epsilon equation transports). Why: the continuation's
+ * anchors may not reach Simonin's model in full with k-epsilon, while k-l's
+ * solution of the same case lies near it (docs/solver-choices.md measures
+ * both). Returns 1 with the start in s->x, 0
  * when the twin did not converge (why in fail), -1 out of memory. */
 static int kl_twin_start(riser_solver *s, const riser_case *c, double t_end, int *its, int *jac, char *fail,
                          size_t len)
@@ -512,12 +520,7 @@ static int kl_twin_start(riser_solver *s, const riser_case *c, double t_end, int
             const double e = cs->stage.Dk[i] / ((1.0 - cs->stage.eps[i]) * c->phys.rho_g);
             s->x[NV * i + 4] = log(e > 1e-300 ? e : 1e-300);
         }
-        for (int g = 0; g < RISER_NG; ++g)
-            s->x[s->n + g] = cs->x[cs->n + g];
-        s->x[s->n + 3] = 1.0;
-        s->u_ref = cs->u_ref;
-        s->need_guess = 0;
-        s->fresh = 0;
+        adopt_start(s, cs);
     } else {
         snprintf(fail, len, "the k-l twin did not converge: %.300s", cr.message);
     }
