@@ -387,7 +387,12 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::pPrime() const
         }
     );
 
-    tmp<volScalarField> tpPrime(Theta_*tdc());
+    // particlePressureForce gradient: the kinetic P_s acts through
+    // divDevRhoReff as a whole gradient, so none of it here
+    tmp<volScalarField> tpPrime
+    (
+        pressureGradientWhole_ ? Theta_*tdc()*scalar(0) : Theta_*tdc()
+    );
     if (frictionalStressModel_.valid())
     {
         tpPrime.ref() += frictionalStressModel_->frictionalPressurePrime
@@ -462,7 +467,21 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::divDevRhoReff
     // pPrime() grad(alpha) (the pressure equation's phase-pressure flux).
     // The paper's momentum balance has the whole grad P_s: add its Theta
     // part, (P_s/Theta)(alpha) grad(Theta), explicitly.
-    if (thetaPressureGradient_)
+    // particlePressureForce gradient: the whole grad P_s instead. The split
+    // pair (face snGrad(alpha) in the pressure equation, cell-centred
+    // grad(Theta) here) approximates grad P_s by the chain rule on two
+    // stencils; where both alpha and Theta change by factors over a cell
+    // (the dense, cold core on a riser's axis) the two parts, large and
+    // opposite, no longer cancel, and the steady P_s is not uniform.
+    // One Gauss gradient of P_s is zero for a uniform P_s on any mesh.
+    if (pressureGradientWhole_)
+    {
+        const volScalarField alpha("alpha", max(alpha_, scalar(0)));
+        volScalarField g0(ktcFoam::newField("g0", alpha, dimless));
+        radial(alpha, &g0, nullptr);
+        tEqn.ref() += fvc::grad(PsCoeff(alpha, g0)*Theta_);
+    }
+    else if (thetaPressureGradient_)
     {
         const volScalarField alpha("alpha", max(alpha_, scalar(0)));
         volScalarField g0(ktcFoam::newField("g0", alpha, dimless));

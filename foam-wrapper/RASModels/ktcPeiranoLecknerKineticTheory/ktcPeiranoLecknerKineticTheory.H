@@ -86,6 +86,11 @@ Description
         // momentum: twoPhaseEulerFoam applies grad P_s only as
         // pPrime() grad(alpha); on adds the Theta part (P_s/Theta) grad(Theta)
         thetaPressureGradient   on;
+        // split: pPrime() = Theta d(P_s/Theta)/d(alpha), implicit in the
+        // phase fraction, plus the Theta part above; gradient: the whole
+        // grad P_s in the momentum equation (one Gauss gradient, exact for a
+        // uniform P_s on any mesh) and pPrime() only the frictional part
+        particlePressureForce   split;
     }
     kineticTheoryCoeffs { alphaMax 0.645; }   // only for the JJ wall conditions
     \endverbatim
@@ -180,6 +185,9 @@ class ktcPeiranoLecknerKineticTheory
             //- which terms the bound divides (ktc_free_path_form)
             int freePathForm_;
             bool thetaPressureGradient_;
+            //- particlePressureForce gradient: grad P_s whole in the
+            //  momentum equation, pPrime() only the frictional part
+            bool pressureGradientWhole_;
             ktc_radial_model radial_;
             bool relaxationFromDrag_;
 

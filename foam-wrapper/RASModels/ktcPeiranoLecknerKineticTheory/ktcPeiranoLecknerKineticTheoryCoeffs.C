@@ -64,6 +64,20 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::readCoeffs()
       ? KTC_FREE_PATH_KINETIC
       : KTC_FREE_PATH_DILUTE;
     thetaPressureGradient_ = readSwitch(d, "thetaPressureGradient", true);
+    pressureGradientWhole_ =
+        readChoice
+        (
+            d, "particlePressureForce", "split", {"split", "gradient"}
+        ) == "gradient";
+    if (pressureGradientWhole_ && !thetaPressureGradient_)
+    {
+        FatalIOErrorInFunction(d)
+            << "Coefficient 'thetaPressureGradient' = off in dictionary "
+            << d.name() << " contradicts 'particlePressureForce' = gradient"
+            << " (the whole grad P_s, its Theta part included);"
+            << " allowed: on, or particlePressureForce split"
+            << exit(FatalIOError);
+    }
 
     const word radialName(d.getOrDefault<word>("radialModel", "LunSavage"));
     if (ktc_radial_model_from_name(radialName.c_str(), &radial_) != KTC_OK)
