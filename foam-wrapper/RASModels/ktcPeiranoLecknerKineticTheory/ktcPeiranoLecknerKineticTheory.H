@@ -86,11 +86,12 @@ Description
         // momentum: twoPhaseEulerFoam applies grad P_s only as
         // pPrime() grad(alpha); on adds the Theta part (P_s/Theta) grad(Theta)
         thetaPressureGradient   on;
-        // split: pPrime() = Theta d(P_s/Theta)/d(alpha), implicit in the
-        // phase fraction, plus the Theta part above; gradient: the whole
-        // grad P_s in the momentum equation (one Gauss gradient, exact for a
-        // uniform P_s on any mesh) and pPrime() only the frictional part
-        particlePressureForce   split;
+        // gradient: the whole grad P_s in the momentum equation (one Gauss
+        // gradient, zero for a uniform P_s on any mesh) and pPrime() only
+        // the frictional part; split: pPrime() = Theta d(P_s/Theta)/d(alpha)
+        // in the pressure equation (implicit in the phase fraction) and, with
+        // thetaPressureGradient on, the Theta part in the momentum equation
+        particlePressureForce   gradient;
     }
     kineticTheoryCoeffs { alphaMax 0.645; }   // only for the JJ wall conditions
     \endverbatim
@@ -118,10 +119,15 @@ Description
         ThetaProduction.<phase>, ThetaConduction.<phase>,
         ThetaPressureWork.<phase>, ThetaCollisionalDissipation.<phase>,
         ThetaDragDissipation.<phase>, ThetaGasSource.<phase>;
-    and one log line "ktc energy shares: ..." with each term's share of
-    sum_terms integral |term| dV (closures-c ktc_energy_shares). All values
-    come from closures-c calls (regime.h, transport.h, energy.h,
-    pressure.h).
+    one log line "ktc energy shares: ..." with each term's share of
+    sum_terms integral |term| dV (closures-c ktc_energy_shares); and one
+    "ktc energy budget (integral dV, W): ..." with the two-phase budget of
+    riser1d's summary.json energy_budget_W_per_m: pressure work (a
+    ktcMeanSuperficialVelocityForce drive's gradient included) = lifting +
+    drag work + gas-stress work + solids shear + solids wall work, their
+    imbalance, and the granular source against what the gas has to give
+    (docs/foam-wrapper.md). The closure values come from closures-c calls
+    (regime.h, transport.h, energy.h, pressure.h).
 
 SourceFiles
     ktcPeiranoLecknerKineticTheory.C              constructor, correct, stresses

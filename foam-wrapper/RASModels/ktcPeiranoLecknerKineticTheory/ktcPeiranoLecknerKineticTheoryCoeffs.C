@@ -67,7 +67,7 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::readCoeffs()
     pressureGradientWhole_ =
         readChoice
         (
-            d, "particlePressureForce", "split", {"split", "gradient"}
+            d, "particlePressureForce", "gradient", {"split", "gradient"}
         ) == "gradient";
     if (pressureGradientWhole_ && !thetaPressureGradient_)
     {

@@ -12,6 +12,10 @@
 #include "ktc/energy.h"
 #include "ktc/regime.h"
 #include "IOmanip.H"
+#include "fvOptions.H"
+#include "wallFvPatch.H"
+#include "uniformDimensionedFields.H"
+#include "ktcMeanSuperficialVelocityForce.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -287,26 +291,116 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
         << " dragDissipation " << share.diss_drag
         << setprecision(IOstream::defaultPrecision()) << endl;
 
-    // The two-phase exchange budget, as riser1d's summary.json
-    // energy_budget_W_per_m: what the particles' fluctuations gain from the
-    // gas (the source S of eq. (5)) against what the gas has to give, its
-    // drag work K |U_g - U_s|^2 plus its stress work alpha_g muEff_g 2 D_g:D_g
-    // (volume integrals; their ratio does not depend on the slice's size)
-    const scalar gain = gSum(source.primitiveField()*V);
+    // The two-phase energy budget, as riser1d's summary.json
+    // energy_budget_W_per_m (volume integrals here, W):
+    // - the mechanical budget: the work of the pressure gradient (the mean
+    //   gradient of a ktcMeanSuperficialVelocityForce drive included) on
+    //   both phases = lifting (both phases' weight, gravity of the mesh and
+    //   of the drive) + drag work K |U_g - U_s|^2 + gas-stress work
+    //   alpha_g muEff_g 2 D_g:D_g + solids shear tau_s : grad U_s + solids
+    //   wall work (the wall shear times the solids slip velocity); what the
+    //   discretisation and the time derivative leave is the imbalance,
+    //   |pressure work - sum| / (|pressure work| + |sum|);
+    // - the exchange: what the particles' fluctuations gain from the gas
+    //   (the source S of eq. (5)) against what the gas has to give, its
+    //   drag work plus its stress work (their ratio does not depend on the
+    //   slice's size).
+    const auto integral = [&V](const volScalarField& f)
+    {
+        return gSum(f.primitiveField()*V);
+    };
+    const phaseModel* phases[2] = {&phase_, &gas};
+
+    vector gMesh(Zero);
+    if (mesh_.foundObject<uniformDimensionedVectorField>("g"))
+    {
+        gMesh = mesh_.lookupObject<uniformDimensionedVectorField>("g").value();
+    }
+    tmp<volVectorField> tgradp;
+    if (mesh_.foundObject<volScalarField>("p"))
+    {
+        tgradp = fvc::grad(mesh_.lookupObject<volScalarField>("p"));
+    }
+
+    scalar pressureWorkTotal = 0, lifting = 0;
+    for (const phaseModel* ph : phases)
+    {
+        const volScalarField& a = *ph;
+        const volVectorField& Uph = ph->U();
+        vector gPhase(gMesh);
+        scalarField drive(mesh_.nCells(), Zero);
+        if (mesh_.foundObject<fv::options>(fv::options::typeName))
+        {
+            const fv::optionList& opts =
+                mesh_.lookupObject<fv::options>(fv::options::typeName);
+            forAll(opts, oi)
+            {
+                const fv::ktcMeanSuperficialVelocityForce* f =
+                    isA<fv::ktcMeanSuperficialVelocityForce>(opts[oi])
+                  ? &refCast<const fv::ktcMeanSuperficialVelocityForce>
+                    (
+                        opts[oi]
+                    )
+                  : nullptr;
+                if (f && f->applyToField(Uph.name()) >= 0)
+                {
+                    drive += f->gradP()*(Uph.primitiveField() & f->flowDir());
+                    gPhase += f->g();
+                }
+            }
+        }
+        scalarField phaseWork(drive);
+        if (tgradp.valid())
+        {
+            phaseWork -= Uph.primitiveField() & tgradp().primitiveField();
+        }
+        pressureWorkTotal += gSum(a.primitiveField()*phaseWork*V);
+        lifting -=
+            gSum
+            (
+                a.primitiveField()*ph->rho().primitiveField()
+               *(Uph.primitiveField() & gPhase)*V
+            );
+    }
+
     const volScalarField dragWork("dragWork", beta*magSqr(U_ - gas.U()));
     const volSymmTensorField Dg(symm(fvc::grad(gas.U())));
     const volScalarField gasWork
     (
         "gasStressWork", gas*gas.turbulence().muEff()*2.0*(Dg && Dg)
     );
-    const scalar available =
-        gSum(dragWork.primitiveField()*V) + gSum(gasWork.primitiveField()*V);
+    const scalar solidsShear = integral(shearWork(gradU)());
+    scalar wallWork = 0;
+    forAll(mesh_.boundary(), patchi)
+    {
+        if (isA<wallFvPatch>(mesh_.boundary()[patchi]))
+        {
+            const fvPatchVectorField& Up = U_.boundaryField()[patchi];
+            wallWork -=
+                gSum
+                (
+                    rho.boundaryField()[patchi]*nut_.boundaryField()[patchi]
+                   *(Up & Up.snGrad())*mesh_.boundary()[patchi].magSf()
+                );
+        }
+    }
+    const scalar dragTotal = integral(dragWork), gasStress = integral(gasWork);
+    const scalar spent = lifting + dragTotal + gasStress + solidsShear + wallWork;
+    const scalar scale = mag(pressureWorkTotal) + mag(spent);
+    const scalar gain = integral(source);
+    const scalar available = dragTotal + gasStress;
     Info<< setprecision(4)
-        << "ktc energy budget (integral dV, W): granular source " << gain
+        << "ktc energy budget (integral dV, W): pressure work "
+        << pressureWorkTotal << " = lifting " << lifting
+        << " + drag work " << dragTotal
+        << " + gas-stress work " << gasStress
+        << " + solids shear " << solidsShear
+        << " + solids wall work " << wallWork
+        << " (imbalance "
+        << (scale > 0 ? mag(pressureWorkTotal - spent)/scale : 0.0)
+        << "); granular source " << gain
         << " gas available " << available
-        << " (drag work " << gSum(dragWork.primitiveField()*V)
-        << ", gas-stress work " << gSum(gasWork.primitiveField()*V)
-        << ") source/available "
+        << " source/available "
         << (available > 0 ? gain/available : (gain > 0 ? GREAT : 0.0))
         << setprecision(IOstream::defaultPrecision()) << endl;
 }

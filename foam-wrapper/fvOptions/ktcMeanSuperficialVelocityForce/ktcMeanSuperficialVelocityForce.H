@@ -170,6 +170,27 @@ public:
 
         //- Read the coefficients
         virtual bool read(const dictionary& dict);
+
+
+    // Access (the particle model's energy budget)
+
+        //- Gradient applied in the current time step [Pa/m]
+        scalar gradP() const
+        {
+            return gradP_;
+        }
+
+        //- Unit flow direction
+        const vector& flowDir() const
+        {
+            return flowDir_;
+        }
+
+        //- Gravity the option applies [m/s2] (zero unless given)
+        const vector& g() const
+        {
+            return g_;
+        }
 };
 
 

@@ -27,6 +27,15 @@ ktcSetEntry "$vr" constant/turbulenceProperties.particles "$kt/relaxationTime" s
 ktcExpectFatal foam-validate-relaxationTime "$vr" "'relaxationTime'" "(drag none)"
 
 ktcPrepareRiser "$vr" 2
+ktcSetEntry "$vr" constant/turbulenceProperties.particles "$kt/particlePressureForce" both
+ktcExpectFatal foam-validate-particlePressureForce "$vr" "'particlePressureForce'" "(split gradient)"
+
+# the whole gradient has the Theta part: switching it off contradicts it
+ktcPrepareRiser "$vr" 2
+ktcSetEntry "$vr" constant/turbulenceProperties.particles "$kt/thetaPressureGradient" off
+ktcExpectFatal foam-validate-thetaPressureGradient "$vr" "'thetaPressureGradient' = off" "particlePressureForce split"
+
+ktcPrepareRiser "$vr" 2
 ktcSetEntry "$vr" constant/phaseProperties particles/constantCoeffs/d -1e-4
 ktcExpectFatal foam-validate-negative-diameter "$vr" "'d'" "(0, inf)"
 

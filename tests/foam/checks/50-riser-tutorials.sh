@@ -198,9 +198,12 @@ then
             "$(python3 -c "import json; r=json.load(open('$c'))['cases'][0]; print('%.4g' % ((r['dpdz_cfd'] - r['dpdz_1d'])/r['dpdz_1d']))")" \
             0.05 "(dP/dz CFD - 1D)/1D"
 
-        # the Theta part of grad P_s is what moves the solids to the axis
+        # the Theta part of grad P_s is what moves the solids to the axis:
+        # particlePressureForce split without it (thetaPressureGradient off)
         po="$work/riser-periodic-noThetaGradient"
         ktcRiserCopy periodic "$po"
+        foamDictionary "$po/constant/turbulenceProperties.particles" \
+            -entry RAS/ktcPeiranoLecknerKineticTheoryCoeffs/particlePressureForce -add split > /dev/null
         foamDictionary "$po/constant/turbulenceProperties.particles" \
             -entry RAS/ktcPeiranoLecknerKineticTheoryCoeffs/thetaPressureGradient -set off > /dev/null
         if ktcRiserRun "$po" foam-riser-periodic-noThetaGradient

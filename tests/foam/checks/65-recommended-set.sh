@@ -7,7 +7,12 @@
 #       with writeDiagnostics on: the model logs the budget at each write
 #       time; the particles' gain from the gas over what the gas has to give
 #       (drag work plus gas-stress work) must be <= 1 and within 25 % of the
-#       twin's summary.json source_over_available.
+#       twin's summary.json source_over_available; and the mechanical
+#       budget of the same line (pressure work = lifting + drag work +
+#       gas-stress work + solids shear + solids wall work, riser1d's
+#       energy_budget_W_per_m): each term's share of the pressure work
+#       within 10 % of the twin's, and the CFD's imbalance below 0.01
+#       (measured: shares within 1 % of the twin's, imbalance 0.0013).
 #     - The same slice written by scripts/foam-case with model.preset
 #       zhangReese2003Tuned (the paper's source, eq. 10, which gives the
 #       particles more energy than the gas has): it must select sourceForm
@@ -41,6 +46,29 @@ ktcDiagnosticsOn()
     && grep -q "writeDiagnostics *on;" "$1/constant/turbulenceProperties.particles"
 }
 
+# ktcMechanicalBudget case: one line per term, "<term> <CFD share> <twin share>"
+# (share: the term over the pressure work), then "imbalance <CFD> <twin>"
+ktcMechanicalBudget()
+{
+    python3 - "$1/log.twoPhaseEulerFoam" "$1/oneD/summary.json" << 'EOF2'
+import json, re, sys
+lines = [l for l in open(sys.argv[1]) if l.startswith("ktc energy budget")]
+one = json.load(open(sys.argv[2]))["energy_budget_W_per_m"]
+names = [("lifting", "lifting"), ("drag work", "drag_work"),
+         ("gas-stress work", "gas_stress_work"), ("solids shear", "solids_shear"),
+         ("solids wall work", "solids_wall_work")]
+if not lines:
+    sys.exit(0)
+num = r"([-+0-9.eE]+)"
+pw = float(re.search(r"pressure work " + num, lines[-1]).group(1))
+for label, key in names:
+    v = float(re.search(re.escape(label) + " " + num, lines[-1]).group(1))
+    print("%s %.5g %.5g" % (key, v / pw, one[key] / one["pressure_work"]))
+print("imbalance %s %s" % (re.search(r"imbalance " + num, lines[-1]).group(1),
+                           one["relative_imbalance"]))
+EOF2
+}
+
 #--- the default set's budget ------------------------------------------------
 rs="$work/riser-periodic-budget"
 ktcRiserCopy periodic "$rs"
@@ -56,6 +84,25 @@ then
         ktcPass foam-recommended-energy-budget "source/available $cfdr in the CFD's log, $oner in the twin's summary.json"
     else
         ktcFail foam-recommended-energy-budget "source/available $cfdr in the CFD's log, $oner in the twin's summary.json (<= 1 and within 25 % expected)"
+    fi
+    mech="$(ktcMechanicalBudget "$rs")"
+    if [ -z "$mech" ]
+    then
+        ktcFail foam-recommended-mechanical-budget "no 'ktc energy budget' line with the mechanical terms in the log"
+    else
+        while read -r term cfd one
+        do
+            if [ "$term" = imbalance ]
+            then
+                ktcBelow foam-recommended-mechanical-imbalance "$cfd" 0.01 \
+                    "|pressure work - sum of the terms| / (|pressure work| + |sum|) in the CFD (twin $one)"
+            elif awk -v c="$cfd" -v o="$one" 'BEGIN { d = (c - o) / o; if (d < 0) d = -d; exit !(d < 0.1) }'
+            then
+                ktcPass "foam-recommended-budget-$term" "share of the pressure work $cfd in the CFD, $one in the twin"
+            else
+                ktcFail "foam-recommended-budget-$term" "share of the pressure work $cfd in the CFD, $one in the twin (within 10 % expected)"
+            fi
+        done <<< "$mech"
     fi
 fi
 
