@@ -12,7 +12,8 @@
 #     - particlePressureForce split (pPrime grad(alpha) in the pressure
 #       equation and (P_s/Theta) grad(Theta) at the cell centres): further
 #       from the twin than the default.
-#     Measured on this mesh with 10 axial cells, steady: -1.0 % (gradient)
+#     Measured: -0.7 % (gradient) and +11.2 % (split); with 10 axial
+#     cells, steady: -1.0 % (gradient)
 #     and +11.1 % (split) against the twin (2867 Pa/m); the full grid study
 #     is scripts/cfd-cross-check --run --grid --jj, outside ./Alltest.
 #------------------------------------------------------------------------------
