@@ -361,6 +361,56 @@ int ktc_energy_balance_array(const ktc_energy_options *o, const ktc_particle *p,
     return KTC_OK;
 }
 
+int ktc_simonin_covariance(double rho_g, double rho_s, double k, double t_L, double eps, double T, double t12x,
+                           double slip2, double cos_theta, double *k12, double *t12t)
+{
+    int st;
+    KTC_FINITE(rho_g);
+    KTC_FINITE(k);
+    KTC_FINITE(t_L);
+    KTC_FINITE(t12x);
+    KTC_REQUIRE(rho_g > 0.0 && rho_s > 0.0 && k >= 0.0 && t_L >= 0.0 && t12x > 0.0, KTC_EPARAM);
+    if ((st = ktc_check_eps01(eps)) || (st = ktc_check_T(T)))
+        return st;
+    double tt = 0.0, v = 0.0;
+    if (k > 0.0) {
+        const double X21 = eps * rho_s / ((1.0 - eps) * rho_g);
+        if ((st = ktc_simonin_t12t(t_L, slip2, k, cos_theta, &tt)) || (st = ktc_simonin_k12(k, T, tt / t12x, X21, &v)))
+            return st;
+    }
+    ktc_put(k12, v);
+    ktc_put(t12t, tt);
+    return KTC_OK;
+}
+
+int ktc_simonin_kl_array(const ktc_kl_params *kp, double cos_theta, double R, size_t n, const double *rho_g,
+                         const ktc_cell_props *pp, const double *y, const double *k, const double *eps,
+                         const double *T, const double *beta, const double *slip2, double *k12, double *t12t,
+                         size_t *ibad)
+{
+    KTC_REQUIRE(kp != NULL, KTC_EARG);
+    KTC_REQUIRE(n == 0 || (rho_g && pp && pp->rho_s && y && k && eps && T && beta && slip2), KTC_EARG);
+    for (size_t i = 0; i < n; ++i) {
+        int st;
+        const double rs = ktc_cell_rho(pp, i);
+        double t12x, l, tL, v = 0.0, tt = 0.0;
+        if (!(beta[i] > 0.0) || !(eps[i] > 0.0) || !(k[i] > 0.0)) {
+            if (!(beta[i] >= 0.0) || !(eps[i] >= 0.0) || !(k[i] >= 0.0))
+                return ktc_array_fail(KTC_EPARAM, i, ibad);
+        } else if ((st = ktc_mixing_length_nikuradse(fmin(y[i], R), R, &l))) {
+            return ktc_array_fail(st, i, ibad);
+        } else if (l > 0.0 && ((st = ktc_kl_lagrangian_time(kp, l, k[i], &tL)) ||
+                               (st = ktc_relaxation_time(rs, beta[i] / eps[i], &t12x)) ||
+                               (st = ktc_simonin_covariance(rho_g[i], rs, k[i], tL, eps[i], T[i], t12x, slip2[i],
+                                                            cos_theta, &v, &tt)))) {
+            return ktc_array_fail(st, i, ibad);
+        }
+        ktc_put(k12 ? k12 + i : NULL, v);
+        ktc_put(t12t ? t12t + i : NULL, tt);
+    }
+    return KTC_OK;
+}
+
 int ktc_simonin_covariance_algebraic(double C_mu, double rho_g, double rho_s, double l, double mu_t, double eps,
                                      double T, double t12x, double slip2, double cos_theta, double *k, double *k12,
                                      double *t12t)
@@ -377,12 +427,9 @@ int ktc_simonin_covariance_algebraic(double C_mu, double rho_g, double rho_s, do
     double kk, tL = 0.0, tt = 0.0, v = 0.0;
     if ((st = ktc_kl_k_from_viscosity(&kp, rho_g, l, mu_t, &kk)))
         return st;
-    if (kk > 0.0) {
-        const double X21 = eps * rho_s / ((1.0 - eps) * rho_g);
-        if ((st = ktc_kl_lagrangian_time(&kp, l, kk, &tL)) || (st = ktc_simonin_t12t(tL, slip2, kk, cos_theta, &tt)) ||
-            (st = ktc_simonin_k12(kk, T, tt / t12x, X21, &v)))
-            return st;
-    }
+    if (kk > 0.0 && ((st = ktc_kl_lagrangian_time(&kp, l, kk, &tL)) ||
+                     (st = ktc_simonin_covariance(rho_g, rho_s, kk, tL, eps, T, t12x, slip2, cos_theta, &v, &tt))))
+        return st;
     ktc_put(k, kk);
     ktc_put(k12, v);
     ktc_put(t12t, tt);

@@ -501,7 +501,17 @@ int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_cell_props *pp,
                            const double *T, const double *g0, const double *beta,
                            const ktc_pl_foam_fields *out, size_t *ibad)
 {
+    return ktc_pl_foam_cov_array(p, pp, o, n, eps, T, g0, beta, NULL, NULL, out, ibad);
+}
+
+int ktc_pl_foam_cov_array(const ktc_pl_params *p, const ktc_cell_props *pp,
+                          const ktc_pl_foam_options *o, size_t n, const double *eps,
+                          const double *T, const double *g0, const double *beta,
+                          const double *k12, const double *t12t,
+                          const ktc_pl_foam_fields *out, size_t *ibad)
+{
     KTC_REQUIRE(p != NULL && o != NULL && out != NULL, KTC_EARG);
+    KTC_REQUIRE((k12 == NULL) == (t12t == NULL), KTC_EARG);
     const double eps_floor = o->eps_floor;
     KTC_REQUIRE(n == 0 || (eps && T && g0 && pp && pp->d && pp->rho_s), KTC_EARG);
     if (!isfinite(eps_floor))
@@ -528,8 +538,9 @@ int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_cell_props *pp,
             }
         }
         ktc_pl_result r;
-        int st = pl_eval(&q, eps[i], T[i], g0[i], o->gas_in_stresses ? inv_t12x : 0.0, 0.0, 0.0,
-                         &r);
+        const int cov = k12 != NULL && o->gas_in_stresses;
+        int st = pl_eval(&q, eps[i], T[i], g0[i], o->gas_in_stresses ? inv_t12x : 0.0, cov ? k12[i] : 0.0,
+                         cov ? t12t[i] : 0.0, &r);
         if (st)
             return ktc_array_fail(st, i, ibad);
         const double nu_c = o->collisional ? r.nu_c : 0.0;

@@ -4,12 +4,12 @@
  * local Jacobian reaches. All closures come from closures-c (ktc_*). */
 #include "solver.h"
 
-/* Simonin's gas-particle covariance of cell i: k the k-l unknown or, for an
- * algebraic gas model, the k its eddy viscosity mut implies; the fluid
- * Lagrangian time of the k-l model; the eddy-particle interaction time t12_t
- * with Csanady's correction for the mean slip (slip2 = (U - V)^2, slip and
- * particles both axial: cos theta = 1); k12 with the cell's mass loading
- * (ktc_simonin_k12, transport.h). */
+/* Simonin's gas-particle covariance of cell i: k the k-l or k-epsilon unknown
+ * or, for an algebraic gas model, the k its eddy viscosity mut implies; the
+ * fluid Lagrangian time of that gas model; the eddy-particle interaction time
+ * t12_t with Csanady's correction for the mean slip (slip2 = (U - V)^2, slip
+ * and particles both axial: cos theta = 1); k12 with the cell's mass loading
+ * (ktc_simonin_covariance, energy.h: the composition the CFD shim uses). */
 int rs_simonin_covariance(const riser_solver *s, int i, double mut, double slip2, double T, double t12x,
                           double *k_out, double *k12, double *t12t)
 {
@@ -30,7 +30,6 @@ int rs_simonin_covariance(const riser_solver *s, int i, double mut, double slip2
         *k_out = k;
     if (!(k > 0.0))
         return KTC_OK;
-    const double eps = s->stage.eps[i], X21 = eps * c->phys.rho_s / ((1.0 - eps) * c->phys.rho_g);
     if (c->model.eddy_model == KTC_EDDY_K_EPSILON) {
         ktc_ke_params kep;
         ktc_ke_params_default(&kep);
@@ -38,10 +37,9 @@ int rs_simonin_covariance(const riser_solver *s, int i, double mut, double slip2
     } else {
         st = ktc_kl_lagrangian_time(&kp, l, k, &tL);
     }
-    if (st || (st = ktc_simonin_t12t(tL, slip2, k, 1.0, t12t)) ||
-        (st = ktc_simonin_k12(k, T, *t12t / t12x, X21, k12)))
+    if (st)
         return st;
-    return KTC_OK;
+    return ktc_simonin_covariance(c->phys.rho_g, c->phys.rho_s, k, tL, s->stage.eps[i], T, t12x, slip2, 1.0, k12, t12t);
 }
 
 /* eq. (10)-(11)'s source of cell i (W/m3), gsp its constant's form */

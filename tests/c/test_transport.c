@@ -239,6 +239,98 @@ int main(void)
                      KTC_EEPS);
         check_true("simonin_alg_array_ibad", ibad == 1);
     }
+    /* the covariance from a given k and t_L: the algebraic composition is it
+     * at the k the eddy viscosity implies; the k-l array form bit for bit the
+     * point form with the k-l Lagrangian time; k12 in (A3), (A7) through
+     * ktc_pl_foam_cov_array as ktc_pl_transport takes it */
+    {
+        const double Cmu = 0.09, rg = 1.2, rs = 2540.0, l = 0.004, mut = 1.5e-3, eps = 0.012, T = 0.03;
+        const double beta = 900.0, slip2 = 0.5, t12x = rs * eps / beta;
+        double k = -1, k12a = -1, tta = -1, k12 = -1, tt = -1, tL = -1;
+        ktc_simonin_covariance_algebraic(Cmu, rg, rs, l, mut, eps, T, t12x, slip2, 1.0, &k, &k12a, &tta);
+        ktc_kl_params kp;
+        ktc_kl_params_default(&kp);
+        kp.C_mu = Cmu;
+        ktc_kl_lagrangian_time(&kp, l, k, &tL);
+        check_status("simonin_cov_status", ktc_simonin_covariance(rg, rs, k, tL, eps, T, t12x, slip2, 1.0, &k12, &tt),
+                     KTC_OK);
+        check_true("simonin_cov_is_the_algebraic_composition", k12 == k12a && tt == tta);
+        ktc_simonin_covariance(rg, rs, 0.0, tL, eps, T, t12x, slip2, 1.0, &k12, &tt);
+        check_true("simonin_cov_no_turbulence", k12 == 0.0 && tt == 0.0);
+        check_status("simonin_cov_bad_k", ktc_simonin_covariance(rg, rs, -0.1, tL, eps, T, t12x, slip2, 1.0, &k12, NULL),
+                     KTC_EPARAM);
+        check_status("simonin_cov_bad_rho_g", ktc_simonin_covariance(0.0, rs, k, tL, eps, T, t12x, slip2, 1.0, &k12, NULL),
+                     KTC_EPARAM);
+        check_status("simonin_cov_nan_tL", ktc_simonin_covariance(rg, rs, k, NAN, eps, T, t12x, slip2, 1.0, &k12, NULL),
+                     KTC_ENAN);
+
+        double a_rg[4] = {rg, rg, rg, rg}, a_y[4] = {0.002, 0.04, 0.002, 0.002}, a_k[4] = {0.3, 0.3, 0.0, 0.3};
+        double a_eps[4] = {eps, eps, eps, eps}, a_T[4] = {T, T, T, T}, a_b[4] = {beta, beta, beta, 0.0};
+        double a_s[4] = {slip2, slip2, slip2, slip2}, a_d[4] = {129e-6, 129e-6, 129e-6, 129e-6};
+        double a_rs[4] = {rs, rs, rs, rs}, K12[4] = {-1, -1, -1, -1}, TT[4] = {-1, -1, -1, -1};
+        const ktc_cell_props pp = {a_d, a_rs, 1};
+        ktc_kl_params_default(&kp);
+        size_t ibad = 99;
+        check_status("simonin_kl_array_status",
+                     ktc_simonin_kl_array(&kp, 1.0, 0.027, 4, a_rg, &pp, a_y, a_k, a_eps, a_T, a_b, a_s, K12, TT, &ibad),
+                     KTC_OK);
+        int same = 1;
+        for (int i = 0; i < 2; ++i) {
+            double li, tLi, t12xi, v, w;
+            ktc_mixing_length_nikuradse(fmin(a_y[i], 0.027), 0.027, &li);
+            ktc_kl_lagrangian_time(&kp, li, a_k[i], &tLi);
+            ktc_relaxation_time(rs, beta / eps, &t12xi);
+            ktc_simonin_covariance(rg, rs, a_k[i], tLi, eps, T, t12xi, slip2, 1.0, &v, &w);
+            same = same && K12[i] == v && TT[i] == w && v > 0.0;
+        }
+        check_true("simonin_kl_array_bitwise_point_form", same);
+        check_true("simonin_kl_array_no_k_no_drag", K12[2] == 0.0 && TT[2] == 0.0 && K12[3] == 0.0 && TT[3] == 0.0);
+        a_y[3] = 0.0;
+        a_b[3] = beta;
+        ktc_simonin_kl_array(&kp, 1.0, 0.027, 4, a_rg, &pp, a_y, a_k, a_eps, a_T, a_b, a_s, K12, TT, &ibad);
+        check_true("simonin_kl_array_wall_face", K12[3] == 0.0 && TT[3] == 0.0 && K12[0] > 0.0);
+        a_k[1] = -0.1;
+        check_status("simonin_kl_array_negative_k",
+                     ktc_simonin_kl_array(&kp, 1.0, 0.027, 4, a_rg, &pp, a_y, a_k, a_eps, a_T, a_b, a_s, K12, TT, &ibad),
+                     KTC_EPARAM);
+        check_true("simonin_kl_array_ibad", ibad == 1);
+        check_status("simonin_kl_array_null_k",
+                     ktc_simonin_kl_array(&kp, 1.0, 0.027, 4, a_rg, &pp, a_y, NULL, a_eps, a_T, a_b, a_s, K12, TT, &ibad),
+                     KTC_EARG);
+        check_status("simonin_kl_array_null_params",
+                     ktc_simonin_kl_array(NULL, 1.0, 0.027, 4, a_rg, &pp, a_y, a_k, a_eps, a_T, a_b, a_s, K12, TT, &ibad),
+                     KTC_EARG);
+
+        /* (A3), (A7) with the covariance */
+        ktc_pl_params plp;
+        ktc_pl_params_default(&plp);
+        ktc_pl_foam_options o;
+        ktc_pl_foam_options_default(&o);
+        double ce[2] = {0.012, 0.05}, cT[2] = {0.03, 0.4}, cg[2] = {1.1, 1.6}, cb[2] = {900.0, 3000.0};
+        double ck[2] = {0.02, 0.1}, ct[2] = {0.004, 0.01}, nu0[2], ka0[2], nu1[2], ka1[2], nu2[2], ka2[2];
+        const ktc_cell_props *ppl = &(ktc_cell_props){&plp.d, &plp.rho_s, 0};
+        ktc_pl_foam_opts_array(&plp, ppl, &o, 2, ce, cT, cg, cb, &(ktc_pl_foam_fields){nu0, ka0, NULL, NULL, NULL, NULL}, NULL);
+        ktc_pl_foam_cov_array(&plp, ppl, &o, 2, ce, cT, cg, cb, NULL, NULL,
+                              &(ktc_pl_foam_fields){nu1, ka1, NULL, NULL, NULL, NULL}, NULL);
+        check_true("pl_cov_without_covariance_bitwise", nu0[0] == nu1[0] && nu0[1] == nu1[1] && ka0[0] == ka1[0] &&
+                                                           ka0[1] == ka1[1]);
+        check_status("pl_cov_status",
+                     ktc_pl_foam_cov_array(&plp, ppl, &o, 2, ce, cT, cg, cb, ck, ct,
+                                           &(ktc_pl_foam_fields){nu2, ka2, NULL, NULL, NULL, NULL}, NULL),
+                     KTC_OK);
+        int agree = 1;
+        for (int i = 0; i < 2; ++i) {
+            ktc_pl_result r;
+            ktc_pl_transport(&plp, ce[i], cT[i], cg[i], cb[i] / (ce[i] * plp.rho_s), ck[i], ct[i], &r);
+            agree = agree && nu2[i] == ce[i] * (r.nu_t + r.nu_c) && ka2[i] == ktc_pl_conductivity(ce[i], plp.rho_s, r.kappa_t + r.kappa_c) &&
+                    nu2[i] > nu0[i] && ka2[i] > ka0[i];
+        }
+        check_true("pl_cov_as_pl_transport_and_larger", agree);
+        check_status("pl_cov_one_null",
+                     ktc_pl_foam_cov_array(&plp, ppl, &o, 2, ce, cT, cg, cb, ck, NULL,
+                                           &(ktc_pl_foam_fields){nu2, ka2, NULL, NULL, NULL, NULL}, NULL),
+                     KTC_EARG);
+    }
     /* Cao & Ahmadi as MFiX writes it, against the formulas written out here */
     {
         double mu = -1, ka = -1, pc = -1, S = -1, cm = -1;

@@ -27,6 +27,7 @@
 #include <stddef.h>
 #include "ktc/status.h"
 #include "ktc/particle.h"
+#include "ktc/turbulence.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -117,6 +118,44 @@ typedef enum ktc_source_form {
  * S in W/m3 (>= 0). Domain: beta >= 0 (kg/(m3 s)), k >= 0, t_L >= 0, t12x > 0.
  */
 int ktc_gas_source_simonin(double beta, double k, double t_L, double t12x, double *S);
+
+/**
+ * Simonin's gas-particle covariance from a given gas turbulence (Simonin 1996;
+ * Peirano & Leckner 1998), the composition every gas model shares:
+ *   t12_t = t_L / sqrt(1 + C_beta 3 |u_r|^2/(2k)) (ktc_simonin_t12t, Csanady)
+ *   k12   = eta_r/(1 + eta_r (1 + X21)) (2k + 3 X21 T),
+ *           eta_r = t12_t/t12_x, X21 = eps rho_s / ((1 - eps) rho_g)   (ktc_simonin_k12)
+ * with k the gas turbulent kinetic energy and t_L the fluid Lagrangian time of
+ * the gas model (a transported k: the k-l model's ktc_kl_lagrangian_time, the
+ * k-epsilon model's ktc_ke_lagrangian_time). The granular source is beta k12
+ * (W/m3) and the gas k equation's particle term beta (k12 - 2k).
+ * Inputs: rho_g, rho_s kg/m3 > 0, k m2/s2 >= 0, t_L s >= 0, 0 <= eps < 1, T
+ * m2/s2 >= 0, t12x s > 0, slip2 = |u_r|^2 m2/s2 >= 0, |cos_theta| <= 1 (1 in
+ * fully developed upflow). Outputs (each may be NULL): k12 m2/s2, t12t s; k =
+ * 0 gives k12 = t12t = 0. Errors: KTC_EPARAM, KTC_EEPS, KTC_ETEMP, KTC_ENAN.
+ */
+int ktc_simonin_covariance(double rho_g, double rho_s, double k, double t_L, double eps, double T, double t12x,
+                           double slip2, double cos_theta, double *k12, double *t12t);
+
+/**
+ * Array form of ktc_simonin_covariance with the k-l model's transported k
+ * over n cells (riser1d's `model.eddyViscosity kl` with `model.sourceForm
+ * simonin`, Simonin's model in full; ktcPeiranoLecknerKineticTheory's
+ * `sourceForm simonin` under ktcOneEquationKL): Nikuradse's mixing length l
+ * of each cell's wall distance y over the pipe radius R
+ * (ktc_mixing_length_nikuradse at min(y, R)), t_L = ktc_kl_lagrangian_time(kp,
+ * l, k), t12_x = rho_s eps / beta (ktc_relaxation_time). A cell with beta = 0,
+ * eps = 0 or k = 0, or on the wall (y = 0, where l = 0: no eddy time), has
+ * k12 = t12t = 0. rho_s from pp (ktc_cell_props,
+ * particle.h); rho_g, y, k, eps, T, beta, slip2 per cell; kp, R and
+ * cos_theta shared. Outputs k12 m2/s2 and t12t s per cell (each may be NULL).
+ * Errors as the point form at the first failing cell (*ibad); kp NULL or a
+ * NULL input array with n > 0: KTC_EARG.
+ */
+int ktc_simonin_kl_array(const ktc_kl_params *kp, double cos_theta, double R, size_t n, const double *rho_g,
+                         const ktc_cell_props *pp, const double *y, const double *k, const double *eps,
+                         const double *T, const double *beta, const double *slip2, double *k12, double *t12t,
+                         size_t *ibad);
 
 /**
  * Simonin's gas-particle covariance with an algebraic gas model (Simonin 1996;

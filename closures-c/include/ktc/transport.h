@@ -272,6 +272,22 @@ int ktc_pl_foam_opts_array(const ktc_pl_params *p, const ktc_cell_props *pp,
                            const ktc_pl_foam_fields *out, size_t *ibad);
 
 /**
+ * ktc_pl_foam_opts_array with Simonin's gas-particle covariance in (A3), (A7):
+ * k12 (m2/s2 >= 0) and t12t (s >= 0) per cell (ktc_simonin_kl_array,
+ * energy.h), the kinetic parts' gas terms (2/3) t12_t/t12_x k12 and (3/5)
+ * t12_t/t12_x k12 of Simonin's model in full (riser1d with a transported k
+ * and `model.sourceForm simonin`); used only with o->gas_in_stresses = 1 (the
+ * covariance needs the drag's 1/t12_x). k12 and t12t both NULL is
+ * ktc_pl_foam_opts_array bit for bit; one NULL: KTC_EARG. Domain, errors and
+ * pp as ktc_pl_foam_opts_array.
+ */
+int ktc_pl_foam_cov_array(const ktc_pl_params *p, const ktc_cell_props *pp,
+                          const ktc_pl_foam_options *o, size_t n, const double *eps,
+                          const double *T, const double *g0, const double *beta,
+                          const double *k12, const double *t12t,
+                          const ktc_pl_foam_fields *out, size_t *ibad);
+
+/**
  * Simonin's eddy-particle interaction time (Simonin 1996, VKI Lecture Series
  * 1996-02; Peirano & Leckner 1998, Prog. Energy Combust. Sci. 24; as MFiX
  * 21.3.2 implements it, calc_mu_s.f GT_PDE_SIMONIN), the fluid Lagrangian

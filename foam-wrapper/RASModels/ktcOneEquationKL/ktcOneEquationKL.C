@@ -3,6 +3,8 @@
 \*---------------------------------------------------------------------------*/
 
 #include "ktcOneEquationKL.H"
+#include "ktcPeiranoLecknerKineticTheory.H"
+#include "ktcSimoninCovariance.H"
 #include "twoPhaseSystem.H"
 #include "dragModel.H"
 #include "wallDist.H"
@@ -338,6 +340,80 @@ Foam::RASModels::ktcOneEquationKL::epsilon() const
 }
 
 
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::ktcOneEquationKL::particleTerm() const
+{
+    const twoPhaseSystem& fluid = refCast<const twoPhaseSystem>(phase_.fluid());
+    const phaseModel& particles = fluid.otherPhase(phase_);
+    const volScalarField& alpha = this->alpha_;
+    const dimensionSet dimTerm(dimDensity*sqr(dimVelocity)/dimTime);
+    tmp<volScalarField> tPi(ktcFoam::newField("particleTerm", alpha, dimTerm));
+    if (!particleSink_)
+    {
+        return tPi;
+    }
+    const volScalarField beta
+    (
+        "beta",
+        fluid.lookupSubModel<dragModel>(particles, phase_).K()
+    );
+    const ktcPeiranoLecknerKineticTheory* simonin =
+        isA<ktcPeiranoLecknerKineticTheory>(particles.turbulence())
+      ? &refCast<const ktcPeiranoLecknerKineticTheory>(particles.turbulence())
+      : nullptr;
+    if (simonin && simonin->simoninSource())
+    {
+        volScalarField k12(ktcFoam::newField("k12", alpha, sqr(dimVelocity)));
+        ktcFoam::simoninKlCovariance
+        (
+            typeName, particles, phase_, k_, simonin->Theta(), beta, kl_,
+            simonin->simoninR(), k12, nullptr
+        );
+        tPi.ref() = beta*(2.0*k_ - k12);
+        return tPi;
+    }
+    const volScalarField l(mixingLength());
+    const volScalarField invT12x
+    (
+        "invT12x",
+        beta/(max(particles, particles.residualAlpha())*particles.rho())
+    );
+    const ktc_kl_params kl = kl_;
+    ktcFoam::evaluateInternal
+    (
+        typeName + "::particleTerm",
+        {
+            &beta.primitiveField(),
+            &invT12x.primitiveField(),
+            &l.primitiveField(),
+            &k_.primitiveField()
+        },
+        {&tPi.ref().primitiveFieldRef()},
+        [kl]
+        (
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
+        )
+        {
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const int st = ktc_kl_particle_sink
+                (
+                    &kl, in[0][i], in[1][i], in[2][i], in[3][i], out[0] + i
+                );
+                if (st != KTC_OK)
+                {
+                    *ibad = i;
+                    return st;
+                }
+            }
+            return int(KTC_OK);
+        }
+    );
+    return tPi;
+}
+
+
 void Foam::RASModels::ktcOneEquationKL::correct()
 {
     eddyViscosity
@@ -430,6 +506,31 @@ void Foam::RASModels::ktcOneEquationKL::correct()
         }
     );
 
+    // Simonin's model in full (the particles' ktcPeiranoLecknerKineticTheory
+    // with sourceForm simonin): the particle term beta (2k - k12), k12 from
+    // the same closures-c call as the particles' source beta k12
+    // (ktcSimoninCovariance), so that what the particles take the gas loses;
+    // 2 beta k implicit, beta k12 explicit
+    const ktcPeiranoLecknerKineticTheory* simonin =
+        isA<ktcPeiranoLecknerKineticTheory>(particles.turbulence())
+      ? &refCast<const ktcPeiranoLecknerKineticTheory>(particles.turbulence())
+      : nullptr;
+    volScalarField betaK12
+    (
+        ktcFoam::newField("betaK12", alpha, dimDensity*sqr(dimVelocity)/dimTime)
+    );
+    if (sink && simonin && simonin->simoninSource())
+    {
+        volScalarField k12(ktcFoam::newField("k12", alpha, sqr(dimVelocity)));
+        ktcFoam::simoninKlCovariance
+        (
+            typeName, particles, phase_, k_, simonin->Theta(), beta, kl_,
+            simonin->simoninR(), k12, nullptr
+        );
+        betaK12 = beta*k12;
+        Pk = 2.0*beta;
+    }
+
     tmp<fvScalarMatrix> kEqn
     (
         fvm::ddt(alpha, rho, k_)
@@ -439,6 +540,7 @@ void Foam::RASModels::ktcOneEquationKL::correct()
         alpha*G
       - fvm::Sp(alpha*Dk, k_)
       - fvm::Sp(Pk, k_)
+      + betaK12
     );
 
     kEqn.ref().relax();

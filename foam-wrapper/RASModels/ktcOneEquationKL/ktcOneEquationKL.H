@@ -168,6 +168,17 @@ public:
             );
         }
 
+        //- The particle term of the k equation [W/m3] (internal field): beta
+        //  (2k - k12) with a ktcPeiranoLecknerKineticTheory of sourceForm
+        //  simonin, else ktc_kl_particle_sink; 0 with particleSink off
+        tmp<volScalarField> particleTerm() const;
+
+        //- The k-l parameters (closures-c ktc_kl_params)
+        const ktc_kl_params& klParams() const
+        {
+            return kl_;
+        }
+
         virtual void correct();
 };
 

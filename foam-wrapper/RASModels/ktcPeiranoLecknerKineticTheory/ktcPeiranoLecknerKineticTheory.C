@@ -3,6 +3,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "ktcPeiranoLecknerKineticTheory.H"
+#include "ktcSimoninCovariance.H"
 #include "twoPhaseSystem.H"
 #include "dragModel.H"
 #include "fvOptions.H"
@@ -232,6 +233,40 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::dragK() const
 }
 
 
+const Foam::RASModels::ktcOneEquationKL*
+Foam::RASModels::ktcPeiranoLecknerKineticTheory::transportedK() const
+{
+    if (!sourceSimonin_)
+    {
+        return nullptr;
+    }
+    const twoPhaseSystem& fluid = refCast<const twoPhaseSystem>(phase_.fluid());
+    const auto& gasTurbulence =
+        fluid.otherPhase(phase_).turbulence();
+    return
+        isA<ktcOneEquationKL>(gasTurbulence)
+      ? &refCast<const ktcOneEquationKL>(gasTurbulence)
+      : nullptr;
+}
+
+
+void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transportedCovariance
+(
+    const volScalarField& beta,
+    volScalarField& k12,
+    volScalarField* t12t
+) const
+{
+    const ktcOneEquationKL* kl = transportedK();
+    const twoPhaseSystem& fluid = refCast<const twoPhaseSystem>(phase_.fluid());
+    ktcFoam::simoninKlCovariance
+    (
+        typeName, phase_, fluid.otherPhase(phase_), kl->k(), Theta_, beta,
+        kl->klParams(), sourceR_, k12, t12t
+    );
+}
+
+
 void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
 (
     const volScalarField& alpha,
@@ -247,30 +282,65 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
     const bool fromDrag = relaxationFromDrag_;
     const ktc_pl_foam_options opts(stressOptions());
 
-    ktcFoam::evaluate
-    (
-        typeName + "::PeiranoLeckner",
-        {&alpha, &Theta_, &gs0_, &beta, &rho, &da},
-        {&nut_, &kappa_},
-        [ev, fromDrag, opts, Lfree, form]
+    // Simonin's model in full (a transported gas k, sourceForm simonin, the
+    // gas in the stresses): k12 in (A3), (A7), as riser1d's
+    if (fromDrag && transportedK())
+    {
+        volScalarField k12(ktcFoam::newField("k12", alpha, sqr(dimVelocity)));
+        volScalarField t12t(ktcFoam::newField("t12t", alpha, dimTime));
+        transportedCovariance(beta, k12, &t12t);
+        ktcFoam::evaluate
         (
-            std::size_t n, const double* const* in, double* const* out,
-            std::size_t* ibad
-        )
-        {
-            const ktc_pl_params p{0.0, 0.0, ev, Lfree, form};
-            const ktc_cell_props pp(ktcFoam::cellProps(in, 5, 4));
-            const ktc_pl_foam_fields f
-            {
-                out[0], out[1], nullptr, nullptr, nullptr, nullptr
-            };
-            return ktc_pl_foam_opts_array
+            typeName + "::PeiranoLecknerSimonin",
+            {&alpha, &Theta_, &gs0_, &beta, &rho, &da, &k12, &t12t},
+            {&nut_, &kappa_},
+            [ev, opts, Lfree, form]
             (
-                &p, &pp, &opts, n, in[0], in[1], in[2], fromDrag ? in[3] : nullptr,
-                &f, ibad
-            );
-        }
-    );
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
+            )
+            {
+                const ktc_pl_params p{0.0, 0.0, ev, Lfree, form};
+                const ktc_cell_props pp(ktcFoam::cellProps(in, 5, 4));
+                const ktc_pl_foam_fields f
+                {
+                    out[0], out[1], nullptr, nullptr, nullptr, nullptr
+                };
+                return ktc_pl_foam_cov_array
+                (
+                    &p, &pp, &opts, n, in[0], in[1], in[2], in[3], in[6],
+                    in[7], &f, ibad
+                );
+            }
+        );
+    }
+    else
+    {
+        ktcFoam::evaluate
+        (
+            typeName + "::PeiranoLeckner",
+            {&alpha, &Theta_, &gs0_, &beta, &rho, &da},
+            {&nut_, &kappa_},
+            [ev, fromDrag, opts, Lfree, form]
+            (
+                std::size_t n, const double* const* in, double* const* out,
+                std::size_t* ibad
+            )
+            {
+                const ktc_pl_params p{0.0, 0.0, ev, Lfree, form};
+                const ktc_cell_props pp(ktcFoam::cellProps(in, 5, 4));
+                const ktc_pl_foam_fields f
+                {
+                    out[0], out[1], nullptr, nullptr, nullptr, nullptr
+                };
+                return ktc_pl_foam_opts_array
+                (
+                    &p, &pp, &opts, n, in[0], in[1], in[2], fromDrag ? in[3] : nullptr,
+                    &f, ibad
+                );
+            }
+        );
+    }
 
     ktcFoam::evaluate
     (

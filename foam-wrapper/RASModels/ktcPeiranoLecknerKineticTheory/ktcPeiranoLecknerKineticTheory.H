@@ -141,6 +141,8 @@ SourceFiles
 #ifndef ktcPeiranoLecknerKineticTheory_H
 #define ktcPeiranoLecknerKineticTheory_H
 
+#include "ktcOneEquationKL.H"
+
 #include "RASModel.H"
 #include "eddyViscosity.H"
 #include "phaseCompressibleTurbulenceModel.H"
@@ -259,6 +261,19 @@ class ktcPeiranoLecknerKineticTheory
 
         //- nut_ and kappa_ (Peirano-Leckner) and lambda_ at the current Theta
         void transport(const volScalarField& alpha, const volScalarField& beta);
+
+        //- The gas model when it transports k (ktcOneEquationKL) and the
+        //  source is Simonin's: Simonin's model in full, k12 from that k in
+        //  the source and in (A3), (A7); else nullptr
+        const ktcOneEquationKL* transportedK() const;
+
+        //- Simonin's k12 and t12t with the transported k (ktcSimoninCovariance)
+        void transportedCovariance
+        (
+            const volScalarField& beta,
+            volScalarField& k12,
+            volScalarField* t12t
+        ) const;
 
         //- Set the switches of the named reduced model, check explicit
         //  entries against it
@@ -397,6 +412,24 @@ public:
         virtual tmp<volSymmTensorField> R() const;
 
         virtual tmp<volScalarField> pPrime() const;
+
+        //- Simonin's covariance source beta k12 (sourceForm simonin)
+        bool simoninSource() const
+        {
+            return sourceSimonin_;
+        }
+
+        //- R of the covariance's mixing length [m] (sourceForm simonin)
+        scalar simoninR() const
+        {
+            return sourceR_;
+        }
+
+        //- The granular temperature [m2/s2]
+        const volScalarField& Theta() const
+        {
+            return Theta_;
+        }
 
         virtual tmp<surfaceScalarField> pPrimef() const;
 

@@ -387,8 +387,25 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
     const scalar dragTotal = integral(dragWork), gasStress = integral(gasWork);
     const scalar spent = lifting + dragTotal + gasStress + solidsShear + wallWork;
     const scalar scale = mag(pressureWorkTotal) + mag(spent);
-    const scalar gain = integral(source);
-    const scalar available = dragTotal + gasStress;
+    // With a transported gas k (ktcOneEquationKL) what the gas can give is
+    // its k equation's particle term; with Simonin's exchange the particles
+    // gain the source less the drag dissipation (the rest of beta k12 is
+    // their own fluctuation energy returned by the drag), as riser1d's
+    const scalar sourceTotal = integral(source);
+    scalar gain = sourceTotal;
+    scalar available = dragTotal + gasStress;
+    if (isA<ktcOneEquationKL>(gas.turbulence()))
+    {
+        available =
+            integral
+            (
+                refCast<const ktcOneEquationKL>(gas.turbulence()).particleTerm()()
+            );
+        if (sourceSimonin_)
+        {
+            gain = max(scalar(0), sourceTotal + integral(drag));
+        }
+    }
     Info<< setprecision(4)
         << "ktc energy budget (integral dV, W): pressure work "
         << pressureWorkTotal << " = lifting " << lifting
@@ -398,7 +415,8 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
         << " + solids wall work " << wallWork
         << " (imbalance "
         << (scale > 0 ? mag(pressureWorkTotal - spent)/scale : 0.0)
-        << "); granular source " << gain
+        << "); granular source " << sourceTotal
+        << " granular gain " << gain
         << " gas available " << available
         << " source/available "
         << (available > 0 ? gain/available : (gain > 0 ? GREAT : 0.0))

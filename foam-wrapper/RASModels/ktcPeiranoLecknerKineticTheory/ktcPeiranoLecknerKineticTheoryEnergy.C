@@ -101,6 +101,17 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::gasSource
             "gasSource", alpha, rho.dimensions()*sqr(dimVelocity)/dimTime
         )
     );
+    if (transportedK())
+    {
+        // Simonin's model in full: beta k12 with the gas's transported k, the
+        // k12 of the stresses and of the gas's particle term (riser1d's
+        // model.eddyViscosity kl with model.sourceForm simonin)
+        const volScalarField beta("beta", dragK());
+        volScalarField k12(ktcFoam::newField("k12", alpha, sqr(dimVelocity)));
+        transportedCovariance(beta, k12, nullptr);
+        tS.ref() = beta*k12;
+        return tS;
+    }
     if (sourceSimonin_)
     {
         // Simonin's covariance source beta k12 (closures-c

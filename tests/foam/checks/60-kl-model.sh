@@ -13,24 +13,25 @@
 #     wallGrading 0.25 (wall cells at y+ about 12, the log layer's edge).
 #------------------------------------------------------------------------------
 
-# ktcKlVariant dest: the periodic slice with ktcOneEquationKL
+# ktcKlVariant dest [preset [particleSink]]: the periodic slice with
+# ktcOneEquationKL (default: zhangReese2003Tuned, particleSink off)
 ktcKlVariant()
 {
+    local preset="${2:-zhangReese2003Tuned}" sink="${3:-off}"
     ktcRiserCopy periodic "$1"
-    # the earlier default set (the paper's source, eq. 10): with the default's
-    # Simonin source the CFD takes k from the mixing length even under a
-    # transported k, where riser1d's k-l with Simonin is the model in full
-    # (k12 in the stresses), so the twin would not be the same model
-    sed -i 's/^\( *preset *\)recommended;.*/\1zhangReese2003Tuned;/' "$1/riserDict"
-    grep -q "preset *zhangReese2003Tuned;" "$1/riserDict" || return 1
-    "$KTC_TOP/scripts/foam-case" --update "$1" > "$1/log.foam-case" 2>&1 || return 1
+    if [ "$preset" != recommended ]
+    then
+        sed -i "s/^\( *preset *\)recommended;.*/\1$preset;/" "$1/riserDict"
+        grep -q "preset *$preset;" "$1/riserDict" || return 1
+        "$KTC_TOP/scripts/foam-case" --update "$1" > "$1/log.foam-case" 2>&1 || return 1
+    fi
     # the k-l model's wall functions (nutkWallFunction, the 1D k wall
     # function) need the wall cell in the log layer: the former uniform-ish
     # mesh, not the tutorials' wall-graded one
     sed -i "s/^wallGrading .*/wallGrading     0.25;/" "$1/system/caseSize.small"
-    python3 - "$1" << 'EOF2'
+    python3 - "$1" "$sink" << 'EOF2'
 import re, sys
-d = sys.argv[1]
+d, sink = sys.argv[1], sys.argv[2]
 nut = open(d + "/0.orig/nut.air").read()
 nut = re.sub(r"(walls\n    \{).*?(\n    \})",
              r"\1\n        type            nutkWallFunction;\n        Cmu             0.09;\n"
@@ -46,10 +47,10 @@ t = open(d + "/constant/turbulenceProperties.air").read()
 t = re.sub(r"RASModel +ktcMixingLengthPsi;", "RASModel        ktcOneEquationKL;", t)
 t = re.sub(r"ktcMixingLengthPsiCoeffs\n    \{.*?\n    \}",
            "ktcOneEquationKLCoeffs\n    {\n        R               0.027;\n        psi             off;\n"
-           "        particleSink    off;\n        Cmu             0.09;\n    }", t, flags=re.S)
+           "        particleSink    %s;\n        Cmu             0.09;\n    }" % sink, t, flags=re.S)
 open(d + "/constant/turbulenceProperties.air", "w").write(t)
 r = open(d + "/riserDict").read()
-r = r.replace("    dragFluctuations off;", "    dragFluctuations off;\n    eddyViscosity    kl;\n    klParticleSink   off;")
+r = r.replace("    dragFluctuations off;", "    dragFluctuations off;\n    eddyViscosity    kl;\n    klParticleSink   %s;" % sink)
 open(d + "/riserDict", "w").write(r)
 EOF2
     # the case files were edited by hand to match the edited riserDict
@@ -88,6 +89,37 @@ then
             0.05 "(dP/dz CFD - 1D)/1D"
     else
         ktcFail foam-kl-periodic-vs-1d "compare-cfd-1d failed: $(tail -3 "$kl/log.compare" | tr '\n' ' ')"
+    fi
+fi
+
+#--- Simonin's model in full: the default set (model.preset recommended,
+# Simonin's covariance source) with the transported k and its particle term
+# beta (2k - k12), k12 from the one closures-c call both models make
+# (ktc_simonin_kl_array). The CFD does not settle on this case (-dP/dz
+# oscillates about the twin's value, docs/foam-wrapper.md), so the check is
+# the exchange, not the profiles: the run ends without NaN, the source beta
+# k12 and the gas's particle term are positive, and the particles' net gain
+# (source less drag dissipation) does not exceed what the gas loses.
+ks="$work/riser-periodic-kl-simonin"
+if ! ktcKlVariant "$ks" recommended on \
+   || ! foamDictionary "$ks/constant/turbulenceProperties.particles" \
+        -entry RAS/ktcPeiranoLecknerKineticTheoryCoeffs/writeDiagnostics -add on > /dev/null 2>&1 \
+   || ! "$KTC_TOP/scripts/foam-case" --restamp "$ks" > /dev/null 2>&1
+then
+    ktcFail foam-kl-simonin-setup "could not make the k-l variant of the periodic case with the default set"
+elif ktcRiserRun "$ks" foam-kl-simonin-periodic
+then
+    b="$(grep "^ktc energy budget" "$ks/log.twoPhaseEulerFoam" | tail -1 \
+        | sed -n 's/.*granular source \([^ ]*\) granular gain \([^ ]*\) gas available \([^ ]*\) .*/\1 \2 \3/p')"
+    if [ -z "$b" ]
+    then
+        ktcFail foam-kl-simonin-budget "no 'ktc energy budget' line with the granular source, gain and gas available in the log"
+    elif awk -v s="${b%% *}" -v g="$(echo "$b" | cut -d' ' -f2)" -v a="${b##* }" \
+        'BEGIN { exit !(s > 0 && a > 0 && g >= 0 && g <= a) }'
+    then
+        ktcPass foam-kl-simonin-budget "source beta k12 ${b%% *} W, net gain $(echo "$b" | cut -d' ' -f2) W <= the gas's particle term ${b##* } W"
+    else
+        ktcFail foam-kl-simonin-budget "source ${b%% *} W, net gain $(echo "$b" | cut -d' ' -f2) W, the gas's particle term ${b##* } W (source and term > 0, gain <= term expected)"
     fi
 fi
 
