@@ -285,6 +285,7 @@ int main(void)
         }
         check_true("simonin_kl_array_bitwise_point_form", same);
         check_true("simonin_kl_array_no_k_no_drag", K12[2] == 0.0 && TT[2] == 0.0 && K12[3] == 0.0 && TT[3] == 0.0);
+        a_k[1] = 0.3;
         a_y[3] = 0.0;
         a_b[3] = beta;
         ktc_simonin_kl_array(&kp, 1.0, 0.027, 4, a_rg, &pp, a_y, a_k, a_eps, a_T, a_b, a_s, K12, TT, &ibad);
