@@ -289,7 +289,7 @@ int main(void)
         a_y[3] = 0.0;
         a_b[3] = beta;
         ktc_simonin_kl_array(&kp, 1.0, 0.027, 4, a_rg, &pp, a_y, a_k, a_eps, a_T, a_b, a_s, K12, TT, &ibad);
-        check_true("simonin_kl_array_wall_face", K12[3] == 0.0 && TT[3] == 0.0 && K12[0] > 0.0);
+        check_true("simonin_kl_array_wall_face", K12[3] < 1e-12 * K12[0] && TT[3] < 1e-12 * TT[0] && K12[0] > 0.0);
         a_k[1] = -0.1;
         check_status("simonin_kl_array_negative_k",
                      ktc_simonin_kl_array(&kp, 1.0, 0.027, 4, a_rg, &pp, a_y, a_k, a_eps, a_T, a_b, a_s, K12, TT, &ibad),

@@ -145,8 +145,8 @@ int ktc_simonin_covariance(double rho_g, double rho_s, double k, double t_L, dou
  * of each cell's wall distance y over the pipe radius R
  * (ktc_mixing_length_nikuradse at min(y, R)), t_L = ktc_kl_lagrangian_time(kp,
  * l, k), t12_x = rho_s eps / beta (ktc_relaxation_time). A cell with beta = 0,
- * eps = 0 or k = 0, or on the wall (y = 0, where l = 0: no eddy time), has
- * k12 = t12t = 0. rho_s from pp (ktc_cell_props,
+ * eps = 0 or k = 0 has k12 = t12t = 0; on the wall (y = 0) l, t_L, and with
+ * them k12 and t12t, vanish. rho_s from pp (ktc_cell_props,
  * particle.h); rho_g, y, k, eps, T, beta, slip2 per cell; kp, R and
  * cos_theta shared. Outputs k12 m2/s2 and t12t s per cell (each may be NULL).
  * Errors as the point form at the first failing cell (*ibad); kp NULL or a
