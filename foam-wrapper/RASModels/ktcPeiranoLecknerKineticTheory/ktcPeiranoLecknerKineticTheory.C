@@ -4,6 +4,7 @@
 
 #include "ktcPeiranoLecknerKineticTheory.H"
 #include "ktcSimoninCovariance.H"
+#include "wallFvPatch.H"
 #include "twoPhaseSystem.H"
 #include "dragModel.H"
 #include "fvOptions.H"
@@ -549,7 +550,27 @@ Foam::RASModels::ktcPeiranoLecknerKineticTheory::divDevRhoReff
         const volScalarField alpha("alpha", max(alpha_, scalar(0)));
         volScalarField g0(ktcFoam::newField("g0", alpha, dimless));
         radial(alpha, &g0, nullptr);
-        tEqn.ref() += fvc::grad(PsCoeff(alpha, g0)*Theta_);
+        volScalarField Ps("Ps", PsCoeff(alpha, g0)*Theta_);
+        // The faces of an open boundary (inlet, outlet: not a wall, not a
+        // constraint such as wedge, empty or cyclic) carry the cell's P_s,
+        // zero normal gradient, as the split form's boundary pPrime of zero
+        // does: there the face alpha of an inletOutlet condition switches
+        // with the sign of the flux, and a face P_s would jump with it
+        volScalarField::Boundary& bPs = Ps.boundaryFieldRef();
+        forAll(bPs, patchi)
+        {
+            const fvPatch& patch = mesh_.boundary()[patchi];
+            if
+            (
+                !patch.coupled()
+             && !polyPatch::constraintType(patch.type())
+             && !isA<wallFvPatch>(patch)
+            )
+            {
+                bPs[patchi] == bPs[patchi].patchInternalField();
+            }
+        }
+        tEqn.ref() += fvc::grad(Ps);
     }
     else if (thetaPressureGradient_)
     {
