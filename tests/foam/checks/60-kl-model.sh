@@ -96,8 +96,8 @@ fi
 # Simonin's covariance source) with the transported k and its particle term
 # beta (2k - k12), k12 from the one closures-c call both models make
 # (ktc_simonin_kl_array). The CFD does not settle on this case (-dP/dz
-# oscillates about the twin's value, docs/foam-wrapper.md), so the check is
-# the exchange, not the profiles: the run ends without NaN, the source beta
+# oscillates about the twin's value, docs/foam-wrapper.md), so over 1.5 s the
+# check is the exchange, not the profiles: the run ends without NaN, the source beta
 # k12 and the gas's particle term are positive, and the particles' net gain
 # (source less drag dissipation) does not exceed what the gas loses.
 ks="$work/riser-periodic-kl-simonin"
@@ -120,6 +120,40 @@ then
         ktcPass foam-kl-simonin-budget "source beta k12 ${b%% *} W, net gain $(echo "$b" | cut -d' ' -f2) W <= the gas's particle term ${b##* } W"
     else
         ktcFail foam-kl-simonin-budget "source ${b%% *} W, net gain $(echo "$b" | cut -d' ' -f2) W, the gas's particle term ${b##* } W (source and term > 0, gain <= term expected)"
+    fi
+fi
+
+# ... and the twin's fully developed solution is the CFD's own steady state to
+# start with: 0.5 s from the twin's profiles, averaged over the last 0.25 s,
+# with the periodic check's tolerances (the particles' relaxation time, about
+# 0.05 s, is far below 0.5 s: an exchange that differed from the twin's would
+# move the slip and Theta within it)
+k0="$work/riser-periodic-kl-simonin-start"
+if ! ktcKlVariant "$k0" recommended on
+then
+    ktcFail foam-kl-simonin-start-setup "could not make the k-l variant of the periodic case with the default set"
+else
+    sed -i -e "s/^endTime .*/endTime         0.5;/" -e "s/^averageStart .*/averageStart    0.25;/" \
+        -e "s/^writeInterval .*/writeInterval   0.25;/" "$k0/system/caseSize.small"
+    if ktcRiserRun "$k0" foam-kl-simonin-start
+    then
+        "$KTC_TOP/scripts/compare-cfd-1d" --json "$k0/compare.json" "$k0" > "$k0/log.compare" 2>&1
+        if [ -f "$k0/compare.json" ]
+        then
+            c="$k0/compare.json"
+            for q in U:0.03 V:0.05 eps:0.35 T:0.06
+            do
+                k="${q%%:*}"; tol="${q##*:}"
+                ktcBelow "foam-kl-simonin-start-vs-1d-$k" \
+                    "$(python3 -c "import json; print('%.4g' % json.load(open('$c'))['cases'][0]['l2']['$k'])")" \
+                    "$tol" "relative L2 of $k against the 1D twin (Simonin in full), after 0.5 s"
+            done
+            ktcBelow foam-kl-simonin-start-vs-1d-dpdz \
+                "$(python3 -c "import json; r=json.load(open('$c'))['cases'][0]; print('%.4g' % ((r['dpdz_cfd'] - r['dpdz_1d'])/r['dpdz_1d']))")" \
+                0.05 "(dP/dz CFD - 1D)/1D after 0.5 s"
+        else
+            ktcFail foam-kl-simonin-start-vs-1d "compare-cfd-1d failed: $(tail -3 "$k0/log.compare" | tr '\n' ' ')"
+        fi
     fi
 fi
 
