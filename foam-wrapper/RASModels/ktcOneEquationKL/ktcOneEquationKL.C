@@ -340,6 +340,19 @@ Foam::RASModels::ktcOneEquationKL::epsilon() const
 }
 
 
+const Foam::RASModels::ktcPeiranoLecknerKineticTheory*
+Foam::RASModels::ktcOneEquationKL::simoninPartner() const
+{
+    const twoPhaseSystem& fluid = refCast<const twoPhaseSystem>(phase_.fluid());
+    const auto& particleTurbulence = fluid.otherPhase(phase_).turbulence();
+    const ktcPeiranoLecknerKineticTheory* kt =
+        isA<ktcPeiranoLecknerKineticTheory>(particleTurbulence)
+      ? &refCast<const ktcPeiranoLecknerKineticTheory>(particleTurbulence)
+      : nullptr;
+    return kt && kt->simoninSource() ? kt : nullptr;
+}
+
+
 Foam::tmp<Foam::volScalarField>
 Foam::RASModels::ktcOneEquationKL::particleTerm() const
 {
@@ -357,11 +370,8 @@ Foam::RASModels::ktcOneEquationKL::particleTerm() const
         "beta",
         fluid.lookupSubModel<dragModel>(particles, phase_).K()
     );
-    const ktcPeiranoLecknerKineticTheory* simonin =
-        isA<ktcPeiranoLecknerKineticTheory>(particles.turbulence())
-      ? &refCast<const ktcPeiranoLecknerKineticTheory>(particles.turbulence())
-      : nullptr;
-    if (simonin && simonin->simoninSource())
+    const ktcPeiranoLecknerKineticTheory* simonin = simoninPartner();
+    if (simonin)
     {
         volScalarField k12(ktcFoam::newField("k12", alpha, sqr(dimVelocity)));
         ktcFoam::simoninKlCovariance
@@ -455,8 +465,15 @@ void Foam::RASModels::ktcOneEquationKL::correct()
     );
     volScalarField Dk(ktcFoam::newField("Dk", alpha, dimDensity/dimTime));
     volScalarField Pk(ktcFoam::newField("Pk", alpha, dimDensity/dimTime));
+    // Simonin's model in full (the particles' ktcPeiranoLecknerKineticTheory
+    // with sourceForm simonin): the particle term beta (2k - k12) below,
+    // with k12 from the same closures-c call as the particles' source beta
+    // k12 (ktcSimoninCovariance), so that what the particles take the gas
+    // loses; else Simonin's sink of the k-l model in the loop
+    const ktcPeiranoLecknerKineticTheory* simonin = simoninPartner();
+    const bool simoninTerm = particleSink_ && simonin;
     const ktc_kl_params kl = kl_;
-    const bool sink = particleSink_;
+    const bool sink = particleSink_ && !simoninTerm;
     scalarField& dk = Dk.primitiveFieldRef();
     scalarField& pk = Pk.primitiveFieldRef();
     ktcFoam::evaluateInternal
@@ -506,20 +523,12 @@ void Foam::RASModels::ktcOneEquationKL::correct()
         }
     );
 
-    // Simonin's model in full (the particles' ktcPeiranoLecknerKineticTheory
-    // with sourceForm simonin): the particle term beta (2k - k12), k12 from
-    // the same closures-c call as the particles' source beta k12
-    // (ktcSimoninCovariance), so that what the particles take the gas loses;
-    // 2 beta k implicit, beta k12 explicit
-    const ktcPeiranoLecknerKineticTheory* simonin =
-        isA<ktcPeiranoLecknerKineticTheory>(particles.turbulence())
-      ? &refCast<const ktcPeiranoLecknerKineticTheory>(particles.turbulence())
-      : nullptr;
+    // Simonin's particle term: 2 beta k implicit, beta k12 explicit
     volScalarField betaK12
     (
         ktcFoam::newField("betaK12", alpha, dimDensity*sqr(dimVelocity)/dimTime)
     );
-    if (sink && simonin && simonin->simoninSource())
+    if (simoninTerm)
     {
         volScalarField k12(ktcFoam::newField("k12", alpha, sqr(dimVelocity)));
         ktcFoam::simoninKlCovariance

@@ -76,6 +76,8 @@ namespace Foam
 namespace RASModels
 {
 
+class ktcPeiranoLecknerKineticTheory;
+
 class ktcOneEquationKL
 :
     public eddyViscosity
@@ -167,6 +169,11 @@ public:
                 new volScalarField("DkEff", this->nut_/kl_.sigma_k + this->nu())
             );
         }
+
+        //- The particles' ktcPeiranoLecknerKineticTheory when its source is
+        //  Simonin's (the k equation's particle term is then beta (2k - k12)),
+        //  else nullptr
+        const ktcPeiranoLecknerKineticTheory* simoninPartner() const;
 
         //- The particle term of the k equation [W/m3] (internal field): beta
         //  (2k - k12) with a ktcPeiranoLecknerKineticTheory of sourceForm

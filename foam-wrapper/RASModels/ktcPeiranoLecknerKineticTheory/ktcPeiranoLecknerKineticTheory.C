@@ -268,6 +268,24 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transportedCovariance
 }
 
 
+bool Foam::RASModels::ktcPeiranoLecknerKineticTheory::stressCovariance
+(
+    const volScalarField& beta,
+    volScalarField& k12,
+    volScalarField& t12t
+) const
+{
+    // Simonin's model in full (a transported gas k, sourceForm simonin, the
+    // gas in the stresses): k12 in (A3), (A7), as riser1d's
+    if (!relaxationFromDrag_ || !transportedK())
+    {
+        return false;
+    }
+    transportedCovariance(beta, k12, &t12t);
+    return true;
+}
+
+
 void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
 (
     const volScalarField& alpha,
@@ -283,65 +301,34 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::transport
     const bool fromDrag = relaxationFromDrag_;
     const ktc_pl_foam_options opts(stressOptions());
 
-    // Simonin's model in full (a transported gas k, sourceForm simonin, the
-    // gas in the stresses): k12 in (A3), (A7), as riser1d's
-    if (fromDrag && transportedK())
-    {
-        volScalarField k12(ktcFoam::newField("k12", alpha, sqr(dimVelocity)));
-        volScalarField t12t(ktcFoam::newField("t12t", alpha, dimTime));
-        transportedCovariance(beta, k12, &t12t);
-        ktcFoam::evaluate
+    volScalarField k12(ktcFoam::newField("k12", alpha, sqr(dimVelocity)));
+    volScalarField t12t(ktcFoam::newField("t12t", alpha, dimTime));
+    const bool cov = stressCovariance(beta, k12, t12t);
+    ktcFoam::evaluate
+    (
+        typeName + "::PeiranoLeckner",
+        {&alpha, &Theta_, &gs0_, &beta, &rho, &da, &k12, &t12t},
+        {&nut_, &kappa_},
+        [ev, fromDrag, cov, opts, Lfree, form]
         (
-            typeName + "::PeiranoLecknerSimonin",
-            {&alpha, &Theta_, &gs0_, &beta, &rho, &da, &k12, &t12t},
-            {&nut_, &kappa_},
-            [ev, opts, Lfree, form]
-            (
-                std::size_t n, const double* const* in, double* const* out,
-                std::size_t* ibad
-            )
+            std::size_t n, const double* const* in, double* const* out,
+            std::size_t* ibad
+        )
+        {
+            const ktc_pl_params p{0.0, 0.0, ev, Lfree, form};
+            const ktc_cell_props pp(ktcFoam::cellProps(in, 5, 4));
+            const ktc_pl_foam_fields f
             {
-                const ktc_pl_params p{0.0, 0.0, ev, Lfree, form};
-                const ktc_cell_props pp(ktcFoam::cellProps(in, 5, 4));
-                const ktc_pl_foam_fields f
-                {
-                    out[0], out[1], nullptr, nullptr, nullptr, nullptr
-                };
-                return ktc_pl_foam_cov_array
-                (
-                    &p, &pp, &opts, n, in[0], in[1], in[2], in[3], in[6],
-                    in[7], &f, ibad
-                );
-            }
-        );
-    }
-    else
-    {
-        ktcFoam::evaluate
-        (
-            typeName + "::PeiranoLeckner",
-            {&alpha, &Theta_, &gs0_, &beta, &rho, &da},
-            {&nut_, &kappa_},
-            [ev, fromDrag, opts, Lfree, form]
+                out[0], out[1], nullptr, nullptr, nullptr, nullptr
+            };
+            return ktc_pl_foam_cov_array
             (
-                std::size_t n, const double* const* in, double* const* out,
-                std::size_t* ibad
-            )
-            {
-                const ktc_pl_params p{0.0, 0.0, ev, Lfree, form};
-                const ktc_cell_props pp(ktcFoam::cellProps(in, 5, 4));
-                const ktc_pl_foam_fields f
-                {
-                    out[0], out[1], nullptr, nullptr, nullptr, nullptr
-                };
-                return ktc_pl_foam_opts_array
-                (
-                    &p, &pp, &opts, n, in[0], in[1], in[2], fromDrag ? in[3] : nullptr,
-                    &f, ibad
-                );
-            }
-        );
-    }
+                &p, &pp, &opts, n, in[0], in[1], in[2],
+                fromDrag ? in[3] : nullptr, cov ? in[6] : nullptr,
+                cov ? in[7] : nullptr, &f, ibad
+            );
+        }
+    );
 
     ktcFoam::evaluate
     (

@@ -267,6 +267,16 @@ class ktcPeiranoLecknerKineticTheory
         //  the source and in (A3), (A7); else nullptr
         const ktcOneEquationKL* transportedK() const;
 
+        //- k12 and t12t of (A3), (A7): filled, and true, when Simonin's
+        //  model in full applies to the stresses (transportedK() and
+        //  relaxationTime drag); else the fields are left and false
+        bool stressCovariance
+        (
+            const volScalarField& beta,
+            volScalarField& k12,
+            volScalarField& t12t
+        ) const;
+
         //- Simonin's k12 and t12t with the transported k (ktcSimoninCovariance)
         void transportedCovariance
         (

@@ -81,12 +81,15 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
     volScalarField nuT(ktcFoam::newField("nuT", alpha, dimViscosity));
     volScalarField nuC(ktcFoam::newField("nuC", alpha, dimViscosity));
     volScalarField invT2c(ktcFoam::newField("invT2c", alpha, inv(dimTime)));
+    volScalarField k12(ktcFoam::newField("k12", alpha, sqr(dimVelocity)));
+    volScalarField t12t(ktcFoam::newField("t12t", alpha, dimTime));
+    const bool cov = stressCovariance(beta, k12, t12t);
     ktcFoam::evaluate
     (
         typeName + "::diagnostics::PeiranoLeckner",
-        {&alpha, &Theta_, &gs0_, &beta, &rho, &da},
+        {&alpha, &Theta_, &gs0_, &beta, &rho, &da, &k12, &t12t},
         {&invT12x, &nuT, &nuC, &invT2c},
-        [ev, opts, Lfree, form]
+        [ev, cov, opts, Lfree, form]
         (
             std::size_t n, const double* const* in, double* const* out,
             std::size_t* ibad
@@ -98,9 +101,10 @@ void Foam::RASModels::ktcPeiranoLecknerKineticTheory::diagnostics
             {
                 nullptr, nullptr, out[0], out[1], out[2], out[3]
             };
-            return ktc_pl_foam_opts_array
+            return ktc_pl_foam_cov_array
             (
-                &p, &pp, &opts, n, in[0], in[1], in[2], in[3], &f, ibad
+                &p, &pp, &opts, n, in[0], in[1], in[2], in[3],
+                cov ? in[6] : nullptr, cov ? in[7] : nullptr, &f, ibad
             );
         }
     );
